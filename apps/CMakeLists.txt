@@ -1,0 +1,5 @@
+add_executable(tac2motion
+  main.cc
+  scene_command.cc
+)
+target_link_libraries(tac2motion PRIVATE tac2motion::sim CLI11::CLI11)

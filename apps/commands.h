@@ -1,0 +1,13 @@
+// Registration of the CLI subcommands; each lives in its own *_command.cc.
+#ifndef T2M_APPS_COMMANDS_H_
+#define T2M_APPS_COMMANDS_H_
+
+#include <CLI/CLI.hpp>
+
+namespace t2m::apps {
+
+void RegisterSceneCommands(CLI::App& app);  // scene export | check
+
+}  // namespace t2m::apps
+
+#endif  // T2M_APPS_COMMANDS_H_

@@ -1,0 +1,27 @@
+// The `tac2motion` command-line program. Thin: each subcommand parses its
+// options and calls the libraries; exceptions become one clear line and a
+// non-zero exit.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "sim/mujoco_handles.h"
+
+int main(int argc, char** argv) {
+  t2m::sim::InstallMujocoHandlers();
+  CLI::App app{"tac2motion: tactile-guided lid twisting with a Shadow Hand"};
+  app.require_subcommand(1);
+  t2m::apps::RegisterSceneCommands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "tac2motion: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,60 @@
+// Parameters of the generated lid-twisting scene. Units: metres, kilograms,
+// seconds, radians, N·m. Validate() throws std::invalid_argument naming the
+// offending field.
+#ifndef T2M_SIM_SCENE_PARAMS_H_
+#define T2M_SIM_SCENE_PARAMS_H_
+
+#include <array>
+#include <string>
+
+namespace t2m::sim {
+
+enum class LidShape { kCylinder, kSquare, kHexagon };
+
+// "cylinder", "square", "hexagon"; ParseLidShape throws on anything else.
+std::string LidShapeName(LidShape shape);
+LidShape ParseLidShape(const std::string& name);
+
+struct LidParams {
+  LidShape shape = LidShape::kCylinder;
+  // Cylinder radius, or for square/hexagon the inscribed radius (centre to
+  // the middle of a side, i.e. the square's half-width). [0.030, 0.045] m.
+  double radius = 0.040;
+  double height = 0.020;  // m
+  double mass = 0.03;     // kg
+  double friction = 1.0;  // sliding friction coefficient against fingertips
+  // Hinge about the bottle axis. The paper's appendix gives torsional
+  // stiffness 0.5 and damping 3.0 in IsaacGym's units; taken literally in SI a
+  // full revolution would need 3.1 N·m of spring torque, more than the five
+  // Shadow fingers can apply at a 40 mm rim (~1 N·m). We keep the paper's
+  // ratio and scale both by 1/100 (see README, "Reading the paper").
+  double stiffness = 0.005;     // N·m/rad
+  double damping = 0.03;        // N·m·s/rad
+  double friction_loss = 0.02;  // N·m, nominal; the env scales it in [0.9,1.5]
+  int num_guides = 16;          // contact guides evenly spaced on the rim
+  double guide_half_size = 0.003;  // m, half edge of each guide box
+};
+
+struct HandMountParams {
+  // Palm origin in the world, relative to the centre of the lid's top face.
+  // The palm faces down (-z) and the fingers point along +x.
+  std::array<double, 3> palm_position = {-0.070, 0.0, 0.070};
+  double joint_damping = 0.05;   // N·m·s/rad
+  double joint_armature = 0.0005;  // kg·m²
+  double joint_friction_loss = 0.01;  // N·m
+};
+
+struct SceneParams {
+  LidParams lid;
+  HandMountParams hand;
+  int taxels_per_finger = 8;  // k sites on each distal pad, >= 1
+  double timestep = 1.0 / 120.0;  // s, physics step
+  double bottle_height = 0.15;    // m, height of the lid's bottom face
+  double fingertip_friction = 1.0;
+
+  void Validate() const;
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_SCENE_PARAMS_H_
