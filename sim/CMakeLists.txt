@@ -1,5 +1,7 @@
 # tac2motion::sim — everything MuJoCo: scene generation, env, tactile, rewards.
 add_library(t2m_sim
+  finger_ik.cc
+  grasp_pose.cc
   hand_builder.cc
   atomic_file.cc
   lid_builder.cc

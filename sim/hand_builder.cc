@@ -66,6 +66,19 @@ void AddFingertip(XmlElement& distal, Finger finger, double mass, int k) {
       .Set("pos", {0, -kTipRadius, mid})
       .Set("size", {0.002})
       .Set("group", 4);
+  // Points on the capsule axis: behind the pad centre and near the tip end.
+  // Grasp IK places these so that the whole pad, not just one point, is
+  // where it should be.
+  distal.Add("site")
+      .Set("name", std::string("rh_") + FingerCode(finger) + "_tipcenter")
+      .Set("pos", {0, 0, mid})
+      .Set("size", {0.001})
+      .Set("group", 5);
+  distal.Add("site")
+      .Set("name", std::string("rh_") + FingerCode(finger) + "_tipend")
+      .Set("pos", {0, 0, kTipEnd})
+      .Set("size", {0.001})
+      .Set("group", 5);
   const int cols = k >= 4 ? 2 : 1;
   const int rows = (k + cols - 1) / cols;
   const double span = (kTipEnd + 0.004) - (kTipStart - 0.002);
@@ -163,7 +176,8 @@ void AddShadowHand(const SceneParams& p, XmlElement& defaults,
   // down and the fingers (+z) point along world +x.
   XmlElement& palm = worldbody.Add("body");
   palm.Set("name", kPalmBodyName)
-      .Set("pos", {mount[0], mount[1], top + mount[2]})
+      .Set("pos", {mount[0] + p.hand.palm_x_per_radius * (p.lid.radius - 0.040),
+                   mount[1], top + mount[2]})
       .Set("xyaxes", {0, 1, 0, 0, 0, 1});
   palm.Add("geom")
       .Set("type", "box")

@@ -9,6 +9,9 @@ namespace t2m::sim {
 namespace {
 
 constexpr int kLidContype = 0;
+// The bottle neck is narrower than the lid, so fingertips can reach under
+// the rim's mid-height without touching the bottle.
+constexpr double kBottleRadiusFraction = 0.75;
 constexpr int kLidConaffinity = 1;  // collides with the hand (contype 1)
 
 void AddLidGeom(const SceneParams& p, XmlElement& lid, XmlElement& asset) {
@@ -71,7 +74,7 @@ void AddBottleAndLid(const SceneParams& p, XmlElement& worldbody,
   worldbody.Add("geom")
       .Set("name", "bottle")
       .Set("type", "cylinder")
-      .Set("size", {0.95 * p.lid.radius, bottle_half})
+      .Set("size", {kBottleRadiusFraction * p.lid.radius, bottle_half})
       .Set("pos", {0, 0, bottle_half})
       .Set("contype", kLidContype)
       .Set("conaffinity", kLidConaffinity)
@@ -88,7 +91,10 @@ void AddBottleAndLid(const SceneParams& p, XmlElement& worldbody,
       .Set("stiffness", p.lid.stiffness)
       .Set("damping", p.lid.damping)
       .Set("frictionloss", p.lid.friction_loss)
-      .Set("armature", 1e-5);
+      // MuJoCo's dry friction is a soft constraint that lets a loaded joint
+      // creep; a high impedance keeps the creep under ~1e-3 rad/s.
+      .Set("solimpfriction", {0.99, 0.9999, 0.001})
+      .Set("armature", p.lid.armature);
   AddLidGeom(p, lid, asset);
   AddGuides(p, lid);
   lid.Add("site").Set("name", "lid_top").Set("pos", {0, 0, p.lid.height / 2});

@@ -43,8 +43,9 @@ RimPoint LidProfile::PointAtArc(double s) const {
   // Arc length 0 is the middle of the side facing +x.
   const double side = perimeter / sides_;
   const double shifted = s + side / 2;
-  const int i = static_cast<int>(shifted / side) % sides_;
-  const double along = shifted - i * side - side / 2;  // from the side's middle
+  const int side_index = static_cast<int>(shifted / side);
+  const double along = shifted - side_index * side - side / 2;  // from middle
+  const int i = side_index % sides_;
   const double a = 2 * kPi * i / sides_;
   const double c = std::cos(a), n = std::sin(a);
   return {{radius_ * c - along * n, radius_ * n + along * c}, {c, n}, {-n, c}};

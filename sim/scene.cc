@@ -57,9 +57,11 @@ void Scene::BuildIndex() {
   for (int f = 0; f < kNumFingers; ++f) {
     const auto finger = static_cast<Finger>(f);
     index_.pad_site[f] = RequireId(m, mjOBJ_SITE, PadSiteName(finger));
+    const std::string prefix = std::string("rh_") + FingerCode(finger);
+    index_.tip_center_site[f] = RequireId(m, mjOBJ_SITE, prefix + "_tipcenter");
+    index_.tip_end_site[f] = RequireId(m, mjOBJ_SITE, prefix + "_tipend");
     index_.tip_body[f] = m->site_bodyid[index_.pad_site[f]];
-    index_.tip_geom[f] = RequireId(
-        m, mjOBJ_GEOM, std::string("rh_") + FingerCode(finger) + "_tip");
+    index_.tip_geom[f] = RequireId(m, mjOBJ_GEOM, prefix + "_tip");
     for (int j = 0; j < k; ++j)
       index_.taxel_site.push_back(
           RequireId(m, mjOBJ_SITE, TaxelSiteName(finger, j)));

@@ -22,6 +22,8 @@ struct SceneIndex {
   int lid_body = -1, lid_joint = -1, lid_qpos = -1, lid_dof = -1;
   int lid_geom = -1;
   std::array<int, kNumFingers> pad_site{};  // fingertip pad site per finger
+  std::array<int, kNumFingers> tip_center_site{};  // on the pad's capsule axis
+  std::array<int, kNumFingers> tip_end_site{};     // capsule axis near the tip
   std::array<int, kNumFingers> tip_body{};  // distal body per finger
   std::array<int, kNumFingers> tip_geom{};  // distal collision geom per finger
   // taxel_site[f * k + j]: taxel j of finger f.

@@ -43,6 +43,7 @@ void SceneParams::Validate() const {
   Require(lid.damping >= 0, "lid.damping", lid.damping, ">= 0");
   Require(lid.friction_loss >= 0, "lid.friction_loss", lid.friction_loss,
           ">= 0");
+  Require(lid.armature > 0, "lid.armature", lid.armature, "> 0");
   Require(lid.num_guides >= 1 && lid.num_guides <= 256, "lid.num_guides",
           lid.num_guides, "[1, 256]");
   Require(lid.guide_half_size > 0 && lid.guide_half_size < 0.01,

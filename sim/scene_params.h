@@ -31,14 +31,25 @@ struct LidParams {
   double stiffness = 0.005;     // N·m/rad
   double damping = 0.03;        // N·m·s/rad
   double friction_loss = 0.02;  // N·m, nominal; the env scales it in [0.9,1.5]
+  // Rotor inertia of the hinge (thread and seal), kg·m². Besides realism it
+  // keeps MuJoCo's soft dry-friction constraint from creeping under load.
+  double armature = 2e-4;
   int num_guides = 16;          // contact guides evenly spaced on the rim
   double guide_half_size = 0.003;  // m, half edge of each guide box
 };
 
 struct HandMountParams {
-  // Palm origin in the world, relative to the centre of the lid's top face.
-  // The palm faces down (-z) and the fingers point along +x.
-  std::array<double, 3> palm_position = {-0.070, 0.0, 0.070};
+  // Palm origin in the world, relative to the centre of the lid's top face,
+  // for a 40 mm lid. The palm faces down (-z), the fingers point along +x.
+  std::array<double, 3> palm_position = {-0.0967, -0.020, 0.030};
+  // The arm adapts the mount to the lid: palm x moves by this much per metre
+  // of lid radius away from 40 mm (from a grasp scan: -0.11 m at 30 mm,
+  // -0.09 m at 45 mm keep the pads on the rim without penetration).
+  double palm_x_per_radius = 1.333;  // m/m
+  // Polar angle (lid frame, about +z) where the thumb meets the rim; the
+  // four fingers take the far side (+x). From a reachability scan over the
+  // supported lid sizes (see tests/sim/reachability_test.cc).
+  double thumb_contact_angle = 2.0;  // rad
   double joint_damping = 0.05;   // N·m·s/rad
   double joint_armature = 0.0005;  // kg·m²
   double joint_friction_loss = 0.01;  // N·m
