@@ -1,5 +1,6 @@
 add_executable(tac2motion
   main.cc
+  env_command.cc
   scene_command.cc
 )
 target_link_libraries(tac2motion PRIVATE tac2motion::sim CLI11::CLI11)

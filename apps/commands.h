@@ -7,6 +7,7 @@
 namespace t2m::apps {
 
 void RegisterSceneCommands(CLI::App& app);  // scene export | check
+void RegisterEnvCommands(CLI::App& app);    // env rollout
 
 }  // namespace t2m::apps
 

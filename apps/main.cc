@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tac2motion: tactile-guided lid twisting with a Shadow Hand"};
   app.require_subcommand(1);
   t2m::apps::RegisterSceneCommands(app);
+  t2m::apps::RegisterEnvCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,18 +1,29 @@
 # tac2motion::sim — everything MuJoCo: scene generation, env, tactile, rewards.
 add_library(t2m_sim
+  atomic_file.cc
+  batched_env.cc
+  env_config.cc
+  env_params.cc
   finger_ik.cc
   grasp_pose.cc
   hand_builder.cc
-  atomic_file.cc
   lid_builder.cc
+  lid_env.cc
   lid_profile.cc
   mujoco_handles.cc
+  observation_layout.cc
+  reward.cc
+  reward_terms.cc
   scene.cc
   scene_builder.cc
   scene_params.cc
+  scripted_twist.cc
   shadow_hand_spec.cc
+  tactile.cc
+  tactile_encoder.cc
+  thread_pool.cc
   xml_element.cc
 )
 add_library(tac2motion::sim ALIAS t2m_sim)
 target_include_directories(t2m_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(t2m_sim PUBLIC mujoco::mujoco spdlog::spdlog Threads::Threads)
+target_link_libraries(t2m_sim PUBLIC mujoco::mujoco spdlog::spdlog yaml-cpp Threads::Threads)

@@ -1,0 +1,27 @@
+// YAML configuration → EnvParams. Keys are dotted paths ("lid.radius",
+// "reward.variant", ...); unknown keys and bad values are errors naming the
+// key and the file. Overrides use the same paths: "--set lid.radius=0.035".
+#ifndef T2M_SIM_ENV_CONFIG_H_
+#define T2M_SIM_ENV_CONFIG_H_
+
+#include <string>
+#include <vector>
+
+#include "sim/env_params.h"
+
+namespace t2m::sim {
+
+// Parses a YAML document (from a file if `is_path`), applies it over the
+// defaults, then the overrides ("key=value"), then validates.
+EnvParams LoadEnvConfig(const std::string& path,
+                        const std::vector<std::string>& overrides = {});
+EnvParams ParseEnvConfig(const std::string& yaml_text,
+                         const std::vector<std::string>& overrides = {},
+                         const std::string& source = "<string>");
+
+// Every accepted key, for --help and error messages.
+std::vector<std::string> EnvConfigKeys();
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_ENV_CONFIG_H_

@@ -1,0 +1,73 @@
+#include "sim/env_params.h"
+
+#include <stdexcept>
+
+namespace t2m::sim {
+namespace {
+
+void Require(bool ok, const std::string& key, double value,
+             const std::string& expected) {
+  if (!ok)
+    throw std::invalid_argument(key + " = " + std::to_string(value) +
+                                " is out of range: expected " + expected);
+}
+
+}  // namespace
+
+std::string RewardVariantName(RewardVariant v) {
+  switch (v) {
+    case RewardVariant::kTac2Motion: return "tac2motion";
+    case RewardVariant::kCprRr: return "cpr_rr";
+    case RewardVariant::kCrrRr: return "crr_rr";
+    case RewardVariant::kBaseline: return "baseline";
+  }
+  return "unknown";
+}
+
+RewardVariant ParseRewardVariant(const std::string& name) {
+  if (name == "tac2motion") return RewardVariant::kTac2Motion;
+  if (name == "cpr_rr") return RewardVariant::kCprRr;
+  if (name == "crr_rr") return RewardVariant::kCrrRr;
+  if (name == "baseline") return RewardVariant::kBaseline;
+  throw std::invalid_argument("reward.variant '" + name +
+                              "' is unknown: expected tac2motion, cpr_rr, "
+                              "crr_rr or baseline");
+}
+
+void EnvParams::Validate() const {
+  scene.Validate();
+  Require(control.substeps >= 1 && control.substeps <= 20, "control.substeps",
+          control.substeps, "[1, 20]");
+  Require(control.ema > 0 && control.ema <= 1, "control.ema", control.ema,
+          "(0, 1]");
+  Require(control.action_scale > 0 && control.action_scale <= 1,
+          "control.action_scale", control.action_scale, "(0, 1] rad");
+  Require(control.action_clip > 0, "control.action_clip", control.action_clip,
+          "> 0");
+  Require(control.max_episode_steps >= 1, "control.max_episode_steps",
+          control.max_episode_steps, ">= 1");
+  Require(randomization.action_noise_std >= 0,
+          "randomization.action_noise_std", randomization.action_noise_std,
+          ">= 0");
+  Require(randomization.joint_noise_std >= 0, "randomization.joint_noise_std",
+          randomization.joint_noise_std, ">= 0");
+  Require(randomization.lid_friction_min > 0 &&
+              randomization.lid_friction_min <= randomization.lid_friction_max,
+          "randomization.lid_friction_min", randomization.lid_friction_min,
+          "(0, lid_friction_max]");
+  Require(init.pregrasp_standoff >= 0 && init.pregrasp_standoff < 0.03,
+          "init.pregrasp_standoff", init.pregrasp_standoff, "[0, 0.03) m");
+  Require(init.joint_range >= 0 && init.joint_range < 0.5, "init.joint_range",
+          init.joint_range, "[0, 0.5) rad");
+  Require(init.lid_angle_range >= 0, "init.lid_angle_range",
+          init.lid_angle_range, ">= 0");
+  Require(tactile.epsilon > 0 && tactile.epsilon < 0.05, "tactile.epsilon",
+          tactile.epsilon, "(0, 0.05) m");
+  if (tactile.encoder != "pooled" && tactile.encoder != "identity")
+    throw std::invalid_argument("tactile.encoder '" + tactile.encoder +
+                                "' is unknown: expected pooled or identity");
+  Require(termination_distance > tactile.epsilon, "termination_distance",
+          termination_distance, "> tactile.epsilon");
+}
+
+}  // namespace t2m::sim

@@ -1,0 +1,100 @@
+// One lid-twisting environment: an mjData (and a private mjModel copy, so
+// the lid friction can be randomized per env), the action filter, tactile
+// sensing, rewards, termination and episode metrics. Step() does not
+// allocate. Not thread-safe; the batched env gives each worker its own.
+#ifndef T2M_SIM_LID_ENV_H_
+#define T2M_SIM_LID_ENV_H_
+
+#include <array>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "sim/env_params.h"
+#include "sim/observation_layout.h"
+#include "sim/reward.h"
+#include "sim/scene.h"
+#include "sim/tactile.h"
+#include "sim/tactile_encoder.h"
+
+namespace t2m::sim {
+
+struct EpisodeMetrics {
+  int steps = 0;
+  double lid_rotation = 0;            // rad, cumulative Σ Δq_lid
+  double first_revolution_time = -1;  // s, when rotation first reached 2π
+  double return_sum = 0;
+};
+
+struct StepResult {
+  RewardBreakdown reward;
+  double lid_delta = 0;     // rad, this step's Δq_lid
+  bool terminated = false;  // failure: fingertips farther than ρ
+  bool truncated = false;   // timeout at max_episode_steps
+  bool physics_reset = false;  // NaN or instability: env was reset
+};
+
+class LidEnv {
+ public:
+  // `scene` must outlive the env; the pre-grasp pose is computed here.
+  LidEnv(const Scene& scene, const EnvParams& params,
+         std::shared_ptr<const TactileEncoder> encoder);
+  // As above, with a pre-grasp pose computed elsewhere (shared by a batch).
+  LidEnv(const Scene& scene, const EnvParams& params,
+         std::shared_ptr<const TactileEncoder> encoder,
+         const std::array<double, kNumHandJoints>& pregrasp);
+
+  // Starts an episode from a seed; deterministic given the seed.
+  void Reset(uint64_t seed);
+  // Applies one policy step (action in [-1,1]^22). Writes nothing else;
+  // read observations with WriteObservation/WriteState.
+  StepResult Step(const double* action);
+
+  void WriteObservation(float* out) const;  // layout().obs_dim values
+  void WriteState(float* out) const;        // layout().state_dim values
+  void ObservationDouble(double* out) const;
+
+  const ObservationLayout& layout() const { return layout_; }
+  const EpisodeMetrics& metrics() const { return metrics_; }
+  const TactileReadings& tactile() const { return tactile_; }
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const Scene& scene() const { return scene_; }
+  const EnvParams& params() const { return params_; }
+  const std::array<double, kNumHandJoints>& targets() const { return target_; }
+  const std::array<double, kNumHandJoints>& pregrasp() const { return pregrasp_; }
+  double friction_scale() const { return friction_scale_; }
+
+  static std::array<double, kNumHandJoints> PregraspPose(const Scene& scene,
+                                                         const EnvParams& p);
+
+ private:
+  void Sense();  // kinematics → tactile, tip positions, observation noise
+  bool PhysicsBroken() const;
+  double Gaussian() { return normal_(rng_); }
+
+  const Scene& scene_;
+  EnvParams params_;
+  std::shared_ptr<const TactileEncoder> encoder_;
+  ModelPtr model_;
+  DataPtr data_;
+  ObservationLayout layout_;
+  std::array<double, kNumHandJoints> pregrasp_{};
+
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  double friction_scale_ = 1;
+  std::array<double, kNumHandJoints> target_{}, smoothed_action_{};
+  std::array<double, kNumHandJoints> clipped_action_{}, joint_before_{};
+  std::array<double, kNumHandJoints> joint_delta_{}, torque_{}, joint_vel_{};
+  std::array<double, kNumHandJoints> measured_q_{};
+  FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};
+  TactileReadings tactile_;
+  std::array<bool, kNumFingers> was_in_contact_{};
+  std::vector<double> tactile_embedding_;
+  EpisodeMetrics metrics_;
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_LID_ENV_H_

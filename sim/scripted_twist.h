@@ -1,0 +1,46 @@
+// A hand-written squeeze-and-rotate controller: approach from the pre-grasp,
+// squeeze the rim, then move all five pads along the rim in the opening
+// direction (grasp poses solved for a rotated lid frame), release, repeat.
+// It proves the environment can be solved at all and drives demos and
+// hardware tests until a learned policy exists.
+#ifndef T2M_SIM_SCRIPTED_TWIST_H_
+#define T2M_SIM_SCRIPTED_TWIST_H_
+
+#include <array>
+#include <vector>
+
+#include "sim/controller.h"
+#include "sim/scene.h"
+
+namespace t2m::sim {
+
+struct ScriptedTwistParams {
+  double squeeze = -0.004;     // m, pad offset into the rim while turning
+  double stroke = 0.35;        // rad of lid rotation per stroke
+  int close_steps = 15;        // policy steps per phase
+  int turn_steps = 30;
+  int open_steps = 15;
+  double action_scale = 0.1;   // must match the env's control.action_scale
+};
+
+class ScriptedTwistController : public Controller {
+ public:
+  ScriptedTwistController(const Scene& scene,
+                          const std::array<double, kNumHandJoints>& pregrasp,
+                          const ScriptedTwistParams& params = {});
+  void Reset() override { step_ = 0; }
+  void Act(const ObservationLayout& layout, const double* obs,
+           double* action) override;
+
+ private:
+  using Pose = std::array<double, kNumHandJoints>;
+  Pose TargetAt(int step) const;
+
+  ScriptedTwistParams params_;
+  Pose pregrasp_, squeeze_start_, squeeze_end_;
+  int step_ = 0;
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_SCRIPTED_TWIST_H_

@@ -1,0 +1,68 @@
+#include "sim/tactile.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/scene.h"
+
+namespace t2m::sim {
+
+void TactileReadings::Resize(int k) {
+  taxels_per_finger = k;
+  distance.assign(kNumFingers * k, 0.0);
+  penetration.assign(kNumFingers * k, 0.0);
+}
+
+double TactileReadings::MaxDistance() const {
+  return distance.empty() ? 0.0
+                          : *std::max_element(distance.begin(), distance.end());
+}
+
+double PointBoxDistance(const double point[3], const double center[3],
+                        const double rotation[9], const double half[3]) {
+  const double rel[3] = {point[0] - center[0], point[1] - center[1],
+                         point[2] - center[2]};
+  double sq = 0;
+  for (int a = 0; a < 3; ++a) {
+    // Coordinate along the box's axis a: column a of the rotation.
+    const double local = rel[0] * rotation[a] + rel[1] * rotation[3 + a] +
+                         rel[2] * rotation[6 + a];
+    const double excess = std::abs(local) - half[a];
+    if (excess > 0) sq += excess * excess;
+  }
+  return std::sqrt(sq);
+}
+
+void TactileFromDistances(double epsilon, TactileReadings& out) {
+  const int k = out.taxels_per_finger;
+  for (int f = 0; f < kNumFingers; ++f) {
+    double sum = 0;
+    bool contact = false;
+    for (int j = 0; j < k; ++j) {
+      const double cd = Penetration(out.distance[f * k + j], epsilon);
+      out.penetration[f * k + j] = cd;
+      sum += cd;
+      contact = contact || cd > 0;
+    }
+    out.grasp_quality[f] = sum / k;
+    out.in_contact[f] = contact;
+  }
+}
+
+void ComputeTactile(const Scene& scene, const mjModel* m, const mjData* d,
+                    double epsilon, TactileReadings& out) {
+  const SceneIndex& index = scene.index();
+  const int n = static_cast<int>(index.taxel_site.size());
+  for (int t = 0; t < n; ++t) {
+    const double* p = d->site_xpos + 3 * index.taxel_site[t];
+    double best = INFINITY;
+    for (int g : index.guide_site)
+      best = std::min(best, PointBoxDistance(p, d->site_xpos + 3 * g,
+                                             d->site_xmat + 9 * g,
+                                             m->site_size + 3 * g));
+    out.distance[t] = best;
+  }
+  TactileFromDistances(epsilon, out);
+}
+
+}  // namespace t2m::sim

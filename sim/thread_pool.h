@@ -1,0 +1,42 @@
+// A fixed pool of worker threads running one parallel-for at a time with
+// static chunking: the same work goes to the same index whatever the thread
+// count, so results do not depend on scheduling.
+#ifndef T2M_SIM_THREAD_POOL_H_
+#define T2M_SIM_THREAD_POOL_H_
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace t2m::sim {
+
+class ThreadPool {
+ public:
+  explicit ThreadPool(int num_threads);  // 1 runs everything on the caller
+  ~ThreadPool();
+  ThreadPool(const ThreadPool&) = delete;
+  ThreadPool& operator=(const ThreadPool&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+  // Calls fn(begin, end) on disjoint chunks covering [0, n); returns when all
+  // are done. fn must not throw.
+  void ParallelFor(int n, const std::function<void(int, int)>& fn);
+
+ private:
+  void WorkerLoop(int worker);
+
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  const std::function<void(int, int)>* job_ = nullptr;
+  int job_size_ = 0;
+  long generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_THREAD_POOL_H_
