@@ -4,3 +4,8 @@ t2m_add_test(sim_scene_test
   lid_profile_test.cc
   reachability_test.cc
   LIBS tac2motion::sim)
+t2m_add_test(sim_env_test
+  reward_tactile_test.cc
+  env_test.cc
+  LIBS tac2motion::sim)
+target_compile_definitions(sim_env_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,14 @@
+# Reward variant 'tac2motion' on the 40 mm cylinder lid (method.md defaults).
+lid:
+  shape: cylinder
+  radius: 0.040
+reward:
+  variant: tac2motion
+randomization:
+  action_noise: true
+  action_noise_std: 0.2
+  joint_noise: true
+  joint_noise_std: 0.02
+  lid_friction: true
+  lid_friction_min: 0.9
+  lid_friction_max: 1.5

@@ -1,0 +1,179 @@
+// The environment: smoothing and clamping, termination at ρ, determinism
+// across thread counts, the scripted twist turns the lid, config errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "sim/batched_env.h"
+#include "sim/env_config.h"
+#include "sim/scripted_twist.h"
+
+namespace t2m::sim {
+namespace {
+
+EnvParams QuietParams() {
+  EnvParams p;
+  p.randomization.action_noise = false;
+  p.randomization.joint_noise = false;
+  return p;
+}
+
+TEST(LidEnv, ActionSmoothingAndClampingMatchTheFormulas) {
+  const EnvParams p = QuietParams();
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", scene.taxels_per_finger()));
+  env.Reset(3);
+  auto target = env.targets();
+  double smoothed[kNumHandJoints] = {};
+  double action[kNumHandJoints];
+  for (int t = 0; t < 30; ++t) {
+    for (int i = 0; i < kNumHandJoints; ++i) action[i] = (i % 2 ? 3.0 : -0.4);
+    env.Step(action);
+    for (int i = 0; i < kNumHandJoints; ++i) {
+      const double a = std::clamp(action[i], -1.0, 1.0);
+      smoothed[i] = 0.75 * a + 0.25 * smoothed[i];
+      target[i] = std::clamp(target[i] + 0.1 * smoothed[i], kHandJoints[i].lower,
+                             kHandJoints[i].upper);
+      ASSERT_NEAR(env.targets()[i], target[i], 1e-12) << t << " " << i;
+    }
+  }
+  // After 30 steps of +1 the odd joints sit at their upper limits.
+  EXPECT_DOUBLE_EQ(env.targets()[1], kHandJoints[1].upper);
+}
+
+TEST(LidEnv, TerminatesExactlyAtRho) {
+  EnvParams p = QuietParams();
+  const Scene scene(p.scene);
+  // Measure the current max taxel distance, then set ρ just above / at it.
+  LidEnv probe(scene, p, MakeTactileEncoder("pooled", 8));
+  const double zero[kNumHandJoints] = {};
+  probe.Reset(5);
+  probe.Step(zero);
+  const double d = probe.tactile().MaxDistance();
+  p.termination_distance = d;  // d ≥ ρ → terminate
+  LidEnv at(scene, p, MakeTactileEncoder("pooled", 8));
+  at.Reset(5);
+  EXPECT_TRUE(at.Step(zero).terminated);
+  p.termination_distance = d * 1.0001;
+  LidEnv below(scene, p, MakeTactileEncoder("pooled", 8));
+  below.Reset(5);
+  EXPECT_FALSE(below.Step(zero).terminated);
+}
+
+TEST(LidEnv, TimeoutIsFlaggedApartFromFailure) {
+  EnvParams p = QuietParams();
+  p.control.max_episode_steps = 5;
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(1);
+  const double zero[kNumHandJoints] = {};
+  StepResult r;
+  for (int t = 0; t < 5; ++t) r = env.Step(zero);
+  EXPECT_TRUE(r.truncated);
+  EXPECT_FALSE(r.terminated);
+}
+
+std::vector<float> Trajectory(int threads) {
+  EnvParams p;  // randomization on: it must be seeded per env
+  auto scene = std::make_shared<const Scene>(p.scene);
+  BatchedEnv batch(scene, p, 6, threads, 42);
+  std::vector<float> actions(6 * kNumHandJoints), out;
+  for (int t = 0; t < 40; ++t) {
+    for (size_t i = 0; i < actions.size(); ++i)
+      actions[i] = static_cast<float>(std::sin(0.3 * t + 0.7 * i));
+    batch.Step(actions.data());
+    out.insert(out.end(), batch.buffers().obs.begin(), batch.buffers().obs.end());
+    out.insert(out.end(), batch.buffers().reward.begin(), batch.buffers().reward.end());
+  }
+  return out;
+}
+
+TEST(BatchedEnv, SameSeedIsBitIdenticalForOneAndTwoThreads) {
+  const auto one = Trajectory(1), two = Trajectory(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << i;
+}
+
+TEST(BatchedEnv, LayoutAndBuffersHaveTheDocumentedSizes) {
+  EnvParams p;
+  auto scene = std::make_shared<const Scene>(p.scene);
+  BatchedEnv batch(scene, p, 3, 1, 0);
+  const ObservationLayout& l = batch.layout();
+  EXPECT_EQ(l.obs_dim, 3 * 22 + 15 + 3);  // q, q̇, q^d, pooled z, lid centre
+  EXPECT_EQ(l.state_dim, l.obs_dim + 3 + 15 + 40 + 48 + 5);
+  EXPECT_EQ(batch.buffers().obs.size(), 3u * l.obs_dim);
+  EXPECT_EQ(batch.buffers().state.size(), 3u * l.state_dim);
+}
+
+TEST(BatchedEnv, NanActionsNeverCrashTheBatch) {
+  EnvParams p = QuietParams();
+  auto scene = std::make_shared<const Scene>(p.scene);
+  BatchedEnv batch(scene, p, 2, 2, 0);
+  std::vector<float> actions(2 * kNumHandJoints, std::nanf(""));
+  for (int t = 0; t < 5; ++t) batch.Step(actions.data());
+  for (float v : batch.buffers().obs) ASSERT_TRUE(std::isfinite(v));
+}
+
+// A scripted squeeze-and-rotate motion turns the lid the opening way.
+class ScriptedTwist : public ::testing::TestWithParam<LidShape> {};
+
+TEST_P(ScriptedTwist, TurnsTheLidInTheOpeningDirection) {
+  EnvParams p = QuietParams();
+  p.scene.lid.shape = GetParam();
+  p.randomization.lid_friction = false;
+  p.init.lid_angle_range = 0;  // the script's grasps are solved at angle 0
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(11);
+  ScriptedTwistController controller(scene, env.pregrasp());
+  std::vector<double> obs(env.layout().obs_dim);
+  double action[kNumHandJoints];
+  double rr = 0;
+  for (int t = 0; t < 240; ++t) {
+    env.ObservationDouble(obs.data());
+    controller.Act(env.layout(), obs.data(), action);
+    const StepResult r = env.Step(action);
+    ASSERT_FALSE(r.terminated) << "step " << t;
+    rr += r.reward.terms[kTermRotation];
+  }
+  EXPECT_GT(env.metrics().lid_rotation, 0.3) << LidShapeName(GetParam());
+  EXPECT_GT(rr, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, ScriptedTwist,
+                         ::testing::Values(LidShape::kCylinder, LidShape::kSquare,
+                                           LidShape::kHexagon));
+
+TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
+  auto error = [](const std::string& yaml, std::vector<std::string> sets = {}) {
+    try {
+      ParseEnvConfig(yaml, sets, "test.yaml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("lid:\n  radius: 0.09\n").find("lid.radius"), std::string::npos);
+  EXPECT_NE(error("lid:\n  radios: 0.04\n").find("unknown key 'lid.radios'"), std::string::npos);
+  EXPECT_NE(error("reward:\n  variant: best\n").find("reward.variant"), std::string::npos);
+  EXPECT_NE(error("control:\n  ema: abc\n").find("control.ema"), std::string::npos);
+  EXPECT_NE(error("", {"control.substeps=0"}).find("control.substeps"), std::string::npos);
+  const EnvParams ok = ParseEnvConfig("lid:\n  shape: hexagon\nreward:\n  variant: baseline\n",
+                                      {"lid.radius=0.035"});
+  EXPECT_EQ(ok.scene.lid.shape, LidShape::kHexagon);
+  EXPECT_EQ(ok.reward.variant, RewardVariant::kBaseline);
+  EXPECT_DOUBLE_EQ(ok.scene.lid.radius, 0.035);
+}
+
+TEST(EnvConfig, ShippedConfigsLoad) {
+  for (const char* name : {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
+                           "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon"}) {
+    const std::string path = std::string(T2M_SOURCE_DIR) + "/configs/" + name + ".yaml";
+    EXPECT_NO_THROW(LoadEnvConfig(path)) << path;
+  }
+  EXPECT_THROW(LoadEnvConfig("/nonexistent.yaml"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace t2m::sim
