@@ -137,7 +137,8 @@ TEST_P(ScriptedTwist, TurnsTheLidInTheOpeningDirection) {
     ASSERT_FALSE(r.terminated) << "step " << t;
     rr += r.reward.terms[kTermRotation];
   }
-  EXPECT_GT(env.metrics().lid_rotation, 0.3) << LidShapeName(GetParam());
+  // Zero actions turn it by ~0.01 rad; four strokes of 0.35 rad at least 0.2.
+  EXPECT_GT(env.metrics().lid_rotation, 0.2) << LidShapeName(GetParam());
   EXPECT_GT(rr, 0.0);
 }
 
