@@ -1,1 +1,2 @@
-
+add_executable(sim_benchmark sim_benchmark.cc)
+target_link_libraries(sim_benchmark PRIVATE tac2motion::sim benchmark::benchmark benchmark::benchmark_main)
