@@ -25,9 +25,9 @@ struct RolloutOptions {
 };
 
 void RunRollout(const RolloutOptions& o) {
-  const sim::EnvParams params =
-      o.config.empty() ? sim::ParseEnvConfig("", o.overrides)
-                       : sim::LoadEnvConfig(o.config, o.overrides);
+  const sim::EnvParams params = o.config.empty()
+                                    ? sim::ParseEnvConfig("", o.overrides)
+                                    : sim::LoadEnvConfig(o.config, o.overrides);
   auto scene = std::make_shared<const sim::Scene>(params.scene);
   sim::BatchedEnv batch(scene, params, o.envs, o.threads, o.seed);
   const sim::ObservationLayout& l = batch.layout();
@@ -54,9 +54,11 @@ void RunRollout(const RolloutOptions& o) {
     for (int i = 0; i < o.envs; ++i) {
       float* a = &actions[i * sim::kNumHandJoints];
       if (!scripted.empty()) {
-        for (int j = 0; j < l.obs_dim; ++j) obs[j] = batch.buffers().obs[i * l.obs_dim + j];
+        for (int j = 0; j < l.obs_dim; ++j)
+          obs[j] = batch.buffers().obs[i * l.obs_dim + j];
         scripted[i]->Act(l, obs.data(), act.data());
-        for (int j = 0; j < sim::kNumHandJoints; ++j) a[j] = static_cast<float>(act[j]);
+        for (int j = 0; j < sim::kNumHandJoints; ++j)
+          a[j] = static_cast<float>(act[j]);
       } else if (o.controller == "random") {
         for (int j = 0; j < sim::kNumHandJoints; ++j) a[j] = uniform(rng);
       }
@@ -75,21 +77,29 @@ void RunRollout(const RolloutOptions& o) {
     }
   }
   const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   double mean_rotation = 0;
   for (double r : rotation) mean_rotation += r / o.envs;
   const long total = static_cast<long>(o.steps) * o.envs;
-  std::printf("rollout: %s controller, %s lid r=%.3f m, reward %s, %d envs x %d steps\n",
-              o.controller.c_str(), sim::LidShapeName(params.scene.lid.shape).c_str(),
-              params.scene.lid.radius, sim::RewardVariantName(params.reward.variant).c_str(),
-              o.envs, o.steps);
-  std::printf("  lid rotation per env: %.3f rad (RS %.5f rad/step), episodes ended %ld, "
-              "physics resets %ld\n",
-              mean_rotation, mean_rotation / o.steps, dones, batch.info().physics_resets);
+  std::printf(
+      "rollout: %s controller, %s lid r=%.3f m, reward %s, %d envs x %d "
+      "steps\n",
+      o.controller.c_str(), sim::LidShapeName(params.scene.lid.shape).c_str(),
+      params.scene.lid.radius,
+      sim::RewardVariantName(params.reward.variant).c_str(), o.envs, o.steps);
+  std::printf(
+      "  lid rotation per env: %.3f rad (RS %.5f rad/step), episodes ended "
+      "%ld, "
+      "physics resets %ld\n",
+      mean_rotation, mean_rotation / o.steps, dones,
+      batch.info().physics_resets);
   std::printf("  mean reward/step %.4f:", reward_sum / total);
   for (int k = 0; k < sim::kNumRewardTerms; ++k)
-    if (term_sums[k] != 0) std::printf(" %s %.4f", sim::RewardTermName(k), term_sums[k] / total);
-  std::printf("\n  %.0f policy steps/s on %d threads\n", total / seconds, o.threads);
+    if (term_sums[k] != 0)
+      std::printf(" %s %.4f", sim::RewardTermName(k), term_sums[k] / total);
+  std::printf("\n  %.0f policy steps/s on %d threads\n", total / seconds,
+              o.threads);
 }
 
 }  // namespace
@@ -98,13 +108,19 @@ void RegisterEnvCommands(CLI::App& app) {
   CLI::App* env = app.add_subcommand("env", "run the lid-twisting environment");
   env->require_subcommand(1);
   auto o = std::make_shared<RolloutOptions>();
-  CLI::App* rollout = env->add_subcommand("rollout", "run a controller and summarize");
+  CLI::App* rollout =
+      env->add_subcommand("rollout", "run a controller and summarize");
   rollout->add_option("--config", o->config, "YAML config (configs/*.yaml)");
-  rollout->add_option("--set", o->overrides, "override: key=value (repeatable)");
-  rollout->add_option("--controller", o->controller, "scripted | zero | random");
-  rollout->add_option("--envs", o->envs, "number of environments")->check(CLI::Range(1, 100000));
-  rollout->add_option("--threads", o->threads, "worker threads")->check(CLI::Range(1, 256));
-  rollout->add_option("--steps", o->steps, "policy steps")->check(CLI::Range(1, 100000000));
+  rollout->add_option("--set", o->overrides,
+                      "override: key=value (repeatable)");
+  rollout->add_option("--controller", o->controller,
+                      "scripted | zero | random");
+  rollout->add_option("--envs", o->envs, "number of environments")
+      ->check(CLI::Range(1, 100000));
+  rollout->add_option("--threads", o->threads, "worker threads")
+      ->check(CLI::Range(1, 256));
+  rollout->add_option("--steps", o->steps, "policy steps")
+      ->check(CLI::Range(1, 100000000));
   rollout->add_option("--seed", o->seed, "random seed");
   rollout->callback([o] { RunRollout(*o); });
 }

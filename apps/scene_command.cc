@@ -34,7 +34,8 @@ sim::SceneParams ToParams(const SceneOptions& o) {
 
 void AddSceneOptions(CLI::App* cmd, SceneOptions& o) {
   cmd->add_option("--lid", o.lid, "cylinder | square | hexagon");
-  cmd->add_option("--radius", o.radius, "lid radius or half-width [m], 0.030-0.045");
+  cmd->add_option("--radius", o.radius,
+                  "lid radius or half-width [m], 0.030-0.045");
   cmd->add_option("--taxels", o.taxels, "taxels per fingertip (>= 1)");
 }
 
@@ -56,16 +57,18 @@ void RunCheck(const SceneOptions& o) {
           .count();
   std::printf("scene %s radius %.3f m: nq %d nv %d nu %d ngeom %d nsite %d\n",
               o.lid.c_str(), o.radius, m->nq, m->nv, m->nu, m->ngeom, m->nsite);
-  std::printf("settled %.1f s (%d steps): contacts now %d (max %d), "
-              "lid drift %.2e rad, %.1f us/step\n",
-              o.seconds, steps, data->ncon, max_contacts,
-              scene.LidAngle(data.get()) - lid0, 1e6 * elapsed / steps);
+  std::printf(
+      "settled %.1f s (%d steps): contacts now %d (max %d), "
+      "lid drift %.2e rad, %.1f us/step\n",
+      o.seconds, steps, data->ncon, max_contacts,
+      scene.LidAngle(data.get()) - lid0, 1e6 * elapsed / steps);
 }
 
 }  // namespace
 
 void RegisterSceneCommands(CLI::App& app) {
-  CLI::App* scene = app.add_subcommand("scene", "generate and inspect the MJCF scene");
+  CLI::App* scene =
+      app.add_subcommand("scene", "generate and inspect the MJCF scene");
   scene->require_subcommand(1);
   auto options = std::make_shared<SceneOptions>();
 
@@ -79,9 +82,11 @@ void RegisterSceneCommands(CLI::App& app) {
                 scene.xml().size());
   });
 
-  CLI::App* check = scene->add_subcommand("check", "load, settle, report size and step time");
+  CLI::App* check =
+      scene->add_subcommand("check", "load, settle, report size and step time");
   AddSceneOptions(check, *options);
-  check->add_option("--seconds", options->seconds, "simulated settling time [s]");
+  check->add_option("--seconds", options->seconds,
+                    "simulated settling time [s]");
   check->callback([options] { RunCheck(*options); });
 }
 

@@ -55,13 +55,19 @@ void BM_RawPhysicsBatch(benchmark::State& state) {
   for (auto _ : state)
     pool.ParallelFor(n, [&](int b, int e) {
       for (int i = b; i < e; ++i)
-        for (int s = 0; s < p.control.substeps; ++s) mj_step(scene->model(), data[i].get());
+        for (int s = 0; s < p.control.substeps; ++s)
+          mj_step(scene->model(), data[i].get());
     });
-  state.counters["policy_steps_per_s"] =
-      benchmark::Counter(double(n) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["policy_steps_per_s"] = benchmark::Counter(
+      double(n) * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_RawPhysicsBatch)->Args({64, 1})->Args({64, 2})->Args({256, 1})->Args({256, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RawPhysicsBatch)
+    ->Args({64, 1})
+    ->Args({64, 2})
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_BatchedEnvStep(benchmark::State& state) {
   const int n = state.range(0), threads = state.range(1);
@@ -70,11 +76,16 @@ void BM_BatchedEnvStep(benchmark::State& state) {
   BatchedEnv batch(scene, p, n, threads, 0);
   std::vector<float> actions(n * kNumHandJoints, 0.0f);
   for (auto _ : state) batch.Step(actions.data());
-  state.counters["policy_steps_per_s"] =
-      benchmark::Counter(double(n) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["policy_steps_per_s"] = benchmark::Counter(
+      double(n) * state.iterations(), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BatchedEnvStep)->Args({64, 1})->Args({64, 2})->Args({256, 1})->Args({256, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BatchedEnvStep)
+    ->Args({64, 1})
+    ->Args({64, 2})
+    ->Args({256, 1})
+    ->Args({256, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace t2m::sim

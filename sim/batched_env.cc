@@ -15,10 +15,12 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
     throw std::invalid_argument("num_envs = " + std::to_string(num_envs) +
                                 " must be >= 1");
   if (!encoder)
-    encoder = MakeTactileEncoder(params.tactile.encoder, scene_->taxels_per_finger());
+    encoder =
+        MakeTactileEncoder(params.tactile.encoder, scene_->taxels_per_finger());
   const auto pregrasp = LidEnv::PregraspPose(*scene_, params);
   for (int i = 0; i < num_envs; ++i)
-    envs_.push_back(std::make_unique<LidEnv>(*scene_, params, encoder, pregrasp));
+    envs_.push_back(
+        std::make_unique<LidEnv>(*scene_, params, encoder, pregrasp));
   episode_count_.assign(num_envs, 0);
   finished_.assign(num_envs, {});
   physics_reset_.assign(num_envs, 0);
@@ -37,7 +39,8 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
 
 uint64_t BatchedEnv::NextEpisodeSeed(int env) {
   // SplitMix-style mixing of (batch seed, env, episode): independent streams.
-  uint64_t z = seed_ + 0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(env) + 1) +
+  uint64_t z = seed_ +
+               0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(env) + 1) +
                0xBF58476D1CE4E5B9ull * (episode_count_[env]++);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
@@ -58,7 +61,8 @@ void BatchedEnv::StepRange(const float* actions, int begin, int end) {
   double action[kNumHandJoints];
   for (int i = begin; i < end; ++i) {
     LidEnv& env = *envs_[i];
-    for (int j = 0; j < kNumHandJoints; ++j) action[j] = actions[i * kNumHandJoints + j];
+    for (int j = 0; j < kNumHandJoints; ++j)
+      action[j] = actions[i * kNumHandJoints + j];
     const StepResult r = env.Step(action);
     buffers_.reward[i] = static_cast<float>(r.reward.total);
     for (int t = 0; t < kNumRewardTerms; ++t)
@@ -87,8 +91,10 @@ void BatchedEnv::Step(const float* actions) {
     if (buffers_.terminated[i] || buffers_.truncated[i]) ++info_.episodes;
     if (physics_reset_[i]) {
       ++info_.physics_resets;
-      spdlog::warn("env {}: physics blow-up (NaN/instability), episode reset "
-                   "({} so far)", i, info_.physics_resets);
+      spdlog::warn(
+          "env {}: physics blow-up (NaN/instability), episode reset "
+          "({} so far)",
+          i, info_.physics_resets);
     }
   }
 }

@@ -15,12 +15,12 @@
 namespace t2m::sim {
 
 struct BatchBuffers {
-  std::vector<float> obs, state;              // [N × obs_dim], [N × state_dim]
+  std::vector<float> obs, state;  // [N × obs_dim], [N × state_dim]
   std::vector<float> final_obs, final_state;  // rows valid where done
   std::vector<float> reward;                  // [N]
   std::vector<float> reward_terms;            // [N × kNumRewardTerms] weighted
   std::vector<float> lid_delta;               // [N] rad
-  std::vector<uint8_t> terminated, truncated; // [N]
+  std::vector<uint8_t> terminated, truncated;  // [N]
 };
 
 struct BatchInfo {

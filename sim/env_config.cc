@@ -14,13 +14,17 @@ using Setter = std::function<void(EnvParams&, const YAML::Node&)>;
 std::map<std::string, Setter> Bindings() {
   std::map<std::string, Setter> b;
   auto num = [&b](const std::string& key, double& (*ref)(EnvParams&)) {
-    b[key] = [ref](EnvParams& p, const YAML::Node& n) { ref(p) = n.as<double>(); };
+    b[key] = [ref](EnvParams& p, const YAML::Node& n) {
+      ref(p) = n.as<double>();
+    };
   };
   auto integer = [&b](const std::string& key, int& (*ref)(EnvParams&)) {
     b[key] = [ref](EnvParams& p, const YAML::Node& n) { ref(p) = n.as<int>(); };
   };
   auto flag = [&b](const std::string& key, bool& (*ref)(EnvParams&)) {
-    b[key] = [ref](EnvParams& p, const YAML::Node& n) { ref(p) = n.as<bool>(); };
+    b[key] = [ref](EnvParams& p, const YAML::Node& n) {
+      ref(p) = n.as<bool>();
+    };
   };
   b["lid.shape"] = [](EnvParams& p, const YAML::Node& n) {
     p.scene.lid.shape = ParseLidShape(n.as<std::string>());
@@ -28,45 +32,74 @@ std::map<std::string, Setter> Bindings() {
   num("lid.radius", [](EnvParams& p) -> double& { return p.scene.lid.radius; });
   num("lid.height", [](EnvParams& p) -> double& { return p.scene.lid.height; });
   num("lid.mass", [](EnvParams& p) -> double& { return p.scene.lid.mass; });
-  num("lid.friction", [](EnvParams& p) -> double& { return p.scene.lid.friction; });
-  num("lid.stiffness", [](EnvParams& p) -> double& { return p.scene.lid.stiffness; });
-  num("lid.damping", [](EnvParams& p) -> double& { return p.scene.lid.damping; });
-  num("lid.friction_loss", [](EnvParams& p) -> double& { return p.scene.lid.friction_loss; });
-  num("lid.armature", [](EnvParams& p) -> double& { return p.scene.lid.armature; });
-  integer("lid.num_guides", [](EnvParams& p) -> int& { return p.scene.lid.num_guides; });
-  integer("scene.taxels_per_finger", [](EnvParams& p) -> int& { return p.scene.taxels_per_finger; });
-  num("scene.timestep", [](EnvParams& p) -> double& { return p.scene.timestep; });
-  num("scene.fingertip_friction", [](EnvParams& p) -> double& { return p.scene.fingertip_friction; });
-  integer("control.substeps", [](EnvParams& p) -> int& { return p.control.substeps; });
+  num("lid.friction",
+      [](EnvParams& p) -> double& { return p.scene.lid.friction; });
+  num("lid.stiffness",
+      [](EnvParams& p) -> double& { return p.scene.lid.stiffness; });
+  num("lid.damping",
+      [](EnvParams& p) -> double& { return p.scene.lid.damping; });
+  num("lid.friction_loss",
+      [](EnvParams& p) -> double& { return p.scene.lid.friction_loss; });
+  num("lid.armature",
+      [](EnvParams& p) -> double& { return p.scene.lid.armature; });
+  integer("lid.num_guides",
+          [](EnvParams& p) -> int& { return p.scene.lid.num_guides; });
+  integer("scene.taxels_per_finger",
+          [](EnvParams& p) -> int& { return p.scene.taxels_per_finger; });
+  num("scene.timestep",
+      [](EnvParams& p) -> double& { return p.scene.timestep; });
+  num("scene.fingertip_friction",
+      [](EnvParams& p) -> double& { return p.scene.fingertip_friction; });
+  integer("control.substeps",
+          [](EnvParams& p) -> int& { return p.control.substeps; });
   num("control.ema", [](EnvParams& p) -> double& { return p.control.ema; });
-  num("control.action_scale", [](EnvParams& p) -> double& { return p.control.action_scale; });
-  num("control.action_clip", [](EnvParams& p) -> double& { return p.control.action_clip; });
-  integer("control.max_episode_steps", [](EnvParams& p) -> int& { return p.control.max_episode_steps; });
+  num("control.action_scale",
+      [](EnvParams& p) -> double& { return p.control.action_scale; });
+  num("control.action_clip",
+      [](EnvParams& p) -> double& { return p.control.action_clip; });
+  integer("control.max_episode_steps",
+          [](EnvParams& p) -> int& { return p.control.max_episode_steps; });
   b["reward.variant"] = [](EnvParams& p, const YAML::Node& n) {
     p.reward.variant = ParseRewardVariant(n.as<std::string>());
   };
-  num("reward.contact_pressure", [](EnvParams& p) -> double& { return p.reward.contact_pressure; });
-  num("reward.contact_release", [](EnvParams& p) -> double& { return p.reward.contact_release; });
-  num("reward.rotation", [](EnvParams& p) -> double& { return p.reward.rotation; });
+  num("reward.contact_pressure",
+      [](EnvParams& p) -> double& { return p.reward.contact_pressure; });
+  num("reward.contact_release",
+      [](EnvParams& p) -> double& { return p.reward.contact_release; });
+  num("reward.rotation",
+      [](EnvParams& p) -> double& { return p.reward.rotation; });
   num("reward.angle", [](EnvParams& p) -> double& { return p.reward.angle; });
   num("reward.action", [](EnvParams& p) -> double& { return p.reward.action; });
   num("reward.work", [](EnvParams& p) -> double& { return p.reward.work; });
-  num("reward.gaiting", [](EnvParams& p) -> double& { return p.reward.gaiting; });
-  flag("randomization.action_noise", [](EnvParams& p) -> bool& { return p.randomization.action_noise; });
-  num("randomization.action_noise_std", [](EnvParams& p) -> double& { return p.randomization.action_noise_std; });
-  flag("randomization.joint_noise", [](EnvParams& p) -> bool& { return p.randomization.joint_noise; });
-  num("randomization.joint_noise_std", [](EnvParams& p) -> double& { return p.randomization.joint_noise_std; });
-  flag("randomization.lid_friction", [](EnvParams& p) -> bool& { return p.randomization.lid_friction; });
-  num("randomization.lid_friction_min", [](EnvParams& p) -> double& { return p.randomization.lid_friction_min; });
-  num("randomization.lid_friction_max", [](EnvParams& p) -> double& { return p.randomization.lid_friction_max; });
-  num("init.pregrasp_standoff", [](EnvParams& p) -> double& { return p.init.pregrasp_standoff; });
-  num("init.joint_range", [](EnvParams& p) -> double& { return p.init.joint_range; });
-  num("init.lid_angle_range", [](EnvParams& p) -> double& { return p.init.lid_angle_range; });
-  num("tactile.epsilon", [](EnvParams& p) -> double& { return p.tactile.epsilon; });
+  num("reward.gaiting",
+      [](EnvParams& p) -> double& { return p.reward.gaiting; });
+  flag("randomization.action_noise",
+       [](EnvParams& p) -> bool& { return p.randomization.action_noise; });
+  num("randomization.action_noise_std",
+      [](EnvParams& p) -> double& { return p.randomization.action_noise_std; });
+  flag("randomization.joint_noise",
+       [](EnvParams& p) -> bool& { return p.randomization.joint_noise; });
+  num("randomization.joint_noise_std",
+      [](EnvParams& p) -> double& { return p.randomization.joint_noise_std; });
+  flag("randomization.lid_friction",
+       [](EnvParams& p) -> bool& { return p.randomization.lid_friction; });
+  num("randomization.lid_friction_min",
+      [](EnvParams& p) -> double& { return p.randomization.lid_friction_min; });
+  num("randomization.lid_friction_max",
+      [](EnvParams& p) -> double& { return p.randomization.lid_friction_max; });
+  num("init.pregrasp_standoff",
+      [](EnvParams& p) -> double& { return p.init.pregrasp_standoff; });
+  num("init.joint_range",
+      [](EnvParams& p) -> double& { return p.init.joint_range; });
+  num("init.lid_angle_range",
+      [](EnvParams& p) -> double& { return p.init.lid_angle_range; });
+  num("tactile.epsilon",
+      [](EnvParams& p) -> double& { return p.tactile.epsilon; });
   b["tactile.encoder"] = [](EnvParams& p, const YAML::Node& n) {
     p.tactile.encoder = n.as<std::string>();
   };
-  num("termination_distance", [](EnvParams& p) -> double& { return p.termination_distance; });
+  num("termination_distance",
+      [](EnvParams& p) -> double& { return p.termination_distance; });
   return b;
 }
 
@@ -110,14 +143,17 @@ EnvParams ParseEnvConfig(const std::string& text,
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ": YAML syntax error: " + e.msg);
   }
-  if (root.IsMap()) Walk(bindings, params, root, "", source);
+  if (root.IsMap())
+    Walk(bindings, params, root, "", source);
   else if (!root.IsNull())
-    throw std::invalid_argument(source + ": expected a mapping at the top level");
+    throw std::invalid_argument(source +
+                                ": expected a mapping at the top level");
   for (const std::string& o : overrides) {
     const auto eq = o.find('=');
     if (eq == std::string::npos)
       throw std::invalid_argument("--set '" + o + "': expected key=value");
-    Apply(bindings, params, o.substr(0, eq), YAML::Load(o.substr(eq + 1)), "--set");
+    Apply(bindings, params, o.substr(0, eq), YAML::Load(o.substr(eq + 1)),
+          "--set");
   }
   try {
     params.Validate();

@@ -16,10 +16,14 @@ void Require(bool ok, const std::string& key, double value,
 
 std::string RewardVariantName(RewardVariant v) {
   switch (v) {
-    case RewardVariant::kTac2Motion: return "tac2motion";
-    case RewardVariant::kCprRr: return "cpr_rr";
-    case RewardVariant::kCrrRr: return "crr_rr";
-    case RewardVariant::kBaseline: return "baseline";
+    case RewardVariant::kTac2Motion:
+      return "tac2motion";
+    case RewardVariant::kCprRr:
+      return "cpr_rr";
+    case RewardVariant::kCrrRr:
+      return "crr_rr";
+    case RewardVariant::kBaseline:
+      return "baseline";
   }
   return "unknown";
 }
@@ -46,9 +50,8 @@ void EnvParams::Validate() const {
           "> 0");
   Require(control.max_episode_steps >= 1, "control.max_episode_steps",
           control.max_episode_steps, ">= 1");
-  Require(randomization.action_noise_std >= 0,
-          "randomization.action_noise_std", randomization.action_noise_std,
-          ">= 0");
+  Require(randomization.action_noise_std >= 0, "randomization.action_noise_std",
+          randomization.action_noise_std, ">= 0");
   Require(randomization.joint_noise_std >= 0, "randomization.joint_noise_std",
           randomization.joint_noise_std, ">= 0");
   Require(randomization.lid_friction_min > 0 &&

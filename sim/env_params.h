@@ -14,9 +14,9 @@ std::string RewardVariantName(RewardVariant v);
 RewardVariant ParseRewardVariant(const std::string& name);
 
 struct ControlParams {
-  int substeps = 2;             // physics steps per policy step (1/120 s each)
-  double ema = 0.75;            // η: ā_t = η·a_t + (1−η)·ā_{t−1}
-  double action_scale = 0.1;    // rad per unit action
+  int substeps = 2;           // physics steps per policy step (1/120 s each)
+  double ema = 0.75;          // η: ā_t = η·a_t + (1−η)·ā_{t−1}
+  double action_scale = 0.1;  // rad per unit action
   double action_clip = 1.0;
   int max_episode_steps = 1000;
 };
@@ -54,8 +54,8 @@ struct InitParams {
 };
 
 struct TactileParams {
-  double epsilon = 0.005;           // m, contact threshold ε
-  std::string encoder = "pooled";   // "pooled" | "identity"
+  double epsilon = 0.005;          // m, contact threshold ε
+  std::string encoder = "pooled";  // "pooled" | "identity"
 };
 
 struct EnvParams {

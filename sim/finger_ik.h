@@ -13,14 +13,14 @@ namespace t2m::sim {
 
 struct FingerIkParams {
   int max_iterations = 200;
-  double damping = 0.01;     // λ of (JJᵀ + λ²I), m
-  double tolerance = 2e-4;   // m, stop when every point is this close
-  double max_step = 0.2;     // rad, per-iteration joint step bound
+  double damping = 0.01;    // λ of (JJᵀ + λ²I), m
+  double tolerance = 2e-4;  // m, stop when every point is this close
+  double max_step = 0.2;    // rad, per-iteration joint step bound
 };
 
 struct IkPoint {
-  int site = -1;                    // a site on the finger
-  std::array<double, 3> target{};   // world, m
+  int site = -1;                   // a site on the finger
+  std::array<double, 3> target{};  // world, m
   double weight = 1.0;
 };
 

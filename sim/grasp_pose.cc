@@ -12,7 +12,8 @@ constexpr double kApproachUp = 0.02;   // m, above the contact height
 // Fingers spread over at most ±kMaxSpread·r across the far side, which keeps
 // them off a square lid's corners.
 constexpr double kMaxSpread = 0.65;
-constexpr double kTipAxisDrop = 0.0065;  // m, tip-end site below the centre site
+constexpr double kTipAxisDrop =
+    0.0065;  // m, tip-end site below the centre site
 }  // namespace
 
 std::array<double, kNumFingers> ContactAngles(const Scene& scene) {
@@ -22,7 +23,8 @@ std::array<double, kNumFingers> ContactAngles(const Scene& scene) {
   const double mount_y = scene.params().hand.palm_position[1];
   std::array<double, kNumFingers> angles{};
   for (int f = 0; f < 4; ++f) {
-    const double y = std::clamp(kKnuckleY[f] + mount_y, -kMaxSpread * r, kMaxSpread * r);
+    const double y =
+        std::clamp(kKnuckleY[f] + mount_y, -kMaxSpread * r, kMaxSpread * r);
     angles[f] = std::asin(y / r);
   }
   angles[static_cast<int>(Finger::kThumb)] =
@@ -39,7 +41,8 @@ std::array<double, 3> GraspTarget(const Scene& scene, Finger finger,
     const double circum =
         profile.num_sides() == 0
             ? profile.radius()
-            : profile.radius() / std::cos(3.14159265358979 / profile.num_sides());
+            : profile.radius() /
+                  std::cos(3.14159265358979 / profile.num_sides());
     outward += circum - std::hypot(rim.position[0], rim.position[1]);
   }
   const double x = rim.position[0] + outward * rim.normal[0];
@@ -63,18 +66,21 @@ std::array<double, kNumHandJoints> SolveGraspPose(const Scene& scene,
     // Seed from an approach point outside and above the rim so that the
     // solution wraps the finger over the rim instead of through the lid.
     const double out = kFingertipRadius + params.standoff;
-    std::array<double, 3> seed = GraspTarget(scene, finger, params, out + kApproachOut);
+    std::array<double, 3> seed =
+        GraspTarget(scene, finger, params, out + kApproachOut);
     seed[2] += kApproachUp;
     SolveFingerIk(scene, scratch, finger, seed);
     // Then the capsule axis behind the pad at `out` from the rim, and the
     // tip end straight below it: the pad lies flat against the side.
-    const std::array<double, 3> center = GraspTarget(scene, finger, params, out);
+    const std::array<double, 3> center =
+        GraspTarget(scene, finger, params, out);
     std::array<double, 3> below = center;
     below[2] -= kTipAxisDrop;
     const std::vector<IkPoint> points = {
         {index.tip_center_site[f], center, 1.0},
         {index.tip_end_site[f], below, 0.5}};
-    worst = std::max(worst, SolveFingerIk(scene, scratch, finger, points).error);
+    worst =
+        std::max(worst, SolveFingerIk(scene, scratch, finger, points).error);
   }
   if (worst_error) *worst_error = worst;
   std::array<double, kNumHandJoints> q{};

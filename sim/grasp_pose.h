@@ -36,10 +36,9 @@ inline constexpr double kFingertipRadius = 0.009;
 
 // Joint angles (kHandJoints order) of the grasp; uses `scratch` as workspace
 // (its qpos is overwritten). Also returns the worst pad error (m).
-std::array<double, kNumHandJoints> SolveGraspPose(const Scene& scene,
-                                                  mjData* scratch,
-                                                  const GraspParams& params,
-                                                  double* worst_error = nullptr);
+std::array<double, kNumHandJoints> SolveGraspPose(
+    const Scene& scene, mjData* scratch, const GraspParams& params,
+    double* worst_error = nullptr);
 
 }  // namespace t2m::sim
 

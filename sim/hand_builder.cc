@@ -88,7 +88,8 @@ void AddFingertip(XmlElement& distal, Finger finger, double mass, int k) {
     const double z = kTipStart - 0.002 + span * (row + 0.5) / rows;
     distal.Add("site")
         .Set("name", TaxelSiteName(finger, j))
-        .Set("pos", {kTipRadius * std::sin(phi), -kTipRadius * std::cos(phi), z})
+        .Set("pos",
+             {kTipRadius * std::sin(phi), -kTipRadius * std::cos(phi), z})
         .Set("size", {0.0012})
         .Set("rgba", {1, 0.9, 0.1, 1})
         .Set("group", 4);
@@ -193,7 +194,8 @@ void AddShadowHand(const SceneParams& p, XmlElement& defaults,
   AddFinger(palm, Finger::kFirst, {0.033, 0, 0.095}, -1, k);
   AddFinger(palm, Finger::kMiddle, {0.011, 0, 0.099}, -1, k);
   AddFinger(palm, Finger::kRing, {-0.011, 0, 0.095}, 1, k);
-  XmlElement& metacarpal = AddBody(palm, "rh_lfmetacarpal", {-0.033, 0, 0.02071});
+  XmlElement& metacarpal =
+      AddBody(palm, "rh_lfmetacarpal", {-0.033, 0, 0.02071});
   AddJoint(metacarpal, "rh_LFJ5", {0.573576, 0, 0.819152});
   metacarpal.Add("geom")
       .Set("type", "box")

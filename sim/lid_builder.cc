@@ -29,8 +29,8 @@ void AddLidGeom(const SceneParams& p, XmlElement& lid, XmlElement& asset) {
       geom.Set("type", "cylinder").Set("size", {p.lid.radius, half_height});
       break;
     case LidShape::kSquare:
-      geom.Set("type", "box").Set("size",
-                                  {p.lid.radius, p.lid.radius, half_height});
+      geom.Set("type", "box")
+          .Set("size", {p.lid.radius, p.lid.radius, half_height});
       break;
     case LidShape::kHexagon: {
       // A real hexagonal prism: 12 vertices, MuJoCo takes the convex hull.

@@ -10,7 +10,7 @@ namespace t2m::sim {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
 constexpr int kMaxObsDim = 512;  // stack buffer in WriteObservation
-}
+}  // namespace
 
 std::array<double, kNumHandJoints> LidEnv::PregraspPose(const Scene& scene,
                                                         const EnvParams& p) {
@@ -39,12 +39,14 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
   if (!model_) throw std::runtime_error("mj_copyModel failed");
   tactile_.Resize(scene.taxels_per_finger());
   tactile_embedding_.assign(encoder_->dim(), 0.0);
-  layout_ = ObservationLayout::Make(encoder_->dim(), scene.taxels_per_finger(),
-                                    static_cast<int>(scene.index().guide_site.size()));
+  layout_ = ObservationLayout::Make(
+      encoder_->dim(), scene.taxels_per_finger(),
+      static_cast<int>(scene.index().guide_site.size()));
   if (layout_.obs_dim > kMaxObsDim)
-    throw std::invalid_argument("observation of " + std::to_string(layout_.obs_dim) +
-                                " values exceeds the supported " +
-                                std::to_string(kMaxObsDim) + " (fewer taxels?)");
+    throw std::invalid_argument(
+        "observation of " + std::to_string(layout_.obs_dim) +
+        " values exceeds the supported " + std::to_string(kMaxObsDim) +
+        " (fewer taxels?)");
   Reset(0);
 }
 
@@ -66,8 +68,9 @@ void LidEnv::Reset(uint64_t seed) {
   scene_.Reset(model_.get(), data_.get());
   for (int i = 0; i < kNumHandJoints; ++i) {
     const auto& spec = kHandJoints[i];
-    const double q = std::clamp(
-        pregrasp_[i] + params_.init.joint_range * unit(rng_), spec.lower, spec.upper);
+    const double q =
+        std::clamp(pregrasp_[i] + params_.init.joint_range * unit(rng_),
+                   spec.lower, spec.upper);
     data_->qpos[index.joint_qpos[i]] = q;
     data_->ctrl[index.actuator[i]] = q;
     target_[i] = q;
@@ -109,8 +112,9 @@ void LidEnv::Sense() {
   }
   const bool noise = params_.randomization.joint_noise;
   for (int i = 0; i < kNumHandJoints; ++i)
-    measured_q_[i] = d->qpos[scene_.index().joint_qpos[i]] +
-                     (noise ? params_.randomization.joint_noise_std * Gaussian() : 0);
+    measured_q_[i] =
+        d->qpos[scene_.index().joint_qpos[i]] +
+        (noise ? params_.randomization.joint_noise_std * Gaussian() : 0);
 }
 
 StepResult LidEnv::Step(const double* action) {
@@ -126,7 +130,8 @@ StepResult LidEnv::Step(const double* action) {
     a = std::clamp(a, -c.action_clip, c.action_clip);
     clipped_action_[i] = a;
     if (dr.action_noise)
-      a = std::clamp(a + dr.action_noise_std * Gaussian(), -c.action_clip, c.action_clip);
+      a = std::clamp(a + dr.action_noise_std * Gaussian(), -c.action_clip,
+                     c.action_clip);
     smoothed_action_[i] = c.ema * a + (1 - c.ema) * smoothed_action_[i];
     const auto& spec = kHandJoints[i];
     target_[i] = std::clamp(target_[i] + c.action_scale * smoothed_action_[i],
@@ -173,8 +178,9 @@ StepResult LidEnv::Step(const double* action) {
   in.tip_velocity = tip_velocity_;
   const int k = tactile_.taxels_per_finger;
   for (int f = 0; f < kNumFingers; ++f)
-    in.tip_distance[f] = *std::min_element(tactile_.distance.begin() + f * k,
-                                           tactile_.distance.begin() + (f + 1) * k);
+    in.tip_distance[f] =
+        *std::min_element(tactile_.distance.begin() + f * k,
+                          tactile_.distance.begin() + (f + 1) * k);
   ComputeReward(params_.reward, in, result.reward);
   was_in_contact_ = tactile_.in_contact;
 
@@ -184,7 +190,8 @@ StepResult LidEnv::Step(const double* action) {
   if (metrics_.first_revolution_time < 0 && metrics_.lid_rotation >= kTwoPi)
     metrics_.first_revolution_time = metrics_.steps * dt;
   result.terminated = tactile_.MaxDistance() >= params_.termination_distance;
-  result.truncated = !result.terminated && metrics_.steps >= c.max_episode_steps;
+  result.truncated =
+      !result.terminated && metrics_.steps >= c.max_episode_steps;
   return result;
 }
 
@@ -206,7 +213,8 @@ void LidEnv::ObservationDouble(double* out) const {
 void LidEnv::WriteObservation(float* out) const {
   double buffer[kMaxObsDim];
   ObservationDouble(buffer);
-  for (int i = 0; i < layout_.obs_dim; ++i) out[i] = static_cast<float>(buffer[i]);
+  for (int i = 0; i < layout_.obs_dim; ++i)
+    out[i] = static_cast<float>(buffer[i]);
 }
 
 void LidEnv::WriteState(float* out) const {
@@ -216,13 +224,15 @@ void LidEnv::WriteState(float* out) const {
   WriteObservation(out);
   // The critic sees joint positions without measurement noise.
   for (int i = 0; i < kNumHandJoints; ++i)
-    out[l.joint_position.offset + i] = static_cast<float>(d->qpos[index.joint_qpos[i]]);
+    out[l.joint_position.offset + i] =
+        static_cast<float>(d->qpos[index.joint_qpos[i]]);
   out[l.lid_angle.offset] = static_cast<float>(scene_.LidAngle(d));
   out[l.lid_velocity.offset] = static_cast<float>(scene_.LidVelocity(d));
   out[l.friction_scale.offset] = static_cast<float>(friction_scale_);
   for (int f = 0; f < kNumFingers; ++f)
     for (int a = 0; a < 3; ++a)
-      out[l.tip_position.offset + 3 * f + a] = static_cast<float>(tip_position_[f][a]);
+      out[l.tip_position.offset + 3 * f + a] =
+          static_cast<float>(tip_position_[f][a]);
   for (int t = 0; t < l.taxel_distance.size; ++t)
     out[l.taxel_distance.offset + t] = static_cast<float>(tactile_.distance[t]);
   const auto& guides = index.guide_site;
@@ -231,7 +241,8 @@ void LidEnv::WriteState(float* out) const {
       out[l.guide_position.offset + 3 * g + a] =
           static_cast<float>(d->site_xpos[3 * guides[g] + a]);
   for (int f = 0; f < kNumFingers; ++f)
-    out[l.grasp_quality.offset + f] = static_cast<float>(tactile_.grasp_quality[f]);
+    out[l.grasp_quality.offset + f] =
+        static_cast<float>(tactile_.grasp_quality[f]);
 }
 
 }  // namespace t2m::sim

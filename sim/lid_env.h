@@ -28,9 +28,9 @@ struct EpisodeMetrics {
 
 struct StepResult {
   RewardBreakdown reward;
-  double lid_delta = 0;     // rad, this step's Δq_lid
-  bool terminated = false;  // failure: fingertips farther than ρ
-  bool truncated = false;   // timeout at max_episode_steps
+  double lid_delta = 0;        // rad, this step's Δq_lid
+  bool terminated = false;     // failure: fingertips farther than ρ
+  bool truncated = false;      // timeout at max_episode_steps
   bool physics_reset = false;  // NaN or instability: env was reset
 };
 
@@ -62,7 +62,9 @@ class LidEnv {
   const Scene& scene() const { return scene_; }
   const EnvParams& params() const { return params_; }
   const std::array<double, kNumHandJoints>& targets() const { return target_; }
-  const std::array<double, kNumHandJoints>& pregrasp() const { return pregrasp_; }
+  const std::array<double, kNumHandJoints>& pregrasp() const {
+    return pregrasp_;
+  }
   double friction_scale() const { return friction_scale_; }
 
   static std::array<double, kNumHandJoints> PregraspPose(const Scene& scene,

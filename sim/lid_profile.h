@@ -14,7 +14,7 @@ namespace t2m::sim {
 struct RimPoint {
   std::array<double, 2> position;  // m, lid frame
   std::array<double, 2> normal;    // outward unit normal
-  std::array<double, 2> tangent;   // unit, counter-clockwise (opening) direction
+  std::array<double, 2> tangent;  // unit, counter-clockwise (opening) direction
 };
 
 class LidProfile {

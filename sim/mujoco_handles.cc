@@ -50,7 +50,8 @@ ModelPtr LoadModelFromXml(const std::string& xml) {
   char error[1024] = "";
   mjModel* model = mj_loadXML(kName, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!model) throw std::runtime_error(std::string("MJCF compile error: ") + error);
+  if (!model)
+    throw std::runtime_error(std::string("MJCF compile error: ") + error);
   ModelPtr owned(model);
   if (error[0] != '\0')
     throw std::runtime_error(std::string("MJCF compile warning: ") + error);

@@ -5,9 +5,16 @@
 namespace t2m::sim {
 
 const char* RewardTermName(int term) {
-  static constexpr const char* kNames[kNumRewardTerms] = {
-      "cpr", "crr", "rr", "angle", "action", "work", "gaiting",
-      "baseline_twist", "baseline_distance", "baseline_pose"};
+  static constexpr const char* kNames[kNumRewardTerms] = {"cpr",
+                                                          "crr",
+                                                          "rr",
+                                                          "angle",
+                                                          "action",
+                                                          "work",
+                                                          "gaiting",
+                                                          "baseline_twist",
+                                                          "baseline_distance",
+                                                          "baseline_pose"};
   return kNames[term];
 }
 
@@ -35,7 +42,8 @@ void ComputeReward(const RewardWeights& w, const RewardInputs& in,
     out.weighted[kTermWork] = 1.0 * t[kTermWork];
   } else {
     t[kTermContactPressure] = ContactPressureReward(in.grasp_quality);
-    t[kTermContactRelease] = ContactReleaseReward(in.was_in_contact, in.in_contact);
+    t[kTermContactRelease] =
+        ContactReleaseReward(in.was_in_contact, in.in_contact);
     t[kTermRotation] = RotationReward(in.grasp_quality, in.lid_delta);
     t[kTermWork] = WorkPenalty(in.torque, in.joint_delta, n);
     t[kTermGaiting] = GaitingReward(in.grasp_quality, in.tip_from_center,
@@ -43,8 +51,10 @@ void ComputeReward(const RewardWeights& w, const RewardInputs& in,
     const bool full = w.variant == RewardVariant::kTac2Motion;
     const bool cpr = full || w.variant == RewardVariant::kCprRr;
     const bool crr = full || w.variant == RewardVariant::kCrrRr;
-    out.weighted[kTermContactPressure] = cpr ? w.contact_pressure * t[kTermContactPressure] : 0;
-    out.weighted[kTermContactRelease] = crr ? w.contact_release * t[kTermContactRelease] : 0;
+    out.weighted[kTermContactPressure] =
+        cpr ? w.contact_pressure * t[kTermContactPressure] : 0;
+    out.weighted[kTermContactRelease] =
+        crr ? w.contact_release * t[kTermContactRelease] : 0;
     out.weighted[kTermRotation] = w.rotation * t[kTermRotation];
     out.weighted[kTermAngle] = w.angle * t[kTermAngle];
     out.weighted[kTermAction] = w.action * t[kTermAction];

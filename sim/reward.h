@@ -35,17 +35,17 @@ struct RewardInputs {
   FingerValues grasp_quality{};
   std::array<bool, kNumFingers> was_in_contact{};
   std::array<bool, kNumFingers> in_contact{};
-  double lid_delta = 0;                 // rad, Δq_lid over the policy step
+  double lid_delta = 0;  // rad, Δq_lid over the policy step
   std::array<double, 3> lid_axis{0, 0, 1};
   std::array<double, 3> desired_axis{0, 0, 1};
-  const double* action = nullptr;       // [22], clipped policy action
-  const double* torque = nullptr;       // [22] N·m, actuator forces
-  const double* joint_delta = nullptr;  // [22] rad, q_t − q_{t−1}
+  const double* action = nullptr;          // [22], clipped policy action
+  const double* torque = nullptr;          // [22] N·m, actuator forces
+  const double* joint_delta = nullptr;     // [22] rad, q_t − q_{t−1}
   const double* joint_velocity = nullptr;  // [22] rad/s (baseline work)
-  double dt = 1.0 / 60;                 // s, policy step
-  FingerPoints tip_from_center{};       // m, lid centre to each pad
-  FingerPoints tip_velocity{};          // m/s
-  FingerValues tip_distance{};          // m, pad to nearest guide (baseline)
+  double dt = 1.0 / 60;                    // s, policy step
+  FingerPoints tip_from_center{};          // m, lid centre to each pad
+  FingerPoints tip_velocity{};             // m/s
+  FingerValues tip_distance{};             // m, pad to nearest guide (baseline)
 };
 
 struct RewardBreakdown {

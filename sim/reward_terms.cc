@@ -6,7 +6,8 @@
 namespace t2m::sim {
 namespace {
 
-double AxisAngle(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+double AxisAngle(const std::array<double, 3>& a,
+                 const std::array<double, 3>& b) {
   const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   return std::acos(std::clamp(dot, -1.0, 1.0));
 }

@@ -24,7 +24,7 @@ struct SceneIndex {
   std::array<int, kNumFingers> pad_site{};  // fingertip pad site per finger
   std::array<int, kNumFingers> tip_center_site{};  // on the pad's capsule axis
   std::array<int, kNumFingers> tip_end_site{};     // capsule axis near the tip
-  std::array<int, kNumFingers> tip_body{};  // distal body per finger
+  std::array<int, kNumFingers> tip_body{};         // distal body per finger
   std::array<int, kNumFingers> tip_geom{};  // distal collision geom per finger
   // taxel_site[f * k + j]: taxel j of finger f.
   std::vector<int> taxel_site;

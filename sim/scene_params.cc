@@ -17,9 +17,12 @@ void Require(bool ok, const std::string& field, double value,
 
 std::string LidShapeName(LidShape shape) {
   switch (shape) {
-    case LidShape::kCylinder: return "cylinder";
-    case LidShape::kSquare: return "square";
-    case LidShape::kHexagon: return "hexagon";
+    case LidShape::kCylinder:
+      return "cylinder";
+    case LidShape::kSquare:
+      return "square";
+    case LidShape::kHexagon:
+      return "hexagon";
   }
   return "unknown";
 }

@@ -34,7 +34,7 @@ struct LidParams {
   // Rotor inertia of the hinge (thread and seal), kg·m². Besides realism it
   // keeps MuJoCo's soft dry-friction constraint from creeping under load.
   double armature = 2e-4;
-  int num_guides = 16;          // contact guides evenly spaced on the rim
+  int num_guides = 16;             // contact guides evenly spaced on the rim
   double guide_half_size = 0.003;  // m, half edge of each guide box
 };
 
@@ -49,16 +49,16 @@ struct HandMountParams {
   // Polar angle (lid frame, about +z) where the thumb meets the rim; the
   // four fingers take the far side (+x). From a reachability scan over the
   // supported lid sizes (see tests/sim/reachability_test.cc).
-  double thumb_contact_angle = 2.0;  // rad
-  double joint_damping = 0.05;   // N·m·s/rad
-  double joint_armature = 0.0005;  // kg·m²
+  double thumb_contact_angle = 2.0;   // rad
+  double joint_damping = 0.05;        // N·m·s/rad
+  double joint_armature = 0.0005;     // kg·m²
   double joint_friction_loss = 0.01;  // N·m
 };
 
 struct SceneParams {
   LidParams lid;
   HandMountParams hand;
-  int taxels_per_finger = 8;  // k sites on each distal pad, >= 1
+  int taxels_per_finger = 8;      // k sites on each distal pad, >= 1
   double timestep = 1.0 / 120.0;  // s, physics step
   double bottle_height = 0.15;    // m, height of the lid's bottom face
   double fingertip_friction = 1.0;

@@ -18,8 +18,10 @@ ScriptedTwistController::ScriptedTwistController(
   squeeze_end_ = SolveGraspPose(scene, scratch.get(), grasp);
 }
 
-ScriptedTwistController::Pose ScriptedTwistController::TargetAt(int step) const {
-  const int cycle = params_.close_steps + params_.turn_steps + params_.open_steps;
+ScriptedTwistController::Pose ScriptedTwistController::TargetAt(
+    int step) const {
+  const int cycle =
+      params_.close_steps + params_.turn_steps + params_.open_steps;
   const int t = step % cycle;
   auto blend = [](const Pose& a, const Pose& b, double s) {
     Pose out;
@@ -27,7 +29,8 @@ ScriptedTwistController::Pose ScriptedTwistController::TargetAt(int step) const 
     return out;
   };
   if (t < params_.close_steps)
-    return blend(pregrasp_, squeeze_start_, double(t + 1) / params_.close_steps);
+    return blend(pregrasp_, squeeze_start_,
+                 double(t + 1) / params_.close_steps);
   if (t < params_.close_steps + params_.turn_steps)
     return blend(squeeze_start_, squeeze_end_,
                  double(t - params_.close_steps + 1) / params_.turn_steps);
@@ -41,7 +44,8 @@ void ScriptedTwistController::Act(const ObservationLayout& layout,
   const Pose target = TargetAt(step_++);
   const double* previous = obs + layout.previous_target.offset;
   for (int i = 0; i < kNumHandJoints; ++i)
-    action[i] = std::clamp((target[i] - previous[i]) / params_.action_scale, -1.0, 1.0);
+    action[i] =
+        std::clamp((target[i] - previous[i]) / params_.action_scale, -1.0, 1.0);
 }
 
 }  // namespace t2m::sim

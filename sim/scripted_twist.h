@@ -15,12 +15,12 @@
 namespace t2m::sim {
 
 struct ScriptedTwistParams {
-  double squeeze = -0.004;     // m, pad offset into the rim while turning
-  double stroke = 0.35;        // rad of lid rotation per stroke
-  int close_steps = 15;        // policy steps per phase
+  double squeeze = -0.004;  // m, pad offset into the rim while turning
+  double stroke = 0.35;     // rad of lid rotation per stroke
+  int close_steps = 15;     // policy steps per phase
   int turn_steps = 30;
   int open_steps = 15;
-  double action_scale = 0.1;   // must match the env's control.action_scale
+  double action_scale = 0.1;  // must match the env's control.action_scale
 };
 
 class ScriptedTwistController : public Controller {

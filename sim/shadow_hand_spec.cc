@@ -4,7 +4,7 @@ namespace t2m::sim {
 
 const char* FingerCode(Finger finger) {
   static constexpr const char* kCodes[kNumFingers] = {"FF", "MF", "RF", "LF",
-                                                       "TH"};
+                                                      "TH"};
   return kCodes[static_cast<int>(finger)];
 }
 

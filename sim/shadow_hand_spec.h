@@ -17,12 +17,12 @@ inline constexpr int kNumHandJoints = 22;
 const char* FingerCode(Finger finger);
 
 struct HandJointSpec {
-  const char* name;   // e.g. "rh_FFJ4"
+  const char* name;  // e.g. "rh_FFJ4"
   Finger finger;
-  double lower;       // rad
-  double upper;       // rad
-  double kp;          // position-actuator gain, N·m/rad
-  double force_limit; // N·m
+  double lower;        // rad
+  double upper;        // rad
+  double kp;           // position-actuator gain, N·m/rad
+  double force_limit;  // N·m
 };
 
 // Order used everywhere in the toolkit (actions, observations, actuators):

@@ -57,9 +57,9 @@ void ComputeTactile(const Scene& scene, const mjModel* m, const mjData* d,
     const double* p = d->site_xpos + 3 * index.taxel_site[t];
     double best = INFINITY;
     for (int g : index.guide_site)
-      best = std::min(best, PointBoxDistance(p, d->site_xpos + 3 * g,
-                                             d->site_xmat + 9 * g,
-                                             m->site_size + 3 * g));
+      best = std::min(
+          best, PointBoxDistance(p, d->site_xpos + 3 * g, d->site_xmat + 9 * g,
+                                 m->site_size + 3 * g));
     out.distance[t] = best;
   }
   TactileFromDistances(epsilon, out);

@@ -5,7 +5,8 @@
 
 namespace t2m::sim {
 
-void IdentityTactileEncoder::Encode(const TactileReadings& r, double* out) const {
+void IdentityTactileEncoder::Encode(const TactileReadings& r,
+                                    double* out) const {
   std::copy(r.penetration.begin(), r.penetration.end(), out);
 }
 

@@ -22,7 +22,8 @@ class TactileEncoder {
 // z = every taxel's cd (5·k values).
 class IdentityTactileEncoder : public TactileEncoder {
  public:
-  explicit IdentityTactileEncoder(int taxels_per_finger) : k_(taxels_per_finger) {}
+  explicit IdentityTactileEncoder(int taxels_per_finger)
+      : k_(taxels_per_finger) {}
   int dim() const override { return kNumFingers * k_; }
   void Encode(const TactileReadings& readings, double* out) const override;
 

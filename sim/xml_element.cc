@@ -10,11 +10,20 @@ std::string Escape(const std::string& s) {
   out.reserve(s.size());
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -87,7 +96,8 @@ std::string XmlElement::ToString() const {
 void XmlElement::Write(std::string& out, int depth) const {
   out.append(2 * depth, ' ');
   out += '<' + tag_;
-  for (const auto& [k, v] : attributes_) out += ' ' + k + "=\"" + Escape(v) + '"';
+  for (const auto& [k, v] : attributes_)
+    out += ' ' + k + "=\"" + Escape(v) + '"';
   if (children_.empty()) {
     out += "/>\n";
     return;

@@ -33,8 +33,8 @@ TEST(LidEnv, ActionSmoothingAndClampingMatchTheFormulas) {
     for (int i = 0; i < kNumHandJoints; ++i) {
       const double a = std::clamp(action[i], -1.0, 1.0);
       smoothed[i] = 0.75 * a + 0.25 * smoothed[i];
-      target[i] = std::clamp(target[i] + 0.1 * smoothed[i], kHandJoints[i].lower,
-                             kHandJoints[i].upper);
+      target[i] = std::clamp(target[i] + 0.1 * smoothed[i],
+                             kHandJoints[i].lower, kHandJoints[i].upper);
       ASSERT_NEAR(env.targets()[i], target[i], 1e-12) << t << " " << i;
     }
   }
@@ -83,8 +83,10 @@ std::vector<float> Trajectory(int threads) {
     for (size_t i = 0; i < actions.size(); ++i)
       actions[i] = static_cast<float>(std::sin(0.3 * t + 0.7 * i));
     batch.Step(actions.data());
-    out.insert(out.end(), batch.buffers().obs.begin(), batch.buffers().obs.end());
-    out.insert(out.end(), batch.buffers().reward.begin(), batch.buffers().reward.end());
+    out.insert(out.end(), batch.buffers().obs.begin(),
+               batch.buffers().obs.end());
+    out.insert(out.end(), batch.buffers().reward.begin(),
+               batch.buffers().reward.end());
   }
   return out;
 }
@@ -143,7 +145,8 @@ TEST_P(ScriptedTwist, TurnsTheLidInTheOpeningDirection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ScriptedTwist,
-                         ::testing::Values(LidShape::kCylinder, LidShape::kSquare,
+                         ::testing::Values(LidShape::kCylinder,
+                                           LidShape::kSquare,
                                            LidShape::kHexagon));
 
 TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
@@ -155,22 +158,30 @@ TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
     }
     return std::string();
   };
-  EXPECT_NE(error("lid:\n  radius: 0.09\n").find("lid.radius"), std::string::npos);
-  EXPECT_NE(error("lid:\n  radios: 0.04\n").find("unknown key 'lid.radios'"), std::string::npos);
-  EXPECT_NE(error("reward:\n  variant: best\n").find("reward.variant"), std::string::npos);
-  EXPECT_NE(error("control:\n  ema: abc\n").find("control.ema"), std::string::npos);
-  EXPECT_NE(error("", {"control.substeps=0"}).find("control.substeps"), std::string::npos);
-  const EnvParams ok = ParseEnvConfig("lid:\n  shape: hexagon\nreward:\n  variant: baseline\n",
-                                      {"lid.radius=0.035"});
+  EXPECT_NE(error("lid:\n  radius: 0.09\n").find("lid.radius"),
+            std::string::npos);
+  EXPECT_NE(error("lid:\n  radios: 0.04\n").find("unknown key 'lid.radios'"),
+            std::string::npos);
+  EXPECT_NE(error("reward:\n  variant: best\n").find("reward.variant"),
+            std::string::npos);
+  EXPECT_NE(error("control:\n  ema: abc\n").find("control.ema"),
+            std::string::npos);
+  EXPECT_NE(error("", {"control.substeps=0"}).find("control.substeps"),
+            std::string::npos);
+  const EnvParams ok =
+      ParseEnvConfig("lid:\n  shape: hexagon\nreward:\n  variant: baseline\n",
+                     {"lid.radius=0.035"});
   EXPECT_EQ(ok.scene.lid.shape, LidShape::kHexagon);
   EXPECT_EQ(ok.reward.variant, RewardVariant::kBaseline);
   EXPECT_DOUBLE_EQ(ok.scene.lid.radius, 0.035);
 }
 
 TEST(EnvConfig, ShippedConfigsLoad) {
-  for (const char* name : {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
-                           "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon"}) {
-    const std::string path = std::string(T2M_SOURCE_DIR) + "/configs/" + name + ".yaml";
+  for (const char* name :
+       {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
+        "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon"}) {
+    const std::string path =
+        std::string(T2M_SOURCE_DIR) + "/configs/" + name + ".yaml";
     EXPECT_NO_THROW(LoadEnvConfig(path)) << path;
   }
   EXPECT_THROW(LoadEnvConfig("/nonexistent.yaml"), std::invalid_argument);

@@ -10,7 +10,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(LidProfile, PerimeterMatchesClosedForm) {
-  EXPECT_NEAR(LidProfile(LidShape::kCylinder, 0.04).Perimeter(), 2 * kPi * 0.04, 1e-12);
+  EXPECT_NEAR(LidProfile(LidShape::kCylinder, 0.04).Perimeter(), 2 * kPi * 0.04,
+              1e-12);
   EXPECT_NEAR(LidProfile(LidShape::kSquare, 0.04).Perimeter(), 8 * 0.04, 1e-12);
   // Hexagon with inscribed radius r has side 2r·tan(30°).
   EXPECT_NEAR(LidProfile(LidShape::kHexagon, 0.04).Perimeter(),
@@ -18,13 +19,16 @@ TEST(LidProfile, PerimeterMatchesClosedForm) {
 }
 
 TEST(LidProfile, RimPointsLieOnTheRim) {
-  for (LidShape shape : {LidShape::kCylinder, LidShape::kSquare, LidShape::kHexagon}) {
+  for (LidShape shape :
+       {LidShape::kCylinder, LidShape::kSquare, LidShape::kHexagon}) {
     const LidProfile profile(shape, 0.035);
     for (int i = 0; i < 50; ++i) {
       const RimPoint arc = profile.PointAtArc(i * profile.Perimeter() / 50);
-      EXPECT_NEAR(profile.SignedDistance(arc.position[0], arc.position[1]), 0, 1e-9);
+      EXPECT_NEAR(profile.SignedDistance(arc.position[0], arc.position[1]), 0,
+                  1e-9);
       const RimPoint ray = profile.PointAtAngle(-3 + 0.12 * i);
-      EXPECT_NEAR(profile.SignedDistance(ray.position[0], ray.position[1]), 0, 1e-9);
+      EXPECT_NEAR(profile.SignedDistance(ray.position[0], ray.position[1]), 0,
+                  1e-9);
       // The tangent is the normal turned +90°: counter-clockwise.
       EXPECT_NEAR(arc.tangent[0], -arc.normal[1], 1e-12);
       EXPECT_NEAR(arc.tangent[1], arc.normal[0], 1e-12);

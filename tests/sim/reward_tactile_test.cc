@@ -21,9 +21,9 @@ TEST(Tactile, PenetrationIsOneOnAGuideAndZeroAtEpsilon) {
 TEST(Tactile, GraspQualityAveragesTaxelsAndFlagsContact) {
   TactileReadings r;
   r.Resize(4);
-  for (double& d : r.distance) d = 0.1;       // all far
-  r.distance[0] = 0.0;                        // FF taxel 0 on a guide
-  r.distance[1] = 0.0025;                     // FF taxel 1 half way
+  for (double& d : r.distance) d = 0.1;  // all far
+  r.distance[0] = 0.0;                   // FF taxel 0 on a guide
+  r.distance[1] = 0.0025;                // FF taxel 1 half way
   TactileFromDistances(0.005, r);
   EXPECT_NEAR(r.grasp_quality[0], (1.0 + 0.5) / 4, 1e-12);
   EXPECT_TRUE(r.in_contact[0]);
@@ -41,7 +41,8 @@ TEST(Tactile, PointBoxDistanceMeasuresToTheSurface) {
                corner[3] = {0.02, 0.03, 0};
   EXPECT_EQ(PointBoxDistance(inside, c, identity, half), 0.0);
   EXPECT_NEAR(PointBoxDistance(face, c, identity, half), 0.01, 1e-12);
-  EXPECT_NEAR(PointBoxDistance(corner, c, identity, half), std::hypot(0.01, 0.01), 1e-12);
+  EXPECT_NEAR(PointBoxDistance(corner, c, identity, half),
+              std::hypot(0.01, 0.01), 1e-12);
   // Rotated 90° about z: the box's x half-size now lies along world y.
   const double rz[9] = {0, -1, 0, 1, 0, 0, 0, 0, 1};
   const double on_y[3] = {0, 0.02, 0};
@@ -66,10 +67,10 @@ TEST(Rewards, RotationFollowsTheSignOfLidDelta) {
 TEST(Rewards, GaitingRewardsTipsMovingInTheOpeningDirection) {
   const FingerValues g{0.4, 0, 0, 0, 0};
   FingerPoints p{}, v{};
-  p[0] = {0.04, 0, 0};   // tip on the +x side of the lid
-  v[0] = {0, 0.1, 0};    // moving +y: counter-clockwise about +z = opening
+  p[0] = {0.04, 0, 0};  // tip on the +x side of the lid
+  v[0] = {0, 0.1, 0};   // moving +y: counter-clockwise about +z = opening
   EXPECT_NEAR(GaitingReward(g, p, v, {0, 0, 1}), +0.4, 1e-12);
-  v[0] = {0, -0.1, 0};   // clockwise: closing
+  v[0] = {0, -0.1, 0};  // clockwise: closing
   EXPECT_NEAR(GaitingReward(g, p, v, {0, 0, 1}), -0.4, 1e-12);
   v[0] = {0, 0, 0};
   EXPECT_EQ(GaitingReward(g, p, v, {0, 0, 1}), 0.0);

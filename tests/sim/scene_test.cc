@@ -22,14 +22,17 @@ struct SpecRow {
 };
 // Restated from ../shared/specs/shadow-hand.md, independently of the source.
 constexpr SpecRow kSpec[] = {
-    {"rh_FFJ4", -0.349, 0.349}, {"rh_FFJ3", -0.262, 1.571}, {"rh_FFJ2", 0, 1.571},
-    {"rh_FFJ1", 0, 1.571},      {"rh_MFJ4", -0.349, 0.349}, {"rh_MFJ3", -0.262, 1.571},
-    {"rh_MFJ2", 0, 1.571},      {"rh_MFJ1", 0, 1.571},      {"rh_RFJ4", -0.349, 0.349},
-    {"rh_RFJ3", -0.262, 1.571}, {"rh_RFJ2", 0, 1.571},      {"rh_RFJ1", 0, 1.571},
-    {"rh_LFJ5", 0, 0.785},      {"rh_LFJ4", -0.349, 0.349}, {"rh_LFJ3", -0.262, 1.571},
-    {"rh_LFJ2", 0, 1.571},      {"rh_LFJ1", 0, 1.571},      {"rh_THJ5", -1.047, 1.047},
-    {"rh_THJ4", 0, 1.222},      {"rh_THJ3", -0.209, 0.209}, {"rh_THJ2", -0.698, 0.698},
-    {"rh_THJ1", -0.262, 1.571},
+    {"rh_FFJ4", -0.349, 0.349}, {"rh_FFJ3", -0.262, 1.571},
+    {"rh_FFJ2", 0, 1.571},      {"rh_FFJ1", 0, 1.571},
+    {"rh_MFJ4", -0.349, 0.349}, {"rh_MFJ3", -0.262, 1.571},
+    {"rh_MFJ2", 0, 1.571},      {"rh_MFJ1", 0, 1.571},
+    {"rh_RFJ4", -0.349, 0.349}, {"rh_RFJ3", -0.262, 1.571},
+    {"rh_RFJ2", 0, 1.571},      {"rh_RFJ1", 0, 1.571},
+    {"rh_LFJ5", 0, 0.785},      {"rh_LFJ4", -0.349, 0.349},
+    {"rh_LFJ3", -0.262, 1.571}, {"rh_LFJ2", 0, 1.571},
+    {"rh_LFJ1", 0, 1.571},      {"rh_THJ5", -1.047, 1.047},
+    {"rh_THJ4", 0, 1.222},      {"rh_THJ3", -0.209, 0.209},
+    {"rh_THJ2", -0.698, 0.698}, {"rh_THJ1", -0.262, 1.571},
 };
 
 SceneParams Params(LidShape shape, double radius) {
@@ -92,7 +95,8 @@ TEST_P(SceneAtRest, TenSecondsStable) {
     mj_step(m, d.get());
     for (int c = 0; c < d->ncon; ++c) {
       const mjContact& con = d->contact[c];
-      if (con.geom1 == scene.index().lid_geom || con.geom2 == scene.index().lid_geom)
+      if (con.geom1 == scene.index().lid_geom ||
+          con.geom2 == scene.index().lid_geom)
         deepest = std::min(deepest, static_cast<double>(con.dist));
     }
   }
@@ -162,7 +166,8 @@ TEST(Scene, LidHingeDryFrictionAndDamping) {
     d->qfrc_applied[scene.index().lid_dof] = torque;
     for (int t = 0; t < 600; ++t) mj_step(m, d.get());
     const double expected = (torque - std::copysign(f, torque)) / c;
-    EXPECT_NEAR(scene.LidVelocity(d.get()), expected, 0.05 * std::abs(expected));
+    EXPECT_NEAR(scene.LidVelocity(d.get()), expected,
+                0.05 * std::abs(expected));
   }
   scene.Reset(m, d.get());
   d->qfrc_applied[scene.index().lid_dof] = 0.5 * f;
@@ -189,7 +194,9 @@ TEST(Scene, GuidesMoveWithTheLid) {
     EXPECT_NEAR(x[1], std::sin(angle) * bx + std::cos(angle) * by, 1e-9);
     EXPECT_NEAR(x[2], before[3 * i + 2], 1e-9);
     // On the rim at mid-height of the side.
-    EXPECT_NEAR(x[2], scene.params().bottle_height + 0.5 * scene.params().lid.height, 1e-9);
+    EXPECT_NEAR(x[2],
+                scene.params().bottle_height + 0.5 * scene.params().lid.height,
+                1e-9);
   }
 }
 
@@ -211,9 +218,11 @@ TEST(Scene, TaxelsMoveWithTheirFingertip) {
   const double other_before = d->site_xpos[3 * scene.index().taxel_site[k] + 2];
   d->qpos[scene.index().joint_qpos[1]] = 1.0;  // FFJ3 flexes the first finger
   mj_forward(m, d.get());
-  EXPECT_LT(d->site_xpos[3 * scene.index().taxel_site[0] + 2], taxel_before - 0.02);
+  EXPECT_LT(d->site_xpos[3 * scene.index().taxel_site[0] + 2],
+            taxel_before - 0.02);
   EXPECT_NEAR(distance_to_pad(ff, 0), rigid, 1e-9);
-  EXPECT_NEAR(d->site_xpos[3 * scene.index().taxel_site[k] + 2], other_before, 1e-12);
+  EXPECT_NEAR(d->site_xpos[3 * scene.index().taxel_site[k] + 2], other_before,
+              1e-12);
 }
 
 }  // namespace
