@@ -59,6 +59,8 @@ class LidEnv {
   const TactileReadings& tactile() const { return tactile_; }
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  // For fault injection in tests and tools (e.g. forcing a blow-up).
+  mjData* mutable_data() { return data_.get(); }
   const Scene& scene() const { return scene_; }
   const EnvParams& params() const { return params_; }
   const std::array<double, kNumHandJoints>& targets() const { return target_; }

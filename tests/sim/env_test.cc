@@ -117,6 +117,24 @@ TEST(BatchedEnv, NanActionsNeverCrashTheBatch) {
   for (float v : batch.buffers().obs) ASSERT_TRUE(std::isfinite(v));
 }
 
+TEST(LidEnv, PhysicsBlowUpResetsTheEpisode) {
+  const EnvParams p = QuietParams();
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(2);
+  const double zero[kNumHandJoints] = {};
+  env.Step(zero);
+  env.mutable_data()->qvel[scene.index().joint_dof[0]] = 1e9;  // blow up
+  const StepResult r = env.Step(zero);
+  EXPECT_TRUE(r.physics_reset);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(env.metrics().steps, 0);  // a fresh episode
+  std::vector<double> obs(env.layout().obs_dim);
+  env.ObservationDouble(obs.data());
+  for (double v : obs) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_FALSE(env.Step(zero).physics_reset);
+}
+
 // A scripted squeeze-and-rotate motion turns the lid the opening way.
 class ScriptedTwist : public ::testing::TestWithParam<LidShape> {};
 
