@@ -1,19 +1,10 @@
 #include "sim/env_params.h"
 
+#include "sim/param_check.h"
+
 #include <stdexcept>
 
 namespace t2m::sim {
-namespace {
-
-void Require(bool ok, const std::string& key, double value,
-             const std::string& expected) {
-  if (!ok)
-    throw std::invalid_argument(key + " = " + std::to_string(value) +
-                                " is out of range: expected " + expected);
-}
-
-}  // namespace
-
 std::string RewardVariantName(RewardVariant v) {
   switch (v) {
     case RewardVariant::kTac2Motion:

@@ -1,20 +1,11 @@
 #include "sim/scene_params.h"
 
+#include "sim/param_check.h"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace t2m::sim {
-namespace {
-
-void Require(bool ok, const std::string& field, double value,
-             const std::string& expected) {
-  if (!ok)
-    throw std::invalid_argument(field + " = " + std::to_string(value) +
-                                " is out of range: expected " + expected);
-}
-
-}  // namespace
-
 std::string LidShapeName(LidShape shape) {
   switch (shape) {
     case LidShape::kCylinder:

@@ -1,0 +1,20 @@
+// Shared validation helper for parameter structs: throws
+// std::invalid_argument naming the field, its value and the expected range.
+#ifndef T2M_SIM_PARAM_CHECK_H_
+#define T2M_SIM_PARAM_CHECK_H_
+
+#include <stdexcept>
+#include <string>
+
+namespace t2m::sim {
+
+inline void Require(bool ok, const std::string& field, double value,
+                    const std::string& expected) {
+  if (!ok)
+    throw std::invalid_argument(field + " = " + std::to_string(value) +
+                                " is out of range: expected " + expected);
+}
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_PARAM_CHECK_H_
