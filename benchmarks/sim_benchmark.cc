@@ -34,30 +34,47 @@ void BM_MjStepGrasping(benchmark::State& state) {
     ++steps;
   }
   state.counters["contacts"] = double(contacts) / steps;
-  state.counters["us_per_step"] =
-      benchmark::Counter(double(steps) * 1e-6, benchmark::Counter::kIsRate |
-                                                   benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_MjStepGrasping)->Unit(benchmark::kMicrosecond);
 
-// Raw physics of N envs (substeps × mj_step each) on the same thread pool.
+// Env overhead is measured on identical physics: both benchmarks start from
+// the same warmed-up batch (fingers closed onto the lid for 20 steps) and
+// then hold the targets (zero actions, no action noise), so the raw loop
+// runs exactly the mj_steps the env runs.
+EnvParams OverheadParams() {
+  EnvParams p;
+  p.randomization.action_noise = false;
+  return p;
+}
+
+std::unique_ptr<BatchedEnv> WarmBatch(int n, int threads) {
+  const EnvParams p = OverheadParams();
+  auto batch = std::make_unique<BatchedEnv>(
+      std::make_shared<const Scene>(p.scene), p, n, threads, 0);
+  std::vector<float> close(n * kNumHandJoints, 0.3f);
+  for (int t = 0; t < 20; ++t) batch->Step(close.data());
+  return batch;
+}
+
 void BM_RawPhysicsBatch(benchmark::State& state) {
   const int n = state.range(0), threads = state.range(1);
-  EnvParams p;
-  auto scene = std::make_shared<const Scene>(p.scene);
-  BatchedEnv batch(scene, p, n, 1, 0);  // only to get realistic start states
+  const auto batch = WarmBatch(n, 1);
+  const mjModel* m = batch->env(0).model();
   std::vector<DataPtr> data;
   for (int i = 0; i < n; ++i) {
-    data.push_back(MakeData(scene->model()));
-    mj_copyData(data.back().get(), batch.env(i).model(), batch.env(i).data());
+    data.push_back(MakeData(m));
+    mj_copyData(data.back().get(), m, batch->env(i).data());
   }
+  const int substeps = OverheadParams().control.substeps;
   ThreadPool pool(threads);
+  long contacts = 0;
   for (auto _ : state)
     pool.ParallelFor(n, [&](int b, int e) {
       for (int i = b; i < e; ++i)
-        for (int s = 0; s < p.control.substeps; ++s)
-          mj_step(scene->model(), data[i].get());
+        for (int s = 0; s < substeps; ++s) mj_step(m, data[i].get());
     });
+  for (const auto& d : data) contacts += d->ncon;
+  state.counters["contacts_per_env"] = double(contacts) / n;
   state.counters["policy_steps_per_s"] = benchmark::Counter(
       double(n) * state.iterations(), benchmark::Counter::kIsRate);
 }
@@ -71,11 +88,12 @@ BENCHMARK(BM_RawPhysicsBatch)
 
 void BM_BatchedEnvStep(benchmark::State& state) {
   const int n = state.range(0), threads = state.range(1);
-  EnvParams p;
-  auto scene = std::make_shared<const Scene>(p.scene);
-  BatchedEnv batch(scene, p, n, threads, 0);
-  std::vector<float> actions(n * kNumHandJoints, 0.0f);
-  for (auto _ : state) batch.Step(actions.data());
+  const auto batch = WarmBatch(n, threads);
+  std::vector<float> hold(n * kNumHandJoints, 0.0f);
+  for (auto _ : state) batch->Step(hold.data());
+  long contacts = 0;
+  for (int i = 0; i < n; ++i) contacts += batch->env(i).data()->ncon;
+  state.counters["contacts_per_env"] = double(contacts) / n;
   state.counters["policy_steps_per_s"] = benchmark::Counter(
       double(n) * state.iterations(), benchmark::Counter::kIsRate);
 }

@@ -51,8 +51,8 @@ void BatchedEnv::Reset() {
   const ObservationLayout& l = layout();
   for (int i = 0; i < size(); ++i) {
     envs_[i]->Reset(NextEpisodeSeed(i));
-    envs_[i]->WriteObservation(&buffers_.obs[i * l.obs_dim]);
-    envs_[i]->WriteState(&buffers_.state[i * l.state_dim]);
+    envs_[i]->WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
+                                       &buffers_.state[i * l.state_dim]);
   }
 }
 
@@ -73,13 +73,13 @@ void BatchedEnv::StepRange(const float* actions, int begin, int end) {
     buffers_.truncated[i] = r.truncated;
     physics_reset_[i] = r.physics_reset;
     if (r.terminated || r.truncated) {
-      env.WriteObservation(&buffers_.final_obs[i * l.obs_dim]);
-      env.WriteState(&buffers_.final_state[i * l.state_dim]);
+      env.WriteObservationAndState(&buffers_.final_obs[i * l.obs_dim],
+                                   &buffers_.final_state[i * l.state_dim]);
       finished_[i] = env.metrics();
       if (!r.physics_reset) env.Reset(NextEpisodeSeed(i));
     }
-    env.WriteObservation(&buffers_.obs[i * l.obs_dim]);
-    env.WriteState(&buffers_.state[i * l.state_dim]);
+    env.WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
+                                 &buffers_.state[i * l.state_dim]);
   }
 }
 

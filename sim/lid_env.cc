@@ -28,15 +28,15 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
 
 LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
                std::shared_ptr<const TactileEncoder> encoder,
-               const std::array<double, kNumHandJoints>& pregrasp)
+               const std::array<double, kNumHandJoints>& pregrasp,
+               std::shared_ptr<mjModel> workspace)
     : scene_(scene),
       params_(params),
       encoder_(std::move(encoder)),
-      model_(mj_copyModel(nullptr, scene.model())),
+      model_(workspace ? std::move(workspace) : CopyModel(scene.model())),
       data_(MakeData(model_.get())),
       pregrasp_(pregrasp) {
   params_.Validate();
-  if (!model_) throw std::runtime_error("mj_copyModel failed");
   tactile_.Resize(scene.taxels_per_finger());
   tactile_embedding_.assign(encoder_->dim(), 0.0);
   layout_ = ObservationLayout::Make(
@@ -62,9 +62,7 @@ void LidEnv::Reset(uint64_t seed) {
                                                  dr.lid_friction_max);
     friction_scale_ = scale(rng_);
   }
-  model_->dof_frictionloss[index.lid_dof] =
-      scene_.model()->dof_frictionloss[index.lid_dof] * friction_scale_;
-
+  ApplyFriction();
   scene_.Reset(model_.get(), data_.get());
   for (int i = 0; i < kNumHandJoints; ++i) {
     const auto& spec = kHandJoints[i];
@@ -88,6 +86,12 @@ void LidEnv::Reset(uint64_t seed) {
   was_in_contact_ = tactile_.in_contact;
 }
 
+void LidEnv::ApplyFriction() {
+  const int dof = scene_.index().lid_dof;
+  model_->dof_frictionloss[dof] =
+      scene_.model()->dof_frictionloss[dof] * friction_scale_;
+}
+
 bool LidEnv::PhysicsBroken() const {
   const mjData* d = data_.get();
   if (d->warning[mjWARN_BADQACC].number > 0 ||
@@ -101,8 +105,7 @@ bool LidEnv::PhysicsBroken() const {
 
 void LidEnv::Sense() {
   const mjModel* m = model_.get();
-  mjData* d = data_.get();
-  mj_kinematics(m, d);  // site poses for the state after the last substep
+  const mjData* d = data_.get();
   ComputeTactile(scene_, m, d, params_.tactile.epsilon, tactile_);
   encoder_->Encode(tactile_, tactile_embedding_.data());
   const double* center = d->xpos + 3 * scene_.index().lid_body;
@@ -140,7 +143,15 @@ StepResult LidEnv::Step(const double* action) {
     joint_before_[i] = d->qpos[index.joint_qpos[i]];
   }
   const double lid_before = scene_.LidAngle(d);
-  for (int s = 0; s < c.substeps; ++s) mj_step(m, d);
+  ApplyFriction();
+  // mj_step split as step2 (actuation, constraints, integration of the state
+  // whose step1 quantities are current) then step1 (positions and velocities
+  // of the new state). Equivalent to mj_step for Euler, and it leaves the
+  // kinematics current for sensing without an extra mj_kinematics.
+  for (int s = 0; s < c.substeps; ++s) {
+    mj_step2(m, d);
+    mj_step1(m, d);
+  }
 
   if (PhysicsBroken()) {
     // Counted, logged by the caller, and the episode restarts cleanly.
@@ -218,10 +229,25 @@ void LidEnv::WriteObservation(float* out) const {
 }
 
 void LidEnv::WriteState(float* out) const {
+  double buffer[kMaxObsDim];
+  ObservationDouble(buffer);
+  for (int i = 0; i < layout_.obs_dim; ++i)
+    out[i] = static_cast<float>(buffer[i]);
+  WritePrivileged(out);
+}
+
+void LidEnv::WriteObservationAndState(float* obs, float* state) const {
+  double buffer[kMaxObsDim];
+  ObservationDouble(buffer);
+  for (int i = 0; i < layout_.obs_dim; ++i)
+    obs[i] = state[i] = static_cast<float>(buffer[i]);
+  WritePrivileged(state);
+}
+
+void LidEnv::WritePrivileged(float* out) const {
   const mjData* d = data_.get();
   const SceneIndex& index = scene_.index();
   const ObservationLayout& l = layout_;
-  WriteObservation(out);
   // The critic sees joint positions without measurement noise.
   for (int i = 0; i < kNumHandJoints; ++i)
     out[l.joint_position.offset + i] =

@@ -1,7 +1,11 @@
-// One lid-twisting environment: an mjData (and a private mjModel copy, so
-// the lid friction can be randomized per env), the action filter, tactile
+// One lid-twisting environment: an mjData, the action filter, tactile
 // sensing, rewards, termination and episode metrics. Step() does not
-// allocate. Not thread-safe; the batched env gives each worker its own.
+// allocate. Not thread-safe.
+//
+// Physics runs on a "workspace" mjModel copy: before it steps, an env writes
+// its own randomized lid friction into it. Envs that are always stepped by
+// the same thread may share one workspace (the batched env gives one per
+// chunk), which keeps one model per core in cache instead of one per env.
 #ifndef T2M_SIM_LID_ENV_H_
 #define T2M_SIM_LID_ENV_H_
 
@@ -39,10 +43,12 @@ class LidEnv {
   // `scene` must outlive the env; the pre-grasp pose is computed here.
   LidEnv(const Scene& scene, const EnvParams& params,
          std::shared_ptr<const TactileEncoder> encoder);
-  // As above, with a pre-grasp pose computed elsewhere (shared by a batch).
+  // As above, with a pre-grasp pose computed elsewhere (shared by a batch)
+  // and optionally a workspace model shared with envs on the same thread.
   LidEnv(const Scene& scene, const EnvParams& params,
          std::shared_ptr<const TactileEncoder> encoder,
-         const std::array<double, kNumHandJoints>& pregrasp);
+         const std::array<double, kNumHandJoints>& pregrasp,
+         std::shared_ptr<mjModel> workspace = nullptr);
 
   // Starts an episode from a seed; deterministic given the seed.
   void Reset(uint64_t seed);
@@ -52,11 +58,14 @@ class LidEnv {
 
   void WriteObservation(float* out) const;  // layout().obs_dim values
   void WriteState(float* out) const;        // layout().state_dim values
+  // Both at once (the state begins with the noise-free observation).
+  void WriteObservationAndState(float* obs, float* state) const;
   void ObservationDouble(double* out) const;
 
   const ObservationLayout& layout() const { return layout_; }
   const EpisodeMetrics& metrics() const { return metrics_; }
   const TactileReadings& tactile() const { return tactile_; }
+  // The workspace model (its lid friction is this env's only while it steps).
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   // For fault injection in tests and tools (e.g. forcing a blow-up).
@@ -73,14 +82,17 @@ class LidEnv {
                                                          const EnvParams& p);
 
  private:
-  void Sense();  // kinematics → tactile, tip positions, observation noise
+  void WritePrivileged(float* state) const;  // state beyond the observation
+  void ApplyFriction();  // this env's lid friction into the workspace model
+  void
+  Sense();  // tactile, tip positions, observation noise (kinematics current)
   bool PhysicsBroken() const;
   double Gaussian() { return normal_(rng_); }
 
   const Scene& scene_;
   EnvParams params_;
   std::shared_ptr<const TactileEncoder> encoder_;
-  ModelPtr model_;
+  std::shared_ptr<mjModel> model_;
   DataPtr data_;
   ObservationLayout layout_;
   std::array<double, kNumHandJoints> pregrasp_{};

@@ -73,4 +73,10 @@ DataPtr MakeData(const mjModel* model) {
   return DataPtr(data);
 }
 
+ModelPtr CopyModel(const mjModel* model) {
+  mjModel* copy = mj_copyModel(nullptr, model);
+  if (!copy) throw std::runtime_error("mj_copyModel failed (out of memory?)");
+  return ModelPtr(copy);
+}
+
 }  // namespace t2m::sim

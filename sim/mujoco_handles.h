@@ -36,6 +36,8 @@ ModelPtr LoadModelFromXml(const std::string& xml);
 ModelPtr LoadModelFromFile(const std::string& path);
 
 DataPtr MakeData(const mjModel* model);
+// A deep copy (mj_copyModel); throws if MuJoCo cannot allocate it.
+ModelPtr CopyModel(const mjModel* model);
 
 }  // namespace t2m::sim
 

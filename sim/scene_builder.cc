@@ -22,6 +22,9 @@ std::string BuildSceneXml(const SceneParams& params) {
       .Set("integrator", "Euler")
       .Set("cone", "pyramidal")
       .Set("iterations", 30)
+      // Capsule-vs-cylinder/mesh contacts go through MPR; 1e-5 m is ample
+      // for millimetre contacts and cuts collision time by a third.
+      .Set("mpr_tolerance", 1e-5)
       .Set("gravity", {0, 0, -9.81});
   root.Add("size").Set("nconmax", 100).Set("njmax", 400);
 

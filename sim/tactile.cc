@@ -53,13 +53,42 @@ void ComputeTactile(const Scene& scene, const mjModel* m, const mjData* d,
                     double epsilon, TactileReadings& out) {
   const SceneIndex& index = scene.index();
   const int n = static_cast<int>(index.taxel_site.size());
+  const int num_guides = static_cast<int>(index.guide_site.size());
+  // Largest guide bounding-sphere radius (all guides share a size today).
+  double bound = 0;
+  for (int g : index.guide_site) {
+    const double* h = m->site_size + 3 * g;
+    bound = std::max(bound, std::sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]));
+  }
   for (int t = 0; t < n; ++t) {
     const double* p = d->site_xpos + 3 * index.taxel_site[t];
-    double best = INFINITY;
-    for (int g : index.guide_site)
-      best = std::min(
-          best, PointBoxDistance(p, d->site_xpos + 3 * g, d->site_xmat + 9 * g,
-                                 m->site_size + 3 * g));
+    // Exact nearest box, cheaply: start from the nearest centre, then test
+    // only boxes whose bounding sphere could hold something closer.
+    int nearest = 0;
+    double nearest_sq = INFINITY;
+    for (int i = 0; i < num_guides; ++i) {
+      const double* c = d->site_xpos + 3 * index.guide_site[i];
+      const double sq = (p[0] - c[0]) * (p[0] - c[0]) +
+                        (p[1] - c[1]) * (p[1] - c[1]) +
+                        (p[2] - c[2]) * (p[2] - c[2]);
+      if (sq < nearest_sq) nearest_sq = sq, nearest = i;
+    }
+    auto box_distance = [&](int i) {
+      const int g = index.guide_site[i];
+      return PointBoxDistance(p, d->site_xpos + 3 * g, d->site_xmat + 9 * g,
+                              m->site_size + 3 * g);
+    };
+    double best = box_distance(nearest);
+    for (int i = 0; i < num_guides; ++i) {
+      if (i == nearest) continue;
+      const int g = index.guide_site[i];
+      const double* c = d->site_xpos + 3 * g;
+      const double reach = best + bound;
+      const double sq = (p[0] - c[0]) * (p[0] - c[0]) +
+                        (p[1] - c[1]) * (p[1] - c[1]) +
+                        (p[2] - c[2]) * (p[2] - c[2]);
+      if (sq < reach * reach) best = std::min(best, box_distance(i));
+    }
     out.distance[t] = best;
   }
   TactileFromDistances(epsilon, out);

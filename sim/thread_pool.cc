@@ -48,6 +48,16 @@ void ThreadPool::ParallelFor(int n, const std::function<void(int, int)>& fn) {
   job_ = nullptr;
 }
 
+int ThreadPool::ChunkOf(int n, int item) const {
+  if (workers_.empty() || n <= 1) return 0;
+  for (int c = 0; c < size(); ++c) {
+    int begin, end;
+    Chunk(n, size(), c, &begin, &end);
+    if (item < end) return c;
+  }
+  return size() - 1;
+}
+
 void ThreadPool::WorkerLoop(int worker) {
   long seen = 0;
   for (;;) {

@@ -23,6 +23,9 @@ class ThreadPool {
   // Calls fn(begin, end) on disjoint chunks covering [0, n); returns when all
   // are done. fn must not throw.
   void ParallelFor(int n, const std::function<void(int, int)>& fn);
+  // Which chunk (0 .. size()-1) item `item` of [0, n) belongs to: items of
+  // one chunk always run on one thread, one after another.
+  int ChunkOf(int n, int item) const;
 
  private:
   void WorkerLoop(int worker);

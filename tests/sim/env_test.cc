@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include "sim/batched_env.h"
 #include "sim/env_config.h"
@@ -115,6 +116,37 @@ TEST(BatchedEnv, NanActionsNeverCrashTheBatch) {
   std::vector<float> actions(2 * kNumHandJoints, std::nanf(""));
   for (int t = 0; t < 5; ++t) batch.Step(actions.data());
   for (float v : batch.buffers().obs) ASSERT_TRUE(std::isfinite(v));
+}
+
+// The pruned nearest-guide search equals the brute-force minimum.
+TEST(Tactile, NearestGuideSearchMatchesBruteForce) {
+  const Scene scene(SceneParams{});
+  const mjModel* m = scene.model();
+  DataPtr d = MakeData(m);
+  TactileReadings r;
+  r.Resize(scene.taxels_per_finger());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    scene.Reset(m, d.get());
+    for (int i = 0; i < kNumHandJoints; ++i)
+      d->qpos[scene.index().joint_qpos[i]] =
+          kHandJoints[i].lower +
+          u(rng) * (kHandJoints[i].upper - kHandJoints[i].lower);
+    d->qpos[scene.index().lid_qpos] = 6 * u(rng);
+    mj_kinematics(m, d.get());
+    ComputeTactile(scene, m, d.get(), 0.005, r);
+    for (size_t t = 0; t < scene.index().taxel_site.size(); ++t) {
+      double best = INFINITY;
+      for (int g : scene.index().guide_site)
+        best = std::min(
+            best,
+            PointBoxDistance(d->site_xpos + 3 * scene.index().taxel_site[t],
+                             d->site_xpos + 3 * g, d->site_xmat + 9 * g,
+                             m->site_size + 3 * g));
+      ASSERT_EQ(r.distance[t], best) << trial << " " << t;
+    }
+  }
 }
 
 TEST(LidEnv, PhysicsBlowUpResetsTheEpisode) {
