@@ -25,9 +25,11 @@ find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Torch REQUIRED)
 
 # Each source folder is one library; apps/ links them into `tac2motion`.
 add_subdirectory(sim)
+add_subdirectory(rl)
 add_subdirectory(apps)
 
 include(CTest)

@@ -1,6 +1,8 @@
 add_executable(tac2motion
   main.cc
   env_command.cc
+  eval_command.cc
+  train_command.cc
   scene_command.cc
 )
-target_link_libraries(tac2motion PRIVATE tac2motion::sim CLI11::CLI11)
+target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl CLI11::CLI11)

@@ -8,6 +8,8 @@ namespace t2m::apps {
 
 void RegisterSceneCommands(CLI::App& app);  // scene export | check
 void RegisterEnvCommands(CLI::App& app);    // env rollout
+void RegisterTrainCommands(CLI::App& app);  // train (PPO)
+void RegisterEvalCommands(CLI::App& app);   // eval (RS, RT, SR)
 
 }  // namespace t2m::apps
 

@@ -3,7 +3,10 @@
 // non-zero exit.
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
@@ -11,11 +14,20 @@
 #include "sim/mujoco_handles.h"
 
 int main(int argc, char** argv) {
+  // libtorch's OpenMP threads spin after each op by default and steal the
+  // cores from the env workers (3x slower training here). libgomp reads
+  // OMP_WAIT_POLICY when it loads, before main, so set it and re-exec once.
+  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: carry on
+  }
   t2m::sim::InstallMujocoHandlers();
   CLI::App app{"tac2motion: tactile-guided lid twisting with a Shadow Hand"};
   app.require_subcommand(1);
   t2m::apps::RegisterSceneCommands(app);
   t2m::apps::RegisterEnvCommands(app);
+  t2m::apps::RegisterTrainCommands(app);
+  t2m::apps::RegisterEvalCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@ add_library(t2m_sim
   batched_env.cc
   env_config.cc
   env_params.cc
+  evaluator.cc
   finger_ik.cc
   grasp_pose.cc
   hand_builder.cc

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace t2m::sim {
@@ -45,6 +46,12 @@ uint64_t BatchedEnv::NextEpisodeSeed(int env) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
+}
+
+void BatchedEnv::Reset(uint64_t seed) {
+  seed_ = seed;
+  std::fill(episode_count_.begin(), episode_count_.end(), 0);
+  Reset();
 }
 
 void BatchedEnv::Reset() {

@@ -36,6 +36,9 @@ class BatchedEnv {
 
   // Resets every env (episode seeds derive from the batch seed).
   void Reset();
+  // Re-seeds the batch and resets every env: after Reset(s) the batch
+  // behaves exactly as a new BatchedEnv built with seed s.
+  void Reset(uint64_t seed);
   // actions: [N × 22] row-major.
   void Step(const float* actions);
 

@@ -1,0 +1,16 @@
+# tac2motion::rl — PPO with libtorch. The only library that includes libtorch.
+add_library(t2m_rl
+  actor_critic.cc
+  checkpoint.cc
+  gae.cc
+  policy_controller.cc
+  ppo_trainer.cc
+  running_stats.cc
+  train_config.cc
+  vector_env.cc
+)
+add_library(tac2motion::rl ALIAS t2m_rl)
+target_include_directories(t2m_rl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_rl PUBLIC tac2motion::sim ${TORCH_LIBRARIES})
+# libtorch's headers trip -Wextra (unused parameters); keep our code strict.
+target_include_directories(t2m_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})

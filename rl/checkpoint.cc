@@ -1,0 +1,166 @@
+#include "rl/checkpoint.h"
+
+#include <torch/serialize.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace t2m::rl {
+namespace {
+
+constexpr int64_t kMagic = 0x7432'6D63'6B70;  // "t2mckp"
+constexpr int64_t kVersion = 1;
+
+torch::Tensor ToTensor(const std::vector<double>& v) {
+  return torch::tensor(v, torch::kFloat64);
+}
+std::vector<double> FromTensor(const torch::Tensor& t) {
+  const auto c = t.contiguous().to(torch::kFloat64);
+  return std::vector<double>(c.data_ptr<double>(),
+                             c.data_ptr<double>() + c.numel());
+}
+
+torch::Tensor ShapeTensor(const ActorCriticShape& s) {
+  std::vector<int64_t> v = {
+      kMagic,      kVersion,     s.obs_dim,
+      s.state_dim, s.action_dim, static_cast<int64_t>(s.actor_hidden.size())};
+  v.insert(v.end(), s.actor_hidden.begin(), s.actor_hidden.end());
+  v.push_back(static_cast<int64_t>(s.critic_hidden.size()));
+  v.insert(v.end(), s.critic_hidden.begin(), s.critic_hidden.end());
+  return torch::tensor(v, torch::kInt64);
+}
+
+ActorCriticShape ParseShape(const torch::Tensor& t, const std::string& path) {
+  const auto c = t.contiguous();
+  const int64_t* v = c.data_ptr<int64_t>();
+  const int64_t n = c.numel();
+  if (n < 7 || v[0] != kMagic)
+    throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
+  if (v[1] != kVersion)
+    throw std::runtime_error("'" + path + "' has checkpoint version " +
+                             std::to_string(v[1]) + ", expected " +
+                             std::to_string(kVersion));
+  ActorCriticShape s;
+  s.obs_dim = v[2];
+  s.state_dim = v[3];
+  s.action_dim = v[4];
+  int64_t at = 5;
+  const int64_t na = v[at++];
+  for (int64_t i = 0; i < na && at < n; ++i) s.actor_hidden.push_back(v[at++]);
+  const int64_t nc = at < n ? v[at++] : 0;
+  for (int64_t i = 0; i < nc && at < n; ++i) s.critic_hidden.push_back(v[at++]);
+  return s;
+}
+
+std::string Describe(const ActorCriticShape& s) {
+  auto list = [](const std::vector<int>& h) {
+    std::string out;
+    for (int x : h) out += (out.empty() ? "" : ",") + std::to_string(x);
+    return out;
+  };
+  return "obs " + std::to_string(s.obs_dim) + ", state " +
+         std::to_string(s.state_dim) + ", action " +
+         std::to_string(s.action_dim) + ", actor [" + list(s.actor_hidden) +
+         "], critic [" + list(s.critic_hidden) + "]";
+}
+
+torch::serialize::InputArchive OpenArchive(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error&) {
+    throw std::runtime_error("cannot read checkpoint '" + path +
+                             "': missing, truncated or corrupt");
+  }
+  return archive;
+}
+
+}  // namespace
+
+void SaveCheckpoint(const std::string& path, ActorCritic& model,
+                    torch::optim::Adam* optimizer, const Normalizers& norms,
+                    const TrainingState& state) {
+  torch::serialize::OutputArchive archive;
+  archive.write("shape", ShapeTensor(model->shape()));
+  torch::serialize::OutputArchive model_archive;
+  model->save(model_archive);
+  archive.write("model", model_archive);
+  if (optimizer) {
+    torch::serialize::OutputArchive optimizer_archive;
+    optimizer->save(optimizer_archive);
+    archive.write("optimizer", optimizer_archive);
+  }
+  const RunningMeanStd* stats[3] = {&norms.obs, &norms.state, &norms.value};
+  const char* names[3] = {"obs", "state", "value"};
+  for (int i = 0; i < 3; ++i) {
+    archive.write(std::string(names[i]) + "_mean", ToTensor(stats[i]->mean()));
+    archive.write(std::string(names[i]) + "_var", ToTensor(stats[i]->var()));
+    archive.write(std::string(names[i]) + "_count",
+                  torch::tensor({stats[i]->count()}, torch::kFloat64));
+  }
+  archive.write("progress", torch::tensor({static_cast<double>(state.iteration),
+                                           static_cast<double>(state.env_steps),
+                                           state.learning_rate},
+                                          torch::kFloat64));
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  archive.save_to(tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write checkpoint '" + path + "'");
+  }
+}
+
+ActorCriticShape ReadCheckpointShape(const std::string& path) {
+  auto archive = OpenArchive(path);
+  torch::Tensor shape;
+  if (!archive.try_read("shape", shape))
+    throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
+  return ParseShape(shape, path);
+}
+
+TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
+                             torch::optim::Adam* optimizer,
+                             Normalizers& norms) {
+  auto archive = OpenArchive(path);
+  torch::Tensor shape_tensor;
+  if (!archive.try_read("shape", shape_tensor))
+    throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
+  const ActorCriticShape stored = ParseShape(shape_tensor, path);
+  const ActorCriticShape& want = model->shape();
+  if (stored.obs_dim != want.obs_dim || stored.state_dim != want.state_dim ||
+      stored.action_dim != want.action_dim ||
+      stored.actor_hidden != want.actor_hidden ||
+      stored.critic_hidden != want.critic_hidden)
+    throw std::runtime_error("checkpoint '" + path +
+                             "' does not match: it has " + Describe(stored) +
+                             "; expected " + Describe(want));
+  try {
+    torch::serialize::InputArchive model_archive;
+    archive.read("model", model_archive);
+    model->load(model_archive);
+    if (optimizer) {
+      torch::serialize::InputArchive optimizer_archive;
+      if (archive.try_read("optimizer", optimizer_archive))
+        optimizer->load(optimizer_archive);
+    }
+    RunningMeanStd* stats[3] = {&norms.obs, &norms.state, &norms.value};
+    const char* names[3] = {"obs", "state", "value"};
+    for (int i = 0; i < 3; ++i) {
+      torch::Tensor mean, var, count;
+      archive.read(std::string(names[i]) + "_mean", mean);
+      archive.read(std::string(names[i]) + "_var", var);
+      archive.read(std::string(names[i]) + "_count", count);
+      stats[i]->Set(FromTensor(mean), FromTensor(var), FromTensor(count)[0]);
+    }
+    torch::Tensor progress;
+    archive.read("progress", progress);
+    const auto p = FromTensor(progress);
+    return {static_cast<long>(p[0]), static_cast<long>(p[1]), p[2]};
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("checkpoint '" + path +
+                             "' is incomplete: " + e.what_without_backtrace());
+  }
+}
+
+}  // namespace t2m::rl

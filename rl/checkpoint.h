@@ -1,0 +1,41 @@
+// Checkpoints: the actor-critic, the optimizer, the normalizers, the
+// iteration and the learning rate, in one libtorch archive written
+// atomically. Loading checks a header (magic, version, dimensions, layer
+// sizes) and refuses a mismatched or unreadable file with a clear error.
+#ifndef T2M_RL_CHECKPOINT_H_
+#define T2M_RL_CHECKPOINT_H_
+
+#include <torch/optim/adam.h>
+
+#include <string>
+
+#include "rl/actor_critic.h"
+#include "rl/running_stats.h"
+
+namespace t2m::rl {
+
+struct TrainingState {
+  long iteration = 0;
+  long env_steps = 0;
+  double learning_rate = 0;
+};
+
+struct Normalizers {
+  RunningMeanStd obs, state, value;
+};
+
+void SaveCheckpoint(const std::string& path, ActorCritic& model,
+                    torch::optim::Adam* optimizer, const Normalizers& norms,
+                    const TrainingState& state);
+
+// Throws std::runtime_error naming the file and what is wrong. `model` must
+// have been built with the expected shape; `optimizer` may be null.
+TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
+                             torch::optim::Adam* optimizer, Normalizers& norms);
+
+// Reads only the shape stored in a checkpoint (to build the model first).
+ActorCriticShape ReadCheckpointShape(const std::string& path);
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_CHECKPOINT_H_

@@ -1,0 +1,58 @@
+#include "rl/policy_controller.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "rl/checkpoint.h"
+
+namespace t2m::rl {
+
+struct PolicyController::Impl {
+  ActorCritic model{nullptr};
+  Normalizers norms;
+  std::vector<float> buffer;
+};
+
+PolicyController::PolicyController(const std::string& path,
+                                   int expected_obs_dim)
+    : impl_(std::make_unique<Impl>()) {
+  const ActorCriticShape shape = ReadCheckpointShape(path);
+  if (expected_obs_dim > 0 && shape.obs_dim != expected_obs_dim)
+    throw std::runtime_error("policy '" + path + "' expects observations of " +
+                             std::to_string(shape.obs_dim) +
+                             " values, the env gives " +
+                             std::to_string(expected_obs_dim) +
+                             " (different tactile encoder or taxel count?)");
+  impl_->model = ActorCritic(shape, 0.0);
+  impl_->norms = {RunningMeanStd(shape.obs_dim),
+                  RunningMeanStd(shape.state_dim), RunningMeanStd(1)};
+  LoadCheckpoint(path, impl_->model, nullptr, impl_->norms);
+  impl_->model->eval();
+  impl_->buffer.resize(shape.obs_dim);
+}
+
+PolicyController::~PolicyController() = default;
+
+int PolicyController::obs_dim() const { return impl_->model->shape().obs_dim; }
+
+void PolicyController::Act(const sim::ObservationLayout& layout,
+                           const double* obs, double* action) {
+  const int n = impl_->model->shape().obs_dim;
+  if (layout.obs_dim != n)
+    throw std::runtime_error(
+        "observation size " + std::to_string(layout.obs_dim) +
+        " does not match the policy's " + std::to_string(n));
+  for (int i = 0; i < n; ++i) impl_->buffer[i] = static_cast<float>(obs[i]);
+  impl_->norms.obs.Normalize(impl_->buffer.data(), 1, 10.0f);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor input = torch::from_blob(impl_->buffer.data(), {1, n});
+  const torch::Tensor mean = impl_->model->Mean(input).contiguous();
+  const float* m = mean.data_ptr<float>();
+  for (int i = 0; i < impl_->model->shape().action_dim; ++i)
+    action[i] = std::clamp(static_cast<double>(m[i]), -1.0, 1.0);
+}
+
+}  // namespace t2m::rl

@@ -1,0 +1,30 @@
+// A trained PPO policy as a sim::Controller: the deterministic mean action
+// of the actor on the normalized observation. Loads a checkpoint written by
+// the trainer (policy.pt) and refuses one whose observation size differs.
+#ifndef T2M_RL_POLICY_CONTROLLER_H_
+#define T2M_RL_POLICY_CONTROLLER_H_
+
+#include <memory>
+#include <string>
+
+#include "sim/controller.h"
+
+namespace t2m::rl {
+
+class PolicyController : public sim::Controller {
+ public:
+  // expected_obs_dim: the env's observation size (0 skips the check).
+  explicit PolicyController(const std::string& path, int expected_obs_dim = 0);
+  ~PolicyController() override;
+  void Act(const sim::ObservationLayout& layout, const double* obs,
+           double* action) override;
+  int obs_dim() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_POLICY_CONTROLLER_H_

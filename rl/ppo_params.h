@@ -1,0 +1,45 @@
+// PPO hyperparameters (defaults from the issue and the baseline code), all
+// settable in the YAML "ppo:" section or with --set ppo.<key>=<value>.
+#ifndef T2M_RL_PPO_PARAMS_H_
+#define T2M_RL_PPO_PARAMS_H_
+
+#include <string>
+#include <vector>
+
+namespace t2m::rl {
+
+struct PpoParams {
+  std::vector<int> actor_hidden = {256, 256, 128};   // ELU MLP
+  std::vector<int> critic_hidden = {256, 256, 128};  // on the critic state
+  double init_log_std = 0.0;
+  // Batch 256 × 16 = 4096 samples, 4 epochs of 2 minibatches: large
+  // minibatches keep libtorch's CPU kernels efficient (measured, README).
+  int num_envs = 256;
+  int horizon = 16;  // steps per env per iteration
+  int mini_epochs = 4;
+  int minibatch_size = 2048;  // samples per gradient step
+  double learning_rate = 5e-4;
+  bool adaptive_lr = true;  // adaptive-KL schedule
+  double kl_threshold = 0.016;
+  double gamma = 0.99;
+  double lambda = 0.95;
+  double clip = 0.2;  // surrogate and value clip
+  double critic_coef = 4.0;
+  double entropy_coef = 0.0;
+  double bounds_coef = 0.005;  // penalty on |μ| beyond 1.1
+  double grad_norm = 1.0;
+  double reward_scale = 0.01;
+  double obs_clip = 10.0;  // after normalization
+  bool normalize_value = true;
+  long total_steps = 2'000'000;  // policy steps summed over envs
+  int checkpoint_every = 63;  // iterations; 63 × 16 ≈ one 1000-step episode
+  int threads = 2;            // env workers and torch intra-op threads
+  unsigned long seed = 1;
+  std::string tactile_encoder;  // path of a pretrained autoencoder, or ""
+
+  void Validate() const;
+};
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_PPO_PARAMS_H_

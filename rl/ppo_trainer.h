@@ -1,0 +1,79 @@
+// PPO (Schulman et al. 2017) as in rl_games / the baseline code: clipped
+// surrogate and clipped value loss, GAE with timeout bootstrap, running
+// normalization of observations, critic states and values, bounds loss,
+// gradient-norm clipping and an adaptive-KL learning rate.
+//
+// Determinism: the torch RNG is re-seeded from (seed, iteration) every
+// iteration and the envs restart fresh episodes every `checkpoint_every`
+// iterations (and after a checkpoint is loaded), so a run resumed from a
+// boundary checkpoint continues bit-for-bit (with 1 torch thread). The
+// constructor sets torch's intra-op thread count to `params.threads`.
+#ifndef T2M_RL_PPO_TRAINER_H_
+#define T2M_RL_PPO_TRAINER_H_
+
+#include <torch/optim/adam.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rl/actor_critic.h"
+#include "rl/checkpoint.h"
+#include "rl/ppo_params.h"
+#include "rl/vector_env.h"
+
+namespace t2m::rl {
+
+struct IterationStats {
+  long iteration = 0;
+  long env_steps = 0;
+  double mean_reward = 0;  // unscaled, per env step
+  double actor_loss = 0, critic_loss = 0, bounds_loss = 0, entropy = 0;
+  double kl = 0, learning_rate = 0;
+  double steps_per_second = 0;
+  double seconds_physics = 0, seconds_inference = 0, seconds_update = 0;
+  double episode_return =
+      0;  // mean return of episodes finished so far (recent)
+  std::vector<std::pair<std::string, double>> env_metrics;  // averaged
+};
+
+class PpoTrainer {
+ public:
+  PpoTrainer(VectorEnv& env, const PpoParams& params);
+
+  IterationStats Iterate();
+
+  void SaveCheckpoint(const std::string& path, bool with_optimizer = true);
+  void LoadCheckpoint(const std::string& path);
+
+  ActorCritic& model() { return model_; }
+  const Normalizers& normalizers() const { return norms_; }
+  long iteration() const { return state_.iteration; }
+  long env_steps() const { return state_.env_steps; }
+
+ private:
+  void Collect(IterationStats& stats);
+  void Update(IterationStats& stats);
+  torch::Tensor NormalizedRows(const float* rows, int count,
+                               RunningMeanStd& stats, bool update);
+
+  VectorEnv& env_;
+  PpoParams params_;
+  ActorCritic model_{nullptr};
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  Normalizers norms_;
+  TrainingState state_;
+  // Rollout storage [T, N, ...].
+  torch::Tensor obs_, states_, actions_, log_probs_, means_, values_, rewards_,
+      next_values_, terminated_, done_;
+  torch::Tensor rollout_log_std_;
+  std::vector<double> episode_return_acc_;
+  double recent_return_ = 0;
+  bool have_return_ = false;
+  bool needs_reset_ = true;  // fresh episodes on the next iteration
+};
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_PPO_TRAINER_H_

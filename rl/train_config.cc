@@ -1,0 +1,148 @@
+#include "rl/train_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/env_config.h"
+
+namespace t2m::rl {
+namespace {
+
+using Setter = std::function<void(PpoParams&, const YAML::Node&)>;
+
+std::map<std::string, Setter> PpoBindings() {
+  std::map<std::string, Setter> b;
+#define T2M_BIND(key, type) \
+  b[#key] = [](PpoParams& p, const YAML::Node& n) { p.key = n.as<type>(); }
+  T2M_BIND(actor_hidden, std::vector<int>);
+  T2M_BIND(critic_hidden, std::vector<int>);
+  T2M_BIND(init_log_std, double);
+  T2M_BIND(num_envs, int);
+  T2M_BIND(horizon, int);
+  T2M_BIND(mini_epochs, int);
+  T2M_BIND(minibatch_size, int);
+  T2M_BIND(learning_rate, double);
+  T2M_BIND(adaptive_lr, bool);
+  T2M_BIND(kl_threshold, double);
+  T2M_BIND(gamma, double);
+  T2M_BIND(lambda, double);
+  T2M_BIND(clip, double);
+  T2M_BIND(critic_coef, double);
+  T2M_BIND(entropy_coef, double);
+  T2M_BIND(bounds_coef, double);
+  T2M_BIND(grad_norm, double);
+  T2M_BIND(reward_scale, double);
+  T2M_BIND(obs_clip, double);
+  T2M_BIND(normalize_value, bool);
+  T2M_BIND(total_steps, long);
+  T2M_BIND(checkpoint_every, int);
+  T2M_BIND(threads, int);
+  T2M_BIND(seed, unsigned long);
+  T2M_BIND(tactile_encoder, std::string);
+#undef T2M_BIND
+  return b;
+}
+
+void ApplyPpo(PpoParams& p, const std::string& key, const YAML::Node& value,
+              const std::string& source) {
+  static const auto bindings = PpoBindings();
+  const auto it = bindings.find(key);
+  if (it == bindings.end())
+    throw std::invalid_argument(source + ": unknown key 'ppo." + key + "'");
+  try {
+    it->second(p, value);
+  } catch (const YAML::Exception&) {
+    throw std::invalid_argument(source + ": bad value for 'ppo." + key + "'");
+  }
+}
+
+}  // namespace
+
+TrainConfig ParseTrainConfig(const std::string& text,
+                             const std::vector<std::string>& overrides,
+                             const std::string& source) {
+  TrainConfig config;
+  config.source_text = text;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(source + ": YAML syntax error: " + e.msg);
+  }
+  std::vector<std::string> env_overrides;
+  for (const std::string& o : overrides)
+    if (o.rfind("ppo.", 0) != 0) env_overrides.push_back(o);
+  YAML::Node env_root = YAML::Clone(root);
+  if (root.IsMap() && root["ppo"]) {
+    const YAML::Node ppo = root["ppo"];
+    if (!ppo.IsMap())
+      throw std::invalid_argument(source + ": 'ppo' must be a mapping");
+    for (const auto& item : ppo)
+      ApplyPpo(config.ppo, item.first.as<std::string>(), item.second, source);
+    env_root.remove("ppo");
+  }
+  YAML::Emitter emitter;
+  emitter << env_root;
+  config.env = sim::ParseEnvConfig(root.IsNull() ? "" : emitter.c_str(),
+                                   env_overrides, source);
+  for (const std::string& o : overrides) {
+    if (o.rfind("ppo.", 0) != 0) continue;
+    const auto eq = o.find('=');
+    if (eq == std::string::npos)
+      throw std::invalid_argument("--set '" + o + "': expected key=value");
+    ApplyPpo(config.ppo, o.substr(4, eq - 4), YAML::Load(o.substr(eq + 1)),
+             "--set");
+  }
+  try {
+    config.ppo.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
+  return config;
+}
+
+TrainConfig LoadTrainConfig(const std::string& path,
+                            const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read config '" + path + "'");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return ParseTrainConfig(buffer.str(), overrides, path);
+}
+
+void PpoParams::Validate() const {
+  auto require = [](bool ok, const std::string& key,
+                    const std::string& expected) {
+    if (!ok)
+      throw std::invalid_argument("ppo." + key + " is out of range: expected " +
+                                  expected);
+  };
+  require(!actor_hidden.empty(), "actor_hidden", "at least one layer");
+  require(!critic_hidden.empty(), "critic_hidden", "at least one layer");
+  for (int h : actor_hidden) require(h > 0, "actor_hidden", "positive sizes");
+  for (int h : critic_hidden) require(h > 0, "critic_hidden", "positive sizes");
+  require(num_envs >= 1, "num_envs", ">= 1");
+  require(horizon >= 1, "horizon", ">= 1");
+  require(mini_epochs >= 1, "mini_epochs", ">= 1");
+  require(minibatch_size >= 1 && minibatch_size <= num_envs * horizon,
+          "minibatch_size", "[1, num_envs × horizon]");
+  require(learning_rate > 0 && learning_rate < 1, "learning_rate", "(0, 1)");
+  require(kl_threshold > 0, "kl_threshold", "> 0");
+  require(gamma > 0 && gamma <= 1, "gamma", "(0, 1]");
+  require(lambda >= 0 && lambda <= 1, "lambda", "[0, 1]");
+  require(clip > 0 && clip < 1, "clip", "(0, 1)");
+  require(critic_coef >= 0, "critic_coef", ">= 0");
+  require(grad_norm > 0, "grad_norm", "> 0");
+  require(reward_scale > 0, "reward_scale", "> 0");
+  require(obs_clip > 0, "obs_clip", "> 0");
+  require(total_steps >= 1, "total_steps", ">= 1");
+  require(checkpoint_every >= 1, "checkpoint_every", ">= 1");
+  require(threads >= 1 && threads <= 256, "threads", "[1, 256]");
+}
+
+}  // namespace t2m::rl

@@ -1,0 +1,8 @@
+t2m_add_test(rl_test
+  gae_test.cc
+  running_stats_test.cc
+  gaussian_test.cc
+  point_mass_env.cc
+  ppo_test.cc
+  checkpoint_test.cc
+  LIBS tac2motion::rl)

@@ -1,0 +1,130 @@
+// Checkpoints: identical actions after a round trip, bit-for-bit resume,
+// and clear refusals of truncated or mismatched files.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "point_mass_env.h"
+#include "rl/policy_controller.h"
+#include "rl/ppo_trainer.h"
+
+namespace t2m::rl {
+namespace {
+
+PpoParams TinyParams() {
+  PpoParams p;
+  p.actor_hidden = {16};
+  p.critic_hidden = {16};
+  p.num_envs = 4;
+  p.horizon = 8;
+  p.minibatch_size = 16;
+  p.mini_epochs = 2;
+  p.checkpoint_every = 2;
+  p.threads = 1;
+  p.seed = 5;
+  return p;
+}
+
+std::vector<float> Parameters(ActorCritic& model) {
+  std::vector<float> out;
+  for (const auto& p : model->parameters()) {
+    const auto c = p.detach().contiguous();
+    out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+  }
+  return out;
+}
+
+std::string Temp(const std::string& name) {
+  return ::testing::TempDir() + "/" + name;
+}
+
+TEST(Checkpoint, RoundTripGivesIdenticalActions) {
+  PointMassEnv env(4);
+  PpoTrainer trainer(env, TinyParams());
+  for (int i = 0; i < 3; ++i) trainer.Iterate();
+  const std::string path = Temp("t2m_policy.pt");
+  trainer.SaveCheckpoint(path, false);
+  PolicyController controller(path, 6);
+  sim::ObservationLayout layout;
+  layout.obs_dim = 6;
+  const double obs[6] = {0.1, -0.2, 0.3, 0.0, 0.25, -0.4};
+  double action[2];
+  controller.Act(layout, obs, action);
+  // The same computation on the trainer's model.
+  std::vector<float> x(obs, obs + 6);
+  auto& norms = const_cast<Normalizers&>(trainer.normalizers());
+  norms.obs.Normalize(x.data(), 1, 10.0f);
+  torch::NoGradGuard no_grad;
+  const auto mean = trainer.model()->Mean(torch::from_blob(x.data(), {1, 6}));
+  for (int i = 0; i < 2; ++i)
+    EXPECT_EQ(static_cast<float>(action[i]),
+              std::clamp(mean[0][i].item<float>(), -1.0f, 1.0f));
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, ResumeContinuesBitForBit) {
+  PointMassEnv env_a(4);
+  PpoTrainer a(env_a, TinyParams());
+  for (int i = 0; i < 4; ++i) a.Iterate();
+
+  const std::string path = Temp("t2m_resume.pt");
+  {
+    PointMassEnv env_b(4);
+    PpoTrainer b(env_b, TinyParams());
+    for (int i = 0; i < 2; ++i) b.Iterate();
+    b.SaveCheckpoint(path);
+  }
+  PointMassEnv env_c(4);
+  PpoTrainer c(env_c, TinyParams());
+  c.LoadCheckpoint(path);
+  EXPECT_EQ(c.iteration(), 2);
+  for (int i = 0; i < 2; ++i) c.Iterate();
+  EXPECT_EQ(Parameters(a.model()), Parameters(c.model()));
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, RefusesTruncatedAndMismatchedFiles) {
+  PointMassEnv env(4);
+  PpoTrainer trainer(env, TinyParams());
+  trainer.Iterate();
+  const std::string path = Temp("t2m_ckpt.pt"), cut = Temp("t2m_cut.pt");
+  trainer.SaveCheckpoint(path);
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  }
+  try {
+    PolicyController bad(cut, 6);
+    FAIL() << "truncated checkpoint accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("truncated"), std::string::npos)
+        << e.what();
+  }
+  try {
+    PolicyController wrong(path, 109);
+    FAIL() << "mismatched checkpoint accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("expects observations of 6"),
+              std::string::npos)
+        << e.what();
+  }
+  // A trainer with other layer sizes refuses it too, naming both shapes.
+  PpoParams other = TinyParams();
+  other.actor_hidden = {32};
+  PpoTrainer different(env, other);
+  try {
+    different.LoadCheckpoint(path);
+    FAIL() << "mismatched layers accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("actor [16]"), std::string::npos)
+        << e.what();
+  }
+  std::remove(path.c_str());
+  std::remove(cut.c_str());
+}
+
+}  // namespace
+}  // namespace t2m::rl
