@@ -4,5 +4,6 @@ add_executable(tac2motion
   eval_command.cc
   train_command.cc
   scene_command.cc
+  tactile_command.cc
 )
 target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl CLI11::CLI11)

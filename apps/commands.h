@@ -10,6 +10,7 @@ void RegisterSceneCommands(CLI::App& app);  // scene export | check
 void RegisterEnvCommands(CLI::App& app);    // env rollout
 void RegisterTrainCommands(CLI::App& app);  // train (PPO)
 void RegisterEvalCommands(CLI::App& app);   // eval (RS, RT, SR)
+void RegisterTactileCommands(CLI::App& app);  // tactile pretrain
 
 }  // namespace t2m::apps
 

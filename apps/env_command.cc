@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "apps/commands.h"
+#include "rl/tactile_autoencoder.h"
 #include "sim/batched_env.h"
 #include "sim/env_config.h"
 #include "sim/scripted_twist.h"
@@ -29,7 +30,9 @@ void RunRollout(const RolloutOptions& o) {
                                     ? sim::ParseEnvConfig("", o.overrides)
                                     : sim::LoadEnvConfig(o.config, o.overrides);
   auto scene = std::make_shared<const sim::Scene>(params.scene);
-  sim::BatchedEnv batch(scene, params, o.envs, o.threads, o.seed);
+  sim::BatchedEnv batch(scene, params, o.envs, o.threads, o.seed,
+                        rl::MakeTactileEncoder(params.tactile.encoder,
+                                               scene->taxels_per_finger()));
   const sim::ObservationLayout& l = batch.layout();
   std::vector<std::unique_ptr<sim::ScriptedTwistController>> scripted;
   if (o.controller == "scripted") {

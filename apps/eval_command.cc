@@ -6,6 +6,7 @@
 
 #include "apps/commands.h"
 #include "rl/policy_controller.h"
+#include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
 #include "sim/env_config.h"
 #include "sim/evaluator.h"
@@ -52,16 +53,13 @@ void RunEval(const EvalOptions& o) {
     sim::ControllerFactory factory;
     std::shared_ptr<const sim::Scene> scene;
     std::array<double, sim::kNumHandJoints> pregrasp{};
+    const int k = params.scene.taxels_per_finger;
+    const auto encoder = rl::MakeTactileEncoder(params.tactile.encoder, k);
     if (!o.policy.empty()) {
       // Check the policy against this env's observation size once, up front.
-      const sim::Scene probe(params.scene);
-      const int obs_dim =
-          sim::ObservationLayout::Make(
-              sim::MakeTactileEncoder(params.tactile.encoder,
-                                      probe.taxels_per_finger())
-                  ->dim(),
-              probe.taxels_per_finger(), params.scene.lid.num_guides)
-              .obs_dim;
+      const int obs_dim = sim::ObservationLayout::Make(
+                              encoder->dim(), k, params.scene.lid.num_guides)
+                              .obs_dim;
       rl::PolicyController check(o.policy, obs_dim);
       factory = [path = o.policy, obs_dim] {
         return std::make_unique<rl::PolicyController>(path, obs_dim);
@@ -78,7 +76,7 @@ void RunEval(const EvalOptions& o) {
     } else {
       factory = [] { return std::make_unique<ZeroController>(); };
     }
-    results.push_back(sim::Evaluate(params, factory, o.eval));
+    results.push_back(sim::Evaluate(params, factory, o.eval, encoder));
     std::printf("evaluated %s: %d agents x %d steps\n", shape.c_str(),
                 o.eval.agents, o.eval.steps);
   }

@@ -12,6 +12,7 @@
 
 #include "apps/commands.h"
 #include "rl/ppo_trainer.h"
+#include "rl/tactile_autoencoder.h"
 #include "rl/train_config.h"
 #include "sim/atomic_file.h"
 
@@ -98,9 +99,11 @@ void RunTrain(const TrainOptions& o) {
   const rl::TrainConfig config = rl::LoadTrainConfig(o.config, o.overrides);
   sim::WriteFileAtomically(o.out + "/config.yaml", config.source_text);
   auto scene = std::make_shared<const sim::Scene>(config.env.scene);
-  rl::BatchedLidEnv env(
-      std::make_unique<sim::BatchedEnv>(scene, config.env, config.ppo.num_envs,
-                                        config.ppo.threads, config.ppo.seed));
+  const auto encoder = rl::MakeTactileEncoder(config.env.tactile.encoder,
+                                              scene->taxels_per_finger());
+  rl::BatchedLidEnv env(std::make_unique<sim::BatchedEnv>(
+      scene, config.env, config.ppo.num_envs, config.ppo.threads,
+      config.ppo.seed, encoder));
   rl::PpoTrainer trainer(env, config.ppo);
   std::string header, rows;
   if (o.resume) {

@@ -5,7 +5,7 @@
 set -euo pipefail
 steps=${1:-10000000}
 build=${2:-build}
-bin="$build/apps/tac2motion"
+bin=${T2M_BIN:-"$build/apps/tac2motion"}
 mkdir -p runs
 for variant in tac2motion baseline; do
   /usr/bin/time -v "$bin" train --config "configs/${variant}_cylinder.yaml" \

@@ -12,3 +12,7 @@ randomization:
   lid_friction: true
   lid_friction_min: 0.9
   lid_friction_max: 1.5
+# The frozen tactile embedding (paths are relative to the repository root);
+# retrain it with `tac2motion tactile pretrain --out models/tactile_encoder.pt`.
+tactile:
+  encoder: models/tactile_encoder.pt

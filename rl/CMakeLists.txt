@@ -3,9 +3,11 @@ add_library(t2m_rl
   actor_critic.cc
   checkpoint.cc
   gae.cc
+  learned_tactile_encoder.cc
   policy_controller.cc
   ppo_trainer.cc
   running_stats.cc
+  tactile_autoencoder.cc
   train_config.cc
   vector_env.cc
 )

@@ -19,9 +19,14 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
     encoder =
         MakeTactileEncoder(params.tactile.encoder, scene_->taxels_per_finger());
   const auto pregrasp = LidEnv::PregraspPose(*scene_, params);
+  // One workspace model per chunk of envs (one per thread), not per env.
+  std::vector<std::shared_ptr<mjModel>> workspaces;
+  for (int c = 0; c < pool_.size(); ++c)
+    workspaces.push_back(CopyModel(scene_->model()));
   for (int i = 0; i < num_envs; ++i)
     envs_.push_back(
-        std::make_unique<LidEnv>(*scene_, params, encoder, pregrasp));
+        std::make_unique<LidEnv>(*scene_, params, encoder, pregrasp,
+                                 workspaces[pool_.ChunkOf(num_envs, i)]));
   episode_count_.assign(num_envs, 0);
   finished_.assign(num_envs, {});
   physics_reset_.assign(num_envs, 0);

@@ -57,9 +57,13 @@ void EnvParams::Validate() const {
           init.lid_angle_range, ">= 0");
   Require(tactile.epsilon > 0 && tactile.epsilon < 0.05, "tactile.epsilon",
           tactile.epsilon, "(0, 0.05) m");
-  if (tactile.encoder != "pooled" && tactile.encoder != "identity")
+  const bool is_file =
+      tactile.encoder.size() > 3 &&
+      tactile.encoder.compare(tactile.encoder.size() - 3, 3, ".pt") == 0;
+  if (tactile.encoder != "pooled" && tactile.encoder != "identity" && !is_file)
     throw std::invalid_argument("tactile.encoder '" + tactile.encoder +
-                                "' is unknown: expected pooled or identity");
+                                "' is unknown: expected pooled, identity or a "
+                                "pretrained encoder file (*.pt)");
   Require(termination_distance > tactile.epsilon, "termination_distance",
           termination_distance, "> tactile.epsilon");
 }

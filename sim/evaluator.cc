@@ -45,10 +45,12 @@ double SuccessTimeLimit(LidShape shape) {
 }
 
 EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
-                    const EvalParams& eval) {
+                    const EvalParams& eval,
+                    std::shared_ptr<const TactileEncoder> encoder) {
   const Scene scene(params.scene);
-  const std::shared_ptr<const TactileEncoder> encoder =
-      MakeTactileEncoder(params.tactile.encoder, scene.taxels_per_finger());
+  if (!encoder)
+    encoder =
+        MakeTactileEncoder(params.tactile.encoder, scene.taxels_per_finger());
   const auto pregrasp = LidEnv::PregraspPose(scene, params);
   EvalResult result;
   result.label = LidShapeName(params.scene.lid.shape);

@@ -15,6 +15,7 @@
 
 #include "sim/controller.h"
 #include "sim/env_params.h"
+#include "sim/tactile_encoder.h"
 
 namespace t2m::sim {
 
@@ -48,8 +49,10 @@ struct EvalResult {
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
+// `encoder` defaults to the one named by params.tactile.encoder (built-ins).
 EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
-                    const EvalParams& eval);
+                    const EvalParams& eval,
+                    std::shared_ptr<const TactileEncoder> encoder = nullptr);
 
 // The paper's table layout, one row per method: RS, RT, SR per shape and
 // their average, as markdown ("mean ± std").

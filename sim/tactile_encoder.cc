@@ -26,8 +26,10 @@ std::unique_ptr<TactileEncoder> MakeTactileEncoder(const std::string& name,
   if (name == "identity")
     return std::make_unique<IdentityTactileEncoder>(taxels_per_finger);
   if (name == "pooled") return std::make_unique<PooledTactileEncoder>();
-  throw std::invalid_argument("tactile.encoder '" + name +
-                              "' is unknown: expected pooled or identity");
+  throw std::invalid_argument(
+      "tactile.encoder '" + name +
+      "' is not built into sim/: expected pooled or identity "
+      "(pretrained *.pt encoders are loaded by rl/)");
 }
 
 }  // namespace t2m::sim

@@ -5,4 +5,5 @@ t2m_add_test(rl_test
   point_mass_env.cc
   ppo_test.cc
   checkpoint_test.cc
+  tactile_autoencoder_test.cc
   LIBS tac2motion::rl)

@@ -1,0 +1,82 @@
+// The tactile embedding of the paper: a small autoencoder trained
+// beforehand on taxel readings collected from rollouts, then frozen. Its
+// input per taxel is (cd, min(d, 3 cm)/3 cm); the encoder is
+// Linear-ELU-Linear-Tanh to `latent` values in [-1, 1].
+#ifndef T2M_RL_TACTILE_AUTOENCODER_H_
+#define T2M_RL_TACTILE_AUTOENCODER_H_
+
+#include <torch/nn/module.h>
+#include <torch/nn/modules/container/sequential.h>
+
+#include <memory>
+#include <string>
+
+#include "sim/env_params.h"
+#include "sim/tactile.h"
+#include "sim/tactile_encoder.h"
+
+namespace t2m::rl {
+
+inline constexpr double kTactileDistanceScale = 0.03;  // m, distance clip
+
+// 2·5·k input features from one reading.
+void TactileFeatures(const sim::TactileReadings& readings, float* out);
+
+class TactileAutoencoderImpl : public torch::nn::Module {
+ public:
+  TactileAutoencoderImpl(int input_dim, int hidden, int latent);
+  torch::Tensor Encode(const torch::Tensor& x) { return encoder_->forward(x); }
+  torch::Tensor forward(const torch::Tensor& x) {
+    return decoder_->forward(Encode(x));
+  }
+  int input_dim() const { return input_dim_; }
+  int hidden() const { return hidden_; }
+  int latent() const { return latent_; }
+
+ private:
+  int input_dim_, hidden_, latent_;
+  torch::nn::Sequential encoder_{nullptr}, decoder_{nullptr};
+};
+TORCH_MODULE(TactileAutoencoder);
+
+struct TactilePretrainParams {
+  int envs = 32;
+  int steps = 400;  // rollout steps per env for the dataset
+  int hidden = 64;
+  int latent = 16;
+  int epochs = 30;
+  int minibatch = 256;
+  double learning_rate = 1e-3;
+  uint64_t seed = 1;
+  int threads = 2;
+};
+
+struct TactilePretrainResult {
+  int samples = 0;
+  double train_mse = 0, test_mse = 0;
+  double mean_predictor_mse = 0;  // test MSE of predicting the train mean
+};
+
+// Rollouts: half the envs run the scripted squeeze-and-rotate motion, half
+// random actions, with the env's randomization; every step's readings are
+// a sample. Returns [samples × features].
+torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
+                                    const TactilePretrainParams& params);
+
+TactilePretrainResult PretrainTactileAutoencoder(
+    const torch::Tensor& data, const TactilePretrainParams& params,
+    TactileAutoencoder& model);
+
+void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,
+                            int taxels_per_finger);
+// Throws with the file name if missing, corrupt, or made for another k.
+TactileAutoencoder LoadTactileAutoencoder(const std::string& path,
+                                          int taxels_per_finger);
+
+// "pooled" | "identity" | a path to a pretrained autoencoder (*.pt), frozen.
+std::shared_ptr<const sim::TactileEncoder> MakeTactileEncoder(
+    const std::string& name, int taxels_per_finger);
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_TACTILE_AUTOENCODER_H_
