@@ -77,6 +77,12 @@ void RunEval(const EvalOptions& o) {
       factory = [] { return std::make_unique<ZeroController>(); };
     }
     results.push_back(sim::Evaluate(params, factory, o.eval, encoder));
+    const sim::EvalResult& r = results.back();
+    std::printf(
+        "  %s: fingers in contact %.2f ± %.2f, deepest hand-lid penetration "
+        "%.1f ± %.1f mm\n",
+        shape.c_str(), r.fingers_in_contact.mean, r.fingers_in_contact.std,
+        1e3 * r.deepest_penetration.mean, 1e3 * r.deepest_penetration.std);
     std::printf("evaluated %s: %d agents x %d steps\n", shape.c_str(),
                 o.eval.agents, o.eval.steps);
   }

@@ -1,5 +1,6 @@
 #include "sim/evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -71,19 +72,33 @@ EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
         controller->Act(env.layout(), obs.data(), action);
         const StepResult s = env.Step(action);
         if (s.physics_reset) break;
+        int touching = 0;
+        for (bool c : env.tactile().in_contact) touching += c ? 1 : 0;
+        r.fingers_in_contact += touching;
+        const mjData* d = env.data();
+        const int lid_geom = scene.index().lid_geom;
+        for (int c = 0; c < d->ncon; ++c)
+          if (d->contact[c].geom1 == lid_geom ||
+              d->contact[c].geom2 == lid_geom)
+            r.deepest_penetration =
+                std::max(r.deepest_penetration,
+                         -static_cast<double>(d->contact[c].dist));
         r.rotation = env.metrics().lid_rotation;
         r.steps = env.metrics().steps;
         r.first_revolution_time = env.metrics().first_revolution_time;
         if (s.terminated) break;
       }
       r.rs = r.steps > 0 ? r.rotation / r.steps : 0;
+      if (r.steps > 0) r.fingers_in_contact /= r.steps;
       r.success =
           r.first_revolution_time >= 0 && r.first_revolution_time <= limit;
     }
   });
   const double dt = params.control.substeps * params.scene.timestep;
-  std::vector<double> rs, rt, sr;
+  std::vector<double> rs, rt, sr, contact, depth;
   for (const AgentResult& r : result.agents) {
+    contact.push_back(r.fingers_in_contact);
+    depth.push_back(r.deepest_penetration);
     rs.push_back(r.rs);
     if (r.rs > 0) rt.push_back(kTwoPi * dt / r.rs);
     sr.push_back(r.success ? 1.0 : 0.0);
@@ -91,6 +106,8 @@ EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
   result.rs = Summarize(rs);
   result.rt = Summarize(rt);
   result.sr = Summarize(sr);
+  result.fingers_in_contact = Summarize(contact);
+  result.deepest_penetration = Summarize(depth);
   return result;
 }
 

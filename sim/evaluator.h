@@ -34,6 +34,9 @@ struct AgentResult {
   int steps = 0;
   double first_revolution_time = -1;  // s, -1 if none
   bool success = false;
+  // Plausibility checks of how the lid was turned:
+  double fingers_in_contact = 0;   // mean number of fingers with G_i > 0
+  double deepest_penetration = 0;  // m, deepest hand-lid contact seen
 };
 
 struct MetricSummary {
@@ -45,6 +48,7 @@ struct EvalResult {
   std::string label;  // e.g. "cylinder"
   std::vector<AgentResult> agents;
   MetricSummary rs, rt, sr;
+  MetricSummary fingers_in_contact, deepest_penetration;
 };
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
