@@ -1,2 +1,2 @@
 add_executable(sim_benchmark sim_benchmark.cc)
-target_link_libraries(sim_benchmark PRIVATE tac2motion::sim benchmark::benchmark benchmark::benchmark_main)
+target_link_libraries(sim_benchmark PRIVATE tac2motion::sim tac2motion::model benchmark::benchmark benchmark::benchmark_main)

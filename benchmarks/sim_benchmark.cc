@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "model/soft_finger_model.h"
 #include "sim/batched_env.h"
 #include "sim/grasp_pose.h"
 #include "sim/thread_pool.h"
@@ -104,6 +105,27 @@ BENCHMARK(BM_BatchedEnvStep)
     ->Args({256, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The soft-finger model per physics step with five sliding finger contacts
+// (compare with BM_MjStepGrasping in the same run).
+void BM_SoftFingerModelStep(benchmark::State& state) {
+  model::SoftFingerModel soft(kNumFingers);
+  std::vector<model::FingerContactInput> inputs(kNumFingers);
+  for (int f = 0; f < kNumFingers; ++f) {
+    inputs[f].depth = 0.0008 + 0.0001 * f;
+    inputs[f].slip_velocity = 0.02 * (f + 1) * (f % 2 ? -1 : 1);
+    inputs[f].lever_arm = 0.04;
+  }
+  long internal = 0, n = 0;
+  for (auto _ : state) {
+    model::StepReport report;
+    benchmark::DoNotOptimize(soft.Step(inputs, 1.0 / 120, &report));
+    internal += report.internal_steps;
+    ++n;
+  }
+  state.counters["cvode_steps"] = double(internal) / n;
+}
+BENCHMARK(BM_SoftFingerModelStep)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace t2m::sim

@@ -22,9 +22,10 @@ add_library(t2m_sim
   shadow_hand_spec.cc
   tactile.cc
   tactile_encoder.cc
+  virtual_torque.cc
   thread_pool.cc
   xml_element.cc
 )
 add_library(tac2motion::sim ALIAS t2m_sim)
 target_include_directories(t2m_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(t2m_sim PUBLIC mujoco::mujoco spdlog::spdlog yaml-cpp Threads::Threads)
+target_link_libraries(t2m_sim PUBLIC tac2motion::model mujoco::mujoco spdlog::spdlog yaml-cpp Threads::Threads)

@@ -100,6 +100,21 @@ std::map<std::string, Setter> Bindings() {
   };
   num("termination_distance",
       [](EnvParams& p) -> double& { return p.termination_distance; });
+  // `virtual_torque: on|off`, or a section with the details.
+  flag("virtual_torque",
+       [](EnvParams& p) -> bool& { return p.virtual_torque.enabled; });
+  flag("virtual_torque.enabled",
+       [](EnvParams& p) -> bool& { return p.virtual_torque.enabled; });
+  num("virtual_torque.depth_per_cd",
+      [](EnvParams& p) -> double& { return p.virtual_torque.depth_per_cd; });
+  num("virtual_torque.max_torque",
+      [](EnvParams& p) -> double& { return p.virtual_torque.max_torque; });
+  num("virtual_torque.mu", [](EnvParams& p) -> double& {
+    return p.virtual_torque.model.tangential.mu;
+  });
+  num("virtual_torque.sigma0", [](EnvParams& p) -> double& {
+    return p.virtual_torque.model.tangential.sigma0;
+  });
   return b;
 }
 

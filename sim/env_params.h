@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/scene_params.h"
+#include "sim/virtual_torque.h"
 
 namespace t2m::sim {
 
@@ -65,6 +66,9 @@ struct EnvParams {
   RandomizationParams randomization;
   InitParams init;
   TactileParams tactile;
+  // The paper's virtual torque from soft-finger patch contact (off by
+  // default; `virtual_torque: on` in a config).
+  VirtualTorqueParams virtual_torque;
   double termination_distance = 0.06;  // m, ρ
 
   void Validate() const;

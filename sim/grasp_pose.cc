@@ -16,6 +16,15 @@ constexpr double kTipAxisDrop =
     0.0065;  // m, tip-end site below the centre site
 }  // namespace
 
+GraspParams PregraspParams(double standoff, double lid_angle) {
+  GraspParams grasp;
+  grasp.standoff = standoff;
+  grasp.clear_corners = true;
+  grasp.height_fraction = 1.0;
+  grasp.lid_angle = lid_angle;
+  return grasp;
+}
+
 std::array<double, kNumFingers> ContactAngles(const Scene& scene) {
   // Knuckle offsets across the palm (palm x maps to world y).
   static constexpr double kKnuckleY[4] = {0.033, 0.011, -0.011, -0.033};

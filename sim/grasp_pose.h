@@ -22,6 +22,10 @@ struct GraspParams {
   bool clear_corners = false;
 };
 
+// The pre-grasp: pads `standoff` outside the lid's circumscribed circle
+// (any lid angle is safe), level with the top edge of the side.
+GraspParams PregraspParams(double standoff, double lid_angle = 0.0);
+
 // Polar angle of each finger's contact point on the rim, in the lid frame.
 std::array<double, kNumFingers> ContactAngles(const Scene& scene);
 

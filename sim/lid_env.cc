@@ -15,11 +15,8 @@ constexpr int kMaxObsDim = 512;  // stack buffer in WriteObservation
 std::array<double, kNumHandJoints> LidEnv::PregraspPose(const Scene& scene,
                                                         const EnvParams& p) {
   DataPtr scratch = MakeData(scene.model());
-  GraspParams grasp;
-  grasp.standoff = p.init.pregrasp_standoff;
-  grasp.clear_corners = true;   // any lid angle is safe
-  grasp.height_fraction = 1.0;  // pads level with the top edge of the side
-  return SolveGraspPose(scene, scratch.get(), grasp);
+  return SolveGraspPose(scene, scratch.get(),
+                        PregraspParams(p.init.pregrasp_standoff));
 }
 
 LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
@@ -37,6 +34,9 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       data_(MakeData(model_.get())),
       pregrasp_(pregrasp) {
   params_.Validate();
+  if (params_.virtual_torque.enabled)
+    virtual_torque_ =
+        std::make_unique<VirtualTorque>(scene, params_.virtual_torque);
   tactile_.Resize(scene.taxels_per_finger());
   tactile_embedding_.assign(encoder_->dim(), 0.0);
   layout_ = ObservationLayout::Make(
@@ -63,7 +63,8 @@ void LidEnv::Reset(uint64_t seed) {
     friction_scale_ = scale(rng_);
   }
   ApplyFriction();
-  scene_.Reset(model_.get(), data_.get());
+  scene_.Reset(model_.get(), data_.get());  // also clears qfrc_applied
+  if (virtual_torque_) virtual_torque_->Reset();
   for (int i = 0; i < kNumHandJoints; ++i) {
     const auto& spec = kHandJoints[i];
     const double q =
@@ -148,9 +149,17 @@ StepResult LidEnv::Step(const double* action) {
   // whose step1 quantities are current) then step1 (positions and velocities
   // of the new state). Equivalent to mj_step for Euler, and it leaves the
   // kinematics current for sensing without an extra mj_kinematics.
+  const double physics_dt = m->opt.timestep;
   for (int s = 0; s < c.substeps; ++s) {
     mj_step2(m, d);
     mj_step1(m, d);
+    if (virtual_torque_) {
+      // Held over the next physics step (the taxels are read per policy step).
+      const double torque =
+          virtual_torque_->Compute(m, d, tactile_, physics_dt);
+      d->qfrc_applied[index.lid_dof] = torque;
+      result.virtual_torque += torque / c.substeps;
+    }
   }
 
   if (PhysicsBroken()) {

@@ -20,6 +20,7 @@
 #include "sim/scene.h"
 #include "sim/tactile.h"
 #include "sim/tactile_encoder.h"
+#include "sim/virtual_torque.h"
 
 namespace t2m::sim {
 
@@ -36,6 +37,7 @@ struct StepResult {
   bool terminated = false;     // failure: fingertips farther than ρ
   bool truncated = false;      // timeout at max_episode_steps
   bool physics_reset = false;  // NaN or instability: env was reset
+  double virtual_torque = 0;   // N·m, mean over the substeps (0 when off)
 };
 
 class LidEnv {
@@ -109,6 +111,7 @@ class LidEnv {
   std::array<bool, kNumFingers> was_in_contact_{};
   std::vector<double> tactile_embedding_;
   EpisodeMetrics metrics_;
+  std::unique_ptr<VirtualTorque> virtual_torque_;  // null when disabled
 };
 
 }  // namespace t2m::sim

@@ -9,34 +9,39 @@ namespace t2m::sim {
 ScriptedTwistController::ScriptedTwistController(
     const Scene& scene, const std::array<double, kNumHandJoints>& pregrasp,
     const ScriptedTwistParams& params)
-    : params_(params), pregrasp_(pregrasp) {
+    : params_(params) {
   DataPtr scratch = MakeData(scene.model());
   GraspParams grasp;
   grasp.standoff = params.squeeze;
-  squeeze_start_ = SolveGraspPose(scene, scratch.get(), grasp);
+  const Pose closed = SolveGraspPose(scene, scratch.get(), grasp);
   grasp.lid_angle = params.stroke;  // the same contacts, carried along the rim
-  squeeze_end_ = SolveGraspPose(scene, scratch.get(), grasp);
+  const Pose turned = SolveGraspPose(scene, scratch.get(), grasp);
+  const Pose lifted =
+      SolveGraspPose(scene, scratch.get(),
+                     PregraspParams(params.hover_standoff, params.stroke));
+  keyframes_ = {pregrasp, closed, turned, lifted};
+  durations_ = {params.close_steps, params.turn_steps, params.lift_steps,
+                params.return_steps};
 }
 
 ScriptedTwistController::Pose ScriptedTwistController::TargetAt(
     int step) const {
-  const int cycle =
-      params_.close_steps + params_.turn_steps + params_.open_steps;
-  const int t = step % cycle;
-  auto blend = [](const Pose& a, const Pose& b, double s) {
-    Pose out;
-    for (int i = 0; i < kNumHandJoints; ++i) out[i] = a[i] + s * (b[i] - a[i]);
-    return out;
-  };
-  if (t < params_.close_steps)
-    return blend(pregrasp_, squeeze_start_,
-                 double(t + 1) / params_.close_steps);
-  if (t < params_.close_steps + params_.turn_steps)
-    return blend(squeeze_start_, squeeze_end_,
-                 double(t - params_.close_steps + 1) / params_.turn_steps);
-  return blend(squeeze_end_, pregrasp_,
-               double(t - params_.close_steps - params_.turn_steps + 1) /
-                   params_.open_steps);
+  int cycle = 0;
+  for (int d : durations_) cycle += d;
+  int t = step % cycle;
+  for (size_t k = 0; k < keyframes_.size(); ++k) {
+    if (t < durations_[k]) {
+      const Pose& a = keyframes_[k];
+      const Pose& b = keyframes_[(k + 1) % keyframes_.size()];
+      const double s = double(t + 1) / durations_[k];
+      Pose out;
+      for (int i = 0; i < kNumHandJoints; ++i)
+        out[i] = a[i] + s * (b[i] - a[i]);
+      return out;
+    }
+    t -= durations_[k];
+  }
+  return keyframes_[0];
 }
 
 void ScriptedTwistController::Act(const ObservationLayout& layout,

@@ -1,6 +1,7 @@
-// A hand-written squeeze-and-rotate controller: approach from the pre-grasp,
-// squeeze the rim, then move all five pads along the rim in the opening
-// direction (grasp poses solved for a rotated lid frame), release, repeat.
+// A hand-written squeeze-and-rotate controller, a four-phase finger gait
+// through keyframes solved by grasp IK: close from the pre-grasp onto the
+// rim, turn (the squeeze carried `stroke` rad along the rim), lift off
+// radially, and return to the pre-grasp clear of the rim; repeat.
 // It proves the environment can be solved at all and drives demos and
 // hardware tests until a learned policy exists.
 #ifndef T2M_SIM_SCRIPTED_TWIST_H_
@@ -19,8 +20,10 @@ struct ScriptedTwistParams {
   double stroke = 0.35;     // rad of lid rotation per stroke
   int close_steps = 15;     // policy steps per phase
   int turn_steps = 30;
-  int open_steps = 15;
-  double action_scale = 0.1;  // must match the env's control.action_scale
+  int lift_steps = 6;
+  int return_steps = 12;
+  double hover_standoff = 0.006;  // m, as the env's pre-grasp
+  double action_scale = 0.1;      // must match the env's control.action_scale
 };
 
 class ScriptedTwistController : public Controller {
@@ -37,7 +40,8 @@ class ScriptedTwistController : public Controller {
   Pose TargetAt(int step) const;
 
   ScriptedTwistParams params_;
-  Pose pregrasp_, squeeze_start_, squeeze_end_;
+  std::vector<Pose> keyframes_;  // pregrasp, closed, turned, lifted
+  std::vector<int> durations_;   // steps from keyframe i to i+1 (cyclic)
   int step_ = 0;
 };
 

@@ -239,3 +239,62 @@ TEST(EnvConfig, ShippedConfigsLoad) {
 
 }  // namespace
 }  // namespace t2m::sim
+
+namespace t2m::sim {
+namespace {
+
+struct TwistRun {
+  double rotation = 0;
+  double mean_virtual_torque = 0;
+};
+
+TwistRun RunScriptedTwist(bool virtual_torque, double squeeze) {
+  EnvParams p = QuietParams();
+  p.randomization.lid_friction = false;
+  p.init.lid_angle_range = 0;
+  p.virtual_torque.enabled = virtual_torque;
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(4);
+  ScriptedTwistParams sp;
+  sp.squeeze = squeeze;
+  ScriptedTwistController controller(scene, env.pregrasp(), sp);
+  std::vector<double> obs(env.layout().obs_dim);
+  double action[kNumHandJoints];
+  TwistRun run;
+  const int steps = 260;  // four gait cycles
+  for (int t = 0; t < steps; ++t) {
+    env.ObservationDouble(obs.data());
+    controller.Act(env.layout(), obs.data(), action);
+    run.mean_virtual_torque += env.Step(action).virtual_torque / steps;
+  }
+  run.rotation = env.metrics().lid_rotation;
+  return run;
+}
+
+TEST(VirtualTorque, TurnsTheLidFurtherAndGrowsWithSqueeze) {
+  const TwistRun off = RunScriptedTwist(false, -0.004);
+  const TwistRun on = RunScriptedTwist(true, -0.004);
+  EXPECT_EQ(off.mean_virtual_torque, 0.0);
+  EXPECT_GT(on.mean_virtual_torque, 0.0);
+  EXPECT_GT(on.rotation, off.rotation + 0.05)
+      << "on " << on.rotation << " off " << off.rotation;
+  const TwistRun light = RunScriptedTwist(true, -0.002);
+  const TwistRun firm = RunScriptedTwist(true, -0.006);
+  EXPECT_GT(firm.mean_virtual_torque, light.mean_virtual_torque)
+      << "firm " << firm.mean_virtual_torque << " light "
+      << light.mean_virtual_torque;
+}
+
+TEST(VirtualTorque, ConfigSwitch) {
+  EXPECT_TRUE(ParseEnvConfig("virtual_torque: on\n").virtual_torque.enabled);
+  EXPECT_FALSE(ParseEnvConfig("virtual_torque: off\n").virtual_torque.enabled);
+  EXPECT_TRUE(ParseEnvConfig(
+                  "virtual_torque:\n  enabled: true\n  depth_per_cd: 0.002\n")
+                  .virtual_torque.enabled);
+  EXPECT_THROW(ParseEnvConfig("virtual_torque: maybe\n"),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace t2m::sim
