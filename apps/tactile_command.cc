@@ -2,6 +2,7 @@
 // random rollouts, train the tactile autoencoder, save it for training and
 // evaluation to load frozen (tactile.encoder: <file>).
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "apps/commands.h"
@@ -16,9 +17,17 @@ struct PretrainOptions {
   std::vector<std::string> overrides;
   std::string out = "models/tactile_encoder.pt";
   rl::TactilePretrainParams params;
+  bool force = false;
 };
 
 void RunPretrain(const PretrainOptions& o) {
+  // Policies trained on an encoder see its embedding; replacing it silently
+  // would feed them different observations of the same size.
+  if (!o.force && std::filesystem::exists(o.out))
+    throw std::invalid_argument(
+        "'" + o.out +
+        "' exists (policies trained on it depend on it); "
+        "choose another --out or pass --force");
   sim::EnvParams env = o.config.empty()
                            ? sim::ParseEnvConfig("", o.overrides)
                            : sim::LoadEnvConfig(o.config, o.overrides);
@@ -55,6 +64,7 @@ void RegisterTactileCommands(CLI::App& app) {
   pre->add_option("--epochs", o->params.epochs, "training epochs")
       ->check(CLI::Range(1, 10000));
   pre->add_option("--seed", o->params.seed, "seed");
+  pre->add_flag("--force", o->force, "overwrite an existing encoder file");
   pre->callback([o] { RunPretrain(*o); });
 }
 

@@ -134,6 +134,9 @@ double SoftFingerModel::Step(const std::vector<FingerContactInput>& inputs,
   // Restart from the current states: the inputs (and the ODE) change at
   // every step, so CVODE's history must not carry over.
   CVodeReInit(cv, 0.0, sundials_->y.get());
+  // A first step of dt/4 skips CVODE's initial-step estimation (extra RHS
+  // evaluations); error control still shrinks it if needed.
+  CVodeSetInitStep(cv, dt / 4);
   double t = 0;
   const int flag = CVode(cv, dt, sundials_->y.get(), &t, CV_NORMAL);
   long steps = 0;
