@@ -33,7 +33,11 @@ struct PpoParams {
   bool normalize_value = true;
   long total_steps = 2'000'000;  // policy steps summed over envs
   int checkpoint_every = 63;  // iterations; 63 × 16 ≈ one 1000-step episode
-  int threads = 2;            // env workers and torch intra-op threads
+  int threads = 2;            // env worker threads
+  // libtorch intra-op threads for inference and the update. On 2 cores, 1
+  // and 2 are equal within run-to-run noise (6.6-7.9k steps/s, README); 1
+  // keeps runs reproducible.
+  int torch_threads = 1;
   unsigned long seed = 1;
   std::string tactile_encoder;  // path of a pretrained autoencoder, or ""
 

@@ -22,7 +22,7 @@ double Since(Clock::time_point start) {
 PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params)
     : env_(env), params_(params) {
   params_.Validate();
-  torch::set_num_threads(params.threads);
+  torch::set_num_threads(params.torch_threads);
   ActorCriticShape shape{env.obs_dim(), env.state_dim(), env.action_dim(),
                          params.actor_hidden, params.critic_hidden};
   torch::manual_seed(params.seed);

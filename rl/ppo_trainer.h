@@ -7,7 +7,7 @@
 // iteration and the envs restart fresh episodes every `checkpoint_every`
 // iterations (and after a checkpoint is loaded), so a run resumed from a
 // boundary checkpoint continues bit-for-bit (with 1 torch thread). The
-// constructor sets torch's intra-op thread count to `params.threads`.
+// constructor sets torch's intra-op thread count to `params.torch_threads`.
 #ifndef T2M_RL_PPO_TRAINER_H_
 #define T2M_RL_PPO_TRAINER_H_
 

@@ -42,6 +42,7 @@ std::map<std::string, Setter> PpoBindings() {
   T2M_BIND(total_steps, long);
   T2M_BIND(checkpoint_every, int);
   T2M_BIND(threads, int);
+  T2M_BIND(torch_threads, int);
   T2M_BIND(seed, unsigned long);
   T2M_BIND(tactile_encoder, std::string);
 #undef T2M_BIND
@@ -143,6 +144,8 @@ void PpoParams::Validate() const {
   require(total_steps >= 1, "total_steps", ">= 1");
   require(checkpoint_every >= 1, "checkpoint_every", ">= 1");
   require(threads >= 1 && threads <= 256, "threads", "[1, 256]");
+  require(torch_threads >= 1 && torch_threads <= 256, "torch_threads",
+          "[1, 256]");
 }
 
 }  // namespace t2m::rl
