@@ -103,6 +103,7 @@ void RunRollout(const RolloutOptions& o) {
       std::printf(" %s %.4f", sim::RewardTermName(k), term_sums[k] / total);
   std::printf("\n  %.0f policy steps/s on %d threads\n", total / seconds,
               o.threads);
+  std::printf("  observation layout: %s\n", l.Describe().c_str());
 }
 
 }  // namespace

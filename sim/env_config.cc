@@ -193,10 +193,4 @@ EnvParams LoadEnvConfig(const std::string& path,
   return ParseEnvConfig(out.c_str(), overrides, path);
 }
 
-std::vector<std::string> EnvConfigKeys() {
-  std::vector<std::string> keys;
-  for (const auto& [k, v] : Bindings()) keys.push_back(k);
-  return keys;
-}
-
 }  // namespace t2m::sim

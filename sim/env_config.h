@@ -19,9 +19,6 @@ EnvParams ParseEnvConfig(const std::string& yaml_text,
                          const std::vector<std::string>& overrides = {},
                          const std::string& source = "<string>");
 
-// Every accepted key, for --help and error messages.
-std::vector<std::string> EnvConfigKeys();
-
 }  // namespace t2m::sim
 
 #endif  // T2M_SIM_ENV_CONFIG_H_

@@ -9,7 +9,7 @@
 namespace t2m::sim {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-constexpr int kMaxObsDim = 512;  // stack buffer in WriteObservation
+constexpr int kMaxObsDim = 512;  // stack buffer in WriteObservationAndState
 }  // namespace
 
 std::array<double, kNumHandJoints> LidEnv::PregraspPose(const Scene& scene,
@@ -228,21 +228,6 @@ void LidEnv::ObservationDouble(double* out) const {
             out + l.tactile.offset);
   std::copy(d->xpos + 3 * index.lid_body, d->xpos + 3 * index.lid_body + 3,
             out + l.lid_center.offset);
-}
-
-void LidEnv::WriteObservation(float* out) const {
-  double buffer[kMaxObsDim];
-  ObservationDouble(buffer);
-  for (int i = 0; i < layout_.obs_dim; ++i)
-    out[i] = static_cast<float>(buffer[i]);
-}
-
-void LidEnv::WriteState(float* out) const {
-  double buffer[kMaxObsDim];
-  ObservationDouble(buffer);
-  for (int i = 0; i < layout_.obs_dim; ++i)
-    out[i] = static_cast<float>(buffer[i]);
-  WritePrivileged(out);
 }
 
 void LidEnv::WriteObservationAndState(float* obs, float* state) const {

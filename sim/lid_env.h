@@ -54,13 +54,12 @@ class LidEnv {
 
   // Starts an episode from a seed; deterministic given the seed.
   void Reset(uint64_t seed);
-  // Applies one policy step (action in [-1,1]^22). Writes nothing else;
-  // read observations with WriteObservation/WriteState.
+  // Applies one policy step (action in [-1,1]^22); read the new
+  // observation with ObservationDouble or WriteObservationAndState.
   StepResult Step(const double* action);
 
-  void WriteObservation(float* out) const;  // layout().obs_dim values
-  void WriteState(float* out) const;        // layout().state_dim values
-  // Both at once (the state begins with the noise-free observation).
+  // The actor observation (layout().obs_dim values) and the critic state
+  // (layout().state_dim; it begins with the noise-free observation).
   void WriteObservationAndState(float* obs, float* state) const;
   void ObservationDouble(double* out) const;
 

@@ -30,14 +30,6 @@ Scene::Scene(const SceneParams& params)
   BuildIndex();
 }
 
-Scene::Scene(const SceneParams& params, ModelPtr model)
-    : params_(params),
-      model_(std::move(model)),
-      profile_(params.lid.shape, params.lid.radius) {
-  params_.Validate();
-  BuildIndex();
-}
-
 void Scene::BuildIndex() {
   const mjModel* m = model_.get();
   for (int i = 0; i < kNumHandJoints; ++i) {

@@ -35,8 +35,6 @@ struct SceneIndex {
 class Scene {
  public:
   explicit Scene(const SceneParams& params);
-  // Wraps an existing model (e.g. one loaded from an exported file).
-  Scene(const SceneParams& params, ModelPtr model);
 
   const mjModel* model() const { return model_.get(); }
   const SceneParams& params() const { return params_; }

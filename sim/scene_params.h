@@ -27,7 +27,8 @@ struct LidParams {
   // stiffness 0.5 and damping 3.0 in IsaacGym's units; taken literally in SI a
   // full revolution would need 3.1 N·m of spring torque, more than the five
   // Shadow fingers can apply at a 40 mm rim (~1 N·m). We keep the paper's
-  // ratio and scale both by 1/100 (see README, "Choices and readings of the paper").
+  // ratio and scale both by 1/100 (see README, "Choices and readings of the
+  // paper").
   double stiffness = 0.005;     // N·m/rad
   double damping = 0.03;        // N·m·s/rad
   double friction_loss = 0.02;  // N·m, nominal; the env scales it in [0.9,1.5]

@@ -81,12 +81,6 @@ XmlElement& XmlElement::Add(const std::string& tag) {
   return *children_.back();
 }
 
-std::string XmlElement::Get(const std::string& key) const {
-  for (const auto& [k, v] : attributes_)
-    if (k == key) return v;
-  return "";
-}
-
 std::string XmlElement::ToString() const {
   std::string out;
   Write(out, 0);

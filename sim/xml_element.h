@@ -28,11 +28,6 @@ class XmlElement {
   XmlElement& Add(const std::string& tag);
 
   const std::string& tag() const { return tag_; }
-  // Value of an attribute, or "" if absent.
-  std::string Get(const std::string& key) const;
-  const std::vector<std::unique_ptr<XmlElement>>& children() const {
-    return children_;
-  }
 
   std::string ToString() const;
 
