@@ -30,6 +30,7 @@ find_package(Torch REQUIRED)
 # Each source folder is one library; apps/ links them into `tac2motion`.
 add_subdirectory(model)
 add_subdirectory(sim)
+add_subdirectory(optimization)
 add_subdirectory(rl)
 add_subdirectory(apps)
 

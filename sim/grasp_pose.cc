@@ -12,8 +12,6 @@ constexpr double kApproachUp = 0.02;   // m, above the contact height
 // Fingers spread over at most ±kMaxSpread·r across the far side, which keeps
 // them off a square lid's corners.
 constexpr double kMaxSpread = 0.65;
-constexpr double kTipAxisDrop =
-    0.0065;  // m, tip-end site below the centre site
 }  // namespace
 
 GraspParams PregraspParams(double standoff, double lid_angle) {

@@ -37,6 +37,9 @@ std::array<double, 3> GraspTarget(const Scene& scene, Finger finger,
 // Radius of the fingertip capsule (m): the pad surface is this far from the
 // capsule axis.
 inline constexpr double kFingertipRadius = 0.009;
+// With the pad flat against the rim's side, the capsule's tip-end site sits
+// this far (m) straight below its centre site.
+inline constexpr double kTipAxisDrop = 0.0065;
 
 // Joint angles (kHandJoints order) of the grasp; uses `scratch` as workspace
 // (its qpos is overwritten). Also returns the worst pad error (m).

@@ -1,0 +1,67 @@
+#include "optimization/gait_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace t2m::optimization {
+
+GaitControllerParams TrackerParamsFor(const sim::EnvParams& env) {
+  GaitControllerParams p;
+  p.policy_dt = env.scene.timestep * env.control.substeps;
+  p.action_scale = env.control.action_scale;
+  p.ema = env.control.ema;
+  return p;
+}
+
+GaitController::GaitController(GaitTrajectory gait, const HandPose& pregrasp,
+                               const GaitControllerParams& params)
+    : gait_(std::move(gait)), pregrasp_(pregrasp), params_(params) {
+  if (gait_.knots() < 2)
+    throw std::invalid_argument("gait controller: trajectory has < 2 knots");
+  if (!(params_.ema > 0 && params_.ema <= 1))
+    throw std::invalid_argument("gait controller: ema must be in (0, 1]");
+}
+
+void GaitController::Reset() {
+  step_ = 0;
+  smoothed_.fill(0);
+}
+
+HandPose GaitController::TargetAt(double t) const {
+  HandPose out;
+  if (t < params_.approach_time) {
+    const double s = t / params_.approach_time;
+    for (int i = 0; i < sim::kNumHandJoints; ++i)
+      out[i] = pregrasp_[i] + s * (gait_.q[0][i] - pregrasp_[i]);
+    return out;
+  }
+  const double knots = gait_.knots();
+  double phase =
+      std::fmod((t - params_.approach_time) / gait_.params.period, 1.0);
+  const double u = phase * knots;
+  const int k = std::min(static_cast<int>(u), gait_.knots() - 1);
+  const int next = (k + 1) % gait_.knots();
+  const double s = u - k;
+  for (int i = 0; i < sim::kNumHandJoints; ++i)
+    out[i] = gait_.q[k][i] + s * (gait_.q[next][i] - gait_.q[k][i]);
+  return out;
+}
+
+void GaitController::Act(const sim::ObservationLayout& layout,
+                         const double* obs, double* action) {
+  const HandPose target = TargetAt((step_ + 1) * params_.policy_dt);
+  ++step_;
+  const double* previous = obs + layout.previous_target.offset;
+  const double eta = params_.ema;
+  for (int i = 0; i < sim::kNumHandJoints; ++i) {
+    // Wanted filtered action d; the env applies ā = η·a + (1−η)·ā_prev.
+    const double d = (target[i] - previous[i]) / params_.action_scale;
+    const double a =
+        std::clamp((d - (1 - eta) * smoothed_[i]) / eta, -1.0, 1.0);
+    smoothed_[i] = eta * a + (1 - eta) * smoothed_[i];
+    action[i] = a;
+  }
+}
+
+}  // namespace t2m::optimization

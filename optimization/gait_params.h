@@ -1,0 +1,65 @@
+// Parameters of the finger-gaiting NLP and the trajectory it produces.
+#ifndef T2M_OPTIMIZATION_GAIT_PARAMS_H_
+#define T2M_OPTIMIZATION_GAIT_PARAMS_H_
+
+#include <string>
+#include <vector>
+
+#include "optimization/gait_schedule.h"
+#include "optimization/grasp_ik.h"
+
+namespace t2m::optimization {
+
+struct GaitNlpParams {
+  int knots = 24;                 // K, knots per cycle (default 20-40)
+  double period = 0.6;            // s, one gait cycle
+  double squeeze = -0.004;        // m, holding pads pressed into the rim
+  double height_fraction = 0.25;  // contact height on the lid's side
+  // Where holds begin, relative to the scene's contact angles (rad, lid
+  // turning counter-clockwise): pads land behind the nominal point and are
+  // carried past it, which centres each stroke in the finger's reach.
+  double finger_angle_offset = -0.15;
+  double thumb_angle_offset = -0.2;
+  double swing_clearance = 0.004;   // m, swinging pads stay this far outside
+  double max_joint_velocity = 5.0;  // rad/s between knots
+  double max_lid_velocity = 6.0;    // rad/s between knots
+  double max_rotation = 1.2;        // rad, bound on the rotation per cycle
+  // Objective: −rotation_weight·Δ + smoothness·Σ|Δ²q|² + effort·Σ|Δq|².
+  double rotation_weight = 1.0;    // per rad of lid rotation per cycle
+  double smoothness_weight = 1.0;  // per rad² of second difference
+  double effort_weight = 0.1;      // per rad² of first difference
+  // Ipopt.
+  // Ipopt's overall (scaled) tolerance; 1e-3 is ~0.1% of the objective's
+  // gradient, tighter costs many L-BFGS iterations for no visible change.
+  double tolerance = 1e-3;
+  double constraint_tolerance = 1e-5;  // m or rad
+  int max_iterations = 500;
+  double max_seconds = 60;
+  int print_level = 0;
+  // Lid rotation of the initial guess (rad per cycle).
+  double initial_rotation = 0.3;
+};
+
+// Throws std::invalid_argument naming the first bad field.
+void ValidateGaitParams(const GaitNlpParams& params);
+
+// One optimized cycle: knot k at time k·period/K; the cycle repeats with
+// the hand pose periodic and the lid advanced by `rotation`.
+struct GaitTrajectory {
+  std::string lid_shape;
+  double lid_radius = 0;  // m
+  GaitNlpParams params;
+  GaitSchedule gait;
+  KnotSchedule schedule;
+  std::vector<HandPose> q;        // [k], rad
+  std::vector<double> lid_angle;  // [k], rad (lid_angle[0] = 0)
+  double rotation = 0;            // rad per cycle
+  std::array<double, sim::kNumFingers> contact_angles{};  // rad, world rays
+
+  int knots() const { return static_cast<int>(q.size()); }
+  double dt() const { return params.period / knots(); }
+};
+
+}  // namespace t2m::optimization
+
+#endif  // T2M_OPTIMIZATION_GAIT_PARAMS_H_

@@ -1,0 +1,71 @@
+// Grasp synthesis by nonlinear least squares (Ceres): joint angles that put
+// each fingertip's pad on the rim at a target squeeze depth, within joint
+// limits, with analytic Jacobians from MuJoCo (mj_jacSite). Used for the
+// initial grasp and for the gait's contact keyframes.
+#ifndef T2M_OPTIMIZATION_GRASP_IK_H_
+#define T2M_OPTIMIZATION_GRASP_IK_H_
+
+#include <array>
+
+#include "optimization/rim_geometry.h"
+#include "sim/scene.h"
+
+namespace t2m::optimization {
+
+using HandPose = std::array<double, sim::kNumHandJoints>;
+
+struct GraspIkParams {
+  double squeeze = -0.004;        // m, pad offset along the rim normal (< 0 in)
+  double height_fraction = 0.25;  // contact height: 0 bottom, 1 top of the side
+  // Weight of the tip-end point (keeps the pad flat against the side) in the
+  // first solve; a second solve then places the pad exactly.
+  double orientation_weight = 0.5;
+  double regularization = 1e-3;  // m/rad, pull toward the starting pose
+  int max_iterations = 100;
+  double tolerance = 1e-4;  // m, a pad counts as placed within this
+  // Start each finger from a point outside and above its target (needed
+  // from a pose far from the lid; skip when warm-starting from a nearby one).
+  bool approach = true;
+};
+
+// Where one finger should be: the capsule-axis centre behind the pad, and
+// (for orientation) the tip end below it. World frame, m.
+struct FingerTarget {
+  bool active = false;  // inactive fingers keep their starting pose
+  Vec3 center{};
+  Vec3 end{};
+};
+using GraspTargets = std::array<FingerTarget, sim::kNumFingers>;
+
+// Targets for pads on the rim at lid-frame polar angles `rim_angles`, with
+// the lid turned by `lid_angle` (rad). Every finger is active.
+GraspTargets RimGraspTargets(
+    const sim::Scene& scene,
+    const std::array<double, sim::kNumFingers>& rim_angles, double lid_angle,
+    const GraspIkParams& params);
+
+struct GraspIkResult {
+  HandPose q{};
+  std::array<double, sim::kNumFingers> pad_error{};  // m, centre to target
+  double worst_error = 0;                            // m, over active fingers
+  int iterations = 0;                                // Ceres, all solves
+  bool converged = false;  // every active pad within tolerance
+};
+
+// Solves every active finger from `start` (an independent problem per
+// finger). Uses `scratch` as workspace; its qpos is overwritten.
+GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
+                           const GraspTargets& targets, const HandPose& start,
+                           const GraspIkParams& params = {});
+
+// The hand's rest pose (qpos0), a neutral start for SolveGraspIk.
+HandPose RestPose(const sim::Scene& scene);
+
+// Capsule-centre positions of every fingertip for a hand pose (world, m).
+std::array<Vec3, sim::kNumFingers> TipCenters(const sim::Scene& scene,
+                                              mjData* scratch,
+                                              const HandPose& q);
+
+}  // namespace t2m::optimization
+
+#endif  // T2M_OPTIMIZATION_GRASP_IK_H_

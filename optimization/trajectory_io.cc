@@ -1,0 +1,118 @@
+#include "optimization/trajectory_io.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/atomic_file.h"
+
+namespace t2m::optimization {
+namespace {
+constexpr const char* kMagic = "# tac2motion gait trajectory v1";
+constexpr int kFixedColumns = 4 + sim::kNumFingers;  // knot,time,phase,lid,...
+}  // namespace
+
+std::string FormatTrajectoryCsv(const GaitTrajectory& g) {
+  std::ostringstream out;
+  out.precision(10);
+  out << kMagic << "\n# lid_shape=" << g.lid_shape
+      << " lid_radius=" << g.lid_radius << " period=" << g.params.period
+      << " rotation=" << g.rotation << " knots=" << g.knots()
+      << " squeeze=" << g.params.squeeze << " gait=" << g.gait.name << "\n";
+  out << "knot,time,phase,lid_angle";
+  for (int f = 0; f < sim::kNumFingers; ++f)
+    out << ",contact_" << sim::FingerCode(static_cast<sim::Finger>(f));
+  for (const auto& joint : sim::kHandJoints) out << "," << joint.name;
+  out << "\n";
+  for (int k = 0; k < g.knots(); ++k) {
+    out << k << "," << k * g.dt() << ","
+        << (k < static_cast<int>(g.schedule.phase.size()) ? g.schedule.phase[k]
+                                                          : 0)
+        << "," << g.lid_angle[k];
+    for (int f = 0; f < sim::kNumFingers; ++f)
+      out << "," << (g.schedule.contact.empty() ? 0 : g.schedule.contact[k][f]);
+    for (double q : g.q[k]) out << "," << q;
+    out << "\n";
+  }
+  return out.str();
+}
+
+void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait) {
+  sim::WriteFileAtomically(path, FormatTrajectoryCsv(gait));
+}
+
+GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("trajectory: cannot read '" + path + "'");
+  auto fail = [&](int line, const std::string& what) {
+    throw std::runtime_error("trajectory " + path + ":" + std::to_string(line) +
+                             ": " + what);
+  };
+  std::string text;
+  int line = 1;
+  if (!std::getline(in, text) || text != kMagic)
+    fail(line, "not a tac2motion gait trajectory (bad first line)");
+  std::map<std::string, std::string> meta;
+  ++line;
+  if (!std::getline(in, text) || text.rfind("# ", 0) != 0)
+    fail(line, "missing metadata line");
+  std::istringstream fields(text.substr(2));
+  for (std::string kv; fields >> kv;) {
+    const auto eq = kv.find('=');
+    if (eq != std::string::npos) meta[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  for (const char* key :
+       {"lid_shape", "lid_radius", "period", "rotation", "knots"})
+    if (!meta.count(key)) fail(line, std::string("metadata lacks ") + key);
+  GaitTrajectory g;
+  try {
+    g.lid_shape = meta["lid_shape"];
+    g.lid_radius = std::stod(meta["lid_radius"]);
+    g.params.period = std::stod(meta["period"]);
+    g.rotation = std::stod(meta["rotation"]);
+    g.params.knots = std::stoi(meta["knots"]);
+    if (meta.count("squeeze")) g.params.squeeze = std::stod(meta["squeeze"]);
+    if (meta.count("gait")) g.gait.name = meta["gait"];
+  } catch (const std::exception&) {
+    fail(line, "malformed metadata value");
+  }
+  if (!(g.params.period > 0) || g.params.knots < 2)
+    fail(line, "period must be > 0 and knots >= 2");
+  ++line;
+  std::getline(in, text);  // column names
+  const int columns = kFixedColumns + sim::kNumHandJoints;
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.empty()) continue;
+    std::vector<double> values;
+    std::istringstream row(text);
+    for (std::string cell; std::getline(row, cell, ',');) {
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (end == cell.c_str() || !std::isfinite(v))
+        fail(line, "bad number '" + cell + "'");
+      values.push_back(v);
+    }
+    if (static_cast<int>(values.size()) != columns)
+      fail(line, "expected " + std::to_string(columns) + " columns, got " +
+                     std::to_string(values.size()));
+    g.schedule.phase.push_back(static_cast<int>(values[2]));
+    g.lid_angle.push_back(values[3]);
+    FingerSet contact{};
+    for (int f = 0; f < sim::kNumFingers; ++f) contact[f] = values[4 + f] != 0;
+    g.schedule.contact.push_back(contact);
+    HandPose q;
+    for (int j = 0; j < sim::kNumHandJoints; ++j)
+      q[j] = values[kFixedColumns + j];
+    g.q.push_back(q);
+  }
+  if (g.knots() != g.params.knots)
+    fail(line, "metadata says " + std::to_string(g.params.knots) +
+                   " knots, file has " + std::to_string(g.knots()));
+  g.schedule.knots = g.knots();
+  return g;
+}
+
+}  // namespace t2m::optimization
