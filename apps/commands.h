@@ -11,6 +11,7 @@ void RegisterEnvCommands(CLI::App& app);    // env rollout
 void RegisterTrainCommands(CLI::App& app);  // train (PPO)
 void RegisterEvalCommands(CLI::App& app);   // eval (RS, RT, SR)
 void RegisterTactileCommands(CLI::App& app);  // tactile pretrain
+void RegisterGaitCommands(CLI::App& app);     // gait (optimize + demos)
 
 }  // namespace t2m::apps
 

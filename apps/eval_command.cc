@@ -5,6 +5,9 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "optimization/gait_controller.h"
+#include "optimization/gait_nlp.h"
+#include "optimization/trajectory_io.h"
 #include "rl/policy_controller.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
@@ -18,7 +21,8 @@ namespace {
 
 struct EvalOptions {
   std::string policy;
-  std::string controller;  // scripted | zero (when no --policy)
+  std::string controller;  // scripted | gait | zero (when no --policy)
+  std::string trajectory;  // for gait: a trajectory.csv instead of solving
   std::string config;
   std::vector<std::string> overrides;
   std::string lids = "cylinder,square,hexagon";
@@ -38,9 +42,9 @@ void RunEval(const EvalOptions& o) {
   if (o.policy.empty() == o.controller.empty())
     throw std::invalid_argument("give exactly one of --policy or --controller");
   if (!o.controller.empty() && o.controller != "scripted" &&
-      o.controller != "zero")
+      o.controller != "gait" && o.controller != "zero")
     throw std::invalid_argument("--controller '" + o.controller +
-                                "': expected scripted or zero");
+                                "': expected scripted, gait or zero");
   std::vector<sim::EvalResult> results;
   std::stringstream lids(o.lids);
   std::string shape;
@@ -73,6 +77,27 @@ void RunEval(const EvalOptions& o) {
         return std::make_unique<sim::ScriptedTwistController>(*scene, pregrasp,
                                                               sp);
       };
+    } else if (o.controller == "gait") {
+      // The model-based controller: an NLP gait per shape (or a saved one).
+      scene = std::make_shared<const sim::Scene>(params.scene);
+      pregrasp = sim::LidEnv::PregraspPose(*scene, params);
+      optimization::GaitTrajectory gait;
+      if (!o.trajectory.empty()) {
+        gait = optimization::ReadTrajectoryCsv(o.trajectory);
+      } else {
+        const auto solved = optimization::SolveGait(
+            *scene, optimization::DefaultGait(), optimization::GaitNlpParams{});
+        std::printf("  %s: gait NLP %s, %d iterations, %.2f s\n", shape.c_str(),
+                    solved.solver_message.c_str(), solved.iterations,
+                    solved.seconds);
+        if (!solved.ok())
+          throw std::runtime_error("gait NLP failed for " + shape);
+        gait = solved.trajectory;
+      }
+      factory = [gait, pregrasp, params] {
+        return std::make_unique<optimization::GaitController>(
+            gait, pregrasp, optimization::TrackerParamsFor(params));
+      };
     } else {
       factory = [] { return std::make_unique<ZeroController>(); };
     }
@@ -103,7 +128,9 @@ void RegisterEvalCommands(CLI::App& app) {
   eval->add_option("--policy", o->policy,
                    "trained policy (runs/<name>/policy.pt)");
   eval->add_option("--controller", o->controller,
-                   "scripted | zero (instead of --policy)");
+                   "scripted | gait | zero (instead of --policy)");
+  eval->add_option("--trajectory", o->trajectory,
+                   "gait trajectory.csv for --controller gait");
   eval->add_option("--config", o->config, "env config (randomization etc.)");
   eval->add_option("--set", o->overrides, "env override key=value");
   eval->add_option("--lid", o->lids, "comma-separated shapes");

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   t2m::apps::RegisterTrainCommands(app);
   t2m::apps::RegisterEvalCommands(app);
   t2m::apps::RegisterTactileCommands(app);
+  t2m::apps::RegisterGaitCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

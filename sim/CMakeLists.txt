@@ -2,6 +2,7 @@
 add_library(t2m_sim
   atomic_file.cc
   batched_env.cc
+  demo_recorder.cc
   env_config.cc
   env_params.cc
   evaluator.cc

@@ -1,0 +1,139 @@
+// `tac2motion gait`: optimize a finger gait for a lid (Ipopt, optionally
+// tuned by NLopt), track it in the env, and write the trajectory, a demo
+// dataset for warm-starting RL, and the lid angle over time.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "apps/commands.h"
+#include "optimization/gait_check.h"
+#include "optimization/gait_controller.h"
+#include "optimization/gait_nlp.h"
+#include "optimization/gait_tuner.h"
+#include "optimization/trajectory_io.h"
+#include "rl/tactile_autoencoder.h"
+#include "sim/atomic_file.h"
+#include "sim/demo_recorder.h"
+#include "sim/env_config.h"
+#include "sim/lid_env.h"
+
+namespace t2m::apps {
+namespace {
+
+struct GaitOptions {
+  std::string lid = "cylinder";
+  std::string out = "demos/cylinder";
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string gait_file;  // YAML schedule; empty = the default gait
+  optimization::GaitNlpParams nlp;
+  int tune_evaluations = 0;  // 0 = no NLopt tuning
+  std::string tune_algorithm = "bobyqa";
+  sim::DemoParams demo;
+};
+
+void RunGait(const GaitOptions& o) {
+  std::vector<std::string> overrides = o.overrides;
+  overrides.push_back("lid.shape=" + o.lid);
+  const sim::EnvParams env = o.config.empty()
+                                 ? sim::ParseEnvConfig("", overrides)
+                                 : sim::LoadEnvConfig(o.config, overrides);
+  const optimization::GaitSchedule gait =
+      o.gait_file.empty() ? optimization::DefaultGait()
+                          : optimization::LoadGaitSchedule(o.gait_file);
+  optimization::ValidateGaitParams(o.nlp);
+  const sim::Scene scene(env.scene);
+
+  optimization::GaitNlpParams nlp = o.nlp;
+  if (o.tune_evaluations > 0) {
+    optimization::GaitTuningParams tuning;
+    tuning.max_evaluations = o.tune_evaluations;
+    tuning.algorithm = o.tune_algorithm;
+    const auto tuned = optimization::TuneGait(env, gait, nlp, tuning);
+    std::printf(
+        "tuning (%s, %zu evaluations, stopped: %s): best %.3f rad/s "
+        "at period %.3f s, squeeze %.1f mm\n",
+        o.tune_algorithm.c_str(), tuned.trials.size(),
+        tuned.stop_reason.c_str(), tuned.best_speed, tuned.best.period,
+        1e3 * tuned.best.squeeze);
+    nlp = tuned.best;
+  }
+  const optimization::GaitSolveResult solved =
+      optimization::SolveGait(scene, gait, nlp);
+  std::printf(
+      "gait NLP (%s, K = %d): %s after %d iterations in %.2f s, "
+      "rotation %.3f rad per %.2f s cycle\n",
+      gait.name.c_str(), nlp.knots, solved.solver_message.c_str(),
+      solved.iterations, solved.seconds, solved.trajectory.rotation,
+      nlp.period);
+  if (!solved.ok())
+    throw std::runtime_error(
+        "gait NLP did not converge (" +
+        std::string(optimization::SolveStatusName(solved.status)) +
+        "); try another --period or --knots");
+  const optimization::GaitCheck check =
+      optimization::CheckGait(scene, solved.trajectory);
+  std::printf("independent check: %s\n", check.Describe().c_str());
+
+  std::filesystem::create_directories(o.out);
+  const std::string trajectory_path = o.out + "/trajectory.csv";
+  optimization::WriteTrajectoryCsv(trajectory_path, solved.trajectory);
+
+  const auto encoder =
+      rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
+  optimization::GaitController controller(solved.trajectory,
+                                          sim::LidEnv::PregraspPose(scene, env),
+                                          optimization::TrackerParamsFor(env));
+  const sim::DemoSummary demos =
+      sim::RecordDemos(env, controller, o.demo, encoder);
+  sim::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
+  sim::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
+  const double seconds =
+      o.demo.steps * env.scene.timestep * env.control.substeps;
+  std::printf(
+      "tracked in the env: %d episodes, mean lid rotation %.2f rad in "
+      "%.1f s (%.3f rad/s), mean return %.1f\n",
+      o.demo.episodes, demos.mean_rotation, seconds,
+      demos.mean_rotation / seconds, demos.mean_return);
+  std::printf(
+      "wrote %s\nwrote %s/demos.csv (%d rows)\nwrote %s/lid_angle.csv\n",
+      trajectory_path.c_str(), o.out.c_str(), demos.rows, o.out.c_str());
+}
+
+}  // namespace
+
+void RegisterGaitCommands(CLI::App& app) {
+  auto o = std::make_shared<GaitOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "gait", "optimize a finger gait (Ipopt, NLopt) and record demos");
+  cmd->add_option("--lid", o->lid, "cylinder | square | hexagon")
+      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
+  cmd->add_option("--out", o->out, "output folder");
+  cmd->add_option("--config", o->config, "env config");
+  cmd->add_option("--set", o->overrides, "env override key=value");
+  cmd->add_option("--gait", o->gait_file,
+                  "gait schedule YAML (default built in)");
+  cmd->add_option("--knots", o->nlp.knots, "knots per cycle")
+      ->check(CLI::Range(4, 400));
+  cmd->add_option("--period", o->nlp.period, "cycle period (s)");
+  cmd->add_option("--squeeze", o->nlp.squeeze,
+                  "holding squeeze depth (m, < 0)");
+  cmd->add_option("--max-joint-velocity", o->nlp.max_joint_velocity, "rad/s");
+  cmd->add_option("--ipopt-print-level", o->nlp.print_level, "0-12")
+      ->check(CLI::Range(0, 12));
+  cmd->add_option("--tune", o->tune_evaluations,
+                  "NLopt evaluations over period/squeeze/offsets (0 = off)")
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--tune-algorithm", o->tune_algorithm, "bobyqa | cobyla")
+      ->check(CLI::IsMember({"bobyqa", "cobyla"}));
+  cmd->add_option("--episodes", o->demo.episodes, "demo episodes")
+      ->check(CLI::Range(1, 10000));
+  cmd->add_option("--steps", o->demo.steps, "policy steps per demo episode")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->demo.seed, "first demo episode seed");
+  cmd->callback([o] { RunGait(*o); });
+}
+
+}  // namespace t2m::apps

@@ -1,0 +1,38 @@
+// Demonstrations for warm-starting RL: runs a Controller in the env for a
+// few episodes and records what a learner needs (the actor observation, the
+// action taken, the reward, the lid's motion and episode ends) as CSV, plus
+// the lid angle over time of every episode.
+#ifndef T2M_SIM_DEMO_RECORDER_H_
+#define T2M_SIM_DEMO_RECORDER_H_
+
+#include <memory>
+#include <string>
+
+#include "sim/controller.h"
+#include "sim/env_params.h"
+#include "sim/tactile_encoder.h"
+
+namespace t2m::sim {
+
+struct DemoParams {
+  int episodes = 4;
+  int steps = 600;  // policy steps per episode (10 s at 60 Hz)
+  uint64_t seed = 1;
+};
+
+struct DemoSummary {
+  int rows = 0;
+  double mean_return = 0;
+  double mean_rotation = 0;  // rad per episode
+  std::string demos_csv;     // episode,step,obs_*,act_*,reward,lid_delta,done
+  std::string lid_csv;       // episode,time,lid_angle,lid_rotation
+};
+
+// Records and returns both CSV texts (write them with WriteFileAtomically).
+DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
+                        const DemoParams& demo,
+                        std::shared_ptr<const TactileEncoder> encoder);
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_DEMO_RECORDER_H_

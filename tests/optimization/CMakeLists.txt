@@ -1,0 +1,7 @@
+t2m_add_test(optimization_test
+  grasp_ik_test.cc
+  rim_geometry_test.cc
+  gait_schedule_test.cc
+  gait_problem_test.cc
+  gait_nlp_test.cc
+  LIBS tac2motion::optimization)

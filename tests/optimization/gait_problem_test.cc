@@ -1,0 +1,89 @@
+// The NLP's exact sparse Jacobian and objective gradient against central
+// finite differences of its own constraint and objective functions.
+#include "optimization/gait_problem.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace t2m::optimization {
+namespace {
+
+class GaitProblemTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GaitProblemTest, JacobianMatchesFiniteDifferences) {
+  sim::SceneParams sp;
+  sp.lid.shape = sim::ParseLidShape(GetParam());
+  const sim::Scene scene(sp);
+  GaitNlpParams params;
+  params.knots = 12;
+  GaitProblem problem(scene, DefaultGait(), params);
+  std::vector<double> x = problem.InitialGuess();
+  // Off the guess so that every term (θ_k, θ_start, Δ) is non-trivial.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-0.02, 0.02);
+  for (double& v : x) v += noise(rng);
+  const int n = problem.num_variables(), m = problem.num_constraints();
+  std::vector<double> values(problem.num_jacobian_nonzeros());
+  problem.JacobianValues(x.data(), values.data());
+  std::vector<double> dense(static_cast<size_t>(n) * m, 0.0);
+  for (size_t e = 0; e < values.size(); ++e)
+    dense[problem.JacobianRows()[e] * n + problem.JacobianColumns()[e]] +=
+        values[e];
+  const double h = 1e-6;
+  std::vector<double> gp(m), gm(m);
+  double worst = 0;
+  for (int c = 0; c < n; ++c) {
+    std::vector<double> xp = x, xm = x;
+    xp[c] += h;
+    xm[c] -= h;
+    problem.Constraints(xp.data(), gp.data());
+    problem.Constraints(xm.data(), gm.data());
+    for (int r = 0; r < m; ++r) {
+      const double fd = (gp[r] - gm[r]) / (2 * h);
+      worst = std::max(worst, std::abs(fd - dense[r * n + c]));
+      ASSERT_NEAR(dense[r * n + c], fd, 1e-5) << "row " << r << " column " << c;
+    }
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST_P(GaitProblemTest, ObjectiveGradientMatchesFiniteDifferences) {
+  sim::SceneParams sp;
+  sp.lid.shape = sim::ParseLidShape(GetParam());
+  const sim::Scene scene(sp);
+  GaitNlpParams params;
+  params.knots = 12;
+  GaitProblem problem(scene, DefaultGait(), params);
+  std::vector<double> x = problem.InitialGuess();
+  std::vector<double> grad(x.size());
+  problem.ObjectiveGradient(x.data(), grad.data());
+  for (size_t c = 0; c < x.size(); ++c) {
+    std::vector<double> xp = x, xm = x;
+    xp[c] += 1e-6;
+    xm[c] -= 1e-6;
+    EXPECT_NEAR(
+        grad[c],
+        (problem.Objective(xp.data()) - problem.Objective(xm.data())) / 2e-6,
+        1e-6);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, GaitProblemTest,
+                         ::testing::Values("cylinder", "hexagon"));
+
+TEST(GaitProblem, RejectsBadParameters) {
+  const sim::Scene scene(sim::SceneParams{});
+  GaitNlpParams params;
+  params.period = -1;
+  try {
+    GaitProblem problem(scene, DefaultGait(), params);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("gait.period"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace t2m::optimization
