@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "optimization/gait_problem.h"
 #include "sim/grasp_pose.h"
 
 namespace t2m::optimization {
@@ -11,22 +12,22 @@ namespace t2m::optimization {
 bool GaitCheck::Satisfied(const GaitNlpParams& p, double tol) const {
   const double dt = p.period / p.knots;
   return hold_depth_error <= tol && hold_height_error <= tol && slip <= tol &&
-         swing_clearance >= p.swing_clearance - tol &&
-         joint_limit_excess <= tol &&
+         swing_margin >= -tol && joint_limit_excess <= tol &&
          max_joint_velocity <= p.max_joint_velocity + tol / dt &&
          max_lid_velocity <= p.max_lid_velocity + tol / dt;
 }
 
 std::string GaitCheck::Describe() const {
   char text[400];
-  std::snprintf(text, sizeof(text),
-                "hold depth error %.3f mm, height error %.3f mm, slip %.3f mm "
-                "per knot, swing clearance >= %.2f mm, joint limits exceeded "
-                "by %.4f rad, joint rate <= %.2f rad/s, lid rate <= %.2f "
-                "rad/s, >= %d fingers holding",
-                1e3 * hold_depth_error, 1e3 * hold_height_error, 1e3 * slip,
-                1e3 * swing_clearance, joint_limit_excess, max_joint_velocity,
-                max_lid_velocity, min_holding);
+  std::snprintf(
+      text, sizeof(text),
+      "hold depth error %.3f mm, height error %.3f mm, slip %.3f mm "
+      "per knot, swing clearance margin %.2f mm, joint limits exceeded "
+      "by %.4f rad, joint rate <= %.2f rad/s, lid rate <= %.2f "
+      "rad/s, >= %d fingers holding",
+      1e3 * hold_depth_error, 1e3 * hold_height_error, 1e3 * slip,
+      1e3 * swing_margin, joint_limit_excess, max_joint_velocity,
+      max_lid_velocity, min_holding);
   return text;
 }
 
@@ -69,7 +70,9 @@ GaitCheck CheckGait(const sim::Scene& scene, const GaitTrajectory& gait) {
               std::max(check.slip, std::hypot(b[0] - a[0], b[1] - a[1]));
         }
       } else {
-        check.swing_clearance = std::min(check.swing_clearance, depth);
+        check.swing_margin = std::min(
+            check.swing_margin,
+            depth - RequiredClearance(gait.schedule, gait.params, k, f));
       }
     }
     check.min_holding = std::min(check.min_holding, holding);

@@ -16,7 +16,9 @@ struct GaitCheck {
   double hold_depth_error = 0;   // m, |pad depth − squeeze| over holds
   double hold_height_error = 0;  // m, |contact height − target| over holds
   double slip = 0;  // m, lid-frame motion of a holding pad per knot
-  double swing_clearance = 1e9;   // m, least pad clearance over swings
+  // m, least pad clearance over swings beyond what RequiredClearance asks
+  // (>= 0 when satisfied).
+  double swing_margin = 1e9;
   double joint_limit_excess = 0;  // rad, beyond the joint table's ranges
   double max_joint_velocity = 0;  // rad/s between knots (cyclic)
   double max_lid_velocity = 0;    // rad/s between knots (cyclic)

@@ -22,8 +22,8 @@ using Ipopt::Number;
 // evaluation (Ipopt then stops with an evaluation error).
 class GaitTnlp : public Ipopt::TNLP {
  public:
-  explicit GaitTnlp(GaitProblem& problem)
-      : problem_(problem), start_(problem.InitialGuess()) {}
+  GaitTnlp(GaitProblem& problem, std::vector<double> start)
+      : problem_(problem), start_(std::move(start)) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
@@ -173,7 +173,7 @@ const char* SolveStatusName(SolveStatus status) {
 GaitSolveResult SolveGait(const sim::Scene& scene, const GaitSchedule& gait,
                           const GaitNlpParams& params) {
   GaitProblem problem(scene, gait, params);
-  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem);
+  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, problem.InitialGuess());
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetNumericValue("tol", params.tolerance);

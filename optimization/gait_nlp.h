@@ -25,7 +25,7 @@ struct GaitSolveResult {
   SolveStatus status = SolveStatus::kFailed;
   std::string solver_message;  // Ipopt's own status name
   int iterations = 0;
-  double seconds = 0;  // wall time of the Ipopt solve (not the guess)
+  double seconds = 0;  // wall time of the Ipopt solve (not the IK guess)
   double objective = 0;
   double max_violation = 0;   // worst constraint violation at the solution
   GaitTrajectory trajectory;  // the last iterate (valid when solved)

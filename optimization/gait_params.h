@@ -20,7 +20,12 @@ struct GaitNlpParams {
   // carried past it, which centres each stroke in the finger's reach.
   double finger_angle_offset = -0.15;
   double thumb_angle_offset = -0.2;
-  double swing_clearance = 0.004;   // m, swinging pads stay this far outside
+  double swing_clearance = 0.004;  // m, swinging pads stay this far outside
+  // s: a pad lifting off (or landing) is only required to clear the rim in
+  // proportion to the time since (until) its hold, reaching the full
+  // clearance after this long; otherwise fine grids must jump off the rim
+  // within one knot.
+  double lift_time = 0.05;
   double max_joint_velocity = 5.0;  // rad/s between knots
   double max_lid_velocity = 6.0;    // rad/s between knots
   double max_rotation = 1.2;        // rad, bound on the rotation per cycle
@@ -42,6 +47,12 @@ struct GaitNlpParams {
 
 // Throws std::invalid_argument naming the first bad field.
 void ValidateGaitParams(const GaitNlpParams& params);
+
+// Least pad clearance (m, pad surface outside the rim; the squeeze depth
+// when holding) required of finger f at knot k: ramps from the squeeze at
+// a hold to swing_clearance over lift_time.
+double RequiredClearance(const KnotSchedule& schedule,
+                         const GaitNlpParams& params, int knot, int finger);
 
 // One optimized cycle: knot k at time k·period/K; the cycle repeats with
 // the hand pose periodic and the lid advanced by `rotation`.

@@ -19,6 +19,8 @@ void ValidateGaitParams(const GaitNlpParams& p) {
           "gait.height_fraction", p.height_fraction, "[0, 1]");
   Require(p.swing_clearance > 0 && p.swing_clearance < 0.05,
           "gait.swing_clearance", p.swing_clearance, "(0, 0.05) m");
+  Require(p.lift_time >= 0 && p.lift_time < p.period, "gait.lift_time",
+          p.lift_time, "[0, period) s");
   Require(p.max_joint_velocity > 0, "gait.max_joint_velocity",
           p.max_joint_velocity, "> 0 rad/s");
   Require(p.max_lid_velocity > 0, "gait.max_lid_velocity", p.max_lid_velocity,
@@ -31,6 +33,19 @@ void ValidateGaitParams(const GaitNlpParams& p) {
           ">= 0");
   Require(p.initial_rotation >= 0 && p.initial_rotation <= p.max_rotation,
           "gait.initial_rotation", p.initial_rotation, "[0, max_rotation]");
+}
+
+double RequiredClearance(const KnotSchedule& s, const GaitNlpParams& p, int k,
+                         int f) {
+  if (s.contact[k][f]) return p.squeeze;
+  int nearest = s.knots;  // knots to the nearest hold, either way
+  for (int d = 1; d < s.knots && nearest == s.knots; ++d)
+    if (s.contact[(k + d) % s.knots][f] ||
+        s.contact[(k - d + s.knots) % s.knots][f])
+      nearest = d;
+  const double t = nearest * p.period / p.knots;
+  const double ramp = std::min(1.0, t / p.lift_time);
+  return p.squeeze + ramp * (p.swing_clearance - p.squeeze);
 }
 
 GaitProblem::GaitProblem(const sim::Scene& scene, const GaitSchedule& gait,
@@ -101,14 +116,15 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
   xl[DeltaIndex()] = 0;  // turn in the opening direction only
   xu[DeltaIndex()] = params_.max_rotation;
   const double dt = params_.period / knots_;
-  const double clearance = sim::kFingertipRadius + params_.swing_clearance;
   for (size_t r = 0; r < rows_.size(); ++r) {
     switch (rows_[r].type) {
       case RowType::kHold:
         gl[r] = gu[r] = 0;
         break;
       case RowType::kSwing:
-        gl[r] = clearance;
+        gl[r] = sim::kFingertipRadius +
+                RequiredClearance(schedule_, params_, rows_[r].knot,
+                                  rows_[r].finger_or_joint);
         gu[r] = 1e19;  // Ipopt's "no bound"
         break;
       case RowType::kJointRate:

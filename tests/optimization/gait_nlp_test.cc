@@ -51,8 +51,7 @@ TEST_F(GaitNlpTest, SolutionSatisfiesEveryConstraintWhenCheckedIndependently) {
   SCOPED_TRACE(check.Describe());
   EXPECT_TRUE(check.Satisfied(result_->trajectory.params, 1e-4));
   EXPECT_LT(check.slip, 1e-4);
-  EXPECT_GE(check.swing_clearance,
-            result_->trajectory.params.swing_clearance - 1e-4);
+  EXPECT_GE(check.swing_margin, -1e-4);
   EXPECT_GE(check.min_holding, 3);
 }
 
