@@ -1,6 +1,7 @@
 # tac2motion::sim — everything MuJoCo: scene generation, env, tactile, rewards.
 add_library(t2m_sim
   atomic_file.cc
+  action_filter.cc
   batched_env.cc
   demo_recorder.cc
   env_config.cc

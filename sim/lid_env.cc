@@ -32,7 +32,8 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       encoder_(std::move(encoder)),
       model_(workspace ? std::move(workspace) : CopyModel(scene.model())),
       data_(MakeData(model_.get())),
-      pregrasp_(pregrasp) {
+      pregrasp_(pregrasp),
+      filter_(params.control) {
   params_.Validate();
   if (params_.virtual_torque.enabled)
     virtual_torque_ =
@@ -65,6 +66,7 @@ void LidEnv::Reset(uint64_t seed) {
   ApplyFriction();
   scene_.Reset(model_.get(), data_.get());  // also clears qfrc_applied
   if (virtual_torque_) virtual_torque_->Reset();
+  ActionFilter::Joints start;
   for (int i = 0; i < kNumHandJoints; ++i) {
     const auto& spec = kHandJoints[i];
     const double q =
@@ -72,11 +74,11 @@ void LidEnv::Reset(uint64_t seed) {
                    spec.lower, spec.upper);
     data_->qpos[index.joint_qpos[i]] = q;
     data_->ctrl[index.actuator[i]] = q;
-    target_[i] = q;
+    start[i] = q;
   }
+  filter_.Reset(start);
   data_->qpos[index.lid_qpos] = params_.init.lid_angle_range * unit(rng_);
   mj_forward(model_.get(), data_.get());
-  smoothed_action_.fill(0);
   joint_delta_.fill(0);
   joint_vel_.fill(0);
   torque_.fill(0);
@@ -129,18 +131,12 @@ StepResult LidEnv::Step(const double* action) {
   const RandomizationParams& dr = params_.randomization;
   StepResult result;
 
+  if (dr.action_noise)
+    for (double& n : action_noise_) n = dr.action_noise_std * Gaussian();
+  const auto& target =
+      filter_.Apply(action, dr.action_noise ? action_noise_.data() : nullptr);
   for (int i = 0; i < kNumHandJoints; ++i) {
-    double a = std::isfinite(action[i]) ? action[i] : 0.0;
-    a = std::clamp(a, -c.action_clip, c.action_clip);
-    clipped_action_[i] = a;
-    if (dr.action_noise)
-      a = std::clamp(a + dr.action_noise_std * Gaussian(), -c.action_clip,
-                     c.action_clip);
-    smoothed_action_[i] = c.ema * a + (1 - c.ema) * smoothed_action_[i];
-    const auto& spec = kHandJoints[i];
-    target_[i] = std::clamp(target_[i] + c.action_scale * smoothed_action_[i],
-                            spec.lower, spec.upper);
-    d->ctrl[index.actuator[i]] = target_[i];
+    d->ctrl[index.actuator[i]] = target[i];
     joint_before_[i] = d->qpos[index.joint_qpos[i]];
   }
   const double lid_before = scene_.LidAngle(d);
@@ -189,7 +185,7 @@ StepResult LidEnv::Step(const double* action) {
   in.lid_delta = result.lid_delta;
   const double* lid_z = d->xmat + 9 * index.lid_body;  // third column = axis
   in.lid_axis = {lid_z[2], lid_z[5], lid_z[8]};
-  in.action = clipped_action_.data();
+  in.action = filter_.clipped().data();
   in.torque = torque_.data();
   in.joint_delta = joint_delta_.data();
   in.joint_velocity = joint_vel_.data();
@@ -218,16 +214,16 @@ StepResult LidEnv::Step(const double* action) {
 void LidEnv::ObservationDouble(double* out) const {
   const mjData* d = data_.get();
   const SceneIndex& index = scene_.index();
-  const ObservationLayout& l = layout_;
-  for (int i = 0; i < kNumHandJoints; ++i) {
-    out[l.joint_position.offset + i] = measured_q_[i];
-    out[l.joint_velocity.offset + i] = d->qvel[index.joint_dof[i]];
-    out[l.previous_target.offset + i] = target_[i];
-  }
-  std::copy(tactile_embedding_.begin(), tactile_embedding_.end(),
-            out + l.tactile.offset);
-  std::copy(d->xpos + 3 * index.lid_body, d->xpos + 3 * index.lid_body + 3,
-            out + l.lid_center.offset);
+  std::array<double, kNumHandJoints> velocity;
+  for (int i = 0; i < kNumHandJoints; ++i)
+    velocity[i] = d->qvel[index.joint_dof[i]];
+  ActorInputs in;
+  in.joint_position = measured_q_.data();
+  in.joint_velocity = velocity.data();
+  in.previous_target = filter_.targets().data();
+  in.tactile = tactile_embedding_.data();
+  in.lid_center = d->xpos + 3 * index.lid_body;
+  WriteActorObservation(layout_, in, out);
 }
 
 void LidEnv::WriteObservationAndState(float* obs, float* state) const {

@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "sim/action_filter.h"
 #include "sim/env_params.h"
 #include "sim/observation_layout.h"
 #include "sim/reward.h"
@@ -73,7 +74,9 @@ class LidEnv {
   mjData* mutable_data() { return data_.get(); }
   const Scene& scene() const { return scene_; }
   const EnvParams& params() const { return params_; }
-  const std::array<double, kNumHandJoints>& targets() const { return target_; }
+  const std::array<double, kNumHandJoints>& targets() const {
+    return filter_.targets();
+  }
   const std::array<double, kNumHandJoints>& pregrasp() const {
     return pregrasp_;
   }
@@ -101,8 +104,8 @@ class LidEnv {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   double friction_scale_ = 1;
-  std::array<double, kNumHandJoints> target_{}, smoothed_action_{};
-  std::array<double, kNumHandJoints> clipped_action_{}, joint_before_{};
+  ActionFilter filter_;
+  std::array<double, kNumHandJoints> action_noise_{}, joint_before_{};
   std::array<double, kNumHandJoints> joint_delta_{}, torque_{}, joint_vel_{};
   std::array<double, kNumHandJoints> measured_q_{};
   FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};

@@ -1,5 +1,7 @@
 #include "sim/observation_layout.h"
 
+#include <algorithm>
+
 namespace t2m::sim {
 
 ObservationLayout ObservationLayout::Make(int tactile_dim, int k,
@@ -47,6 +49,18 @@ std::string ObservationLayout::Describe() const {
   add("guide_position", guide_position);
   add("grasp_quality", grasp_quality);
   return out;
+}
+
+void WriteActorObservation(const ObservationLayout& l, const ActorInputs& in,
+                           double* out) {
+  std::copy(in.joint_position, in.joint_position + kNumHandJoints,
+            out + l.joint_position.offset);
+  std::copy(in.joint_velocity, in.joint_velocity + kNumHandJoints,
+            out + l.joint_velocity.offset);
+  std::copy(in.previous_target, in.previous_target + kNumHandJoints,
+            out + l.previous_target.offset);
+  std::copy(in.tactile, in.tactile + l.tactile.size, out + l.tactile.offset);
+  std::copy(in.lid_center, in.lid_center + 3, out + l.lid_center.offset);
 }
 
 }  // namespace t2m::sim

@@ -29,6 +29,20 @@ struct ObservationLayout {
   std::string Describe() const;  // one "name[offset:size]" per part
 };
 
+// What the actor observes, from wherever it is measured (the env's mjData or
+// a real hand's messages): each pointer holds the slice's values.
+struct ActorInputs {
+  const double* joint_position = nullptr;   // 22, rad
+  const double* joint_velocity = nullptr;   // 22, rad/s
+  const double* previous_target = nullptr;  // 22, rad
+  const double* tactile = nullptr;          // the encoder's embedding
+  const double* lid_center = nullptr;       // 3, m
+};
+
+// The one place the actor observation is assembled (env and deploy node).
+void WriteActorObservation(const ObservationLayout& layout,
+                           const ActorInputs& in, double* out);
+
 }  // namespace t2m::sim
 
 #endif  // T2M_SIM_OBSERVATION_LAYOUT_H_

@@ -1,0 +1,38 @@
+# tac2motion::hw — the DDS bridge: message types generated from idl/ by
+# fastddsgen at build time, safety logic, the simulated-hand and deploy nodes.
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(T2M_IDL ${CMAKE_CURRENT_SOURCE_DIR}/idl/hand_msgs.idl)
+set(T2M_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated/hw/msg)
+set(T2M_GEN_SOURCES
+  ${T2M_GEN_DIR}/hand_msgs.cxx
+  ${T2M_GEN_DIR}/hand_msgsPubSubTypes.cxx)
+add_custom_command(
+  OUTPUT ${T2M_GEN_SOURCES} ${T2M_GEN_DIR}/hand_msgs.h ${T2M_GEN_DIR}/hand_msgsPubSubTypes.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${T2M_GEN_DIR}
+  COMMAND ${FASTDDSGEN} -replace -d ${T2M_GEN_DIR} ${T2M_IDL} > ${CMAKE_CURRENT_BINARY_DIR}/fastddsgen.log
+  DEPENDS ${T2M_IDL}
+  COMMENT "fastddsgen: generating DDS types from hand_msgs.idl"
+  VERBATIM)
+
+# Generated code is eProsima's, not ours: build it without our warning flags.
+add_library(t2m_hw_msgs ${T2M_GEN_SOURCES})
+target_compile_options(t2m_hw_msgs PRIVATE -w)
+target_include_directories(t2m_hw_msgs PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(t2m_hw_msgs PUBLIC fastrtps fastcdr)
+
+add_library(t2m_hw
+  bridge_config.cc
+  dds_participant.cc
+  deploy_node.cc
+  hand_safety.cc
+  joint_map.cc
+  loop_timer.cc
+  qos.cc
+  sim_hand_node.cc
+)
+add_library(tac2motion::hw ALIAS t2m_hw)
+target_include_directories(t2m_hw PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_hw PUBLIC t2m_hw_msgs tac2motion::sim)

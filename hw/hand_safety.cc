@@ -1,0 +1,113 @@
+#include "hw/hand_safety.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace t2m::hw {
+
+const char* HandModeName(HandMode mode) {
+  switch (mode) {
+    case HandMode::kIdle:
+      return "idle";
+    case HandMode::kRunning:
+      return "running";
+    case HandMode::kHolding:
+      return "holding";
+    case HandMode::kEStopped:
+      return "e-stopped";
+  }
+  return "?";
+}
+
+HandSafety::HandSafety(const SafetyParams& params) : params_(params) {}
+
+void HandSafety::Reset(const Targets& measured) {
+  mode_ = HandMode::kIdle;
+  counters_ = {};
+  last_seq_ = 0;
+  last_accept_ns_ = 0;
+  desired_ = applied_ = measured;
+}
+
+void HandSafety::Hold(const Targets& measured) {
+  desired_ = applied_ = measured;
+  // A new commander (e.g. a restarted deploy) starts a new sequence.
+  last_seq_ = 0;
+}
+
+bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
+                               const Targets& measured, std::string* why) {
+  auto reject = [&](uint64_t& counter, const std::string& reason) {
+    ++counter;
+    if (why) *why = reason;
+    return false;
+  };
+  if (mode_ == HandMode::kEStopped)
+    return reject(counters_.rejected_estopped, "e-stopped: reset first");
+  for (double v : c.positions)
+    if (!std::isfinite(v))
+      return reject(counters_.rejected_non_finite, "non-finite target");
+  Targets targets{};
+  std::string error;
+  if (!c.hold &&
+      !NamedToPolicyOrder(c.names, c.positions, false, &targets, &error))
+    return reject(counters_.rejected_malformed, error);
+  const double age =
+      (static_cast<double>(now_ns) - static_cast<double>(c.stamp_ns)) * 1e-9;
+  if (std::abs(age) > params_.stale_after)
+    return reject(counters_.rejected_stale,
+                  "stamp " + std::to_string(age) + " s from now");
+  if (c.seq <= last_seq_)
+    return reject(
+        counters_.rejected_out_of_order,
+        "seq " + std::to_string(c.seq) + " after " + std::to_string(last_seq_));
+  last_seq_ = c.seq;
+  last_accept_ns_ = now_ns;
+  ++counters_.accepted;
+  mode_ = HandMode::kRunning;
+  if (c.hold) {
+    desired_ = measured;
+    return true;
+  }
+  bool clamped = false;
+  for (int j = 0; j < sim::kNumHandJoints; ++j) {
+    const auto& spec = sim::kHandJoints[j];
+    const double v = std::clamp(targets[j], spec.lower, spec.upper);
+    clamped |= v != targets[j];
+    desired_[j] = v;
+  }
+  counters_.clamped += clamped;
+  return true;
+}
+
+void HandSafety::HandleEStop(bool engaged, const Targets& measured) {
+  if (engaged) {
+    if (mode_ != HandMode::kEStopped) Hold(measured);
+    mode_ = HandMode::kEStopped;
+  } else if (mode_ == HandMode::kEStopped) {
+    Hold(measured);
+    mode_ = HandMode::kIdle;
+  }
+}
+
+const Targets& HandSafety::Tick(uint64_t now_ns, const Targets& measured) {
+  if (mode_ == HandMode::kRunning &&
+      (now_ns - last_accept_ns_) * 1e-9 > params_.watchdog_timeout) {
+    ++counters_.watchdog_trips;
+    mode_ = HandMode::kHolding;
+    Hold(measured);
+  }
+  if (mode_ != HandMode::kRunning) return applied_;  // frozen
+  bool limited = false;
+  for (int j = 0; j < sim::kNumHandJoints; ++j) {
+    const double step = desired_[j] - applied_[j];
+    const double bounded =
+        std::clamp(step, -params_.max_step, params_.max_step);
+    limited |= bounded != step;
+    applied_[j] += bounded;
+  }
+  counters_.rate_limited += limited;
+  return applied_;
+}
+
+}  // namespace t2m::hw

@@ -1,0 +1,85 @@
+// What a hand driver must enforce whatever the controller sends, kept free
+// of DDS so that it is tested directly: command validation (names, sizes,
+// NaN/inf, stale or out-of-order sequence numbers), joint-limit clamping, a
+// per-tick step limit, the watchdog (no fresh command for 250 ms → hold
+// position) and the e-stop (freeze; refuse commands until an explicit
+// reset). Every rejection is counted.
+#ifndef T2M_HW_HAND_SAFETY_H_
+#define T2M_HW_HAND_SAFETY_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hw/joint_map.h"
+
+namespace t2m::hw {
+
+enum class HandMode { kIdle, kRunning, kHolding, kEStopped };
+const char* HandModeName(HandMode mode);
+
+struct SafetyParams {
+  double watchdog_timeout = 0.25;  // s without an accepted command → hold
+  double stale_after = 0.25;       // s, commands older (or newer) are stale
+  double max_step = 0.1;           // rad per control tick (6 rad/s at 60 Hz)
+};
+
+struct SafetyCounters {
+  uint64_t accepted = 0;
+  uint64_t rejected_malformed = 0;  // sizes, names, unknown mode
+  uint64_t rejected_non_finite = 0;
+  uint64_t rejected_stale = 0;
+  uint64_t rejected_out_of_order = 0;
+  uint64_t rejected_estopped = 0;
+  uint64_t clamped = 0;
+  uint64_t rate_limited = 0;
+  uint64_t watchdog_trips = 0;
+  uint64_t rejected() const {
+    return rejected_malformed + rejected_non_finite + rejected_stale +
+           rejected_out_of_order + rejected_estopped;
+  }
+};
+
+struct CommandInput {
+  uint64_t stamp_ns = 0;
+  uint64_t seq = 0;
+  bool hold = false;  // COMMAND_HOLD: keep the current position
+  std::vector<std::string> names;
+  std::vector<double> positions;
+};
+
+class HandSafety {
+ public:
+  explicit HandSafety(const SafetyParams& params = {});
+
+  // Starts idle, holding `measured` (the joint positions now).
+  void Reset(const Targets& measured);
+  // Returns true if accepted; otherwise `why` says which check failed.
+  bool HandleCommand(const CommandInput& command, uint64_t now_ns,
+                     const Targets& measured, std::string* why = nullptr);
+  // engaged: freeze at `measured` and refuse commands; !engaged: reset to
+  // idle (still holding) until the next valid command.
+  void HandleEStop(bool engaged, const Targets& measured);
+  // Once per control tick: watchdog, then the target to apply, moved at
+  // most max_step from the previous one.
+  const Targets& Tick(uint64_t now_ns, const Targets& measured);
+
+  HandMode mode() const { return mode_; }
+  const SafetyCounters& counters() const { return counters_; }
+  const Targets& applied() const { return applied_; }
+  uint64_t last_seq() const { return last_seq_; }
+
+ private:
+  void Hold(const Targets& measured);
+
+  SafetyParams params_;
+  HandMode mode_ = HandMode::kIdle;
+  SafetyCounters counters_;
+  Targets desired_{}, applied_{};
+  uint64_t last_seq_ = 0;        // newest accepted seq in this session
+  uint64_t last_accept_ns_ = 0;  // receive time of that command
+};
+
+}  // namespace t2m::hw
+
+#endif  // T2M_HW_HAND_SAFETY_H_
