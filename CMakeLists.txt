@@ -31,6 +31,7 @@ find_package(Torch REQUIRED)
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(optimization)
+add_subdirectory(hw)
 add_subdirectory(rl)
 add_subdirectory(apps)
 

@@ -1,10 +1,13 @@
 add_executable(tac2motion
   main.cc
   env_command.cc
+  controller_choice.cc
   eval_command.cc
+  hw_commands.cc
+  stop_signal.cc
   gait_command.cc
   train_command.cc
   scene_command.cc
   tactile_command.cc
 )
-target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl tac2motion::optimization CLI11::CLI11)
+target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl tac2motion::optimization tac2motion::hw CLI11::CLI11)

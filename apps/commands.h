@@ -6,12 +6,13 @@
 
 namespace t2m::apps {
 
-void RegisterSceneCommands(CLI::App& app);  // scene export | check
-void RegisterEnvCommands(CLI::App& app);    // env rollout
-void RegisterTrainCommands(CLI::App& app);  // train (PPO)
-void RegisterEvalCommands(CLI::App& app);   // eval (RS, RT, SR)
+void RegisterSceneCommands(CLI::App& app);    // scene export | check
+void RegisterEnvCommands(CLI::App& app);      // env rollout
+void RegisterTrainCommands(CLI::App& app);    // train (PPO)
+void RegisterEvalCommands(CLI::App& app);     // eval (RS, RT, SR)
 void RegisterTactileCommands(CLI::App& app);  // tactile pretrain
 void RegisterGaitCommands(CLI::App& app);     // gait (optimize + demos)
+void RegisterHwCommands(CLI::App& app);       // hwsim | deploy | hwping | estop
 
 }  // namespace t2m::apps
 

@@ -1,28 +1,21 @@
 // `tac2motion eval`: the paper's RS/RT/SR table for a trained policy or a
-// scripted controller, per lid shape and on average, plus CSV.
+// model-based controller, per lid shape and on average, plus CSV.
 #include <cstdio>
 #include <memory>
 #include <sstream>
 
 #include "apps/commands.h"
-#include "optimization/gait_controller.h"
-#include "optimization/gait_nlp.h"
-#include "optimization/trajectory_io.h"
-#include "rl/policy_controller.h"
+#include "apps/controller_choice.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
 #include "sim/env_config.h"
 #include "sim/evaluator.h"
-#include "sim/lid_env.h"
-#include "sim/scripted_twist.h"
 
 namespace t2m::apps {
 namespace {
 
 struct EvalOptions {
-  std::string policy;
-  std::string controller;  // scripted | gait | zero (when no --policy)
-  std::string trajectory;  // for gait: a trajectory.csv instead of solving
+  ControllerChoice choice;
   std::string config;
   std::vector<std::string> overrides;
   std::string lids = "cylinder,square,hexagon";
@@ -30,21 +23,7 @@ struct EvalOptions {
   sim::EvalParams eval;
 };
 
-class ZeroController : public sim::Controller {
- public:
-  void Act(const sim::ObservationLayout&, const double*,
-           double* action) override {
-    for (int i = 0; i < sim::kNumHandJoints; ++i) action[i] = 0;
-  }
-};
-
 void RunEval(const EvalOptions& o) {
-  if (o.policy.empty() == o.controller.empty())
-    throw std::invalid_argument("give exactly one of --policy or --controller");
-  if (!o.controller.empty() && o.controller != "scripted" &&
-      o.controller != "gait" && o.controller != "zero")
-    throw std::invalid_argument("--controller '" + o.controller +
-                                "': expected scripted, gait or zero");
   std::vector<sim::EvalResult> results;
   std::stringstream lids(o.lids);
   std::string shape;
@@ -54,53 +33,11 @@ void RunEval(const EvalOptions& o) {
     const sim::EnvParams params = o.config.empty()
                                       ? sim::ParseEnvConfig("", overrides)
                                       : sim::LoadEnvConfig(o.config, overrides);
-    sim::ControllerFactory factory;
-    std::shared_ptr<const sim::Scene> scene;
-    std::array<double, sim::kNumHandJoints> pregrasp{};
-    const int k = params.scene.taxels_per_finger;
-    const auto encoder = rl::MakeTactileEncoder(params.tactile.encoder, k);
-    if (!o.policy.empty()) {
-      // Check the policy against this env's observation size once, up front.
-      const int obs_dim = sim::ObservationLayout::Make(
-                              encoder->dim(), k, params.scene.lid.num_guides)
-                              .obs_dim;
-      rl::PolicyController check(o.policy, obs_dim);
-      factory = [path = o.policy, obs_dim] {
-        return std::make_unique<rl::PolicyController>(path, obs_dim);
-      };
-    } else if (o.controller == "scripted") {
-      scene = std::make_shared<const sim::Scene>(params.scene);
-      pregrasp = sim::LidEnv::PregraspPose(*scene, params);
-      factory = [scene, pregrasp, params] {
-        sim::ScriptedTwistParams sp;
-        sp.action_scale = params.control.action_scale;
-        return std::make_unique<sim::ScriptedTwistController>(*scene, pregrasp,
-                                                              sp);
-      };
-    } else if (o.controller == "gait") {
-      // The model-based controller: an NLP gait per shape (or a saved one).
-      scene = std::make_shared<const sim::Scene>(params.scene);
-      pregrasp = sim::LidEnv::PregraspPose(*scene, params);
-      optimization::GaitTrajectory gait;
-      if (!o.trajectory.empty()) {
-        gait = optimization::ReadTrajectoryCsv(o.trajectory);
-      } else {
-        const auto solved = optimization::SolveGait(
-            *scene, optimization::DefaultGait(), optimization::GaitNlpParams{});
-        std::printf("  %s: gait NLP %s, %d iterations, %.2f s\n", shape.c_str(),
-                    solved.solver_message.c_str(), solved.iterations,
-                    solved.seconds);
-        if (!solved.ok())
-          throw std::runtime_error("gait NLP failed for " + shape);
-        gait = solved.trajectory;
-      }
-      factory = [gait, pregrasp, params] {
-        return std::make_unique<optimization::GaitController>(
-            gait, pregrasp, optimization::TrackerParamsFor(params));
-      };
-    } else {
-      factory = [] { return std::make_unique<ZeroController>(); };
-    }
+    const double rate = 1.0 / (params.scene.timestep * params.control.substeps);
+    const sim::ControllerFactory factory =
+        MakeControllerFactory(o.choice, params, rate);
+    const auto encoder = rl::MakeTactileEncoder(params.tactile.encoder,
+                                                params.scene.taxels_per_finger);
     results.push_back(sim::Evaluate(params, factory, o.eval, encoder));
     const sim::EvalResult& r = results.back();
     std::printf(
@@ -111,7 +48,7 @@ void RunEval(const EvalOptions& o) {
     std::printf("evaluated %s: %d agents x %d steps\n", shape.c_str(),
                 o.eval.agents, o.eval.steps);
   }
-  const std::string method = o.policy.empty() ? o.controller : o.policy;
+  const std::string method = ControllerLabel(o.choice);
   std::printf("\n%s", sim::FormatPaperTable({method}, {results}).c_str());
   if (!o.csv.empty()) {
     sim::WriteFileAtomically(o.csv, sim::FormatEvalCsv({method}, {results}));
@@ -125,12 +62,7 @@ void RegisterEvalCommands(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand(
       "eval", "RS / RT / SR of a controller (paper's table)");
-  eval->add_option("--policy", o->policy,
-                   "trained policy (runs/<name>/policy.pt)");
-  eval->add_option("--controller", o->controller,
-                   "scripted | gait | zero (instead of --policy)");
-  eval->add_option("--trajectory", o->trajectory,
-                   "gait trajectory.csv for --controller gait");
+  AddControllerOptions(*eval, o->choice);
   eval->add_option("--config", o->config, "env config (randomization etc.)");
   eval->add_option("--set", o->overrides, "env override key=value");
   eval->add_option("--lid", o->lids, "comma-separated shapes");

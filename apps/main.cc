@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   t2m::apps::RegisterEvalCommands(app);
   t2m::apps::RegisterTactileCommands(app);
   t2m::apps::RegisterGaitCommands(app);
+  t2m::apps::RegisterHwCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -21,6 +21,21 @@ GaitController::GaitController(GaitTrajectory gait, const HandPose& pregrasp,
     throw std::invalid_argument("gait controller: trajectory has < 2 knots");
   if (!(params_.ema > 0 && params_.ema <= 1))
     throw std::invalid_argument("gait controller: ema must be in (0, 1]");
+  if (!(params_.time_scale >= 1))
+    throw std::invalid_argument("gait controller: time_scale must be >= 1");
+}
+
+double TimeScaleFor(const GaitTrajectory& gait,
+                    const GaitControllerParams& params) {
+  double fastest = 0;  // rad/s
+  for (int k = 0; k < gait.knots(); ++k) {
+    const int next = (k + 1) % gait.knots();
+    for (int j = 0; j < sim::kNumHandJoints; ++j)
+      fastest = std::max(fastest,
+                         std::abs(gait.q[next][j] - gait.q[k][j]) / gait.dt());
+  }
+  const double allowed = 0.8 * params.action_scale / params.policy_dt;
+  return std::max(1.0, fastest / allowed);
 }
 
 void GaitController::Reset() {
@@ -37,8 +52,8 @@ HandPose GaitController::TargetAt(double t) const {
     return out;
   }
   const double knots = gait_.knots();
-  double phase =
-      std::fmod((t - params_.approach_time) / gait_.params.period, 1.0);
+  const double period = gait_.params.period * params_.time_scale;
+  double phase = std::fmod((t - params_.approach_time) / period, 1.0);
   const double u = phase * knots;
   const int k = std::min(static_cast<int>(u), gait_.knots() - 1);
   const int next = (k + 1) % gait_.knots();

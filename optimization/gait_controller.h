@@ -17,7 +17,15 @@ struct GaitControllerParams {
   double approach_time = 0.3;   // s from the pre-grasp to the first knot
   double action_scale = 0.1;    // must match the env's control.action_scale
   double ema = 0.75;            // the env's control.ema, compensated for
+  // >= 1 plays the gait this many times slower: for control rates whose
+  // per-step action bound cannot follow the gait's joint speeds (10 Hz).
+  double time_scale = 1.0;
 };
+
+// The slow-down a control rate needs: the gait's fastest joint against
+// what the action interface can move per step (with 20% margin), >= 1.
+double TimeScaleFor(const GaitTrajectory& gait,
+                    const GaitControllerParams& params);
 
 // The env's control settings as tracker settings.
 GaitControllerParams TrackerParamsFor(const sim::EnvParams& env);

@@ -1,0 +1,234 @@
+// The DDS bridge's commands: `hwsim` (the simulated hand), `deploy` (a
+// controller against a hand), `hwping` (round-trip latency) and `estop`.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "apps/controller_choice.h"
+#include "apps/stop_signal.h"
+#include "hw/dds_participant.h"
+#include "hw/deploy_node.h"
+#include "hw/loop_timer.h"
+#include "hw/messages.h"
+#include "hw/sim_hand_node.h"
+#include "rl/tactile_autoencoder.h"
+#include "sim/atomic_file.h"
+#include "sim/env_config.h"
+
+namespace t2m::apps {
+namespace {
+
+// Options every bridge command shares.
+struct BridgeOptions {
+  std::string bridge;  // YAML; empty = defaults
+  int domain = -1;     // overrides dds.domain_id when >= 0
+  std::string lid = "cylinder";
+  std::string config;
+  std::vector<std::string> overrides;
+
+  hw::BridgeConfig Bridge() const {
+    hw::BridgeConfig c =
+        bridge.empty() ? hw::BridgeConfig{} : hw::LoadBridgeConfig(bridge);
+    if (domain >= 0) c.dds.domain_id = domain;
+    hw::ValidateBridgeConfig(c);
+    return c;
+  }
+  sim::EnvParams Env() const {
+    std::vector<std::string> o = overrides;
+    o.push_back("lid.shape=" + lid);
+    return config.empty() ? sim::ParseEnvConfig("", o)
+                          : sim::LoadEnvConfig(config, o);
+  }
+};
+
+void AddBridgeOptions(CLI::App& cmd, BridgeOptions& o, bool env = true) {
+  cmd.add_option("--bridge", o.bridge, "bridge config YAML (configs/bridge/)");
+  cmd.add_option("--domain", o.domain, "DDS domain id (overrides the config)")
+      ->check(CLI::Range(0, 232));
+  if (!env) return;
+  cmd.add_option("--lid", o.lid, "cylinder | square | hexagon")
+      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
+  cmd.add_option("--config", o.config, "env config (scene, tactile, control)");
+  cmd.add_option("--set", o.overrides, "env override key=value");
+}
+
+struct HwsimOptions {
+  BridgeOptions bridge;
+  hw::SimHandOptions sim;
+  std::string summary;
+};
+
+void RunHwsim(const HwsimOptions& o) {
+  const hw::BridgeConfig bridge = o.bridge.Bridge();
+  spdlog::info("hwsim: simulated hand on DDS domain {} ({}{})",
+               bridge.dds.domain_id,
+               bridge.dds.loopback_only ? "loopback" : "all interfaces",
+               bridge.dds.security.enabled ? ", secure" : "");
+  const hw::SimHandSummary s =
+      hw::RunSimHand(bridge, o.bridge.Env(), o.sim, StopOnSignal());
+  std::printf("hwsim: %s\n", s.Describe().c_str());
+  if (!o.summary.empty())
+    sim::WriteFileAtomically(o.summary, s.Describe() + "\n");
+}
+
+struct DeployCmdOptions {
+  BridgeOptions bridge;
+  ControllerChoice choice;
+  hw::DeployOptions deploy;
+  double rate = 0;   // overrides deploy.rate when > 0
+  std::string hand;  // overrides hand.kind
+};
+
+void RunDeployCmd(const DeployCmdOptions& o) {
+  hw::BridgeConfig bridge = o.bridge.Bridge();
+  if (o.rate > 0) bridge.deploy.rate = o.rate;
+  if (!o.hand.empty()) bridge.hand.kind = hw::ParseHandKind(o.hand);
+  const sim::EnvParams env = o.bridge.Env();
+  const auto encoder =
+      rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
+  const auto controller =
+      MakeControllerFactory(o.choice, env, bridge.deploy.rate)();
+  const hw::DeploySummary s = hw::RunDeploy(bridge, env, encoder, *controller,
+                                            o.deploy, StopOnSignal());
+  std::printf("deploy (%s at %.0f Hz): %s\n", ControllerLabel(o.choice).c_str(),
+              bridge.deploy.rate, s.Describe().c_str());
+  if (!o.deploy.log_path.empty())
+    std::printf("wrote %s\n", o.deploy.log_path.c_str());
+}
+
+struct PingOptions {
+  BridgeOptions bridge;
+  int samples = 10000;
+  double rate = 1000;  // Hz
+  std::string csv;
+};
+
+// Round trips against `hwsim --echo`: command out, echoed state back.
+void RunPing(const PingOptions& o) {
+  const hw::BridgeConfig bridge = o.bridge.Bridge();
+  hw::DdsParticipant participant(bridge.dds, "t2m_hwping");
+  hw::Writer<t2m::msg::JointCommand, t2m::msg::JointCommandPubSubType> commands(
+      participant, hw::kJointCommandTopic, hw::TopicKind::kCommand, o.rate);
+  hw::Reader<t2m::msg::JointState, t2m::msg::JointStatePubSubType> states(
+      participant, hw::kJointStateTopic, hw::TopicKind::kStream, o.rate, 1024);
+  for (int i = 0; i < 100 && commands.Matched() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  if (commands.Matched() == 0)
+    throw std::runtime_error("hwping: no `hwsim --echo` on domain " +
+                             std::to_string(bridge.dds.domain_id));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // settle
+  t2m::msg::JointCommand command;
+  command.mode(t2m::msg::COMMAND_HOLD);
+  std::vector<double> rtt;
+  int lost = 0;
+  hw::LoopTimer timer(o.rate);
+  for (int i = 1; i <= o.samples; ++i) {
+    timer.Wait();
+    const auto sent = std::chrono::steady_clock::now();
+    command.header().stamp_ns(hw::NowNs());
+    command.header().seq(i);
+    commands.Write(command);
+    bool answered = false;
+    while (!answered && states.WaitForData(0.1))
+      for (const auto& s : states.Drain())
+        if (s.last_command_seq() == static_cast<uint64_t>(i)) answered = true;
+    if (!answered) {
+      ++lost;
+      continue;
+    }
+    rtt.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - sent)
+            .count());
+  }
+  std::printf(
+      "hwping: %zu round trips (%d lost): p50 %.3f ms, p99 %.3f ms, max %.3f "
+      "ms\n",
+      rtt.size(), lost, 1e3 * hw::Percentile(rtt, 50),
+      1e3 * hw::Percentile(rtt, 99), 1e3 * hw::Percentile(rtt, 100));
+  if (!o.csv.empty()) {
+    std::ostringstream out;
+    out << "rtt_ms\n";
+    for (double r : rtt) out << 1e3 * r << "\n";
+    sim::WriteFileAtomically(o.csv, out.str());
+    std::printf("wrote %s\n", o.csv.c_str());
+  }
+}
+
+struct EStopOptions {
+  BridgeOptions bridge;
+  bool reset = false;
+  std::string reason = "operator";
+};
+
+void RunEStop(const EStopOptions& o) {
+  const hw::BridgeConfig bridge = o.bridge.Bridge();
+  hw::DdsParticipant participant(bridge.dds, "t2m_estop");
+  hw::Writer<t2m::msg::EStop, t2m::msg::EStopPubSubType> writer(
+      participant, hw::kEStopTopic, hw::TopicKind::kLatched, 10);
+  t2m::msg::EStop e;
+  e.header().stamp_ns(hw::NowNs());
+  e.header().seq(1);
+  e.engaged(!o.reset);
+  e.reason(o.reason);
+  writer.Write(e);
+  // Transient local: the sample waits for the hand; give it time to match.
+  for (int i = 0; i < 40 && writer.Matched() == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::printf("estop: %s sent (%d hand%s matched)\n",
+              o.reset ? "reset" : "engage", writer.Matched(),
+              writer.Matched() == 1 ? "" : "s");
+}
+
+}  // namespace
+
+void RegisterHwCommands(CLI::App& app) {
+  auto hs = std::make_shared<HwsimOptions>();
+  CLI::App* hwsim = app.add_subcommand(
+      "hwsim", "simulated Shadow Hand speaking the DDS protocol");
+  AddBridgeOptions(*hwsim, hs->bridge);
+  hwsim->add_option("--duration", hs->sim.duration, "s (0 = until Ctrl-C)");
+  hwsim->add_option("--lid-angle", hs->sim.lid_angle,
+                    "initial lid angle (rad)");
+  hwsim->add_flag("--echo", hs->sim.echo,
+                  "latency benchmark: echo every command (no physics)");
+  hwsim->add_option("--summary", hs->summary, "write the final summary here");
+  hwsim->callback([hs] { RunHwsim(*hs); });
+
+  auto d = std::make_shared<DeployCmdOptions>();
+  CLI::App* deploy =
+      app.add_subcommand("deploy", "run a controller against a hand over DDS");
+  AddBridgeOptions(*deploy, d->bridge);
+  AddControllerOptions(*deploy, d->choice);
+  deploy->add_option("--duration", d->deploy.duration, "s (0 = until Ctrl-C)");
+  deploy->add_option("--log", d->deploy.log_path, "per-cycle CSV log");
+  deploy
+      ->add_option("--rate", d->rate, "control rate, Hz (default deploy.rate)")
+      ->check(CLI::Range(1.0, 1000.0));
+  deploy->add_option("--hand", d->hand, "sim | real (command joint naming)")
+      ->check(CLI::IsMember({"sim", "real"}));
+  deploy->callback([d] { RunDeployCmd(*d); });
+
+  auto p = std::make_shared<PingOptions>();
+  CLI::App* ping = app.add_subcommand(
+      "hwping", "command-to-state round-trip latency against hwsim --echo");
+  AddBridgeOptions(*ping, p->bridge, false);
+  ping->add_option("--samples", p->samples, "round trips")
+      ->check(CLI::Range(1, 10000000));
+  ping->add_option("--rate", p->rate, "Hz")->check(CLI::Range(1.0, 100000.0));
+  ping->add_option("--csv", p->csv, "write every round trip (ms)");
+  ping->callback([p] { RunPing(*p); });
+
+  auto e = std::make_shared<EStopOptions>();
+  CLI::App* estop = app.add_subcommand("estop", "engage or reset the e-stop");
+  AddBridgeOptions(*estop, e->bridge, false);
+  estop->add_flag("--reset", e->reset, "reset instead of engage");
+  estop->add_option("--reason", e->reason, "logged by the hand");
+  estop->callback([e] { RunEStop(*e); });
+}
+
+}  // namespace t2m::apps

@@ -1,0 +1,208 @@
+#include "hw/deploy_node.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "hw/dds_participant.h"
+#include "hw/loop_timer.h"
+#include "hw/messages.h"
+#include "sim/action_filter.h"
+#include "sim/atomic_file.h"
+#include "sim/observation_layout.h"
+#include "sim/scene.h"
+#include "sim/tactile.h"
+
+namespace t2m::hw {
+namespace {
+
+// Joint positions and velocities of a state message in policy order.
+void ReadJointState(const msg::JointState& s, Targets* q, Targets* qd) {
+  std::string error;
+  const std::vector<std::string> names = Names(s.name());
+  if (!NamedToPolicyOrder(names, s.position(), true, q, &error) ||
+      !NamedToPolicyOrder(names, s.velocity(), true, qd, &error))
+    throw std::runtime_error("deploy: bad joint state from the hand: " + error);
+}
+
+void ReadTactile(const msg::TactileState& t, double epsilon,
+                 sim::TactileReadings* readings) {
+  const int k = readings->taxels_per_finger;
+  if (t.fingers().size() != sim::kNumFingers)
+    throw std::runtime_error("deploy: tactile state has " +
+                             std::to_string(t.fingers().size()) +
+                             " fingers, expected 5");
+  for (const msg::FingerTactile& ft : t.fingers()) {
+    int f = -1;
+    for (int i = 0; i < sim::kNumFingers; ++i)
+      if (ft.finger() ==
+          std::string(sim::FingerCode(static_cast<sim::Finger>(i))))
+        f = i;
+    if (f < 0 || static_cast<int>(ft.distance().size()) != k)
+      throw std::runtime_error(
+          "deploy: tactile for finger '" + ft.finger().to_string() + "' has " +
+          std::to_string(ft.distance().size()) +
+          " taxels; the policy was trained with " + std::to_string(k));
+    std::copy(ft.distance().begin(), ft.distance().end(),
+              readings->distance.begin() + f * k);
+  }
+  sim::TactileFromDistances(epsilon, *readings);  // as the env's sensing
+}
+
+}  // namespace
+
+std::string DeploySummary::Describe() const {
+  char text[400];
+  std::snprintf(
+      text, sizeof(text),
+      "%lld cycles, %lld deadline misses, wake-up jitter p50 %.3f ms p99 "
+      "%.3f ms max %.3f ms; %lld commands sent; %lld cycles without fresh "
+      "state, oldest state used %.1f ms; hand %s, %llu commands rejected by "
+      "the hand%s",
+      static_cast<long long>(cycles), static_cast<long long>(deadline_misses),
+      1e3 * jitter_p50, 1e3 * jitter_p99, 1e3 * jitter_max,
+      static_cast<long long>(commands_sent),
+      static_cast<long long>(stale_state_cycles), 1e3 * max_state_age,
+      HandModeName(last_hand_mode), (unsigned long long)hand_rejected,
+      lid_seen ? (std::string("; lid rotation ") +
+                  std::to_string(lid_rotation) + " rad")
+                     .c_str()
+               : "");
+  return text;
+}
+
+DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
+                        std::shared_ptr<const sim::TactileEncoder> encoder,
+                        sim::Controller& controller,
+                        const DeployOptions& options,
+                        const std::atomic<bool>& stop) {
+  ValidateBridgeConfig(config);
+  const double rate = config.deploy.rate;
+  DdsParticipant participant(config.dds, "t2m_deploy");
+  Reader<msg::JointState, msg::JointStatePubSubType> states(
+      participant, kJointStateTopic, TopicKind::kStream, config.hand.rate);
+  Reader<msg::TactileState, msg::TactileStatePubSubType> tactiles(
+      participant, kTactileTopic, TopicKind::kStream, config.hand.rate);
+  Reader<msg::LidState, msg::LidStatePubSubType> lids(
+      participant, kLidTopic, TopicKind::kStream, config.hand.rate);
+  Reader<msg::HandStatus, msg::HandStatusPubSubType> statuses(
+      participant, kStatusTopic, TopicKind::kLatched, 10);
+  Writer<msg::JointCommand, msg::JointCommandPubSubType> commands(
+      participant, kJointCommandTopic, TopicKind::kCommand, rate);
+
+  // What the env would know: the layout, the encoder, the lid's centre.
+  const sim::Scene scene(env.scene);
+  const int k = scene.taxels_per_finger();
+  const sim::ObservationLayout layout = sim::ObservationLayout::Make(
+      encoder->dim(), k, static_cast<int>(scene.index().guide_site.size()));
+  double lid_center[3];
+  {
+    sim::DataPtr scratch = sim::MakeData(scene.model());
+    scene.Reset(scene.model(), scratch.get());
+    mju_copy3(lid_center, scratch->xpos + 3 * scene.index().lid_body);
+  }
+
+  spdlog::info("deploy: waiting for the hand on domain {} ...",
+               config.dds.domain_id);
+  msg::JointState state;
+  msg::TactileState tactile_msg;
+  if (!states.WaitForData(config.deploy.state_timeout) ||
+      !tactiles.WaitForData(config.deploy.state_timeout))
+    throw std::runtime_error(
+        "deploy: no joint state and tactile from a hand on domain " +
+        std::to_string(config.dds.domain_id) + " within " +
+        std::to_string(config.deploy.state_timeout) +
+        " s (is `tac2motion hwsim` running with the same bridge config?)");
+  states.TakeLatest(&state);
+  tactiles.TakeLatest(&tactile_msg);
+
+  Targets q{}, qd{};
+  ReadJointState(state, &q, &qd);
+  sim::ActionFilter filter(env.control);
+  filter.Reset(q);  // the hand holds where it is
+  controller.Reset();
+  sim::TactileReadings readings;
+  readings.Resize(k);
+  std::vector<double> embedding(encoder->dim()), obs(layout.obs_dim);
+  std::array<double, sim::kNumHandJoints> action{};
+  const std::vector<std::string> names = CommandJointNames(config.hand.kind);
+  msg::JointCommand command;
+  command.mode(msg::COMMAND_POSITION);
+  for (const std::string& n : names) command.name().emplace_back(n);
+
+  std::ostringstream log;
+  log.precision(6);
+  log << "time,cycle,state_seq,state_age_ms,hand_mode,lid_angle";
+  for (const auto& joint : sim::kHandJoints) log << "," << joint.name;
+  log << "\n";
+
+  DeploySummary summary;
+  double lid_first = 0, lid_last = 0;
+  uint64_t last_state_seq = 0;
+  msg::LidState lid;
+  msg::HandStatus status;
+  LoopTimer timer(rate);
+  const int64_t max_cycles =
+      options.duration > 0 ? static_cast<int64_t>(options.duration * rate) : -1;
+  while (!stop && (max_cycles < 0 || timer.ticks() < max_cycles)) {
+    timer.Wait();
+    if (states.TakeLatest(&state)) ReadJointState(state, &q, &qd);
+    if (tactiles.TakeLatest(&tactile_msg))
+      ReadTactile(tactile_msg, env.tactile.epsilon, &readings);
+    if (state.header().seq() == last_state_seq) ++summary.stale_state_cycles;
+    last_state_seq = state.header().seq();
+    const double age = (static_cast<double>(NowNs()) -
+                        static_cast<double>(state.header().stamp_ns())) *
+                       1e-9;
+    summary.max_state_age = std::max(summary.max_state_age, age);
+    if (lids.TakeLatest(&lid)) {
+      if (!summary.lid_seen) lid_first = lid.angle();
+      summary.lid_seen = true;
+      lid_last = lid.angle();
+    }
+    if (statuses.TakeLatest(&status)) {
+      summary.last_hand_mode = FromMessage(status.mode());
+      summary.hand_rejected =
+          status.rejected_malformed() + status.rejected_non_finite() +
+          status.rejected_stale() + status.rejected_out_of_order() +
+          status.rejected_estopped();
+    }
+
+    encoder->Encode(readings, embedding.data());
+    sim::ActorInputs in;
+    in.joint_position = q.data();
+    in.joint_velocity = qd.data();
+    in.previous_target = filter.targets().data();
+    in.tactile = embedding.data();
+    in.lid_center = lid_center;
+    sim::WriteActorObservation(layout, in, obs.data());
+    controller.Act(layout, obs.data(), action.data());
+    const Targets& targets = filter.Apply(action.data());
+
+    command.header().stamp_ns(NowNs());
+    command.header().seq(static_cast<uint64_t>(timer.ticks()));
+    command.position() = TargetsToCommand(config.hand.kind, targets);
+    commands.Write(command);
+    ++summary.commands_sent;
+
+    log << timer.ticks() / rate << "," << timer.ticks() << ","
+        << state.header().seq() << "," << 1e3 * age << ","
+        << HandModeName(summary.last_hand_mode) << "," << lid_last;
+    for (double t : targets) log << "," << t;
+    log << "\n";
+    timer.EndCycle();
+  }
+  summary.cycles = timer.ticks();
+  summary.deadline_misses = timer.deadline_misses();
+  summary.jitter_p50 = timer.JitterPercentile(50);
+  summary.jitter_p99 = timer.JitterPercentile(99);
+  summary.jitter_max = timer.MaxJitter();
+  summary.lid_rotation = lid_last - lid_first;
+  if (!options.log_path.empty())
+    sim::WriteFileAtomically(options.log_path, log.str());
+  return summary;
+}
+
+}  // namespace t2m::hw

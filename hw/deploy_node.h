@@ -1,0 +1,48 @@
+// `tac2motion deploy`: runs any sim::Controller against a hand over DDS,
+// exactly as in training: it builds the actor observation with the env's
+// own code (sim::WriteActorObservation, the same tactile encoder, the same
+// sim::ActionFilter) from the hand's joint state and tactile messages, runs
+// the controller at deploy.rate, publishes joint targets by name, logs every
+// cycle to a CSV file and counts deadline misses.
+#ifndef T2M_HW_DEPLOY_NODE_H_
+#define T2M_HW_DEPLOY_NODE_H_
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "hw/bridge_config.h"
+#include "hw/hand_safety.h"
+#include "sim/controller.h"
+#include "sim/env_params.h"
+#include "sim/tactile_encoder.h"
+
+namespace t2m::hw {
+
+struct DeployOptions {
+  double duration = 10;  // s of control, 0 = until stopped
+  std::string log_path;  // per-cycle CSV (written atomically at the end)
+};
+
+struct DeploySummary {
+  int64_t cycles = 0, deadline_misses = 0;
+  double jitter_p50 = 0, jitter_p99 = 0, jitter_max = 0;  // s
+  int64_t commands_sent = 0;
+  int64_t stale_state_cycles = 0;  // cycles without a new joint state
+  double max_state_age = 0;        // s, stamp age when used
+  bool lid_seen = false;           // a simulated hand reported its lid
+  double lid_rotation = 0;         // rad, over the run (simulation only)
+  HandMode last_hand_mode = HandMode::kIdle;
+  uint64_t hand_rejected = 0;  // commands the hand reports rejecting
+  std::string Describe() const;
+};
+
+DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
+                        std::shared_ptr<const sim::TactileEncoder> encoder,
+                        sim::Controller& controller,
+                        const DeployOptions& options,
+                        const std::atomic<bool>& stop);
+
+}  // namespace t2m::hw
+
+#endif  // T2M_HW_DEPLOY_NODE_H_

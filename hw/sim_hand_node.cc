@@ -1,0 +1,254 @@
+#include "hw/sim_hand_node.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "hw/dds_participant.h"
+#include "hw/loop_timer.h"
+#include "hw/messages.h"
+#include "sim/lid_env.h"
+#include "sim/tactile.h"
+
+namespace t2m::hw {
+namespace {
+
+using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
+using CommandReader = Reader<msg::JointCommand, msg::JointCommandPubSubType>;
+
+constexpr double kStatusRate = 10;  // Hz
+
+void FillHeader(msg::Stamp& header, uint64_t seq) {
+  header.stamp_ns(NowNs());
+  header.seq(seq);
+}
+
+msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq) {
+  msg::HandStatus s;
+  FillHeader(s.header(), seq);
+  s.mode(ToMessage(safety.mode()));
+  const SafetyCounters& c = safety.counters();
+  s.accepted(c.accepted);
+  s.rejected_malformed(c.rejected_malformed);
+  s.rejected_non_finite(c.rejected_non_finite);
+  s.rejected_stale(c.rejected_stale);
+  s.rejected_out_of_order(c.rejected_out_of_order);
+  s.rejected_estopped(c.rejected_estopped);
+  s.clamped(c.clamped);
+  s.rate_limited(c.rate_limited);
+  s.watchdog_trips(c.watchdog_trips);
+  return s;
+}
+
+// The latency benchmark's responder: every command is answered at once.
+SimHandSummary RunEcho(DdsParticipant& participant, const BridgeConfig& config,
+                       const SimHandOptions& options,
+                       const std::atomic<bool>& stop) {
+  StateWriter state(participant, kJointStateTopic, TopicKind::kStream,
+                    config.hand.rate);
+  CommandReader commands(participant, kJointCommandTopic, TopicKind::kCommand,
+                         config.deploy.rate, 1024);
+  SimHandSummary summary;
+  msg::JointState reply;
+  const auto begin = std::chrono::steady_clock::now();
+  uint64_t seq = 0;
+  while (!stop) {
+    if (options.duration > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+                .count() > options.duration)
+      break;
+    if (!commands.WaitForData(0.1)) continue;
+    for (const msg::JointCommand& c : commands.Drain()) {
+      FillHeader(reply.header(), ++seq);
+      reply.last_command_seq(c.header().seq());
+      state.Write(reply);
+      ++summary.ticks;
+    }
+  }
+  return summary;
+}
+
+}  // namespace
+
+std::string SimHandSummary::Describe() const {
+  char text[512];
+  std::snprintf(
+      text, sizeof(text),
+      "%lld ticks, %lld deadline misses, wake-up jitter p50 %.3f ms p99 %.3f "
+      "ms max %.3f ms; commands accepted %llu, rejected %llu (malformed %llu, "
+      "non-finite %llu, stale %llu, out of order %llu, e-stopped %llu), "
+      "clamped %llu, rate limited %llu, watchdog trips %llu; final mode %s; "
+      "lid rotation %.3f rad; physics resets %d",
+      static_cast<long long>(ticks), static_cast<long long>(deadline_misses),
+      1e3 * jitter_p50, 1e3 * jitter_p99, 1e3 * jitter_max,
+      (unsigned long long)counters.accepted,
+      (unsigned long long)counters.rejected(),
+      (unsigned long long)counters.rejected_malformed,
+      (unsigned long long)counters.rejected_non_finite,
+      (unsigned long long)counters.rejected_stale,
+      (unsigned long long)counters.rejected_out_of_order,
+      (unsigned long long)counters.rejected_estopped,
+      (unsigned long long)counters.clamped,
+      (unsigned long long)counters.rate_limited,
+      (unsigned long long)counters.watchdog_trips, HandModeName(final_mode),
+      lid_rotation, physics_resets);
+  return text;
+}
+
+SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
+                          const SimHandOptions& options,
+                          const std::atomic<bool>& stop) {
+  ValidateBridgeConfig(config);
+  DdsParticipant participant(config.dds, "t2m_hwsim");
+  if (options.echo) return RunEcho(participant, config, options, stop);
+
+  const double rate = config.hand.rate;
+  StateWriter state_writer(participant, kJointStateTopic, TopicKind::kStream,
+                           rate);
+  Writer<msg::TactileState, msg::TactileStatePubSubType> tactile_writer(
+      participant, kTactileTopic, TopicKind::kStream, rate);
+  Writer<msg::LidState, msg::LidStatePubSubType> lid_writer(
+      participant, kLidTopic, TopicKind::kStream, rate);
+  Writer<msg::HandStatus, msg::HandStatusPubSubType> status_writer(
+      participant, kStatusTopic, TopicKind::kLatched, kStatusRate);
+  CommandReader commands(participant, kJointCommandTopic, TopicKind::kCommand,
+                         config.deploy.rate);
+  Reader<msg::EStop, msg::EStopPubSubType> estops(
+      participant, kEStopTopic, TopicKind::kLatched, kStatusRate);
+
+  // The scene, started in the env's pre-grasp with the lid at rest.
+  const sim::Scene scene(env.scene);
+  const mjModel* m = scene.model();
+  sim::DataPtr data = sim::MakeData(m);
+  const sim::SceneIndex& index = scene.index();
+  const Targets pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  auto reset_physics = [&] {
+    scene.Reset(m, data.get());
+    for (int j = 0; j < sim::kNumHandJoints; ++j) {
+      data->qpos[index.joint_qpos[j]] = pregrasp[j];
+      data->ctrl[index.actuator[j]] = pregrasp[j];
+    }
+    data->qpos[index.lid_qpos] = options.lid_angle;
+    mj_forward(m, data.get());
+  };
+  reset_physics();
+  const int substeps = std::max(
+      1, static_cast<int>(std::lround(1.0 / (rate * m->opt.timestep))));
+  const std::vector<std::string>& state_names = StateJointNames();
+
+  Targets measured{}, smoothed = pregrasp;
+  auto measure = [&] {
+    for (int j = 0; j < sim::kNumHandJoints; ++j)
+      measured[j] = data->qpos[index.joint_qpos[j]];
+  };
+  measure();
+  HandSafety safety(config.hand.safety);
+  safety.Reset(measured);
+  sim::TactileReadings tactile;
+  tactile.Resize(scene.taxels_per_finger());
+
+  msg::JointState state;
+  for (const std::string& n : state_names) state.name().emplace_back(n);
+  state.position().assign(state_names.size(), 0.0);
+  state.velocity().assign(state_names.size(), 0.0);
+  state.effort().assign(state_names.size(), 0.0);
+  msg::TactileState tactile_msg;
+  tactile_msg.fingers().resize(sim::kNumFingers);
+  msg::LidState lid_msg;
+
+  SimHandSummary summary;
+  const double lid_start = scene.LidAngle(data.get());
+  uint64_t seq = 0, status_seq = 0;
+  HandMode last_mode = safety.mode();
+  msg::HandStatus first_status = StatusMessage(safety, ++status_seq);
+  status_writer.Write(first_status);
+  const int status_every = std::max(1, static_cast<int>(rate / kStatusRate));
+  int rejected_logged = 0;
+  LoopTimer timer(rate);
+  const int64_t max_ticks =
+      options.duration > 0 ? static_cast<int64_t>(options.duration * rate) : -1;
+  while (!stop && (max_ticks < 0 || timer.ticks() < max_ticks)) {
+    timer.Wait();
+    const uint64_t now = NowNs();
+    for (const msg::EStop& e : estops.Drain()) {
+      safety.HandleEStop(e.engaged(), measured);
+      spdlog::warn("hwsim: e-stop {} ({})", e.engaged() ? "engaged" : "reset",
+                   e.reason().to_string());
+    }
+    for (const msg::JointCommand& c : commands.Drain()) {
+      std::string why;
+      if (!safety.HandleCommand(ToCommandInput(c), now, measured, &why) &&
+          rejected_logged++ < 20)
+        spdlog::warn("hwsim: rejected command seq {}: {}", c.header().seq(),
+                     why);
+    }
+    const Targets& applied = safety.Tick(now, measured);
+    const bool running = safety.mode() == HandMode::kRunning;
+    for (int j = 0; j < sim::kNumHandJoints; ++j) {
+      // Frozen modes hold exactly; running smooths the controller's steps.
+      smoothed[j] = running ? config.hand.ema * applied[j] +
+                                  (1 - config.hand.ema) * smoothed[j]
+                            : applied[j];
+      data->ctrl[index.actuator[j]] = smoothed[j];
+    }
+    for (int s = 0; s < substeps; ++s) mj_step(m, data.get());
+    bool broken = false;
+    for (int i = 0; i < m->nq && !broken; ++i)
+      broken = !std::isfinite(data->qpos[i]);
+    if (broken) {
+      ++summary.physics_resets;
+      spdlog::error("hwsim: physics diverged (NaN); reset #{} to the pre-grasp",
+                    summary.physics_resets);
+      reset_physics();
+      measure();
+      safety.HandleEStop(true, measured);  // a real hand would fault, too
+    }
+    measure();
+    mj_kinematics(m, data.get());
+    sim::ComputeTactile(scene, m, data.get(), env.tactile.epsilon, tactile);
+
+    FillHeader(state.header(), ++seq);
+    state.last_command_seq(safety.last_seq());
+    for (int j = 0; j < sim::kNumHandJoints; ++j) {
+      state.position()[j] = measured[j];
+      state.velocity()[j] = data->qvel[index.joint_dof[j]];
+      state.effort()[j] = data->actuator_force[index.actuator[j]];
+    }
+    state_writer.Write(state);
+    FillHeader(tactile_msg.header(), seq);
+    const int k = scene.taxels_per_finger();
+    for (int f = 0; f < sim::kNumFingers; ++f) {
+      msg::FingerTactile& ft = tactile_msg.fingers()[f];
+      ft.finger(sim::FingerCode(static_cast<sim::Finger>(f)));
+      ft.distance().assign(tactile.distance.begin() + f * k,
+                           tactile.distance.begin() + (f + 1) * k);
+      ft.grasp_quality(tactile.grasp_quality[f]);
+    }
+    tactile_writer.Write(tactile_msg);
+    FillHeader(lid_msg.header(), seq);
+    lid_msg.angle(scene.LidAngle(data.get()));
+    lid_msg.velocity(scene.LidVelocity(data.get()));
+    lid_writer.Write(lid_msg);
+    if (safety.mode() != last_mode || timer.ticks() % status_every == 0) {
+      if (safety.mode() != last_mode)
+        spdlog::info("hwsim: {} -> {}", HandModeName(last_mode),
+                     HandModeName(safety.mode()));
+      last_mode = safety.mode();
+      msg::HandStatus status = StatusMessage(safety, ++status_seq);
+      status_writer.Write(status);
+    }
+    timer.EndCycle();
+  }
+  summary.ticks = timer.ticks();
+  summary.deadline_misses = timer.deadline_misses();
+  summary.jitter_p50 = timer.JitterPercentile(50);
+  summary.jitter_p99 = timer.JitterPercentile(99);
+  summary.jitter_max = timer.MaxJitter();
+  summary.counters = safety.counters();
+  summary.final_mode = safety.mode();
+  summary.lid_rotation = scene.LidAngle(data.get()) - lid_start;
+  return summary;
+}
+
+}  // namespace t2m::hw
