@@ -29,8 +29,10 @@ void HandSafety::Reset(const Targets& measured) {
   desired_ = applied_ = measured;
 }
 
-void HandSafety::Hold(const Targets& measured) {
-  desired_ = applied_ = measured;
+void HandSafety::Hold() {
+  // Keep the targets the joints are tracking now: no force step, the grasp
+  // (and its squeeze) stays as it is.
+  desired_ = applied_;
   // A new commander (e.g. a restarted deploy) starts a new sequence.
   last_seq_ = 0;
 }
@@ -80,22 +82,28 @@ bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
   return true;
 }
 
-void HandSafety::HandleEStop(bool engaged, const Targets& measured) {
+void HandSafety::HandleEStop(bool engaged) {
   if (engaged) {
-    if (mode_ != HandMode::kEStopped) Hold(measured);
+    if (mode_ != HandMode::kEStopped) Hold();
     mode_ = HandMode::kEStopped;
   } else if (mode_ == HandMode::kEStopped) {
-    Hold(measured);
+    Hold();
     mode_ = HandMode::kIdle;
   }
 }
 
-const Targets& HandSafety::Tick(uint64_t now_ns, const Targets& measured) {
+void HandSafety::Fault(const Targets& at) {
+  applied_ = at;
+  Hold();
+  mode_ = HandMode::kEStopped;
+}
+
+const Targets& HandSafety::Tick(uint64_t now_ns) {
   if (mode_ == HandMode::kRunning &&
       (now_ns - last_accept_ns_) * 1e-9 > params_.watchdog_timeout) {
     ++counters_.watchdog_trips;
     mode_ = HandMode::kHolding;
-    Hold(measured);
+    Hold();
   }
   if (mode_ != HandMode::kRunning) return applied_;  // frozen
   bool limited = false;

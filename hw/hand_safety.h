@@ -57,12 +57,14 @@ class HandSafety {
   // Returns true if accepted; otherwise `why` says which check failed.
   bool HandleCommand(const CommandInput& command, uint64_t now_ns,
                      const Targets& measured, std::string* why = nullptr);
-  // engaged: freeze at `measured` and refuse commands; !engaged: reset to
-  // idle (still holding) until the next valid command.
-  void HandleEStop(bool engaged, const Targets& measured);
+  // engaged: freeze (keep the current targets) and refuse commands;
+  // !engaged: reset to idle (still holding) until the next valid command.
+  void HandleEStop(bool engaged);
+  // The hand itself failed (e.g. a physics reset): e-stop holding `at`.
+  void Fault(const Targets& at);
   // Once per control tick: watchdog, then the target to apply, moved at
   // most max_step from the previous one.
-  const Targets& Tick(uint64_t now_ns, const Targets& measured);
+  const Targets& Tick(uint64_t now_ns);
 
   HandMode mode() const { return mode_; }
   const SafetyCounters& counters() const { return counters_; }
@@ -70,7 +72,7 @@ class HandSafety {
   uint64_t last_seq() const { return last_seq_; }
 
  private:
-  void Hold(const Targets& measured);
+  void Hold();
 
   SafetyParams params_;
   HandMode mode_ = HandMode::kIdle;

@@ -152,7 +152,8 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   for (const std::string& n : state_names) state.name().emplace_back(n);
   state.position().assign(state_names.size(), 0.0);
   state.velocity().assign(state_names.size(), 0.0);
-  state.effort().assign(state_names.size(), 0.0);
+    state.effort().assign(state_names.size(), 0.0);
+  state.target().assign(state_names.size(), 0.0);
   msg::TactileState tactile_msg;
   tactile_msg.fingers().resize(sim::kNumFingers);
   msg::LidState lid_msg;
@@ -172,7 +173,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     timer.Wait();
     const uint64_t now = NowNs();
     for (const msg::EStop& e : estops.Drain()) {
-      safety.HandleEStop(e.engaged(), measured);
+      safety.HandleEStop(e.engaged());
       spdlog::warn("hwsim: e-stop {} ({})", e.engaged() ? "engaged" : "reset",
                    e.reason().to_string());
     }
@@ -183,15 +184,16 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
         spdlog::warn("hwsim: rejected command seq {}: {}", c.header().seq(),
                      why);
     }
-    const Targets& applied = safety.Tick(now, measured);
+    const Targets& applied = safety.Tick(now);
     const bool running = safety.mode() == HandMode::kRunning;
-    for (int j = 0; j < sim::kNumHandJoints; ++j) {
-      // Frozen modes hold exactly; running smooths the controller's steps.
-      smoothed[j] = running ? config.hand.ema * applied[j] +
-                                  (1 - config.hand.ema) * smoothed[j]
-                            : applied[j];
+        // Running smooths the controller's steps; idle, holding and e-stopped
+    // keep the joints' current targets exactly (no force step).
+    if (running)
+      for (int j = 0; j < sim::kNumHandJoints; ++j)
+        smoothed[j] = config.hand.ema * applied[j] +
+                      (1 - config.hand.ema) * smoothed[j];
+    for (int j = 0; j < sim::kNumHandJoints; ++j)
       data->ctrl[index.actuator[j]] = smoothed[j];
-    }
     for (int s = 0; s < substeps; ++s) mj_step(m, data.get());
     bool broken = false;
     for (int i = 0; i < m->nq && !broken; ++i)
@@ -200,9 +202,10 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       ++summary.physics_resets;
       spdlog::error("hwsim: physics diverged (NaN); reset #{} to the pre-grasp",
                     summary.physics_resets);
-      reset_physics();
+            reset_physics();
       measure();
-      safety.HandleEStop(true, measured);  // a real hand would fault, too
+      smoothed = pregrasp;
+      safety.Fault(measured);  // a real hand would fault, too
     }
     measure();
     mj_kinematics(m, data.get());
@@ -213,7 +216,8 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       state.position()[j] = measured[j];
       state.velocity()[j] = data->qvel[index.joint_dof[j]];
-      state.effort()[j] = data->actuator_force[index.actuator[j]];
+            state.effort()[j] = data->actuator_force[index.actuator[j]];
+      state.target()[j] = smoothed[j];
     }
     state_writer.Write(state);
     FillHeader(tactile_msg.header(), seq);

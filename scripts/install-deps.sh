@@ -13,7 +13,8 @@ packages=(
   libnlopt-cxx-dev                            # optimization/: derivative-free tuning
   libceres-dev                                # optimization/: grasp IK least squares
   libtorch-dev libopenblas0-pthread           # rl/: PPO (OpenBLAS is 3-4x faster than ATLAS)
-  libfastrtps-dev fastddsgen                  # hw/: DDS bridge
+    libfastrtps-dev fastddsgen                  # hw/: DDS bridge
+  openssl                                     # hw/: test PKI for DDS Security
   libyaml-cpp-dev                             # configs
   libspdlog-dev                               # logging
   libcli11-dev                                # command line

@@ -1,0 +1,371 @@
+// The bridge end to end, in real processes over real DDS: `tac2motion
+// hwsim` and `tac2motion deploy` as children, this test as a third
+// participant that watches (and attacks) them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "hw/dds_participant.h"
+#include "hw/messages.h"
+#include "tests/hw/process.h"
+
+namespace t2m::hw {
+namespace {
+
+using t2m::testing::Process;
+using Clock = std::chrono::steady_clock;
+
+// Each test its own domain, so that tests may run in parallel.
+int Domain(int offset) { return 150 + 10 * (getpid() % 8) + offset; }
+
+std::string Dir() {
+  const std::string dir =
+      ::testing::TempDir() + "/t2m_bridge_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> Hwsim(int domain, double duration) {
+  return {T2M_BINARY,   "hwsim",
+          "--domain",   std::to_string(domain),
+          "--duration", std::to_string(duration)};
+}
+
+std::vector<std::string> Deploy(int domain,
+                                const std::vector<std::string>& controller,
+                                double duration) {
+  std::vector<std::string> args = {T2M_BINARY,   "deploy",
+                                   "--domain",   std::to_string(domain),
+                                   "--duration", std::to_string(duration)};
+  args.insert(args.end(), controller.begin(), controller.end());
+  return args;
+}
+
+// The test's own participant: reads what the hand publishes, can command it.
+class Client {
+ public:
+  explicit Client(const DdsParams& params)
+      : participant_(params, "t2m_test_client"),
+        states_(participant_, kJointStateTopic, TopicKind::kStream, 60),
+        statuses_(participant_, kStatusTopic, TopicKind::kLatched, 10),
+        lids_(participant_, kLidTopic, TopicKind::kStream, 60),
+        commands_(participant_, kJointCommandTopic, TopicKind::kCommand, 10),
+        estops_(participant_, kEStopTopic, TopicKind::kLatched, 10) {}
+  explicit Client(int domain) : Client(Params(domain)) {}
+  static DdsParams Params(int domain) {
+    DdsParams p;
+    p.domain_id = domain;
+    return p;
+  }
+
+  // Waits for a fresh joint state; false on timeout.
+  bool State(msg::JointState* out, double timeout = 5) {
+    const auto end = Clock::now() + std::chrono::duration<double>(timeout);
+    while (Clock::now() < end)
+      if (states_.WaitForData(0.1) && states_.TakeLatest(out)) return true;
+    return false;
+  }
+  bool Status(msg::HandStatus* out, double timeout = 2) {
+    const auto end = Clock::now() + std::chrono::duration<double>(timeout);
+    while (Clock::now() < end)
+      if (statuses_.WaitForData(0.1) && statuses_.TakeLatest(out)) return true;
+    return false;
+  }
+  // Waits until the hand reports `mode`; returns the seconds it took or -1.
+  double WaitForMode(msg::HandMode mode, double timeout) {
+    const auto begin = Clock::now();
+    msg::HandStatus s;
+    while (std::chrono::duration<double>(Clock::now() - begin).count() <
+           timeout)
+      if (statuses_.WaitForData(0.02))
+        for (const auto& st : statuses_.Drain())
+          if (st.mode() == mode)
+            return std::chrono::duration<double>(Clock::now() - begin).count();
+    return -1;
+  }
+  double LidAngle() {
+    msg::LidState lid;
+    for (int i = 0; i < 50; ++i)
+      if (lids_.WaitForData(0.1) && lids_.TakeLatest(&lid)) return lid.angle();
+    ADD_FAILURE() << "no lid state";
+    return 0;
+  }
+  bool WaitCommandMatched(double timeout) {
+    const auto end = Clock::now() + std::chrono::duration<double>(timeout);
+    while (Clock::now() < end) {
+      if (commands_.Matched() > 0) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+  void Command(msg::JointCommand& c) { commands_.Write(c); }
+  void EStop(bool engaged) {
+    msg::EStop e;
+    e.header().stamp_ns(NowNs());
+    e.header().seq(++estop_seq_);
+    e.engaged(engaged);
+    e.reason("bridge test");
+    estops_.Write(e);
+  }
+
+ private:
+  DdsParticipant participant_;
+  Reader<msg::JointState, msg::JointStatePubSubType> states_;
+  Reader<msg::HandStatus, msg::HandStatusPubSubType> statuses_;
+  Reader<msg::LidState, msg::LidStatePubSubType> lids_;
+  Writer<msg::JointCommand, msg::JointCommandPubSubType> commands_;
+  Writer<msg::EStop, msg::EStopPubSubType> estops_;
+  uint64_t estop_seq_ = 0;
+};
+
+// Finger joint positions of a state, by name.
+Targets Positions(const msg::JointState& s) {
+  Targets q{};
+  std::string error;
+  EXPECT_TRUE(
+      NamedToPolicyOrder(Names(s.name()), s.position(), true, &q, &error))
+      << error;
+  return q;
+}
+// The set points the hand's joint controllers track.
+Targets SetPoints(const msg::JointState& s) {
+  Targets q{};
+  std::string error;
+  EXPECT_TRUE(NamedToPolicyOrder(Names(s.name()), s.target(), true, &q, &error))
+      << error;
+  return q;
+}
+
+double MaxDifference(const Targets& a, const Targets& b) {
+  double d = 0;
+  int worst = 0;
+  for (int j = 0; j < sim::kNumHandJoints; ++j)
+    if (std::abs(a[j] - b[j]) > d) d = std::abs(a[j] - b[j]), worst = j;
+  if (d > 1e-3)
+    std::printf("  largest change %.4f rad at %s\n", d,
+                sim::kHandJoints[worst].name);
+  return d;
+}
+
+msg::JointCommand MakeCommand(uint64_t seq, const Targets& q) {
+  msg::JointCommand c;
+  c.header().stamp_ns(NowNs());
+  c.header().seq(seq);
+  c.mode(msg::COMMAND_POSITION);
+  for (const auto& joint : sim::kHandJoints) c.name().emplace_back(joint.name);
+  c.position().assign(q.begin(), q.end());
+  return c;
+}
+
+void Sleep(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
+
+// Fastest finger joint speed (rad/s) seen in the states of the next `window`
+// seconds: a hand that follows a controller moves at ~1 rad/s; a held one
+// comes to rest (it may first yield a little to the lid's spring).
+double PeakSpeed(Client& client, double window) {
+  double peak = 0;
+  const auto end = Clock::now() + std::chrono::duration<double>(window);
+  msg::JointState s;
+  while (Clock::now() < end)
+    if (client.State(&s, 1))
+      for (int j = 0; j < sim::kNumHandJoints; ++j)
+        peak = std::max(peak, std::abs(s.velocity()[j]));
+  return peak;
+}
+
+TEST(Bridge, DeployTurnsTheLidOverDdsWithTheTrainedPolicyAndTheGait) {
+  const int domain = Domain(0);
+  Client client(domain);
+  struct Case {
+    std::vector<std::string> controller;
+    double min_rotation;  // rad in 5 s at 10 Hz
+  };
+  const std::vector<Case> cases = {
+      {{"--policy",
+        std::string(T2M_SOURCE_DIR) + "/models/tac2motion_cylinder.pt",
+        "--config",
+        std::string(T2M_SOURCE_DIR) + "/configs/tac2motion_cylinder.yaml"},
+       0.5},
+      {{"--controller", "gait"}, 0.2},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.controller[1]);
+    Process hand(Hwsim(domain, 30), Dir() + "/hwsim.log");
+    msg::JointState state;
+    ASSERT_TRUE(client.State(&state)) << "no state from hwsim";
+    const double before = client.LidAngle();
+    // The policy's config names its encoder relative to the source tree.
+    std::filesystem::current_path(T2M_SOURCE_DIR);
+    Process deploy(Deploy(domain, c.controller, 5), Dir() + "/deploy.log");
+    ASSERT_EQ(deploy.Wait(90), 0)
+        << "deploy failed, see " << Dir() << "/deploy.log";
+    const double rotation = client.LidAngle() - before;
+    EXPECT_GT(rotation, c.min_rotation) << "counter-clockwise is opening";
+  }
+}
+
+TEST(Bridge, EachBadCommandIsRejectedCountedAndTheHandDoesNotMove) {
+  const int domain = Domain(1);
+  Process hand(Hwsim(domain, 30), Dir() + "/hwsim_bad.log");
+  Client client(domain);
+  msg::JointState state;
+  ASSERT_TRUE(client.State(&state));
+  ASSERT_TRUE(client.WaitCommandMatched(5));
+  Sleep(0.5);  // let the hand settle in its pre-grasp
+  ASSERT_TRUE(client.State(&state));
+  const Targets rest = Positions(state);
+  Targets moved = rest;
+  for (double& v : moved) v += 0.2;  // would visibly move the hand
+  msg::JointCommand hold = MakeCommand(10, rest);
+  client.Command(hold);  // a valid command: stay where you are
+  Sleep(0.03);
+  msg::JointCommand nan = MakeCommand(11, moved);
+  nan.position()[4] = std::nan("");
+  msg::JointCommand short_cmd = MakeCommand(12, moved);
+  short_cmd.position().pop_back();
+  msg::JointCommand unknown = MakeCommand(13, moved);
+  unknown.name()[0] = "rh_XXJ9";
+  msg::JointCommand stale = MakeCommand(14, moved);
+  stale.header().stamp_ns(NowNs() - 2000000000ull);
+  msg::JointCommand old = MakeCommand(9, moved);
+  for (msg::JointCommand* c : {&nan, &short_cmd, &unknown, &stale, &old}) {
+    if (c != &stale) c->header().stamp_ns(NowNs());
+    client.Command(*c);
+    Sleep(0.03);
+  }
+  Sleep(0.2);
+  msg::HandStatus status;
+  ASSERT_TRUE(client.Status(&status));
+  EXPECT_EQ(status.accepted(), 1u);
+  EXPECT_EQ(status.rejected_non_finite(), 1u);
+  EXPECT_EQ(status.rejected_malformed(), 2u);
+  EXPECT_EQ(status.rejected_stale(), 1u);
+  EXPECT_EQ(status.rejected_out_of_order(), 1u);
+  ASSERT_TRUE(client.State(&state));
+  EXPECT_LT(MaxDifference(Positions(state), rest), 3e-3);
+}
+
+TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
+  const int domain = Domain(2);
+  Process hand(Hwsim(domain, 30), Dir() + "/hwsim_kill.log");
+  Client client(domain);
+  msg::JointState state;
+  ASSERT_TRUE(client.State(&state));
+  Process deploy(
+      Deploy(domain, {"--controller", "scripted", "--rate", "60"}, 20),
+      Dir() + "/deploy_kill.log");
+  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, 10), 0)
+      << "deploy never drove the hand";
+  EXPECT_GT(PeakSpeed(client, 1.0), 0.5) << "the scripted gait should move";
+  deploy.Kill(SIGKILL);
+  const double took = client.WaitForMode(msg::HAND_HOLDING, 2);
+  ASSERT_GE(took, 0) << "hand did not hold";
+  // 250 ms watchdog + one 60 Hz tick + the status message's trip.
+  EXPECT_LT(took, 0.25 + 0.04);
+  // Holding: the set points stay exactly where they were; the joints only
+  // yield a little to the lid's spring.
+  ASSERT_TRUE(client.State(&state));
+  const Targets held = SetPoints(state), position = Positions(state);
+  Sleep(1.0);
+  ASSERT_TRUE(client.State(&state));
+  EXPECT_EQ(MaxDifference(SetPoints(state), held), 0.0);
+  EXPECT_LT(MaxDifference(Positions(state), position), 0.1);
+}
+
+TEST(Bridge, EStopStopsMotionUntilReset) {
+  const int domain = Domain(3);
+  Process hand(Hwsim(domain, 40), Dir() + "/hwsim_estop.log");
+  Client client(domain);
+  msg::JointState state;
+  ASSERT_TRUE(client.State(&state));
+  Process deploy(
+      Deploy(domain, {"--controller", "scripted", "--rate", "60"}, 30),
+      Dir() + "/deploy_estop.log");
+  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, 10), 0);
+  Sleep(0.5);
+  client.EStop(true);
+  ASSERT_GE(client.WaitForMode(msg::HAND_ESTOPPED, 2), 0);
+  ASSERT_TRUE(client.State(&state));
+  const Targets frozen = SetPoints(state), position = Positions(state);
+  Sleep(1.0);  // deploy keeps commanding all along
+  ASSERT_TRUE(client.State(&state));
+  EXPECT_EQ(MaxDifference(SetPoints(state), frozen), 0.0);
+  EXPECT_LT(MaxDifference(Positions(state), position), 0.1);
+  msg::HandStatus status;
+  ASSERT_TRUE(client.Status(&status));
+  EXPECT_EQ(status.mode(), msg::HAND_ESTOPPED);
+  EXPECT_GT(status.rejected_estopped(), 10u);
+  client.EStop(false);
+  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, 2), 0)
+      << "no recovery after reset";
+  Sleep(1.0);
+  ASSERT_TRUE(client.State(&state));
+  EXPECT_GT(MaxDifference(SetPoints(state), frozen), 0.01)
+      << "moves again after reset";
+}
+
+TEST(Bridge, SecurityKeepsOutParticipantsWithoutValidCredentials) {
+  const int domain = Domain(4);
+  const std::string pki = Dir() + "/pki";
+  ASSERT_EQ(std::system(("bash " + std::string(T2M_SOURCE_DIR) +
+                         "/scripts/make_test_pki.sh " + pki + " " +
+                         std::to_string(domain) + " > /dev/null")
+                            .c_str()),
+            0);
+  Process hand({T2M_BINARY, "hwsim", "--bridge", pki + "/t2m_hand.yaml",
+                "--duration", "30"},
+               Dir() + "/hwsim_secure.log");
+  Client authorized(LoadBridgeConfig(pki + "/t2m_deploy.yaml").dds);
+  msg::JointState state;
+  ASSERT_TRUE(authorized.State(&state, 10))
+      << "authorized participant reads nothing";
+  const Targets rest = Positions(state);
+  {
+    Client intruder(LoadBridgeConfig(pki + "/t2m_intruder.yaml").dds);
+    Client plain(domain);  // no security at all
+    for (Client* c : {&intruder, &plain}) {
+      msg::JointState stolen;
+      EXPECT_FALSE(c->State(&stolen, 3))
+          << "read state without valid credentials";
+      Targets moved = rest;
+      for (double& v : moved) v += 0.2;
+      for (uint64_t seq = 1; seq <= 20; ++seq) {
+        msg::JointCommand cmd = MakeCommand(seq, moved);
+        c->Command(cmd);
+        Sleep(0.02);
+      }
+    }
+  }
+  msg::HandStatus status;
+  ASSERT_TRUE(authorized.Status(&status));
+  EXPECT_EQ(status.accepted(), 0u);
+  ASSERT_TRUE(authorized.State(&state));
+  EXPECT_LT(MaxDifference(Positions(state), rest), 3e-3);
+}
+
+TEST(Bridge, SharedMemoryLeftoversOfAKilledHandDoNotBreakTheNextStart) {
+  const int domain = Domain(5);
+  {
+    Process first(Hwsim(domain, 30), Dir() + "/hwsim_first.log");
+    Client client(domain);
+    msg::JointState state;
+    ASSERT_TRUE(client.State(&state));
+    first.Kill(SIGKILL);  // no clean-up of its shared-memory segments
+    first.Wait(5);
+  }
+  Process second(Hwsim(domain, 30), Dir() + "/hwsim_second.log");
+  Client client(domain);
+  msg::JointState state;
+  ASSERT_TRUE(client.State(&state, 10))
+      << "no state after restarting over leftovers";
+  Process deploy(Deploy(domain, {"--controller", "scripted"}, 2),
+                 Dir() + "/deploy_shm.log");
+  EXPECT_EQ(deploy.Wait(60), 0);
+}
+
+}  // namespace
+}  // namespace t2m::hw
