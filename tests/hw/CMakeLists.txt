@@ -10,3 +10,4 @@ add_dependencies(hw_bridge_test tac2motion)
 target_compile_definitions(hw_bridge_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(hw_bridge_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(hw_unit_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -101,3 +101,18 @@ TEST(LoopTimer, PercentileByNearestRank) {
 
 }  // namespace
 }  // namespace t2m::hw
+
+namespace t2m::hw {
+namespace {
+
+TEST(BridgeConfig, ShippedConfigsLoad) {
+  const std::string dir = std::string(T2M_SOURCE_DIR) + "/configs/bridge/";
+  const BridgeConfig loopback = LoadBridgeConfig(dir + "loopback.yaml");
+  EXPECT_TRUE(loopback.dds.loopback_only);
+  EXPECT_DOUBLE_EQ(loopback.deploy.rate, 10);
+  EXPECT_EQ(LoadBridgeConfig(dir + "real_hand.yaml").hand.kind,
+            HandKind::kReal);
+}
+
+}  // namespace
+}  // namespace t2m::hw

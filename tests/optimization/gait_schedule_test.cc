@@ -72,3 +72,22 @@ TEST(GaitSchedule, ResolvesHoldStartsAcrossTheCycleBoundary) {
 
 }  // namespace
 }  // namespace t2m::optimization
+
+namespace t2m::optimization {
+namespace {
+
+TEST(GaitSchedule, TheShippedGaitFileIsTheBuiltInGait) {
+  const GaitSchedule file = LoadGaitSchedule(std::string(T2M_SOURCE_DIR) +
+                                             "/configs/gaits/default.yaml");
+  const GaitSchedule built_in = DefaultGait();
+  EXPECT_EQ(file.name, built_in.name);
+  ASSERT_EQ(file.phases.size(), built_in.phases.size());
+  for (size_t p = 0; p < file.phases.size(); ++p) {
+    EXPECT_EQ(file.phases[p].contact, built_in.phases[p].contact) << p;
+    EXPECT_DOUBLE_EQ(file.phases[p].duration, built_in.phases[p].duration);
+  }
+  EXPECT_THROW(LoadGaitSchedule("/nonexistent.yaml"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace t2m::optimization

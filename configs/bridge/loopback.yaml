@@ -1,0 +1,16 @@
+# Default bridge settings (what the nodes use without --bridge).
+dds:
+  domain_id: 42
+  loopback_only: true   # UDPv4 on 127.0.0.1 only
+  shared_memory: true
+  topic_prefix: t2m
+hand:
+  kind: sim             # command naming: sim (22 joints) | real (J0 coupling)
+  rate: 60              # Hz, hand loop and state/tactile publishing
+  ema: 0.5              # target smoothing per hand tick
+  watchdog_timeout: 0.25  # s without a command -> hold
+  stale_after: 0.25     # s, older (or future) command stamps are rejected
+  max_step: 0.1         # rad per hand tick
+deploy:
+  rate: 10              # Hz, the paper's real-robot rate
+  state_timeout: 5      # s to wait for the first hand state
