@@ -26,13 +26,15 @@ struct TrainOptions {
   std::string config;
   std::string out;
   std::vector<std::string> overrides;
-  bool resume = false;
+    bool resume = false;
+  std::string warm_start;  // demos folder or demos.csv
 };
 
 std::string CsvHeader(const rl::IterationStats& s) {
   std::string h =
       "iteration,env_steps,steps_per_s,mean_reward,episode_return,actor_loss,"
-      "critic_loss,bounds_loss,entropy,kl,lr,t_physics,t_inference,t_update";
+            "critic_loss,bounds_loss,entropy,kl,lr,t_physics,t_inference,t_update,"
+      "bc_loss";
   for (const auto& [name, value] : s.env_metrics) h += "," + name;
   return h + "\n";
 }
@@ -41,11 +43,12 @@ std::string CsvRow(const rl::IterationStats& s) {
   char buffer[512];
   std::snprintf(
       buffer, sizeof(buffer),
-      "%ld,%ld,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f",
+            "%ld,%ld,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f,"
+      "%.6g",
       s.iteration, s.env_steps, s.steps_per_second, s.mean_reward,
       s.episode_return, s.actor_loss, s.critic_loss, s.bounds_loss, s.entropy,
       s.kl, s.learning_rate, s.seconds_physics, s.seconds_inference,
-      s.seconds_update);
+            s.seconds_update, s.bc_loss);
   std::string row = buffer;
   for (const auto& [name, value] : s.env_metrics) {
     std::snprintf(buffer, sizeof(buffer), ",%.6g", value);
@@ -104,8 +107,21 @@ void RunTrain(const TrainOptions& o) {
   rl::BatchedLidEnv env(std::make_unique<sim::BatchedEnv>(
       scene, config.env, config.ppo.num_envs, config.ppo.threads,
       config.ppo.seed, encoder));
-  rl::PpoTrainer trainer(env, config.ppo);
+    rl::PpoTrainer trainer(env, config.ppo);
   std::string header, rows;
+  if (!o.warm_start.empty() && !o.resume) {
+    const rl::DemoDataset demos = rl::LoadDemos(
+        o.warm_start, env.obs_dim(), env.state_dim(), env.action_dim(),
+        config.ppo.gamma, config.ppo.reward_scale);
+    const rl::WarmStartStats w = trainer.WarmStart(demos);
+    std::printf(
+        "warm start from %s: %d samples in %d episodes, %d BC steps; actor "
+        "MSE to the demo actions %.4f -> %.4f, critic MSE %.3f -> %.3f%s\n",
+        o.warm_start.c_str(), w.samples, w.episodes, w.gradient_steps,
+        w.actor_mse_before, w.actor_mse_after, w.critic_mse_before,
+        w.critic_mse_after,
+        config.ppo.bc_weight > 0 ? " (BC term kept in the PPO loss)" : "");
+  }
   if (o.resume) {
     trainer.LoadCheckpoint(checkpoint);
     rows = KeepRowsUpTo(metrics, trainer.iteration(), &header);
@@ -153,6 +169,9 @@ void RegisterTrainCommands(CLI::App& app) {
   train->add_option("--set", o->overrides,
                     "override key=value, e.g. ppo.num_envs=128");
   train->add_flag("--resume", o->resume, "continue from <out>/checkpoint.pt");
+    train->add_option("--warm-start", o->warm_start,
+                    "behaviour-clone gait demos (a `tac2motion gait` folder) "
+                    "before PPO; see ppo.warm_start_* and ppo.bc_*");
   train->callback([o] { RunTrain(*o); });
 }
 

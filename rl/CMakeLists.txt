@@ -6,6 +6,8 @@ add_library(t2m_rl
   learned_tactile_encoder.cc
   policy_controller.cc
   ppo_trainer.cc
+  ppo_warm_start.cc
+  demo_dataset.cc
   running_stats.cc
   tactile_autoencoder.cc
   train_config.cc

@@ -44,7 +44,11 @@ std::map<std::string, Setter> PpoBindings() {
   T2M_BIND(threads, int);
   T2M_BIND(torch_threads, int);
   T2M_BIND(seed, unsigned long);
-  T2M_BIND(tactile_encoder, std::string);
+    T2M_BIND(tactile_encoder, std::string);
+  T2M_BIND(warm_start_epochs, int);
+  T2M_BIND(warm_start_batch, int);
+  T2M_BIND(bc_weight, double);
+  T2M_BIND(bc_decay, double);
 #undef T2M_BIND
   return b;
 }
@@ -144,8 +148,12 @@ void PpoParams::Validate() const {
   require(total_steps >= 1, "total_steps", ">= 1");
   require(checkpoint_every >= 1, "checkpoint_every", ">= 1");
   require(threads >= 1 && threads <= 256, "threads", "[1, 256]");
-  require(torch_threads >= 1 && torch_threads <= 256, "torch_threads",
+    require(torch_threads >= 1 && torch_threads <= 256, "torch_threads",
           "[1, 256]");
+  require(warm_start_epochs >= 0, "warm_start_epochs", ">= 0");
+  require(warm_start_batch >= 1, "warm_start_batch", ">= 1");
+  require(bc_weight >= 0, "bc_weight", ">= 0");
+  require(bc_decay > 0 && bc_decay <= 1, "bc_decay", "(0, 1]");
 }
 
 }  // namespace t2m::rl

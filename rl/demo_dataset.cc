@@ -1,0 +1,99 @@
+#include "rl/demo_dataset.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace t2m::rl {
+namespace {
+
+int CountPrefix(const std::vector<std::string>& columns, const std::string& prefix) {
+  int n = 0;
+  for (const auto& c : columns) n += c.rfind(prefix, 0) == 0;
+  return n;
+}
+
+}  // namespace
+
+DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
+                      int action_dim, double gamma, double reward_scale) {
+  std::string path = where;
+  if (std::filesystem::is_directory(path)) path += "/demos.csv";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("demos: cannot read '" + path + "'");
+  auto fail = [&](long line, const std::string& what) {
+    throw std::runtime_error("demos " + path + ":" + std::to_string(line) + ": " + what);
+  };
+  std::string text;
+  if (!std::getline(in, text)) fail(1, "empty file");
+  std::vector<std::string> columns;
+  {
+    std::istringstream header(text);
+    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+  }
+  const int n_obs = CountPrefix(columns, "obs_"), n_state = CountPrefix(columns, "state_"),
+            n_act = CountPrefix(columns, "act_");
+  if (columns.size() < 5 || columns[0] != "episode" || n_act == 0)
+    fail(1, "not a tac2motion demos.csv (header)");
+  if (n_obs != obs_dim || n_state != state_dim || n_act != action_dim)
+    fail(1, "demos have " + std::to_string(n_obs) + " observation / " +
+                std::to_string(n_state) + " state / " + std::to_string(n_act) +
+                " action values; this env has " + std::to_string(obs_dim) + " / " +
+                std::to_string(state_dim) + " / " + std::to_string(action_dim) +
+                " (record them with the same env config, e.g. `tac2motion gait "
+                "--config <training config>`)");
+  const size_t width = 2 + n_obs + n_state + n_act + 3;
+  if (columns.size() != width) fail(1, "unexpected columns");
+  std::vector<float> obs, states, actions, rewards;
+  std::vector<int> episode;
+  std::vector<char> done;
+  long line = 1;
+  std::vector<double> v(width);
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.empty()) continue;
+    const char* p = text.c_str();
+    for (size_t i = 0; i < width; ++i) {
+      char* end = nullptr;
+      v[i] = std::strtod(p, &end);
+      if (end == p || !std::isfinite(v[i])) fail(line, "bad value in column " + columns[i]);
+      p = end;
+      if (i + 1 < width) {
+        if (*p != ',') fail(line, "expected " + std::to_string(width) + " columns");
+        ++p;
+      }
+    }
+    episode.push_back(static_cast<int>(v[0]));
+    size_t at = 2;
+    for (int i = 0; i < n_obs; ++i) obs.push_back(static_cast<float>(v[at++]));
+    for (int i = 0; i < n_state; ++i) states.push_back(static_cast<float>(v[at++]));
+    for (int i = 0; i < n_act; ++i) actions.push_back(static_cast<float>(v[at++]));
+    rewards.push_back(static_cast<float>(v[at] * reward_scale));
+    done.push_back(v[at + 2] != 0);
+  }
+  const long n = static_cast<long>(episode.size());
+  if (n == 0) fail(line, "no demonstration rows");
+  // Discounted returns, backwards within each episode.
+  std::vector<float> returns(n);
+  DemoDataset d;
+  double g = 0;
+  for (long t = n - 1; t >= 0; --t) {
+    const bool last = t == n - 1 || episode[t + 1] != episode[t] || done[t];
+    g = rewards[t] + (last ? 0.0 : gamma * g);
+    returns[t] = static_cast<float>(g);
+    if (last) ++d.episodes;
+  }
+  auto tensor = [](std::vector<float>& data, long rows, long cols) {
+    return torch::from_blob(data.data(), {rows, cols}, torch::kFloat32).clone();
+  };
+  d.obs = tensor(obs, n, n_obs);
+  d.states = tensor(states, n, n_state);
+  d.actions = tensor(actions, n, n_act).clamp(-1, 1);
+  d.returns = torch::from_blob(returns.data(), {n}, torch::kFloat32).clone();
+  return d;
+}
+
+}  // namespace t2m::rl
