@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps configure build test demo bench format clean
+.PHONY: deps configure build test demo bench notebooks format clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -19,6 +19,15 @@ test: build
 
 demo: build
 	bash scripts/demo.sh $(BUILD_DIR)
+
+# Executes notebooks/*.ipynb headless on T2M_DATA (default: the committed
+# sample) into runs/notebooks/ (executed copies and figures).
+NOTEBOOK_DATA ?= $(CURDIR)/notebooks/sample
+notebooks: deps
+	mkdir -p runs/notebooks
+	T2M_DATA=$(NOTEBOOK_DATA) T2M_FIGURES=$(CURDIR)/runs/notebooks PYDEVD_DISABLE_FILE_VALIDATION=1 \
+	  jupyter-nbconvert --to notebook --execute --output-dir runs/notebooks notebooks/*.ipynb
+	@echo "executed notebooks and figures: runs/notebooks/"
 
 bench: build
 	bash benchmarks/run_all.sh $(BUILD_DIR)

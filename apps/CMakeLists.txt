@@ -1,7 +1,9 @@
 add_executable(tac2motion
   main.cc
   env_command.cc
-  controller_choice.cc
+    compare_command.cc
+    controller_choice.cc
+  render_command.cc
   eval_command.cc
   hw_commands.cc
   stop_signal.cc

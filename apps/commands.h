@@ -12,7 +12,10 @@ void RegisterTrainCommands(CLI::App& app);    // train (PPO)
 void RegisterEvalCommands(CLI::App& app);     // eval (RS, RT, SR)
 void RegisterTactileCommands(CLI::App& app);  // tactile pretrain
 void RegisterGaitCommands(CLI::App& app);     // gait (optimize + demos)
-void RegisterHwCommands(CLI::App& app);       // hwsim | deploy | hwping | estop
+void RegisterHwCommands(CLI::App& app);
+void RegisterCompareCommands(CLI::App& app);  // compare (paper's table)
+void RegisterRenderCommands(
+    CLI::App& app);  // render (video)       // hwsim | deploy | hwping | estop
 
 }  // namespace t2m::apps
 

@@ -114,7 +114,7 @@ void RunPing(const PingOptions& o) {
   hw::Writer<t2m::msg::JointCommand, t2m::msg::JointCommandPubSubType> commands(
       participant, hw::kJointCommandTopic, hw::TopicKind::kCommand, o.rate);
   hw::Reader<t2m::msg::JointState, t2m::msg::JointStatePubSubType> states(
-            participant, hw::kJointStateTopic, hw::TopicKind::kStream,
+      participant, hw::kJointStateTopic, hw::TopicKind::kStream,
       bridge.hand.rate, 1024);  // the hand's deadline, or QoS won't match
   for (int i = 0; i < 100 && commands.Matched() == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   t2m::apps::RegisterTactileCommands(app);
   t2m::apps::RegisterGaitCommands(app);
   t2m::apps::RegisterHwCommands(app);
+  t2m::apps::RegisterCompareCommands(app);
+  t2m::apps::RegisterRenderCommands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

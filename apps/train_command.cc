@@ -26,14 +26,14 @@ struct TrainOptions {
   std::string config;
   std::string out;
   std::vector<std::string> overrides;
-    bool resume = false;
+  bool resume = false;
   std::string warm_start;  // demos folder or demos.csv
 };
 
 std::string CsvHeader(const rl::IterationStats& s) {
   std::string h =
       "iteration,env_steps,steps_per_s,mean_reward,episode_return,actor_loss,"
-            "critic_loss,bounds_loss,entropy,kl,lr,t_physics,t_inference,t_update,"
+      "critic_loss,bounds_loss,entropy,kl,lr,t_physics,t_inference,t_update,"
       "bc_loss";
   for (const auto& [name, value] : s.env_metrics) h += "," + name;
   return h + "\n";
@@ -43,12 +43,12 @@ std::string CsvRow(const rl::IterationStats& s) {
   char buffer[512];
   std::snprintf(
       buffer, sizeof(buffer),
-            "%ld,%ld,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f,"
+      "%ld,%ld,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f,"
       "%.6g",
       s.iteration, s.env_steps, s.steps_per_second, s.mean_reward,
       s.episode_return, s.actor_loss, s.critic_loss, s.bounds_loss, s.entropy,
       s.kl, s.learning_rate, s.seconds_physics, s.seconds_inference,
-            s.seconds_update, s.bc_loss);
+      s.seconds_update, s.bc_loss);
   std::string row = buffer;
   for (const auto& [name, value] : s.env_metrics) {
     std::snprintf(buffer, sizeof(buffer), ",%.6g", value);
@@ -107,7 +107,7 @@ void RunTrain(const TrainOptions& o) {
   rl::BatchedLidEnv env(std::make_unique<sim::BatchedEnv>(
       scene, config.env, config.ppo.num_envs, config.ppo.threads,
       config.ppo.seed, encoder));
-    rl::PpoTrainer trainer(env, config.ppo);
+  rl::PpoTrainer trainer(env, config.ppo);
   std::string header, rows;
   if (!o.warm_start.empty() && !o.resume) {
     const rl::DemoDataset demos = rl::LoadDemos(
@@ -169,7 +169,7 @@ void RegisterTrainCommands(CLI::App& app) {
   train->add_option("--set", o->overrides,
                     "override key=value, e.g. ppo.num_envs=128");
   train->add_flag("--resume", o->resume, "continue from <out>/checkpoint.pt");
-    train->add_option("--warm-start", o->warm_start,
+  train->add_option("--warm-start", o->warm_start,
                     "behaviour-clone gait demos (a `tac2motion gait` folder) "
                     "before PPO; see ppo.warm_start_* and ppo.bc_*");
   train->callback([o] { RunTrain(*o); });

@@ -10,7 +10,8 @@
 namespace t2m::rl {
 namespace {
 
-int CountPrefix(const std::vector<std::string>& columns, const std::string& prefix) {
+int CountPrefix(const std::vector<std::string>& columns,
+                const std::string& prefix) {
   int n = 0;
   for (const auto& c : columns) n += c.rfind(prefix, 0) == 0;
   return n;
@@ -25,7 +26,8 @@ DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
   std::ifstream in(path);
   if (!in) throw std::runtime_error("demos: cannot read '" + path + "'");
   auto fail = [&](long line, const std::string& what) {
-    throw std::runtime_error("demos " + path + ":" + std::to_string(line) + ": " + what);
+    throw std::runtime_error("demos " + path + ":" + std::to_string(line) +
+                             ": " + what);
   };
   std::string text;
   if (!std::getline(in, text)) fail(1, "empty file");
@@ -34,15 +36,17 @@ DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
     std::istringstream header(text);
     for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
   }
-  const int n_obs = CountPrefix(columns, "obs_"), n_state = CountPrefix(columns, "state_"),
+  const int n_obs = CountPrefix(columns, "obs_"),
+            n_state = CountPrefix(columns, "state_"),
             n_act = CountPrefix(columns, "act_");
   if (columns.size() < 5 || columns[0] != "episode" || n_act == 0)
     fail(1, "not a tac2motion demos.csv (header)");
   if (n_obs != obs_dim || n_state != state_dim || n_act != action_dim)
     fail(1, "demos have " + std::to_string(n_obs) + " observation / " +
                 std::to_string(n_state) + " state / " + std::to_string(n_act) +
-                " action values; this env has " + std::to_string(obs_dim) + " / " +
-                std::to_string(state_dim) + " / " + std::to_string(action_dim) +
+                " action values; this env has " + std::to_string(obs_dim) +
+                " / " + std::to_string(state_dim) + " / " +
+                std::to_string(action_dim) +
                 " (record them with the same env config, e.g. `tac2motion gait "
                 "--config <training config>`)");
   const size_t width = 2 + n_obs + n_state + n_act + 3;
@@ -59,18 +63,22 @@ DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
     for (size_t i = 0; i < width; ++i) {
       char* end = nullptr;
       v[i] = std::strtod(p, &end);
-      if (end == p || !std::isfinite(v[i])) fail(line, "bad value in column " + columns[i]);
+      if (end == p || !std::isfinite(v[i]))
+        fail(line, "bad value in column " + columns[i]);
       p = end;
       if (i + 1 < width) {
-        if (*p != ',') fail(line, "expected " + std::to_string(width) + " columns");
+        if (*p != ',')
+          fail(line, "expected " + std::to_string(width) + " columns");
         ++p;
       }
     }
     episode.push_back(static_cast<int>(v[0]));
     size_t at = 2;
     for (int i = 0; i < n_obs; ++i) obs.push_back(static_cast<float>(v[at++]));
-    for (int i = 0; i < n_state; ++i) states.push_back(static_cast<float>(v[at++]));
-    for (int i = 0; i < n_act; ++i) actions.push_back(static_cast<float>(v[at++]));
+    for (int i = 0; i < n_state; ++i)
+      states.push_back(static_cast<float>(v[at++]));
+    for (int i = 0; i < n_act; ++i)
+      actions.push_back(static_cast<float>(v[at++]));
     rewards.push_back(static_cast<float>(v[at] * reward_scale));
     done.push_back(v[at + 2] != 0);
   }

@@ -189,13 +189,14 @@ void PpoTrainer::Update(IterationStats& stats) {
   const auto actions = actions_.reshape({batch, -1}),
              means = means_.reshape({batch, -1});
   const auto old_log_probs = log_probs_.reshape({batch});
-    const float clip = static_cast<float>(params_.clip);
+  const float clip = static_cast<float>(params_.clip);
   const double bc_weight =
       demos_.obs.defined() && params_.bc_weight > 0
           ? params_.bc_weight * std::pow(params_.bc_decay, state_.iteration)
           : 0.0;
-  const int bc_batch =
-      demos_.obs.defined() ? std::min(params_.minibatch_size, demos_.size()) : 0;
+  const int bc_batch = demos_.obs.defined()
+                           ? std::min(params_.minibatch_size, demos_.size())
+                           : 0;
   int updates = 0;
   double lr = state_.learning_rate;
   for (int epoch = 0; epoch < params_.mini_epochs; ++epoch) {
@@ -226,12 +227,13 @@ void PpoTrainer::Update(IterationStats& stats) {
           (torch::relu(mean - 1.1).pow(2) + torch::relu(-1.1 - mean).pow(2))
               .sum(-1)
               .mean();
-            const auto entropy = GaussianEntropy(log_std);
+      const auto entropy = GaussianEntropy(log_std);
       auto loss = surrogate + 0.5 * params_.critic_coef * critic_loss +
                   params_.bounds_coef * bounds - params_.entropy_coef * entropy;
       if (bc_weight > 0) {
         // Demo-augmented policy gradient: keep the mean near the demos.
-        const auto pick = torch::randint(demos_.size(), {bc_batch}, torch::kInt64);
+        const auto pick =
+            torch::randint(demos_.size(), {bc_batch}, torch::kInt64);
         const auto demo_obs = NormalizedRows(
             demos_.obs.index_select(0, pick).contiguous().data_ptr<float>(),
             bc_batch, norms_.obs, false);
@@ -270,7 +272,7 @@ void PpoTrainer::Update(IterationStats& stats) {
     stats.critic_loss /= updates;
     stats.bounds_loss /= updates;
     stats.entropy /= updates;
-        stats.kl /= updates;
+    stats.kl /= updates;
     stats.bc_loss /= updates;
   }
   state_.learning_rate = lr;

@@ -36,12 +36,12 @@ struct IterationStats {
   double seconds_physics = 0, seconds_inference = 0, seconds_update = 0;
   double episode_return =
       0;  // mean return of episodes finished so far (recent)
-    std::vector<std::pair<std::string, double>> env_metrics;  // averaged
+  std::vector<std::pair<std::string, double>> env_metrics;  // averaged
   double bc_loss = 0;  // demo-augmented term (0 when off)
 };
 
 struct WarmStartStats {
-  double actor_mse_before = 0, actor_mse_after = 0;  // on the demo actions
+  double actor_mse_before = 0, actor_mse_after = 0;    // on the demo actions
   double critic_mse_before = 0, critic_mse_after = 0;  // normalized returns
   int samples = 0, episodes = 0, gradient_steps = 0;
 };
@@ -52,7 +52,7 @@ class PpoTrainer {
 
   IterationStats Iterate();
 
-    // Before the first iteration: initializes the normalizers from the demos,
+  // Before the first iteration: initializes the normalizers from the demos,
   // clones the demo actions into the actor's mean and regresses the critic
   // on the demo returns (params.warm_start_*); keeps the demos for the
   // decaying BC term when params.bc_weight > 0. ppo_warm_start.cc.
@@ -85,7 +85,7 @@ class PpoTrainer {
   std::vector<double> episode_return_acc_;
   double recent_return_ = 0;
   bool have_return_ = false;
-    bool needs_reset_ = true;  // fresh episodes on the next iteration
+  bool needs_reset_ = true;  // fresh episodes on the next iteration
   DemoDataset demos_;        // raw demos for the BC term (empty: none)
 };
 

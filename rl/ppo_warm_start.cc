@@ -50,7 +50,8 @@ WarmStartStats PpoTrainer::WarmStart(const DemoDataset& demos) {
                               returns.index_select(0, idx));
       adam.zero_grad();
       loss.backward();
-      torch::nn::utils::clip_grad_norm_(model_->parameters(), params_.grad_norm);
+      torch::nn::utils::clip_grad_norm_(model_->parameters(),
+                                        params_.grad_norm);
       adam.step();
       ++stats.gradient_steps;
     }

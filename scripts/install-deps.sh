@@ -14,7 +14,10 @@ packages=(
   libceres-dev                                # optimization/: grasp IK least squares
   libtorch-dev libopenblas0-pthread           # rl/: PPO (OpenBLAS is 3-4x faster than ATLAS)
     libfastrtps-dev fastddsgen                  # hw/: DDS bridge
-  openssl                                     # hw/: test PKI for DDS Security
+    openssl                                     # hw/: test PKI for DDS Security
+  jupyter-nbconvert python3-ipykernel python3-nbformat  # notebooks/ (make notebooks)
+    python3-matplotlib python3-pandas           # notebooks/: plots and tables
+  libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg  # render: headless EGL + video
   libyaml-cpp-dev                             # configs
   libspdlog-dev                               # logging
   libcli11-dev                                # command line

@@ -15,6 +15,7 @@ add_library(t2m_sim
   lid_profile.cc
   mujoco_handles.cc
   observation_layout.cc
+  offscreen_renderer.cc
   reward.cc
   reward_terms.cc
   scene.cc
@@ -30,4 +31,5 @@ add_library(t2m_sim
 )
 add_library(tac2motion::sim ALIAS t2m_sim)
 target_include_directories(t2m_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(t2m_sim PUBLIC tac2motion::model mujoco::mujoco spdlog::spdlog yaml-cpp Threads::Threads)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+target_link_libraries(t2m_sim PUBLIC tac2motion::model mujoco::mujoco spdlog::spdlog yaml-cpp Threads::Threads PRIVATE OpenGL::EGL)

@@ -13,14 +13,14 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
   const Scene scene(params.scene);
   LidEnv env(scene, params, std::move(encoder));
   const ObservationLayout& layout = env.layout();
-    std::vector<double> obs(layout.obs_dim);
+  std::vector<double> obs(layout.obs_dim);
   std::vector<float> obs_f(layout.obs_dim), state(layout.state_dim);
   std::array<double, kNumHandJoints> action{};
   std::ostringstream demos, lid;
   demos.precision(7);
   lid.precision(7);
   demos << "episode,step";
-    for (int i = 0; i < layout.obs_dim; ++i) demos << ",obs_" << i;
+  for (int i = 0; i < layout.obs_dim; ++i) demos << ",obs_" << i;
   for (int i = 0; i < layout.state_dim; ++i) demos << ",state_" << i;
   for (int i = 0; i < kNumHandJoints; ++i) demos << ",act_" << i;
   demos << ",reward,lid_delta,done\n";
@@ -32,7 +32,7 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
     controller.Reset();
     double rotation = 0;
     for (int t = 0; t < demo.steps; ++t) {
-            env.ObservationDouble(obs.data());
+      env.ObservationDouble(obs.data());
       env.WriteObservationAndState(obs_f.data(), state.data());
       controller.Act(layout, obs.data(), action.data());
       const StepResult r = env.Step(action.data());
@@ -43,7 +43,7 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
                        : (r.truncated || last)         ? 2
                                                        : 0;
       demos << e << "," << t;
-            for (double v : obs) demos << "," << v;
+      for (double v : obs) demos << "," << v;
       for (float v : state) demos << "," << v;
       for (double a : action) demos << "," << a;
       demos << "," << r.reward.total << "," << r.lid_delta << "," << done

@@ -23,11 +23,12 @@ struct DemoParams {
 struct DemoSummary {
   int rows = 0;
   double mean_return = 0;
-  double mean_rotation = 0;  // rad per episode
-    // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
+  double mean_rotation =
+      0;  // rad per episode
+          // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
   // observation, the critic's state, the action, the unscaled reward.
   std::string demos_csv;
-  std::string lid_csv;       // episode,time,lid_angle,lid_rotation
+  std::string lid_csv;  // episode,time,lid_angle,lid_rotation
 };
 
 // Records and returns both CSV texts (write them with WriteFileAtomically).

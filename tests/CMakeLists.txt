@@ -11,3 +11,20 @@ add_subdirectory(sim)
 add_subdirectory(rl)
 add_subdirectory(optimization)
 add_subdirectory(hw)
+
+# The notebooks run on the committed sample outputs so that they cannot rot.
+find_program(JUPYTER_NBCONVERT jupyter-nbconvert)
+if(JUPYTER_NBCONVERT)
+  add_test(NAME notebooks_execute
+    COMMAND ${CMAKE_COMMAND} -E env T2M_DATA=${PROJECT_SOURCE_DIR}/notebooks/sample
+            T2M_FIGURES=${CMAKE_CURRENT_BINARY_DIR} PYDEVD_DISABLE_FILE_VALIDATION=1
+            ${JUPYTER_NBCONVERT} --to notebook --execute
+            --output-dir ${CMAKE_CURRENT_BINARY_DIR}/notebooks
+            ${PROJECT_SOURCE_DIR}/notebooks/training_curves.ipynb
+            ${PROJECT_SOURCE_DIR}/notebooks/comparison.ipynb
+            ${PROJECT_SOURCE_DIR}/notebooks/gait.ipynb
+            ${PROJECT_SOURCE_DIR}/notebooks/dds_latency.ipynb)
+  set_tests_properties(notebooks_execute PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "jupyter-nbconvert not found: the notebooks test is skipped (scripts/install-deps.sh installs it)")
+endif()

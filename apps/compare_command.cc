@@ -1,0 +1,198 @@
+// `tac2motion compare`: one evaluator, one randomization, the same seeds
+// for every method (the model-based gait controller and the trained
+// policies), written as the paper's table (markdown + CSV) beside the
+// paper's numbers, plus the methods' training curves in one CSV.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "apps/controller_choice.h"
+#include "rl/tactile_autoencoder.h"
+#include "sim/atomic_file.h"
+#include "sim/env_config.h"
+#include "sim/evaluator.h"
+
+namespace t2m::apps {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The paper's Table (method.md, "Results"): RS / RT / SR per shape.
+constexpr const char* kPaperTable =
+    "| method (paper, IsaacGym, trained per shape) | RS cyl / sq / hex / avg "
+    "| RT [s/rev] cyl / sq / hex / avg | SR cyl / sq / hex / avg |\n"
+    "|---|---|---|---|\n"
+    "| Baseline | 0.0087 / 0.005 / 0.0035 / 0.0057 | 3.88 / 6.29 / 5.68 / 5.28 "
+    "| 0.38 / 0.35 / 0.05 / 0.26 |\n"
+    "| Tac2Motion | 0.0108 / 0.0086 / 0.0094 / 0.0096 | 2.36 / 5.26 / 3.28 / "
+    "3.63 | 0.78 / 0.72 / 0.73 / 0.74 |\n"
+    "| CPR+RR | 0.0097 / 0.0078 / 0.008 / 0.0085 | 3.24 / 6.17 / 3.83 / 4.41 | "
+    "0.48 / 0.54 / 0.53 / 0.51 |\n"
+    "| CRR+RR | 0.009 / 0.0068 / 0.007 / 0.0076 | 3.08 / 6.5 / 5.71 / 5.09 | "
+    "0.49 / 0.39 / 0.10 / 0.32 |\n";
+
+struct Method {
+  std::string name;
+  ControllerChoice choice;
+};
+
+struct CompareOptions {
+  std::string lids = "cylinder,square,hexagon";
+  std::vector<std::string> methods;  // "name=policy.pt" or "name=gait"
+  std::string config = "configs/tac2motion_cylinder.yaml";
+  std::vector<std::string> overrides;
+  std::string out = "runs/compare";
+  sim::EvalParams eval;
+};
+
+// The default line-up; trained policies that are not there are skipped.
+std::vector<std::string> DefaultMethods() {
+  return {"Gait (model-based)=gait",
+          "Baseline=models/baseline_cylinder.pt",
+          "CPR+RR=models/cpr_rr_cylinder.pt",
+          "CRR+RR=models/crr_rr_cylinder.pt",
+          "Tac2Motion=models/tac2motion_cylinder.pt",
+          "Tac2Motion + gait warm start=models/tac2motion_warm_cylinder.pt"};
+}
+
+std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
+  std::vector<Method> methods;
+  for (const std::string& spec : specs) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw std::invalid_argument("--method '" + spec +
+                                  "': expected name=policy.pt or name=gait");
+    Method m;
+    m.name = spec.substr(0, eq);
+    const std::string what = spec.substr(eq + 1);
+    if (what == "gait" || what == "scripted") {
+      m.choice.controller = what;
+    } else if (!fs::exists(what)) {
+      std::printf(
+          "skipping %s: %s not found (train it, e.g. with "
+          "benchmarks/train_compare.sh)\n",
+          m.name.c_str(), what.c_str());
+      continue;
+    } else {
+      m.choice.policy = what;
+    }
+    methods.push_back(m);
+  }
+  return methods;
+}
+
+// env_steps, rs and success of each policy's run (its metrics.csv).
+std::string Curves(const std::vector<Method>& methods) {
+  std::string out = "method,env_steps,rs,episodes_done,episodes_revolved\n";
+  for (const Method& m : methods) {
+    if (m.choice.policy.empty()) continue;
+    // A committed policy keeps its curve beside it (models/x.metrics.csv);
+    // a run folder has runs/x/metrics.csv.
+    fs::path metrics =
+        fs::path(m.choice.policy).replace_extension(".metrics.csv");
+    if (!fs::exists(metrics))
+      metrics = fs::path(m.choice.policy).parent_path() / "metrics.csv";
+    std::ifstream in(metrics);
+    if (!in) continue;
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> columns;
+    std::stringstream header(line);
+    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
+    auto column = [&](const std::string& name) {
+      for (size_t i = 0; i < columns.size(); ++i)
+        if (columns[i] == name) return static_cast<int>(i);
+      return -1;
+    };
+    const int steps = column("env_steps"), rs = column("rs"),
+              done = column("episodes_done"),
+              revolved = column("episodes_revolved");
+    if (steps < 0 || rs < 0) continue;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream row(line);
+      for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+      if (cells.size() != columns.size()) continue;
+      out += m.name + "," + cells[steps] + "," + cells[rs] + "," +
+             (done >= 0 ? cells[done] : "") + "," +
+             (revolved >= 0 ? cells[revolved] : "") + "\n";
+    }
+  }
+  return out;
+}
+
+void RunCompare(const CompareOptions& o) {
+  const std::vector<Method> methods =
+      ParseMethods(o.methods.empty() ? DefaultMethods() : o.methods);
+  if (methods.empty()) throw std::invalid_argument("compare: no method to run");
+  std::vector<std::string> shapes;
+  std::stringstream lids(o.lids);
+  for (std::string s; std::getline(lids, s, ',');) shapes.push_back(s);
+  std::vector<std::string> names;
+  std::vector<std::vector<sim::EvalResult>> results;
+  for (const Method& m : methods) {
+    names.push_back(m.name);
+    results.emplace_back();
+    for (const std::string& shape : shapes) {
+      std::vector<std::string> overrides = o.overrides;
+      overrides.push_back("lid.shape=" + shape);
+      const sim::EnvParams env = sim::LoadEnvConfig(o.config, overrides);
+      const double rate = 1.0 / (env.scene.timestep * env.control.substeps);
+      const auto encoder = rl::MakeTactileEncoder(env.tactile.encoder,
+                                                  env.scene.taxels_per_finger);
+      results.back().push_back(sim::Evaluate(
+          env, MakeControllerFactory(m.choice, env, rate), o.eval, encoder));
+      std::printf("  %s on %s: RS %.4f, SR %.2f\n", m.name.c_str(),
+                  shape.c_str(), results.back().back().rs.mean,
+                  results.back().back().sr.mean);
+    }
+  }
+  fs::create_directories(o.out);
+  char setup[300];
+  std::snprintf(setup, sizeof(setup),
+                "%d agents per shape, %d steps (%.0f s), seed %llu, config %s "
+                "(training randomization)",
+                o.eval.agents, o.eval.steps, o.eval.steps / 60.0,
+                static_cast<unsigned long long>(o.eval.seed), o.config.c_str());
+  const std::string table = sim::FormatPaperTable(names, results);
+  const std::string markdown = "# Comparison\n\nThis toolkit, " +
+                               std::string(setup) + ":\n\n" + table +
+                               "\nThe paper:\n\n" + kPaperTable;
+  sim::WriteFileAtomically(o.out + "/compare.md", markdown);
+  sim::WriteFileAtomically(o.out + "/compare.csv",
+                           sim::FormatEvalCsv(names, results));
+  sim::WriteFileAtomically(o.out + "/curves.csv", Curves(methods));
+  std::printf("\n%s\nwrote %s/compare.md, %s/compare.csv, %s/curves.csv\n",
+              table.c_str(), o.out.c_str(), o.out.c_str(), o.out.c_str());
+}
+
+}  // namespace
+
+void RegisterCompareCommands(CLI::App& app) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "model-based vs learned controllers on the paper's metrics");
+  cmd->add_option("--lid", o->lids, "comma-separated shapes");
+  cmd->add_option("--method", o->methods,
+                  "name=policy.pt or name=gait (repeatable; default: gait, "
+                  "baseline, CPR+RR, CRR+RR, Tac2Motion, warm-started from "
+                  "models/)");
+  cmd->add_option("--config", o->config, "env config for every method");
+  cmd->add_option("--set", o->overrides, "env override key=value");
+  cmd->add_option("--agents", o->eval.agents, "agents per shape")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--steps", o->eval.steps, "policy steps per agent")
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->eval.seed, "evaluation seed (all methods)");
+  cmd->add_option("--threads", o->eval.threads, "worker threads")
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--out", o->out, "output folder");
+  cmd->callback([o] { RunCompare(*o); });
+}
+
+}  // namespace t2m::apps

@@ -1,0 +1,109 @@
+// `tac2motion render`: a rollout of any controller, rendered offscreen
+// (MuJoCo on headless EGL) and encoded with ffmpeg, so that a user can watch
+// what a controller does. The video is written to a temporary name and
+// renamed when ffmpeg has finished.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "apps/commands.h"
+#include "apps/controller_choice.h"
+#include "rl/tactile_autoencoder.h"
+#include "sim/env_config.h"
+#include "sim/lid_env.h"
+#include "sim/offscreen_renderer.h"
+
+namespace t2m::apps {
+namespace {
+
+struct RenderOptions {
+  ControllerChoice choice;
+  std::string config, lid = "cylinder", out = "rollout.mp4";
+  std::vector<std::string> overrides;
+  int steps = 300;  // policy steps (5 s at 60 Hz)
+  uint64_t seed = 1;
+  sim::RenderParams render;
+};
+
+void RunRender(const RenderOptions& o) {
+  std::vector<std::string> overrides = o.overrides;
+  overrides.push_back("lid.shape=" + o.lid);
+  const sim::EnvParams env = o.config.empty()
+                                 ? sim::ParseEnvConfig("", overrides)
+                                 : sim::LoadEnvConfig(o.config, overrides);
+  const double rate = 1.0 / (env.scene.timestep * env.control.substeps);
+  auto controller = MakeControllerFactory(o.choice, env, rate)();
+  const sim::Scene scene(env.scene);
+  sim::LidEnv lid_env(
+      scene, env,
+      rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger));
+  sim::OffscreenRenderer renderer(lid_env.model(), o.render);
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
+    throw std::runtime_error(
+        "render: ffmpeg not found (apt-get install ffmpeg)");
+  const int every = std::max(1, static_cast<int>(std::lround(rate / 30)));
+  const std::string partial = o.out + ".partial.mp4";
+  char command[1024];
+  std::snprintf(command, sizeof(command),
+                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d "
+                "-r %.3f -i - -pix_fmt yuv420p -vcodec libx264 '%s'",
+                renderer.width(), renderer.height(), rate / every,
+                partial.c_str());
+  FILE* pipe = popen(command, "w");
+  if (!pipe) throw std::runtime_error("render: cannot start ffmpeg");
+  lid_env.Reset(o.seed);
+  controller->Reset();
+  std::vector<double> obs(lid_env.layout().obs_dim);
+  std::array<double, sim::kNumHandJoints> action{};
+  int frames = 0;
+  double rotation = 0;
+  for (int t = 0; t < o.steps; ++t) {
+    if (t % every == 0) {
+      const auto& frame = renderer.Render(lid_env.data());
+      if (std::fwrite(frame.data(), 1, frame.size(), pipe) != frame.size())
+        break;
+      ++frames;
+    }
+    lid_env.ObservationDouble(obs.data());
+    controller->Act(lid_env.layout(), obs.data(), action.data());
+    const sim::StepResult r = lid_env.Step(action.data());
+    rotation += r.lid_delta;
+    if (r.terminated || r.truncated) break;
+  }
+  if (pclose(pipe) != 0) {
+    std::filesystem::remove(partial);
+    throw std::runtime_error("render: ffmpeg failed to encode " + o.out);
+  }
+  std::filesystem::rename(partial, o.out);
+  std::printf(
+      "rendered %d frames (%dx%d, %.0f fps), lid rotation %.2f rad; wrote %s\n",
+      frames, renderer.width(), renderer.height(), rate / every, rotation,
+      o.out.c_str());
+}
+
+}  // namespace
+
+void RegisterRenderCommands(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render", "video of a rollout (offscreen MuJoCo + ffmpeg)");
+  AddControllerOptions(*cmd, o->choice);
+  cmd->add_option("--config", o->config, "env config");
+  cmd->add_option("--set", o->overrides, "env override key=value");
+  cmd->add_option("--lid", o->lid, "cylinder | square | hexagon")
+      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
+  cmd->add_option("--out", o->out, "video file (.mp4)");
+  cmd->add_option("--steps", o->steps, "policy steps")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed", o->seed, "episode seed");
+  cmd->add_option("--width", o->render.width, "pixels")
+      ->check(CLI::Range(16, 1280));
+  cmd->add_option("--height", o->render.height, "pixels")
+      ->check(CLI::Range(16, 720));
+  cmd->add_option("--azimuth", o->render.azimuth, "camera azimuth (deg)");
+  cmd->add_option("--elevation", o->render.elevation, "camera elevation (deg)");
+  cmd->add_option("--distance", o->render.distance, "camera distance (m)");
+  cmd->callback([o] { RunRender(*o); });
+}
+
+}  // namespace t2m::apps
