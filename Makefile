@@ -23,11 +23,12 @@ demo: build
 # Executes notebooks/*.ipynb headless on T2M_DATA (default: the committed
 # sample) into runs/notebooks/ (executed copies and figures).
 NOTEBOOK_DATA ?= $(CURDIR)/notebooks/sample
+NOTEBOOK_OUT ?= $(CURDIR)/runs/notebooks
 notebooks: deps
-	mkdir -p runs/notebooks
-	T2M_DATA=$(NOTEBOOK_DATA) T2M_FIGURES=$(CURDIR)/runs/notebooks PYDEVD_DISABLE_FILE_VALIDATION=1 \
-	  jupyter-nbconvert --to notebook --execute --output-dir runs/notebooks notebooks/*.ipynb
-	@echo "executed notebooks and figures: runs/notebooks/"
+	mkdir -p $(NOTEBOOK_OUT)
+	T2M_DATA=$(NOTEBOOK_DATA) T2M_FIGURES=$(NOTEBOOK_OUT) PYDEVD_DISABLE_FILE_VALIDATION=1 \
+	  jupyter-nbconvert --to notebook --execute --output-dir $(NOTEBOOK_OUT) notebooks/*.ipynb
+	@echo "executed notebooks and figures: $(NOTEBOOK_OUT)/"
 
 bench: build
 	bash benchmarks/run_all.sh $(BUILD_DIR)

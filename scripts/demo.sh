@@ -1,35 +1,72 @@
 #!/usr/bin/env bash
-# `make demo`: the main job on small defaults.
-#  1. build the scene for each lid shape, export it, settle it;
-#  2. run the scripted squeeze-and-rotate controller in the batched env;
-#  3. a short PPO run (to show training, checkpoints and metrics);
-#  4. evaluate the committed trained policy (models/) and the scripted
-#     controller with the paper's metrics.
+# `make demo`: the hybrid pipeline end to end on small defaults (~3 min).
+#  1. scenes for the three lid shapes;
+#  2. optimize a finger gait for the cylinder (Ipopt) and record demos;
+#  3. warm-start PPO from the demos and fine-tune briefly (40k steps);
+#  4. compare the gait controller, the committed policies and the
+#     warm-started one on the paper's metrics (same evaluator and seeds);
+#  5. deploy the committed policy over DDS to the simulated hand (two
+#     processes) and report the lid rotation achieved over DDS;
+#  6. render a rollout to video, draw the notebooks.
 set -euo pipefail
 build=${1:-build}
 bin="$build/apps/tac2motion"
 out=${T2M_DEMO_OUT:-runs/demo}
+config=configs/tac2motion_cylinder.yaml
 mkdir -p "$out"
 echo "== 1. scenes"
 for shape in cylinder square hexagon; do
   "$bin" scene export --lid "$shape" --out "$out/scene_$shape.xml"
-  "$bin" scene check --lid "$shape" --seconds 10
 done
-echo "== 2. scripted controller in the environment"
-for shape in cylinder square hexagon; do
-  "$bin" env rollout --config "configs/tac2motion_$shape.yaml" --controller scripted \
-    --envs 8 --threads 2 --steps 300
-done
-echo "== 3. a short PPO run (40k steps)"
-"$bin" train --config configs/tac2motion_cylinder.yaml --out "$out/train" \
-  --set ppo.total_steps=40000 | tail -n 2
-echo "== 4. evaluation (RS, RT, SR), 20 agents per shape"
-"$bin" eval --controller scripted --config configs/tac2motion_cylinder.yaml \
-  --lid cylinder --agents 20 --csv "$out/eval_scripted.csv"
-if [ -f models/tac2motion_cylinder.pt ]; then
-  "$bin" eval --policy models/tac2motion_cylinder.pt --config configs/tac2motion_cylinder.yaml \
-    --lid cylinder,square,hexagon --agents 20 --csv "$out/eval_policy.csv"
-else
-  echo "models/tac2motion_cylinder.pt not found: train one with benchmarks/train_compare.sh"
-fi
-echo "demo outputs: $out/ (scene_*.xml, train/{policy.pt,checkpoint.pt,metrics.csv}, eval_*.csv)"
+"$bin" scene check --lid cylinder --seconds 5
+
+echo "== 2. finger gait for the cylinder (Ceres IK, Ipopt NLP), tracked in the env"
+"$bin" gait --config "$config" --lid cylinder --out "$out/gait" --episodes 2
+
+echo "== 3. PPO warm-started from the gait demos, 40k steps"
+"$bin" train --config "$config" --out "$out/warm" --warm-start "$out/gait" \
+  --set ppo.total_steps=40000 --set ppo.bc_weight=0.5 | grep -E "warm start|done"
+
+echo "== 4. compare (10 agents per shape, 10 s each)"
+"$bin" compare --config "$config" --lid cylinder,square,hexagon --agents 10 --out "$out" \
+  --method "Gait (model-based)=gait" \
+  --method "Baseline=models/baseline_cylinder.pt" \
+  --method "Tac2Motion=models/tac2motion_cylinder.pt" \
+  --method "Tac2Motion warm start (40k demo steps)=$out/warm/policy.pt" | tail -n 8
+
+echo "== 5. deploy over DDS: hwsim and deploy in two processes (10 Hz, 10 s)"
+domain=$((100 + RANDOM % 50))
+"$bin" hwsim --domain "$domain" --config "$config" --duration 16 \
+  --summary "$out/hwsim_summary.txt" > "$out/hwsim.log" 2>&1 &
+hand=$!
+trap 'kill $hand 2>/dev/null || true' EXIT
+sleep 1
+"$bin" deploy --domain "$domain" --policy models/tac2motion_cylinder.pt --config "$config" \
+  --duration 10 --log "$out/deploy_cycles.csv" | tee "$out/deploy.txt"
+"$bin" hwsim --echo --domain $((domain + 1)) --duration 8 > "$out/echo.log" 2>&1 &
+echo_pid=$!
+sleep 1
+"$bin" hwping --domain $((domain + 1)) --samples 2000 --csv "$out/rtt.csv"
+wait "$echo_pid" || true
+wait "$hand" || true
+echo "hand: $(cat "$out/hwsim_summary.txt")"
+
+echo "== 6. video and notebooks"
+"$bin" render --policy models/tac2motion_cylinder.pt --config "$config" \
+  --steps 300 --out "$out/rollout.mp4" || echo "(render skipped: no EGL/ffmpeg)"
+make --no-print-directory notebooks NOTEBOOK_DATA="$(cd "$out" && pwd)" NOTEBOOK_OUT="$(cd "$out" && pwd)/notebooks" > "$out/notebooks.log" 2>&1 \
+  && echo "notebooks executed on $out" || echo "(notebooks failed: see $out/notebooks.log)"
+
+cat <<EOF2
+
+demo outputs in $out/:
+  scene_*.xml                    generated MJCF scenes
+  gait/trajectory.csv            the optimized gait (knots, contacts, joint targets)
+  gait/demos.csv, lid_angle.csv  demonstrations and the tracked lid angle
+  warm/{policy.pt,metrics.csv}   the warm-started PPO run
+  compare.md, compare.csv        RS / RT / SR table beside the paper's; curves.csv
+  deploy.txt, deploy_cycles.csv  the DDS run (lid rotation over DDS), per-cycle log
+  hwsim_summary.txt, rtt.csv     the hand's safety counters and loop jitter; round trips
+  rollout.mp4                    a rendered rollout of the committed policy
+  notebooks/                     executed notebooks and figures
+EOF2
