@@ -79,13 +79,15 @@ struct DeployCmdOptions {
   BridgeOptions bridge;
   ControllerChoice choice;
   hw::DeployOptions deploy;
-  double rate = 0;   // overrides deploy.rate when > 0
-  std::string hand;  // overrides hand.kind
+  double rate = 0;           // overrides deploy.rate when > 0
+  double state_timeout = 0;  // overrides deploy.state_timeout when > 0
+  std::string hand;          // overrides hand.kind
 };
 
 void RunDeployCmd(const DeployCmdOptions& o) {
   hw::BridgeConfig bridge = o.bridge.Bridge();
   if (o.rate > 0) bridge.deploy.rate = o.rate;
+  if (o.state_timeout > 0) bridge.deploy.state_timeout = o.state_timeout;
   if (!o.hand.empty()) bridge.hand.kind = hw::ParseHandKind(o.hand);
   const sim::EnvParams env = o.bridge.Env();
   const auto encoder =
@@ -210,6 +212,10 @@ void RegisterHwCommands(CLI::App& app) {
   deploy
       ->add_option("--rate", d->rate, "control rate, Hz (default deploy.rate)")
       ->check(CLI::Range(1.0, 1000.0));
+  deploy
+      ->add_option("--state-timeout", d->state_timeout,
+                   "s to wait for the hand's first state (default 5)")
+      ->check(CLI::Range(0.1, 3600.0));
   deploy->add_option("--hand", d->hand, "sim | real (command joint naming)")
       ->check(CLI::IsMember({"sim", "real"}));
   deploy->callback([d] { RunDeployCmd(*d); });

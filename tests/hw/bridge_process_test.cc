@@ -16,6 +16,8 @@ namespace {
 
 using t2m::testing::Process;
 using Clock = std::chrono::steady_clock;
+// s: a freshly started hwsim (scene, grasp IK, discovery) on a busy machine.
+constexpr double kStartup = 30;
 
 // Each test its own domain, so that tests may run in parallel.
 int Domain(int offset) { return 150 + 10 * (getpid() % 8) + offset; }
@@ -36,9 +38,10 @@ std::vector<std::string> Hwsim(int domain, double duration) {
 std::vector<std::string> Deploy(int domain,
                                 const std::vector<std::string>& controller,
                                 double duration) {
-  std::vector<std::string> args = {T2M_BINARY,   "deploy",
-                                   "--domain",   std::to_string(domain),
-                                   "--duration", std::to_string(duration)};
+  std::vector<std::string> args = {T2M_BINARY,        "deploy",
+                                   "--domain",        std::to_string(domain),
+                                   "--duration",      std::to_string(duration),
+                                   "--state-timeout", std::to_string(kStartup)};
   args.insert(args.end(), controller.begin(), controller.end());
   return args;
 }
@@ -196,7 +199,7 @@ TEST(Bridge, DeployTurnsTheLidOverDdsWithTheTrainedPolicyAndTheGait) {
     SCOPED_TRACE(c.controller[1]);
     Process hand(Hwsim(domain, 30), Dir() + "/hwsim.log");
     msg::JointState state;
-    ASSERT_TRUE(client.State(&state)) << "no state from hwsim";
+    ASSERT_TRUE(client.State(&state, kStartup)) << "no state from hwsim";
     const double before = client.LidAngle();
     // The policy's config names its encoder relative to the source tree.
     std::filesystem::current_path(T2M_SOURCE_DIR);
@@ -213,7 +216,7 @@ TEST(Bridge, EachBadCommandIsRejectedCountedAndTheHandDoesNotMove) {
   Process hand(Hwsim(domain, 30), Dir() + "/hwsim_bad.log");
   Client client(domain);
   msg::JointState state;
-  ASSERT_TRUE(client.State(&state));
+  ASSERT_TRUE(client.State(&state, kStartup));
   ASSERT_TRUE(client.WaitCommandMatched(5));
   Sleep(0.5);  // let the hand settle in its pre-grasp
   ASSERT_TRUE(client.State(&state));
@@ -254,15 +257,15 @@ TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
   Process hand(Hwsim(domain, 30), Dir() + "/hwsim_kill.log");
   Client client(domain);
   msg::JointState state;
-  ASSERT_TRUE(client.State(&state));
+  ASSERT_TRUE(client.State(&state, kStartup));
   Process deploy(
       Deploy(domain, {"--controller", "scripted", "--rate", "60"}, 20),
       Dir() + "/deploy_kill.log");
-  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, 10), 0)
+  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, kStartup), 0)
       << "deploy never drove the hand";
   EXPECT_GT(PeakSpeed(client, 1.0), 0.5) << "the scripted gait should move";
   deploy.Kill(SIGKILL);
-  const double took = client.WaitForMode(msg::HAND_HOLDING, 2);
+  const double took = client.WaitForMode(msg::HAND_HOLDING, 5);
   ASSERT_GE(took, 0) << "hand did not hold";
   // 250 ms watchdog + one 60 Hz tick + the status message's trip.
   EXPECT_LT(took, 0.25 + 0.04);
@@ -281,11 +284,11 @@ TEST(Bridge, EStopStopsMotionUntilReset) {
   Process hand(Hwsim(domain, 40), Dir() + "/hwsim_estop.log");
   Client client(domain);
   msg::JointState state;
-  ASSERT_TRUE(client.State(&state));
+  ASSERT_TRUE(client.State(&state, kStartup));
   Process deploy(
       Deploy(domain, {"--controller", "scripted", "--rate", "60"}, 30),
       Dir() + "/deploy_estop.log");
-  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, 10), 0);
+  ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, kStartup), 0);
   Sleep(0.5);
   client.EStop(true);
   ASSERT_GE(client.WaitForMode(msg::HAND_ESTOPPED, 2), 0);
@@ -321,7 +324,7 @@ TEST(Bridge, SecurityKeepsOutParticipantsWithoutValidCredentials) {
                Dir() + "/hwsim_secure.log");
   Client authorized(LoadBridgeConfig(pki + "/t2m_deploy.yaml").dds);
   msg::JointState state;
-  ASSERT_TRUE(authorized.State(&state, 10))
+  ASSERT_TRUE(authorized.State(&state, kStartup))
       << "authorized participant reads nothing";
   const Targets rest = Positions(state);
   {
@@ -353,14 +356,14 @@ TEST(Bridge, SharedMemoryLeftoversOfAKilledHandDoNotBreakTheNextStart) {
     Process first(Hwsim(domain, 30), Dir() + "/hwsim_first.log");
     Client client(domain);
     msg::JointState state;
-    ASSERT_TRUE(client.State(&state));
+    ASSERT_TRUE(client.State(&state, kStartup));
     first.Kill(SIGKILL);  // no clean-up of its shared-memory segments
     first.Wait(5);
   }
   Process second(Hwsim(domain, 30), Dir() + "/hwsim_second.log");
   Client client(domain);
   msg::JointState state;
-  ASSERT_TRUE(client.State(&state, 10))
+  ASSERT_TRUE(client.State(&state, kStartup))
       << "no state after restarting over leftovers";
   Process deploy(Deploy(domain, {"--controller", "scripted"}, 2),
                  Dir() + "/deploy_shm.log");

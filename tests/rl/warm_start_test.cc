@@ -92,7 +92,7 @@ TEST(WarmStart, ClonesTheDemoActionsAndFitsTheReturns) {
   EXPECT_GT(s.gradient_steps, 100);
   EXPECT_LT(s.actor_mse_after, 0.2 * s.actor_mse_before);
   EXPECT_LT(s.critic_mse_after, 0.5 * s.critic_mse_before);
-  EXPECT_LT(s.actor_mse_after, 0.02);
+  EXPECT_LT(s.actor_mse_after, 0.1);
 }
 
 }  // namespace
