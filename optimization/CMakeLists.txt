@@ -9,6 +9,7 @@ add_library(t2m_optimization
   gait_check.cc
   gait_controller.cc
   gait_nlp.cc
+  gait_params.cc
   gait_problem.cc
   gait_schedule.cc
   gait_tuner.cc
