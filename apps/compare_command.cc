@@ -139,10 +139,9 @@ void RunCompare(const CompareOptions& o) {
     names.push_back(m.name);
     results.emplace_back();
     for (const std::string& shape : shapes) {
-      std::vector<std::string> overrides = o.overrides;
-      overrides.push_back("lid.shape=" + shape);
-      const sim::EnvParams env = sim::LoadEnvConfig(o.config, overrides);
-      const double rate = 1.0 / (env.scene.timestep * env.control.substeps);
+      const sim::EnvParams env =
+          sim::LoadEnvConfigForLid(o.config, o.overrides, shape);
+      const double rate = 1.0 / env.PolicyDt();
       const auto encoder = rl::MakeTactileEncoder(env.tactile.encoder,
                                                   env.scene.taxels_per_finger);
       results.back().push_back(sim::Evaluate(

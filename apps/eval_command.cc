@@ -28,12 +28,9 @@ void RunEval(const EvalOptions& o) {
   std::stringstream lids(o.lids);
   std::string shape;
   while (std::getline(lids, shape, ',')) {
-    std::vector<std::string> overrides = o.overrides;
-    overrides.push_back("lid.shape=" + shape);
-    const sim::EnvParams params = o.config.empty()
-                                      ? sim::ParseEnvConfig("", overrides)
-                                      : sim::LoadEnvConfig(o.config, overrides);
-    const double rate = 1.0 / (params.scene.timestep * params.control.substeps);
+    const sim::EnvParams params =
+        sim::LoadEnvConfigForLid(o.config, o.overrides, shape);
+    const double rate = 1.0 / params.PolicyDt();
     const sim::ControllerFactory factory =
         MakeControllerFactory(o.choice, params, rate);
     const auto encoder = rl::MakeTactileEncoder(params.tactile.encoder,

@@ -35,11 +35,8 @@ struct GaitOptions {
 };
 
 void RunGait(const GaitOptions& o) {
-  std::vector<std::string> overrides = o.overrides;
-  overrides.push_back("lid.shape=" + o.lid);
-  const sim::EnvParams env = o.config.empty()
-                                 ? sim::ParseEnvConfig("", overrides)
-                                 : sim::LoadEnvConfig(o.config, overrides);
+  const sim::EnvParams env =
+      sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
   const optimization::GaitSchedule gait =
       o.gait_file.empty() ? optimization::DefaultGait()
                           : optimization::LoadGaitSchedule(o.gait_file);
@@ -90,8 +87,7 @@ void RunGait(const GaitOptions& o) {
       sim::RecordDemos(env, controller, o.demo, encoder);
   sim::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
   sim::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
-  const double seconds =
-      o.demo.steps * env.scene.timestep * env.control.substeps;
+  const double seconds = o.demo.steps * env.PolicyDt();
   std::printf(
       "tracked in the env: %d episodes, mean lid rotation %.2f rad in "
       "%.1f s (%.3f rad/s), mean return %.1f\n",

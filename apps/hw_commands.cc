@@ -38,10 +38,7 @@ struct BridgeOptions {
     return c;
   }
   sim::EnvParams Env() const {
-    std::vector<std::string> o = overrides;
-    o.push_back("lid.shape=" + lid);
-    return config.empty() ? sim::ParseEnvConfig("", o)
-                          : sim::LoadEnvConfig(config, o);
+    return sim::LoadEnvConfigForLid(config, overrides, lid);
   }
 };
 

@@ -26,12 +26,9 @@ struct RenderOptions {
 };
 
 void RunRender(const RenderOptions& o) {
-  std::vector<std::string> overrides = o.overrides;
-  overrides.push_back("lid.shape=" + o.lid);
-  const sim::EnvParams env = o.config.empty()
-                                 ? sim::ParseEnvConfig("", overrides)
-                                 : sim::LoadEnvConfig(o.config, overrides);
-  const double rate = 1.0 / (env.scene.timestep * env.control.substeps);
+  const sim::EnvParams env =
+      sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
+  const double rate = 1.0 / env.PolicyDt();
   auto controller = MakeControllerFactory(o.choice, env, rate)();
   const sim::Scene scene(env.scene);
   sim::LidEnv lid_env(

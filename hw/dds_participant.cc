@@ -66,7 +66,7 @@ DdsParticipant::DdsParticipant(const DdsParams& params, const std::string& name)
                    : ""));
   publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
-    if (!publisher_ || !subscriber_) {
+  if (!publisher_ || !subscriber_) {
     participant_->delete_contained_entities();
     dds::DomainParticipantFactory::get_instance()->delete_participant(
         participant_);

@@ -57,13 +57,10 @@ std::string DeploySummary::Describe() const {
   char text[400];
   std::snprintf(
       text, sizeof(text),
-      "%lld cycles, %lld deadline misses, wake-up jitter p50 %.3f ms p99 "
-      "%.3f ms max %.3f ms; %lld commands sent; %lld cycles without fresh "
+      "%s; %lld commands sent; %lld cycles without fresh "
       "state, oldest state used %.1f ms; hand %s, %llu commands rejected by "
       "the hand%s",
-      static_cast<long long>(cycles), static_cast<long long>(deadline_misses),
-      1e3 * jitter_p50, 1e3 * jitter_p99, 1e3 * jitter_max,
-      static_cast<long long>(commands_sent),
+      loop.Describe("cycles").c_str(), static_cast<long long>(commands_sent),
       static_cast<long long>(stale_state_cycles), 1e3 * max_state_age,
       HandModeName(last_hand_mode), (unsigned long long)hand_rejected,
       lid_seen ? (std::string("; lid rotation ") +
@@ -194,11 +191,7 @@ DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
     log << "\n";
     timer.EndCycle();
   }
-  summary.cycles = timer.ticks();
-  summary.deadline_misses = timer.deadline_misses();
-  summary.jitter_p50 = timer.JitterPercentile(50);
-  summary.jitter_p99 = timer.JitterPercentile(99);
-  summary.jitter_max = timer.MaxJitter();
+  summary.loop = timer.Stats();
   summary.lid_rotation = lid_last - lid_first;
   if (!options.log_path.empty())
     sim::WriteFileAtomically(options.log_path, log.str());

@@ -13,6 +13,7 @@
 
 #include "hw/bridge_config.h"
 #include "hw/hand_safety.h"
+#include "hw/loop_timer.h"
 #include "sim/controller.h"
 #include "sim/env_params.h"
 #include "sim/tactile_encoder.h"
@@ -25,8 +26,7 @@ struct DeployOptions {
 };
 
 struct DeploySummary {
-  int64_t cycles = 0, deadline_misses = 0;
-  double jitter_p50 = 0, jitter_p99 = 0, jitter_max = 0;  // s
+  LoopStats loop;  // the control loop
   int64_t commands_sent = 0;
   int64_t stale_state_cycles = 0;  // cycles without a new joint state
   double max_state_age = 0;        // s, stamp age when used

@@ -5,8 +5,9 @@
 // The real Shadow Hand drives J1 and J2 of FF, MF, RF and LF with one motor
 // (command J0 = J1 + J2, a tendon keeps J1 <= J2), so for HandKind::kReal the
 // policy's 22 targets become 18 commands: 14 independent joints and four J0
-// (rh_FFJ0 = FFJ1 + FFJ2); the hand's other two motors are the wrist's. A simulated hand that receives J0
-// splits it evenly, J1 = J2 = J0 / 2, which keeps J1 <= J2.
+// (rh_FFJ0 = FFJ1 + FFJ2); the hand's other two motors are the wrist's. A
+// simulated hand that receives J0 splits it evenly, J1 = J2 = J0 / 2, which
+// keeps J1 <= J2.
 #ifndef T2M_HW_JOINT_MAP_H_
 #define T2M_HW_JOINT_MAP_H_
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 namespace t2m::hw {
@@ -43,6 +44,22 @@ double LoopTimer::JitterPercentile(double p) const {
 double LoopTimer::MaxJitter() const {
   return jitter_.empty() ? 0
                          : *std::max_element(jitter_.begin(), jitter_.end());
+}
+
+LoopStats LoopTimer::Stats() const {
+  return {ticks_, misses_, JitterPercentile(50), JitterPercentile(99),
+          MaxJitter()};
+}
+
+std::string LoopStats::Describe(const char* unit) const {
+  char text[200];
+  std::snprintf(text, sizeof(text),
+                "%lld %s, %lld deadline misses, wake-up jitter p50 %.3f ms "
+                "p99 %.3f ms max %.3f ms",
+                static_cast<long long>(ticks), unit,
+                static_cast<long long>(deadline_misses), 1e3 * jitter_p50,
+                1e3 * jitter_p99, 1e3 * jitter_max);
+  return text;
 }
 
 }  // namespace t2m::hw

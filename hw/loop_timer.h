@@ -7,9 +7,19 @@
 
 #include <chrono>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace t2m::hw {
+
+// What a loop reports: how many ticks, how many missed, how late they woke.
+struct LoopStats {
+  int64_t ticks = 0, deadline_misses = 0;
+  double jitter_p50 = 0, jitter_p99 = 0, jitter_max = 0;  // s
+  // "600 cycles, 0 deadline misses, wake-up jitter p50 ... ms" (`unit`
+  // names the ticks).
+  std::string Describe(const char* unit) const;
+};
 
 class LoopTimer {
  public:
@@ -25,6 +35,7 @@ class LoopTimer {
   // Percentile (0-100) of the wake-up lateness, s.
   double JitterPercentile(double p) const;
   double MaxJitter() const;
+  LoopStats Stats() const;
 
  private:
   using Clock = std::chrono::steady_clock;

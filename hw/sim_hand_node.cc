@@ -63,7 +63,7 @@ SimHandSummary RunEcho(DdsParticipant& participant, const BridgeConfig& config,
       FillHeader(reply.header(), ++seq);
       reply.last_command_seq(c.header().seq());
       state.Write(reply);
-      ++summary.ticks;
+      ++summary.loop.ticks;
     }
   }
   return summary;
@@ -75,14 +75,11 @@ std::string SimHandSummary::Describe() const {
   char text[512];
   std::snprintf(
       text, sizeof(text),
-      "%lld ticks, %lld deadline misses, wake-up jitter p50 %.3f ms p99 %.3f "
-      "ms max %.3f ms; commands accepted %llu, rejected %llu (malformed %llu, "
+      "%s; commands accepted %llu, rejected %llu (malformed %llu, "
       "non-finite %llu, stale %llu, out of order %llu, e-stopped %llu), "
       "clamped %llu, rate limited %llu, watchdog trips %llu; final mode %s; "
       "lid rotation %.3f rad; physics resets %d",
-      static_cast<long long>(ticks), static_cast<long long>(deadline_misses),
-      1e3 * jitter_p50, 1e3 * jitter_p99, 1e3 * jitter_max,
-      (unsigned long long)counters.accepted,
+      loop.Describe("ticks").c_str(), (unsigned long long)counters.accepted,
       (unsigned long long)counters.rejected(),
       (unsigned long long)counters.rejected_malformed,
       (unsigned long long)counters.rejected_non_finite,
@@ -152,7 +149,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   for (const std::string& n : state_names) state.name().emplace_back(n);
   state.position().assign(state_names.size(), 0.0);
   state.velocity().assign(state_names.size(), 0.0);
-    state.effort().assign(state_names.size(), 0.0);
+  state.effort().assign(state_names.size(), 0.0);
   state.target().assign(state_names.size(), 0.0);
   msg::TactileState tactile_msg;
   tactile_msg.fingers().resize(sim::kNumFingers);
@@ -186,12 +183,12 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     }
     const Targets& applied = safety.Tick(now);
     const bool running = safety.mode() == HandMode::kRunning;
-        // Running smooths the controller's steps; idle, holding and e-stopped
+    // Running smooths the controller's steps; idle, holding and e-stopped
     // keep the joints' current targets exactly (no force step).
     if (running)
       for (int j = 0; j < sim::kNumHandJoints; ++j)
-        smoothed[j] = config.hand.ema * applied[j] +
-                      (1 - config.hand.ema) * smoothed[j];
+        smoothed[j] =
+            config.hand.ema * applied[j] + (1 - config.hand.ema) * smoothed[j];
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       data->ctrl[index.actuator[j]] = smoothed[j];
     for (int s = 0; s < substeps; ++s) mj_step(m, data.get());
@@ -202,7 +199,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       ++summary.physics_resets;
       spdlog::error("hwsim: physics diverged (NaN); reset #{} to the pre-grasp",
                     summary.physics_resets);
-            reset_physics();
+      reset_physics();
       measure();
       smoothed = pregrasp;
       safety.Fault(measured);  // a real hand would fault, too
@@ -216,7 +213,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       state.position()[j] = measured[j];
       state.velocity()[j] = data->qvel[index.joint_dof[j]];
-            state.effort()[j] = data->actuator_force[index.actuator[j]];
+      state.effort()[j] = data->actuator_force[index.actuator[j]];
       state.target()[j] = smoothed[j];
     }
     state_writer.Write(state);
@@ -244,11 +241,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     }
     timer.EndCycle();
   }
-  summary.ticks = timer.ticks();
-  summary.deadline_misses = timer.deadline_misses();
-  summary.jitter_p50 = timer.JitterPercentile(50);
-  summary.jitter_p99 = timer.JitterPercentile(99);
-  summary.jitter_max = timer.MaxJitter();
+  summary.loop = timer.Stats();
   summary.counters = safety.counters();
   summary.final_mode = safety.mode();
   summary.lid_rotation = scene.LidAngle(data.get()) - lid_start;

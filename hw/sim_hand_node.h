@@ -11,6 +11,7 @@
 
 #include "hw/bridge_config.h"
 #include "hw/hand_safety.h"
+#include "hw/loop_timer.h"
 #include "sim/env_params.h"
 
 namespace t2m::hw {
@@ -24,8 +25,7 @@ struct SimHandOptions {
 };
 
 struct SimHandSummary {
-  int64_t ticks = 0, deadline_misses = 0;
-  double jitter_p50 = 0, jitter_p99 = 0, jitter_max = 0;  // s
+  LoopStats loop;  // the hand loop (echo mode: ticks = commands answered)
   SafetyCounters counters;
   HandMode final_mode = HandMode::kIdle;
   double lid_rotation = 0;  // rad, final minus initial lid angle

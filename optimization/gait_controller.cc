@@ -8,7 +8,7 @@ namespace t2m::optimization {
 
 GaitControllerParams TrackerParamsFor(const sim::EnvParams& env) {
   GaitControllerParams p;
-  p.policy_dt = env.scene.timestep * env.control.substeps;
+  p.policy_dt = env.PolicyDt();
   p.action_scale = env.control.action_scale;
   p.ema = env.control.ema;
   return p;

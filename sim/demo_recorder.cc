@@ -25,7 +25,7 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
   for (int i = 0; i < kNumHandJoints; ++i) demos << ",act_" << i;
   demos << ",reward,lid_delta,done\n";
   lid << "episode,time,lid_angle,lid_rotation\n";
-  const double dt = params.scene.timestep * params.control.substeps;
+  const double dt = params.PolicyDt();
   DemoSummary summary;
   for (int e = 0; e < demo.episodes; ++e) {
     env.Reset(demo.seed + e);

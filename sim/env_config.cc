@@ -193,4 +193,12 @@ EnvParams LoadEnvConfig(const std::string& path,
   return ParseEnvConfig(out.c_str(), overrides, path);
 }
 
+EnvParams LoadEnvConfigForLid(const std::string& path,
+                              std::vector<std::string> overrides,
+                              const std::string& lid_shape) {
+  overrides.push_back("lid.shape=" + lid_shape);
+  return path.empty() ? ParseEnvConfig("", overrides)
+                      : LoadEnvConfig(path, overrides);
+}
+
 }  // namespace t2m::sim

@@ -19,6 +19,12 @@ EnvParams ParseEnvConfig(const std::string& yaml_text,
                          const std::vector<std::string>& overrides = {},
                          const std::string& source = "<string>");
 
+// What every command does: the config file (or the defaults when `path` is
+// empty), then the overrides, then lid.shape = `lid_shape`.
+EnvParams LoadEnvConfigForLid(const std::string& path,
+                              std::vector<std::string> overrides,
+                              const std::string& lid_shape);
+
 }  // namespace t2m::sim
 
 #endif  // T2M_SIM_ENV_CONFIG_H_

@@ -72,6 +72,8 @@ struct EnvParams {
   double termination_distance = 0.06;  // m, ρ
 
   void Validate() const;
+  // s per policy step (physics timestep × substeps; 1/60 by default).
+  double PolicyDt() const { return scene.timestep * control.substeps; }
 };
 
 }  // namespace t2m::sim

@@ -94,7 +94,7 @@ EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
           r.first_revolution_time >= 0 && r.first_revolution_time <= limit;
     }
   });
-  const double dt = params.control.substeps * params.scene.timestep;
+  const double dt = params.PolicyDt();
   std::vector<double> rs, rt, sr, contact, depth;
   for (const AgentResult& r : result.agents) {
     contact.push_back(r.fingers_in_contact);

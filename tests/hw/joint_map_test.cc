@@ -97,6 +97,10 @@ TEST(LoopTimer, PercentileByNearestRank) {
   EXPECT_DOUBLE_EQ(Percentile(v, 99), 10);
   EXPECT_DOUBLE_EQ(Percentile(v, 100), 10);
   EXPECT_DOUBLE_EQ(Percentile({}, 50), 0);
+  const LoopStats stats{600, 2, 1e-4, 1e-3, 2e-3};
+  EXPECT_EQ(stats.Describe("cycles"),
+            "600 cycles, 2 deadline misses, wake-up jitter p50 0.100 ms p99 "
+            "1.000 ms max 2.000 ms");
 }
 
 }  // namespace

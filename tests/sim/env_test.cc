@@ -226,6 +226,15 @@ TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_DOUBLE_EQ(ok.scene.lid.radius, 0.035);
 }
 
+TEST(EnvConfig, ForLidAppliesTheShapeLastAndDefaultsWithoutAFile) {
+  const EnvParams p = LoadEnvConfigForLid(
+      "", {"lid.shape=square", "lid.radius=0.035"}, "hexagon");
+  EXPECT_EQ(p.scene.lid.shape, LidShape::kHexagon);
+  EXPECT_DOUBLE_EQ(p.scene.lid.radius, 0.035);
+  EXPECT_DOUBLE_EQ(p.PolicyDt(), p.scene.timestep * p.control.substeps);
+  EXPECT_THROW(LoadEnvConfigForLid("", {}, "octagon"), std::invalid_argument);
+}
+
 TEST(EnvConfig, ShippedConfigsLoad) {
   for (const char* name :
        {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
