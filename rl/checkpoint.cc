@@ -99,6 +99,7 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
     archive.write(std::string(names[i]) + "_count",
                   torch::tensor({stats[i]->count()}, torch::kFloat64));
   }
+  archive.write("obs_clip", torch::tensor({norms.obs_clip}, torch::kFloat64));
   archive.write("progress", torch::tensor({static_cast<double>(state.iteration),
                                            static_cast<double>(state.env_steps),
                                            state.learning_rate},
@@ -153,6 +154,9 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
       archive.read(std::string(names[i]) + "_count", count);
       stats[i]->Set(FromTensor(mean), FromTensor(var), FromTensor(count)[0]);
     }
+    torch::Tensor clip;
+    norms.obs_clip =
+        archive.try_read("obs_clip", clip) ? FromTensor(clip).at(0) : 10.0;
     torch::Tensor progress;
     archive.read("progress", progress);
     const auto p = FromTensor(progress);

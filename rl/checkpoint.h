@@ -22,6 +22,10 @@ struct TrainingState {
 
 struct Normalizers {
   RunningMeanStd obs, state, value;
+  // Normalized observations are clipped to ±obs_clip in training
+  // (ppo.obs_clip); stored so inference clips the same way. Files written
+  // before it was stored load with the default the trainer used then.
+  double obs_clip = 10.0;
 };
 
 void SaveCheckpoint(const std::string& path, ActorCritic& model,

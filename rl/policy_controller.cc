@@ -38,6 +38,8 @@ PolicyController::~PolicyController() = default;
 
 int PolicyController::obs_dim() const { return impl_->model->shape().obs_dim; }
 
+double PolicyController::obs_clip() const { return impl_->norms.obs_clip; }
+
 void PolicyController::Act(const sim::ObservationLayout& layout,
                            const double* obs, double* action) {
   const int n = impl_->model->shape().obs_dim;
@@ -46,7 +48,8 @@ void PolicyController::Act(const sim::ObservationLayout& layout,
         "observation size " + std::to_string(layout.obs_dim) +
         " does not match the policy's " + std::to_string(n));
   for (int i = 0; i < n; ++i) impl_->buffer[i] = static_cast<float>(obs[i]);
-  impl_->norms.obs.Normalize(impl_->buffer.data(), 1, 10.0f);
+  impl_->norms.obs.Normalize(impl_->buffer.data(), 1,
+                             static_cast<float>(impl_->norms.obs_clip));
   torch::NoGradGuard no_grad;
   const torch::Tensor input = torch::from_blob(impl_->buffer.data(), {1, n});
   const torch::Tensor mean = impl_->model->Mean(input).contiguous();

@@ -19,6 +19,7 @@ class PolicyController : public sim::Controller {
   void Act(const sim::ObservationLayout& layout, const double* obs,
            double* action) override;
   int obs_dim() const;
+  double obs_clip() const;  // the training clip on normalized observations
 
  private:
   struct Impl;

@@ -39,7 +39,6 @@ struct PpoParams {
   // keeps runs reproducible.
   int torch_threads = 1;
   unsigned long seed = 1;
-    std::string tactile_encoder;  // path of a pretrained autoencoder, or ""
   // Warm start from demonstrations (train --warm-start): behaviour cloning
   // of the actor's mean and regression of the critic on the demos' returns,
   // then optionally a BC term in the PPO loss, weight bc_weight·bc_decay^i

@@ -33,7 +33,7 @@ PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params)
       model_->parameters(),
       torch::optim::AdamOptions(params.learning_rate).eps(1e-8));
   norms_ = {RunningMeanStd(env.obs_dim()), RunningMeanStd(env.state_dim()),
-            RunningMeanStd(1)};
+            RunningMeanStd(1), params.obs_clip};
   state_.learning_rate = params.learning_rate;
   const int t = params.horizon, n = env.num_envs();
   obs_ = torch::zeros({t, n, env.obs_dim()});
@@ -309,6 +309,7 @@ void PpoTrainer::SaveCheckpoint(const std::string& path, bool with_optimizer) {
 
 void PpoTrainer::LoadCheckpoint(const std::string& path) {
   state_ = rl::LoadCheckpoint(path, model_, optimizer_.get(), norms_);
+  norms_.obs_clip = params_.obs_clip;  // the running config's clip applies
   needs_reset_ = true;
   for (auto& group : optimizer_->param_groups())
     static_cast<torch::optim::AdamOptions&>(group.options())

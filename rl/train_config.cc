@@ -44,7 +44,6 @@ std::map<std::string, Setter> PpoBindings() {
   T2M_BIND(threads, int);
   T2M_BIND(torch_threads, int);
   T2M_BIND(seed, unsigned long);
-    T2M_BIND(tactile_encoder, std::string);
   T2M_BIND(warm_start_epochs, int);
   T2M_BIND(warm_start_batch, int);
   T2M_BIND(bc_weight, double);
@@ -57,6 +56,10 @@ void ApplyPpo(PpoParams& p, const std::string& key, const YAML::Node& value,
               const std::string& source) {
   static const auto bindings = PpoBindings();
   const auto it = bindings.find(key);
+  if (key == "tactile_encoder")  // parsed but never read before 2026-12
+    throw std::invalid_argument(
+        source + ": 'ppo.tactile_encoder' was removed: the encoder is "
+                 "'tactile.encoder' (a built-in name or a .pt file)");
   if (it == bindings.end())
     throw std::invalid_argument(source + ": unknown key 'ppo." + key + "'");
   try {
@@ -148,7 +151,7 @@ void PpoParams::Validate() const {
   require(total_steps >= 1, "total_steps", ">= 1");
   require(checkpoint_every >= 1, "checkpoint_every", ">= 1");
   require(threads >= 1 && threads <= 256, "threads", "[1, 256]");
-    require(torch_threads >= 1 && torch_threads <= 256, "torch_threads",
+  require(torch_threads >= 1 && torch_threads <= 256, "torch_threads",
           "[1, 256]");
   require(warm_start_epochs >= 0, "warm_start_epochs", ">= 0");
   require(warm_start_batch >= 1, "warm_start_batch", ">= 1");

@@ -1,5 +1,7 @@
 #include "rl/vector_env.h"
 
+#include "sim/rotation_metrics.h"
+
 namespace t2m::rl {
 
 void BatchedLidEnv::StepMetrics(
@@ -15,12 +17,16 @@ void BatchedLidEnv::StepMetrics(
       sum += b.reward_terms[i * sim::kNumRewardTerms + t];
     out.emplace_back(std::string("r_") + sim::RewardTermName(t), sum / n);
   }
-  // Finished episodes: success = a full revolution within the episode.
+  // Finished episodes: success as the evaluator's SR, a full revolution
+  // within the shape's time limit.
   double done = 0, success = 0;
   for (int i = 0; i < n; ++i) {
     if (b.terminated[i] || b.truncated[i]) {
       done += 1;
-      success += batch_->finished_metrics(i).first_revolution_time >= 0 ? 1 : 0;
+      const double limit =
+          sim::SuccessTimeLimit(batch_->env(i).params().scene.lid.shape);
+      const double t = batch_->finished_metrics(i).first_revolution_time;
+      success += sim::RevolvedWithinLimit(t, limit) ? 1 : 0;
     }
   }
   out.emplace_back("episodes_done", done);

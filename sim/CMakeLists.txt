@@ -7,6 +7,7 @@ add_library(t2m_sim
   env_config.cc
   env_params.cc
   evaluator.cc
+  rotation_metrics.cc
   finger_ik.cc
   grasp_pose.cc
   hand_builder.cc

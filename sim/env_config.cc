@@ -73,6 +73,16 @@ std::map<std::string, Setter> Bindings() {
   num("reward.work", [](EnvParams& p) -> double& { return p.reward.work; });
   num("reward.gaiting",
       [](EnvParams& p) -> double& { return p.reward.gaiting; });
+  num("reward.baseline_twist",
+      [](EnvParams& p) -> double& { return p.reward.baseline_twist; });
+  num("reward.baseline_distance",
+      [](EnvParams& p) -> double& { return p.reward.baseline_distance; });
+  num("reward.baseline_pose",
+      [](EnvParams& p) -> double& { return p.reward.baseline_pose; });
+  num("reward.baseline_action",
+      [](EnvParams& p) -> double& { return p.reward.baseline_action; });
+  num("reward.baseline_work",
+      [](EnvParams& p) -> double& { return p.reward.baseline_work; });
   flag("randomization.action_noise",
        [](EnvParams& p) -> bool& { return p.randomization.action_noise; });
   num("randomization.action_noise_std",
@@ -100,13 +110,21 @@ std::map<std::string, Setter> Bindings() {
   };
   num("termination_distance",
       [](EnvParams& p) -> double& { return p.termination_distance; });
-  // `virtual_torque: on|off`, or a section with the details.
-  flag("virtual_torque",
-       [](EnvParams& p) -> bool& { return p.virtual_torque.enabled; });
-  flag("virtual_torque.enabled",
-       [](EnvParams& p) -> bool& { return p.virtual_torque.enabled; });
-  num("virtual_torque.depth_per_cd",
-      [](EnvParams& p) -> double& { return p.virtual_torque.depth_per_cd; });
+  // `virtual_torque: auto|on|off`, or a section with `mode` and the details.
+  auto mode = [](EnvParams& p, const YAML::Node& n) {
+    const std::string v = n.as<std::string>();
+    bool flag = false;
+    if (v == "auto")
+      p.virtual_torque.mode = VirtualTorqueMode::kAuto;
+    else if (YAML::convert<bool>::decode(n, flag))
+      p.virtual_torque.mode =
+          flag ? VirtualTorqueMode::kOn : VirtualTorqueMode::kOff;
+    else
+      throw std::invalid_argument("virtual_torque '" + v +
+                                  "': expected auto, on or off");
+  };
+  b["virtual_torque"] = mode;
+  b["virtual_torque.mode"] = mode;
   num("virtual_torque.max_torque",
       [](EnvParams& p) -> double& { return p.virtual_torque.max_torque; });
   num("virtual_torque.mu", [](EnvParams& p) -> double& {

@@ -64,10 +64,6 @@ void EnvParams::Validate() const {
     throw std::invalid_argument("tactile.encoder '" + tactile.encoder +
                                 "' is unknown: expected pooled, identity or a "
                                 "pretrained encoder file (*.pt)");
-  Require(
-      virtual_torque.depth_per_cd >= 0 && virtual_torque.depth_per_cd < 0.01,
-      "virtual_torque.depth_per_cd", virtual_torque.depth_per_cd,
-      "[0, 0.01) m");
   Require(virtual_torque.max_torque > 0, "virtual_torque.max_torque",
           virtual_torque.max_torque, "> 0 N·m");
   Require(termination_distance > tactile.epsilon, "termination_distance",

@@ -22,8 +22,9 @@ struct ControlParams {
   int max_episode_steps = 1000;
 };
 
-// λ weights (paper appendix) and the baseline's constants are in
-// reward_terms.h / reward.cc.
+// λ weights (paper appendix) for the Tac2Motion variants, and the
+// baseline's weights (Lin et al., baseline code). Each term's unweighted
+// value is defined in reward_terms.h.
 struct RewardWeights {
   RewardVariant variant = RewardVariant::kTac2Motion;
   double contact_pressure = 8.0;  // λ_cpr
@@ -33,6 +34,12 @@ struct RewardWeights {
   double action = 0.001;          // λ_action
   double work = 1.0;              // λ_work
   double gaiting = 8.0;           // λ_gaiting
+  // Baseline: twist 500·clamp(Δq, ±0.02) carries its own scale.
+  double baseline_twist = 1.0;
+  double baseline_distance = 2.5;  // fingertip-to-guide term
+  double baseline_pose = 20.0;     // lid-axis pose penalty
+  double baseline_action = 0.001;  // −Σa²
+  double baseline_work = 1.0;      // −Σ|τ·q̇|·dt
 };
 
 struct RandomizationParams {
@@ -66,12 +73,17 @@ struct EnvParams {
   RandomizationParams randomization;
   InitParams init;
   TactileParams tactile;
-  // The paper's virtual torque from soft-finger patch contact (off by
-  // default; `virtual_torque: on` in a config).
+  // The paper's virtual torque from soft-finger patch contact
+  // (`virtual_torque: auto|on|off`; auto is on for the Tac2Motion variants).
   VirtualTorqueParams virtual_torque;
   double termination_distance = 0.06;  // m, ρ
 
   void Validate() const;
+  bool VirtualTorqueEnabled() const {
+    return virtual_torque.mode == VirtualTorqueMode::kOn ||
+           (virtual_torque.mode == VirtualTorqueMode::kAuto &&
+            reward.variant != RewardVariant::kBaseline);
+  }
   // s per policy step (physics timestep × substeps; 1/60 by default).
   double PolicyDt() const { return scene.timestep * control.substeps; }
 };

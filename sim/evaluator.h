@@ -1,10 +1,7 @@
 // The paper's evaluation (method.md, "Metrics") for any Controller: each of
 // `agents` envs runs one episode of up to `steps` policy steps with the
-// training randomization, from its own seed.
-//   RS  mean lid angle change per policy step (rad/step) over the steps run
-//   RT  seconds per revolution, 2π·dt / RS, over agents with RS > 0
-//   SR  fraction of agents that complete one revolution within the shape's
-//       limit (cylinder 2.5 s, square 5.0 s, hexagon 3.5 s)
+// training randomization, from its own seed. RS, RT and SR are computed by
+// rotation_metrics.h from each agent's lid-angle trace.
 #ifndef T2M_SIM_EVALUATOR_H_
 #define T2M_SIM_EVALUATOR_H_
 
@@ -15,11 +12,10 @@
 
 #include "sim/controller.h"
 #include "sim/env_params.h"
+#include "sim/rotation_metrics.h"
 #include "sim/tactile_encoder.h"
 
 namespace t2m::sim {
-
-double SuccessTimeLimit(LidShape shape);  // s
 
 struct EvalParams {
   int agents = 100;
@@ -28,20 +24,10 @@ struct EvalParams {
   int threads = 2;
 };
 
-struct AgentResult {
-  double rs = 0;        // rad/step
-  double rotation = 0;  // rad
-  int steps = 0;
-  double first_revolution_time = -1;  // s, -1 if none
-  bool success = false;
+struct AgentResult : AgentRotation {
   // Plausibility checks of how the lid was turned:
   double fingers_in_contact = 0;   // mean number of fingers with G_i > 0
   double deepest_penetration = 0;  // m, deepest hand-lid contact seen
-};
-
-struct MetricSummary {
-  double mean = 0, std = 0;
-  int count = 0;
 };
 
 struct EvalResult {

@@ -35,7 +35,7 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       pregrasp_(pregrasp),
       filter_(params.control) {
   params_.Validate();
-  if (params_.virtual_torque.enabled)
+  if (params_.VirtualTorqueEnabled())
     virtual_torque_ =
         std::make_unique<VirtualTorque>(scene, params_.virtual_torque);
   tactile_.Resize(scene.taxels_per_finger());
@@ -63,7 +63,9 @@ void LidEnv::Reset(uint64_t seed) {
                                                  dr.lid_friction_max);
     friction_scale_ = scale(rng_);
   }
-  ApplyFriction();
+  // The spring (if any) rests at the episode's start angle: no preload.
+  lid_start_angle_ = params_.init.lid_angle_range * unit(rng_);
+  ApplyLidParams();
   scene_.Reset(model_.get(), data_.get());  // also clears qfrc_applied
   if (virtual_torque_) virtual_torque_->Reset();
   ActionFilter::Joints start;
@@ -77,7 +79,7 @@ void LidEnv::Reset(uint64_t seed) {
     start[i] = q;
   }
   filter_.Reset(start);
-  data_->qpos[index.lid_qpos] = params_.init.lid_angle_range * unit(rng_);
+  data_->qpos[index.lid_qpos] = lid_start_angle_;
   mj_forward(model_.get(), data_.get());
   joint_delta_.fill(0);
   joint_vel_.fill(0);
@@ -89,10 +91,11 @@ void LidEnv::Reset(uint64_t seed) {
   was_in_contact_ = tactile_.in_contact;
 }
 
-void LidEnv::ApplyFriction() {
-  const int dof = scene_.index().lid_dof;
-  model_->dof_frictionloss[dof] =
-      scene_.model()->dof_frictionloss[dof] * friction_scale_;
+void LidEnv::ApplyLidParams() {
+  const SceneIndex& index = scene_.index();
+  model_->dof_frictionloss[index.lid_dof] =
+      scene_.model()->dof_frictionloss[index.lid_dof] * friction_scale_;
+  model_->qpos_spring[index.lid_qpos] = lid_start_angle_;
 }
 
 bool LidEnv::PhysicsBroken() const {
@@ -140,7 +143,7 @@ StepResult LidEnv::Step(const double* action) {
     joint_before_[i] = d->qpos[index.joint_qpos[i]];
   }
   const double lid_before = scene_.LidAngle(d);
-  ApplyFriction();
+  ApplyLidParams();
   // mj_step split as step2 (actuation, constraints, integration of the state
   // whose step1 quantities are current) then step1 (positions and velocities
   // of the new state). Equivalent to mj_step for Euler, and it leaves the
@@ -148,11 +151,11 @@ StepResult LidEnv::Step(const double* action) {
   const double physics_dt = m->opt.timestep;
   for (int s = 0; s < c.substeps; ++s) {
     mj_step2(m, d);
+    if (virtual_torque_) virtual_torque_->MeasureNormalForces(m, d);
     mj_step1(m, d);
     if (virtual_torque_) {
-      // Held over the next physics step (the taxels are read per policy step).
-      const double torque =
-          virtual_torque_->Compute(m, d, tactile_, physics_dt);
+      // Held over the next physics step.
+      const double torque = virtual_torque_->Compute(m, d, physics_dt);
       d->qfrc_applied[index.lid_dof] = torque;
       result.virtual_torque += torque / c.substeps;
     }
@@ -192,11 +195,8 @@ StepResult LidEnv::Step(const double* action) {
   in.dt = dt;
   in.tip_from_center = tip_position_;
   in.tip_velocity = tip_velocity_;
-  const int k = tactile_.taxels_per_finger;
-  for (int f = 0; f < kNumFingers; ++f)
-    in.tip_distance[f] =
-        *std::min_element(tactile_.distance.begin() + f * k,
-                          tactile_.distance.begin() + (f + 1) * k);
+  if (params_.reward.variant == RewardVariant::kBaseline)
+    PadGuideDistances(scene_, d, in.tip_distance);
   ComputeReward(params_.reward, in, result.reward);
   was_in_contact_ = tactile_.in_contact;
 

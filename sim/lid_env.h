@@ -81,13 +81,17 @@ class LidEnv {
     return pregrasp_;
   }
   double friction_scale() const { return friction_scale_; }
+  // The soft-finger coupling, or null when the virtual torque is off.
+  const VirtualTorque* virtual_torque() const { return virtual_torque_.get(); }
+  double lid_start_angle() const { return lid_start_angle_; }
 
   static std::array<double, kNumHandJoints> PregraspPose(const Scene& scene,
                                                          const EnvParams& p);
 
  private:
   void WritePrivileged(float* state) const;  // state beyond the observation
-  void ApplyFriction();  // this env's lid friction into the workspace model
+  // This env's lid friction and spring reference into the workspace model.
+  void ApplyLidParams();
   void
   Sense();  // tactile, tip positions, observation noise (kinematics current)
   bool PhysicsBroken() const;
@@ -104,6 +108,7 @@ class LidEnv {
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   double friction_scale_ = 1;
+  double lid_start_angle_ = 0;  // rad, also the spring's rest angle
   ActionFilter filter_;
   std::array<double, kNumHandJoints> action_noise_{}, joint_before_{};
   std::array<double, kNumHandJoints> joint_delta_{}, torque_{}, joint_vel_{};

@@ -35,11 +35,12 @@ void ComputeReward(const RewardWeights& w, const RewardInputs& in,
     for (int i = 0; i < n; ++i)
       work += std::abs(in.torque[i] * in.joint_velocity[i]) * in.dt;
     t[kTermWork] = -work;
-    out.weighted[kTermBaselineTwist] = t[kTermBaselineTwist];
-    out.weighted[kTermBaselineDistance] = 2.5 * t[kTermBaselineDistance];
-    out.weighted[kTermBaselinePose] = 20.0 * t[kTermBaselinePose];
-    out.weighted[kTermAction] = 0.001 * t[kTermAction];
-    out.weighted[kTermWork] = 1.0 * t[kTermWork];
+    out.weighted[kTermBaselineTwist] = w.baseline_twist * t[kTermBaselineTwist];
+    out.weighted[kTermBaselineDistance] =
+        w.baseline_distance * t[kTermBaselineDistance];
+    out.weighted[kTermBaselinePose] = w.baseline_pose * t[kTermBaselinePose];
+    out.weighted[kTermAction] = w.baseline_action * t[kTermAction];
+    out.weighted[kTermWork] = w.baseline_work * t[kTermWork];
   } else {
     t[kTermContactPressure] = ContactPressureReward(in.grasp_quality);
     t[kTermContactRelease] =

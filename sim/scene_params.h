@@ -23,13 +23,13 @@ struct LidParams {
   double height = 0.020;  // m
   double mass = 0.03;     // kg
   double friction = 1.0;  // sliding friction coefficient against fingertips
-  // Hinge about the bottle axis. The paper's appendix gives torsional
-  // stiffness 0.5 and damping 3.0 in IsaacGym's units; taken literally in SI a
-  // full revolution would need 3.1 N·m of spring torque, more than the five
-  // Shadow fingers can apply at a 40 mm rim (~1 N·m). We keep the paper's
-  // ratio and scale both by 1/100 (see README, "Choices and readings of the
-  // paper").
-  double stiffness = 0.005;     // N·m/rad
+  // Hinge about the bottle axis. A bottle cap has no return spring: by
+  // default the lid resists by dry friction and damping only, as the
+  // baseline code's cap joint does (stiffness 0). The paper's "torsional
+  // stiffness 0.5, damping 3.0" are IsaacGym drive gains, not a cap's. A
+  // non-zero stiffness is an option; the env then references the spring to
+  // each episode's start angle so no episode starts preloaded.
+  double stiffness = 0.0;       // N·m/rad
   double damping = 0.03;        // N·m·s/rad
   double friction_loss = 0.02;  // N·m, nominal; the env scales it in [0.9,1.5]
   // Rotor inertia of the hinge (thread and seal), kg·m². Besides realism it

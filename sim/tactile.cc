@@ -49,6 +49,27 @@ void TactileFromDistances(double epsilon, TactileReadings& out) {
   }
 }
 
+double NearestCentreDistance(const double p[3], const double* points,
+                             const std::vector<int>& index) {
+  double best_sq = INFINITY;
+  for (int i : index) {
+    const double* c = points + 3 * i;
+    const double sq = (p[0] - c[0]) * (p[0] - c[0]) +
+                      (p[1] - c[1]) * (p[1] - c[1]) +
+                      (p[2] - c[2]) * (p[2] - c[2]);
+    best_sq = std::min(best_sq, sq);
+  }
+  return std::sqrt(best_sq);
+}
+
+void PadGuideDistances(const Scene& scene, const mjData* d,
+                       std::array<double, kNumFingers>& out) {
+  const SceneIndex& index = scene.index();
+  for (int f = 0; f < kNumFingers; ++f)
+    out[f] = NearestCentreDistance(d->site_xpos + 3 * index.pad_site[f],
+                                   d->site_xpos, index.guide_site);
+}
+
 void ComputeTactile(const Scene& scene, const mjModel* m, const mjData* d,
                     double epsilon, TactileReadings& out) {
   const SceneIndex& index = scene.index();

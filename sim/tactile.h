@@ -43,6 +43,17 @@ inline double Penetration(double distance, double epsilon) {
 // constructed states).
 void TactileFromDistances(double epsilon, TactileReadings& out);
 
+// Distance (m) from `point` to the nearest of `count` points stored as xyz
+// triples at `points[3 * index[i]]` (e.g. guide centres in site_xpos).
+double NearestCentreDistance(const double point[3], const double* points,
+                             const std::vector<int>& index);
+
+// Per finger, the distance (m) from its pad site to the nearest guide
+// centre: the baseline's fingertip-to-keypoint distance (Lin et al.), which,
+// unlike the taxel-to-box distance, keeps falling as a pad closes in.
+void PadGuideDistances(const Scene& scene, const mjData* data,
+                       std::array<double, kNumFingers>& out);
+
 // Reads taxel and guide sites from `data` (site_xpos/xmat must be current).
 void ComputeTactile(const Scene& scene, const mjModel* model,
                     const mjData* data, double epsilon, TactileReadings& out);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -61,6 +62,41 @@ TEST(Checkpoint, RoundTripGivesIdenticalActions) {
   for (int i = 0; i < 2; ++i)
     EXPECT_EQ(static_cast<float>(action[i]),
               std::clamp(mean[0][i].item<float>(), -1.0f, 1.0f));
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, InferenceClipsLikeTraining) {
+  // A non-default ppo.obs_clip is stored and used by the policy controller
+  // (it used to clip at a hard-coded 10).
+  PpoParams params = TinyParams();
+  params.obs_clip = 0.5;
+  PointMassEnv env(4);
+  PpoTrainer trainer(env, params);
+  trainer.Iterate();
+  EXPECT_EQ(trainer.normalizers().obs_clip, 0.5);
+  const std::string path = Temp("t2m_clip.pt");
+  trainer.SaveCheckpoint(path, false);
+  PolicyController controller(path, 6);
+  EXPECT_EQ(controller.obs_clip(), 0.5);
+  sim::ObservationLayout layout;
+  layout.obs_dim = 6;
+  // Far beyond the clip in normalized units: both must act as the clip.
+  const auto& n = trainer.normalizers().obs;
+  double far[6], at_clip[6], beyond[6];
+  for (int i = 0; i < 6; ++i) {
+    const double sd = std::sqrt(n.var()[i] + 1e-8);
+    far[i] = n.mean()[i] + 100 * sd;
+    beyond[i] = n.mean()[i] + 5 * sd;  // clipped at 0.5, not at 10
+    at_clip[i] = n.mean()[i] + 0.6 * sd;  // just past the clip
+  }
+  double a_far[2], a_beyond[2], a_clip[2];
+  controller.Act(layout, far, a_far);
+  controller.Act(layout, beyond, a_beyond);
+  controller.Act(layout, at_clip, a_clip);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(a_far[i], a_clip[i], 1e-5);
+    EXPECT_NEAR(a_beyond[i], a_clip[i], 1e-5);
+  }
   std::remove(path.c_str());
 }
 

@@ -261,7 +261,8 @@ TwistRun RunScriptedTwist(bool virtual_torque, double squeeze) {
   EnvParams p = QuietParams();
   p.randomization.lid_friction = false;
   p.init.lid_angle_range = 0;
-  p.virtual_torque.enabled = virtual_torque;
+  p.virtual_torque.mode =
+      virtual_torque ? VirtualTorqueMode::kOn : VirtualTorqueMode::kOff;
   const Scene scene(p.scene);
   LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(4);
@@ -281,28 +282,206 @@ TwistRun RunScriptedTwist(bool virtual_torque, double squeeze) {
   return run;
 }
 
-TEST(VirtualTorque, TurnsTheLidFurtherAndGrowsWithSqueeze) {
-  const TwistRun off = RunScriptedTwist(false, -0.004);
-  const TwistRun on = RunScriptedTwist(true, -0.004);
-  EXPECT_EQ(off.mean_virtual_torque, 0.0);
-  EXPECT_GT(on.mean_virtual_torque, 0.0);
-  EXPECT_GT(on.rotation, off.rotation + 0.05)
-      << "on " << on.rotation << " off " << off.rotation;
-  const TwistRun light = RunScriptedTwist(true, -0.002);
-  const TwistRun firm = RunScriptedTwist(true, -0.006);
-  EXPECT_GT(firm.mean_virtual_torque, light.mean_virtual_torque)
-      << "firm " << firm.mean_virtual_torque << " light "
-      << light.mean_virtual_torque;
+TEST(VirtualTorque, TurnsTheLidFurther) {
+  for (double squeeze : {-0.002, -0.004, -0.006}) {
+    const TwistRun off = RunScriptedTwist(false, squeeze);
+    const TwistRun on = RunScriptedTwist(true, squeeze);
+    EXPECT_EQ(off.mean_virtual_torque, 0.0);
+    EXPECT_GT(on.mean_virtual_torque, 0.0) << squeeze;
+    EXPECT_GT(on.rotation, off.rotation + 0.02)
+        << "squeeze " << squeeze << ": on " << on.rotation << " off "
+        << off.rotation;
+  }
 }
 
-TEST(VirtualTorque, ConfigSwitch) {
-  EXPECT_TRUE(ParseEnvConfig("virtual_torque: on\n").virtual_torque.enabled);
-  EXPECT_FALSE(ParseEnvConfig("virtual_torque: off\n").virtual_torque.enabled);
-  EXPECT_TRUE(ParseEnvConfig(
-                  "virtual_torque:\n  enabled: true\n  depth_per_cd: 0.002\n")
-                  .virtual_torque.enabled);
+struct HoldRun {
+  double normal_force = 0;  // N, all fingers, at the end of the hold
+  double patch_torque = 0;  // N·m, mean while the lid is pushed
+};
+
+// Closes on the rim with `squeeze` and holds (no stroke), then pushes the
+// lid open with 0.1 N·m: the patches resist the lid slipping under them.
+HoldRun HoldAndPush(double squeeze) {
+  EnvParams p = QuietParams();
+  p.randomization.lid_friction = false;
+  p.init.lid_angle_range = 0;
+  p.virtual_torque.mode = VirtualTorqueMode::kOn;
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(4);
+  ScriptedTwistParams sp;
+  sp.squeeze = squeeze;
+  sp.stroke = 0;
+  ScriptedTwistController controller(scene, env.pregrasp(), sp);
+  std::vector<double> obs(env.layout().obs_dim);
+  double action[kNumHandJoints];
+  HoldRun run;
+  for (int t = 0; t < 48; ++t) {
+    env.ObservationDouble(obs.data());
+    controller.Act(env.layout(), obs.data(), action);
+    if (t == 39)
+      for (double f : env.virtual_torque()->normal_force())
+        run.normal_force += f;
+    if (t >= 40)
+      env.mutable_data()->xfrc_applied[6 * scene.index().lid_body + 5] = 0.1;
+    env.Step(action);
+    if (t >= 40) run.patch_torque += env.virtual_torque()->patch_torque() / 8;
+  }
+  return run;
+}
+
+TEST(VirtualTorque, GrowsWithSqueeze) {
+  // The patch load is MuJoCo's contact force, which a firmer squeeze raises
+  // (the old taxel-based depth saturated at 1 mm whatever the squeeze).
+  const HoldRun light = HoldAndPush(-0.002);
+  const HoldRun firm = HoldAndPush(-0.008);
+  EXPECT_GT(light.normal_force, 0.5);
+  EXPECT_GT(firm.normal_force, 3 * light.normal_force)
+      << "firm " << firm.normal_force << " N light " << light.normal_force;
+  EXPECT_LT(light.patch_torque, 0.0);  // resists the push
+  EXPECT_LT(firm.patch_torque, 1.5 * light.patch_torque)
+      << "firm " << firm.patch_torque << " light " << light.patch_torque;
+}
+
+TEST(VirtualTorque, PatchForceEqualsMuJoCosNormalForce) {
+  // Hertz depth δ = (F/k)^{2/3} gives back F in the soft-finger model.
+  EnvParams p = QuietParams();
+  p.virtual_torque.mode = VirtualTorqueMode::kOn;
+  p.randomization.lid_friction = false;
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(4);
+  ScriptedTwistParams sp;
+  ScriptedTwistController controller(scene, env.pregrasp(), sp);
+  std::vector<double> obs(env.layout().obs_dim);
+  double action[kNumHandJoints];
+  int loaded = 0;
+  for (int t = 0; t < 60; ++t) {
+    env.ObservationDouble(obs.data());
+    controller.Act(env.layout(), obs.data(), action);
+    env.Step(action);
+    const auto& contacts = env.virtual_torque()->soft_finger().contacts();
+    for (int f = 0; f < kNumFingers; ++f) {
+      const double mujoco = env.virtual_torque()->normal_force()[f];
+      if (mujoco <= 0) continue;
+      ++loaded;
+      ASSERT_NEAR(contacts[f].normal_force, mujoco, 1e-6 * (1 + mujoco))
+          << "step " << t << " finger " << f;
+    }
+  }
+  EXPECT_GT(loaded, 20);
+}
+
+TEST(VirtualTorque, ModeSwitchAndDefaultPerVariant) {
+  EXPECT_TRUE(ParseEnvConfig("virtual_torque: on\n").VirtualTorqueEnabled());
+  EXPECT_FALSE(ParseEnvConfig("virtual_torque: off\n").VirtualTorqueEnabled());
+  // auto (the default): on for the Tac2Motion variants, off for the baseline.
+  for (const char* v : {"tac2motion", "cpr_rr", "crr_rr"})
+    EXPECT_TRUE(ParseEnvConfig(std::string("reward:\n  variant: ") + v + "\n")
+                    .VirtualTorqueEnabled())
+        << v;
+  EXPECT_FALSE(ParseEnvConfig("reward:\n  variant: baseline\n")
+                   .VirtualTorqueEnabled());
+  EXPECT_TRUE(ParseEnvConfig("reward:\n  variant: baseline\n"
+                             "virtual_torque: on\n")
+                  .VirtualTorqueEnabled());
+  EXPECT_FALSE(ParseEnvConfig("virtual_torque:\n  mode: off\n"
+                              "  max_torque: 0.2\n")
+                   .VirtualTorqueEnabled());
   EXPECT_THROW(ParseEnvConfig("virtual_torque: maybe\n"),
                std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace t2m::sim
+
+namespace t2m::sim {
+namespace {
+
+// The lid hinge: a cap has no return spring (method.md, "The lid hinge").
+TEST(LidHinge, ATurnedLidStaysWhereItWasLeft) {
+  EnvParams p = QuietParams();
+  p.randomization.lid_friction = false;
+  const Scene scene(p.scene);
+  DataPtr data = MakeData(scene.model());
+  scene.Reset(scene.model(), data.get());
+  // Three revolutions, released at rest, no hand contact (fingers open).
+  data->qpos[scene.index().lid_qpos] = 3 * 6.283185307179586;
+  mj_forward(scene.model(), data.get());
+  const double start = scene.LidAngle(data.get());
+  for (int i = 0; i < 240; ++i) mj_step(scene.model(), data.get());  // 2 s
+  // The old 0.005 N·m/rad spring unwound it (0.094 N·m against 0.02 N·m).
+  EXPECT_NEAR(scene.LidAngle(data.get()), start, 2e-3);
+  EXPECT_EQ(scene.model()->jnt_stiffness[scene.index().lid_joint], 0.0);
+}
+
+TEST(LidHinge, AStiffLidHasNoPreloadAtReset) {
+  EnvParams p = QuietParams();
+  p.scene.lid.stiffness = 0.005;
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  const int dof = scene.index().lid_dof;
+  int nonzero_start = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    env.Reset(seed);
+    nonzero_start += std::abs(env.lid_start_angle()) > 0.1 ? 1 : 0;
+    EXPECT_DOUBLE_EQ(env.model()->qpos_spring[scene.index().lid_qpos],
+                     env.lid_start_angle());
+    // qfrc_passive holds spring + damping; the lid is at rest at reset.
+    EXPECT_NEAR(env.data()->qfrc_passive[dof], 0.0, 1e-12) << seed;
+  }
+  EXPECT_GE(nonzero_start, 6);  // the start angle is really randomized
+}
+
+// The baseline's fingertip term: pad to the nearest guide centre.
+TEST(BaselineDistance, FallsAsAPadMovesOffTheRim) {
+  EnvParams p = QuietParams();
+  const Scene scene(p.scene);
+  DataPtr data = MakeData(scene.model());
+  scene.Reset(scene.model(), data.get());
+  const int g = scene.index().guide_site[3];
+  const double* c = data->site_xpos + 3 * g;
+  const double* lid = data->xpos + 3 * scene.index().lid_body;
+  const double rx = c[0] - lid[0], ry = c[1] - lid[1];
+  const double r = std::hypot(rx, ry);
+  double previous = INFINITY;
+  std::vector<double> values;
+  for (double off = 0.0; off <= 0.0301; off += 0.005) {
+    const double point[3] = {c[0] + off * rx / r, c[1] + off * ry / r, c[2]};
+    const double d =
+        NearestCentreDistance(point, data->site_xpos, scene.index().guide_site);
+    EXPECT_NEAR(d, off, 1e-9);
+    const double term = BaselineFingertipDistanceReward({d, d, d, d, d});
+    EXPECT_LE(term, previous + 1e-12) << off;
+    previous = term;
+    values.push_back(term);
+  }
+  EXPECT_NEAR(values.front(), 5 * 2.0, 1e-12);      // capped on the rim
+  EXPECT_NEAR(values.back(), 5 * 0.1 / 0.09, 1e-9);  // 3 cm off: 0.1/0.09
+  EXPECT_LT(values.back(), 0.6 * values.front());
+  // In the env the pads at the pre-grasp are a few mm from a guide centre.
+  std::array<double, kNumFingers> pads;
+  PadGuideDistances(scene, data.get(), pads);
+  for (double v : pads) EXPECT_GT(v, 0.0);
+}
+
+TEST(BaselineDistance, WeightsAreParameters) {
+  const EnvParams p = ParseEnvConfig(
+      "reward:\n  variant: baseline\n  baseline_distance: 1.0\n"
+      "  baseline_pose: 3.0\n");
+  EXPECT_EQ(p.reward.baseline_distance, 1.0);
+  EXPECT_EQ(p.reward.baseline_pose, 3.0);
+  RewardInputs in;
+  const double zeros[kNumHandJoints] = {};
+  in.action = in.torque = in.joint_delta = in.joint_velocity = zeros;
+  in.tip_distance = {0, 0, 0, 0, 0};
+  RewardBreakdown out;
+  ComputeReward(p.reward, in, out);
+  EXPECT_NEAR(out.weighted[kTermBaselineDistance], 1.0 * 10.0, 1e-12);
+  RewardWeights defaults;
+  defaults.variant = RewardVariant::kBaseline;
+  ComputeReward(defaults, in, out);
+  EXPECT_NEAR(out.weighted[kTermBaselineDistance], 2.5 * 10.0, 1e-12);
 }
 
 }  // namespace
