@@ -1,13 +1,13 @@
 // `tac2motion render`: a rollout of any controller, rendered offscreen
 // (MuJoCo on headless EGL) and encoded with ffmpeg, so that a user can watch
-// what a controller does. The video is written to a temporary name and
-// renamed when ffmpeg has finished.
+// what a controller does. ffmpeg runs without a shell (video_encoder.h).
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
+#include "apps/video_encoder.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/env_config.h"
 #include "sim/lid_env.h"
@@ -26,6 +26,7 @@ struct RenderOptions {
 };
 
 void RunRender(const RenderOptions& o) {
+  CheckWritableOutput(o.out);  // before the scene and the controller load
   const sim::EnvParams env =
       sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
   const double rate = 1.0 / env.PolicyDt();
@@ -35,19 +36,8 @@ void RunRender(const RenderOptions& o) {
       scene, env,
       rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger));
   sim::OffscreenRenderer renderer(lid_env.model(), o.render);
-  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
-    throw std::runtime_error(
-        "render: ffmpeg not found (apt-get install ffmpeg)");
   const int every = std::max(1, static_cast<int>(std::lround(rate / 30)));
-  const std::string partial = o.out + ".partial.mp4";
-  char command[1024];
-  std::snprintf(command, sizeof(command),
-                "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s %dx%d "
-                "-r %.3f -i - -pix_fmt yuv420p -vcodec libx264 '%s'",
-                renderer.width(), renderer.height(), rate / every,
-                partial.c_str());
-  FILE* pipe = popen(command, "w");
-  if (!pipe) throw std::runtime_error("render: cannot start ffmpeg");
+  VideoEncoder video(o.out, renderer.width(), renderer.height(), rate / every);
   lid_env.Reset(o.seed);
   controller->Reset();
   std::vector<double> obs(lid_env.layout().obs_dim);
@@ -56,9 +46,7 @@ void RunRender(const RenderOptions& o) {
   double rotation = 0;
   for (int t = 0; t < o.steps; ++t) {
     if (t % every == 0) {
-      const auto& frame = renderer.Render(lid_env.data());
-      if (std::fwrite(frame.data(), 1, frame.size(), pipe) != frame.size())
-        break;
+      video.Write(renderer.Render(lid_env.data()));
       ++frames;
     }
     lid_env.ObservationDouble(obs.data());
@@ -67,11 +55,7 @@ void RunRender(const RenderOptions& o) {
     rotation += r.lid_delta;
     if (r.terminated || r.truncated) break;
   }
-  if (pclose(pipe) != 0) {
-    std::filesystem::remove(partial);
-    throw std::runtime_error("render: ffmpeg failed to encode " + o.out);
-  }
-  std::filesystem::rename(partial, o.out);
+  video.Finish();
   std::printf(
       "rendered %d frames (%dx%d, %.0f fps), lid rotation %.2f rad; wrote %s\n",
       frames, renderer.width(), renderer.height(), rate / every, rotation,

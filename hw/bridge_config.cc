@@ -50,6 +50,8 @@ void ValidateBridgeConfig(const BridgeConfig& c) {
           c.hand.safety.watchdog_timeout, "> 0 s");
   Require(c.hand.safety.stale_after > 0, "hand.stale_after",
           c.hand.safety.stale_after, "> 0 s");
+  Require(c.hand.safety.limit_margin >= 0 && c.hand.safety.limit_margin <= 0.5,
+          "hand.limit_margin", c.hand.safety.limit_margin, "[0, 0.5] rad");
   Require(c.hand.safety.max_step > 0, "hand.max_step", c.hand.safety.max_step,
           "> 0 rad");
   Require(c.deploy.rate >= 1 && c.deploy.rate <= 1000, "deploy.rate",
@@ -110,7 +112,8 @@ BridgeConfig ParseBridgeConfig(const std::string& text,
   if (const YAML::Node h = root["hand"]) {
     CheckKeys(
         h, "hand",
-        {"kind", "rate", "ema", "watchdog_timeout", "stale_after", "max_step"});
+        {"kind", "rate", "ema", "watchdog_timeout", "stale_after", "max_step",
+         "limit_margin"});
     std::string kind = "sim";
     Read(h, "kind", "hand", kind);
     c.hand.kind = ParseHandKind(kind);
@@ -119,6 +122,7 @@ BridgeConfig ParseBridgeConfig(const std::string& text,
     Read(h, "watchdog_timeout", "hand", c.hand.safety.watchdog_timeout);
     Read(h, "stale_after", "hand", c.hand.safety.stale_after);
     Read(h, "max_step", "hand", c.hand.safety.max_step);
+    Read(h, "limit_margin", "hand", c.hand.safety.limit_margin);
   }
   if (const YAML::Node d = root["deploy"]) {
     CheckKeys(d, "deploy", {"rate", "state_timeout"});

@@ -164,7 +164,7 @@ DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
       summary.hand_rejected =
           status.rejected_malformed() + status.rejected_non_finite() +
           status.rejected_stale() + status.rejected_out_of_order() +
-          status.rejected_estopped();
+          status.rejected_estopped() + status.rejected_out_of_range();
     }
 
     encoder->Encode(readings, embedding.data());

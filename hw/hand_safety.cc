@@ -24,7 +24,7 @@ HandSafety::HandSafety(const SafetyParams& params) : params_(params) {}
 void HandSafety::Reset(const Targets& measured) {
   mode_ = HandMode::kIdle;
   counters_ = {};
-  last_seq_ = 0;
+  last_seq_ = last_applied_seq_ = 0;
   last_accept_ns_ = 0;
   desired_ = applied_ = measured;
 }
@@ -46,6 +46,9 @@ bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
   };
   if (mode_ == HandMode::kEStopped)
     return reject(counters_.rejected_estopped, "e-stopped: reset first");
+  if (!c.known_mode)
+    return reject(counters_.rejected_malformed,
+                  "unknown command mode " + std::to_string(c.mode_value));
   for (double v : c.positions)
     if (!std::isfinite(v))
       return reject(counters_.rejected_non_finite, "non-finite target");
@@ -63,7 +66,19 @@ bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
     return reject(
         counters_.rejected_out_of_order,
         "seq " + std::to_string(c.seq) + " after " + std::to_string(last_seq_));
-  last_seq_ = c.seq;
+  if (!c.hold)
+    for (int j = 0; j < sim::kNumHandJoints; ++j) {
+      const auto& spec = sim::kHandJoints[j];
+      if (targets[j] < spec.lower - params_.limit_margin ||
+          targets[j] > spec.upper + params_.limit_margin)
+        return reject(counters_.rejected_out_of_range,
+                      std::string(spec.name) + " target " +
+                          std::to_string(targets[j]) + " rad is outside [" +
+                          std::to_string(spec.lower) + ", " +
+                          std::to_string(spec.upper) + "] by more than " +
+                          std::to_string(params_.limit_margin));
+    }
+  last_seq_ = last_applied_seq_ = c.seq;
   last_accept_ns_ = now_ns;
   ++counters_.accepted;
   mode_ = HandMode::kRunning;

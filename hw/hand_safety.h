@@ -22,6 +22,10 @@ struct SafetyParams {
   double watchdog_timeout = 0.25;  // s without an accepted command → hold
   double stale_after = 0.25;       // s, commands older (or newer) are stale
   double max_step = 0.1;           // rad per control tick (6 rad/s at 60 Hz)
+  // rad: a target at most this far outside its joint's range is clamped to
+  // the limit; one farther out is a bad command and the whole command is
+  // rejected (a 10 rad target is a bug, not a wish to reach the limit).
+  double limit_margin = 0.05;
 };
 
 struct SafetyCounters {
@@ -31,12 +35,13 @@ struct SafetyCounters {
   uint64_t rejected_stale = 0;
   uint64_t rejected_out_of_order = 0;
   uint64_t rejected_estopped = 0;
+  uint64_t rejected_out_of_range = 0;  // beyond a limit by more than the margin
   uint64_t clamped = 0;
   uint64_t rate_limited = 0;
   uint64_t watchdog_trips = 0;
   uint64_t rejected() const {
     return rejected_malformed + rejected_non_finite + rejected_stale +
-           rejected_out_of_order + rejected_estopped;
+           rejected_out_of_order + rejected_estopped + rejected_out_of_range;
   }
 };
 
@@ -44,6 +49,10 @@ struct CommandInput {
   uint64_t stamp_ns = 0;
   uint64_t seq = 0;
   bool hold = false;  // COMMAND_HOLD: keep the current position
+  // The message's mode is one this hand knows (POSITION or HOLD); a foreign
+  // sender may put any number there, and an unknown one is malformed.
+  bool known_mode = true;
+  int mode_value = 0;  // as received, for the rejection reason
   std::vector<std::string> names;
   std::vector<double> positions;
 };
@@ -69,7 +78,9 @@ class HandSafety {
   HandMode mode() const { return mode_; }
   const SafetyCounters& counters() const { return counters_; }
   const Targets& applied() const { return applied_; }
-  uint64_t last_seq() const { return last_seq_; }
+  // The newest command applied (0: none yet); kept across holds, which
+  // only restart the ordering check for a new commander.
+  uint64_t last_applied_seq() const { return last_applied_seq_; }
 
  private:
   void Hold();
@@ -79,6 +90,7 @@ class HandSafety {
   SafetyCounters counters_;
   Targets desired_{}, applied_{};
   uint64_t last_seq_ = 0;        // newest accepted seq in this session
+  uint64_t last_applied_seq_ = 0;
   uint64_t last_accept_ns_ = 0;  // receive time of that command
 };
 

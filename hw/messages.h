@@ -38,6 +38,9 @@ inline CommandInput ToCommandInput(const msg::JointCommand& m) {
   c.stamp_ns = m.header().stamp_ns();
   c.seq = m.header().seq();
   c.hold = m.mode() == msg::COMMAND_HOLD;
+  c.mode_value = static_cast<int>(m.mode());
+  c.known_mode =
+      m.mode() == msg::COMMAND_POSITION || m.mode() == msg::COMMAND_HOLD;
   c.names = Names(m.name());
   c.positions = m.position();
   return c;

@@ -36,6 +36,7 @@ msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq) {
   s.rejected_out_of_order(c.rejected_out_of_order);
   s.rejected_estopped(c.rejected_estopped);
   s.clamped(c.clamped);
+  s.rejected_out_of_range(c.rejected_out_of_range);
   s.rate_limited(c.rate_limited);
   s.watchdog_trips(c.watchdog_trips);
   return s;
@@ -76,7 +77,8 @@ std::string SimHandSummary::Describe() const {
   std::snprintf(
       text, sizeof(text),
       "%s; commands accepted %llu, rejected %llu (malformed %llu, "
-      "non-finite %llu, stale %llu, out of order %llu, e-stopped %llu), "
+      "non-finite %llu, stale %llu, out of order %llu, e-stopped %llu, "
+      "out of range %llu), "
       "clamped %llu, rate limited %llu, watchdog trips %llu; final mode %s; "
       "lid rotation %.3f rad; physics resets %d",
       loop.Describe("ticks").c_str(), (unsigned long long)counters.accepted,
@@ -86,6 +88,7 @@ std::string SimHandSummary::Describe() const {
       (unsigned long long)counters.rejected_stale,
       (unsigned long long)counters.rejected_out_of_order,
       (unsigned long long)counters.rejected_estopped,
+      (unsigned long long)counters.rejected_out_of_range,
       (unsigned long long)counters.clamped,
       (unsigned long long)counters.rate_limited,
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode),
@@ -209,7 +212,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     sim::ComputeTactile(scene, m, data.get(), env.tactile.epsilon, tactile);
 
     FillHeader(state.header(), ++seq);
-    state.last_command_seq(safety.last_seq());
+    state.last_command_seq(safety.last_applied_seq());
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       state.position()[j] = measured[j];
       state.velocity()[j] = data->qvel[index.joint_dof[j]];

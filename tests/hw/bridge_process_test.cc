@@ -235,7 +235,15 @@ TEST(Bridge, EachBadCommandIsRejectedCountedAndTheHandDoesNotMove) {
   msg::JointCommand stale = MakeCommand(14, moved);
   stale.header().stamp_ns(NowNs() - 2000000000ull);
   msg::JointCommand old = MakeCommand(9, moved);
-  for (msg::JointCommand* c : {&nan, &short_cmd, &unknown, &stale, &old}) {
+  // As another DDS vendor could send them: an unknown mode, and a target
+  // 10 rad outside its joint's range.
+  msg::JointCommand mode7 = MakeCommand(15, moved);
+  mode7.mode(static_cast<msg::CommandMode>(7));
+  Targets far = rest;
+  far[3] += 10.0;
+  msg::JointCommand out_of_range = MakeCommand(16, far);
+  for (msg::JointCommand* c :
+       {&nan, &short_cmd, &unknown, &stale, &old, &mode7, &out_of_range}) {
     if (c != &stale) c->header().stamp_ns(NowNs());
     client.Command(*c);
     Sleep(0.03);
@@ -245,11 +253,16 @@ TEST(Bridge, EachBadCommandIsRejectedCountedAndTheHandDoesNotMove) {
   ASSERT_TRUE(client.Status(&status));
   EXPECT_EQ(status.accepted(), 1u);
   EXPECT_EQ(status.rejected_non_finite(), 1u);
-  EXPECT_EQ(status.rejected_malformed(), 2u);
+  EXPECT_EQ(status.rejected_malformed(), 3u);  // short, unknown name, mode 7
   EXPECT_EQ(status.rejected_stale(), 1u);
   EXPECT_EQ(status.rejected_out_of_order(), 1u);
+  EXPECT_EQ(status.rejected_out_of_range(), 1u);
   ASSERT_TRUE(client.State(&state));
   EXPECT_LT(MaxDifference(Positions(state), rest), 3e-3);
+  // The watchdog has held the hand by now; the newest applied command is
+  // still reported (it used to fall back to 0).
+  EXPECT_EQ(status.mode(), msg::HAND_HOLDING);
+  EXPECT_EQ(state.last_command_seq(), 10u);
 }
 
 TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {

@@ -77,14 +77,58 @@ TEST_F(HandSafetyTest, EachBadCommandIsRejectedCountedAndDoesNotMoveTheHand) {
   for (int j = 0; j < sim::kNumHandJoints; ++j) EXPECT_EQ(a[j], rest_[j]);
 }
 
-TEST_F(HandSafetyTest, ClampsToJointLimits) {
-  Targets wild = rest_;
-  wild[0] = 5.0;  // FFJ4 upper limit 0.349
-  ASSERT_TRUE(safety_.HandleCommand(Command(1, now_, wild), now_, rest_));
+TEST_F(HandSafetyTest, ClampsSmallExcursionsAndRejectsFarOnes) {
+  // Within the 0.05 rad margin: clamped to the limit and executed.
+  Targets near = rest_;
+  near[0] = sim::kHandJoints[0].upper + 0.04;  // FFJ4 upper limit 0.349
+  ASSERT_TRUE(safety_.HandleCommand(Command(1, now_, near), now_, rest_));
   EXPECT_EQ(safety_.counters().clamped, 1u);
   Targets a;
   for (int i = 0; i < 20; ++i) a = safety_.Tick(now_);
   EXPECT_DOUBLE_EQ(a[0], sim::kHandJoints[0].upper);
+  // 10 rad outside: the whole command is rejected and the hand stays put.
+  Targets wild = rest_;
+  wild[3] = sim::kHandJoints[3].upper + 10.0;
+  std::string why;
+  EXPECT_FALSE(safety_.HandleCommand(Command(2, now_, wild), now_, rest_, &why));
+  EXPECT_NE(why.find("rh_FFJ1 target"), std::string::npos) << why;
+  EXPECT_EQ(safety_.counters().rejected_out_of_range, 1u);
+  EXPECT_EQ(safety_.counters().rejected(), 1u);
+  const Targets& b = safety_.Tick(now_);
+  EXPECT_DOUBLE_EQ(b[3], a[3]);
+  // Below the lower limit too, and a configurable margin.
+  Targets low = rest_;
+  low[2] = sim::kHandJoints[2].lower - 0.06;
+  EXPECT_FALSE(safety_.HandleCommand(Command(3, now_, low), now_, rest_));
+  SafetyParams wide;
+  wide.limit_margin = 0.1;
+  HandSafety tolerant(wide);
+  tolerant.Reset(rest_);
+  EXPECT_TRUE(tolerant.HandleCommand(Command(1, now_, low), now_, rest_));
+}
+
+TEST_F(HandSafetyTest, UnknownCommandModeIsMalformed) {
+  // Another DDS vendor may send mode 7; it must not become a position move.
+  CommandInput c = Command(1, now_, rest_);
+  c.known_mode = false;
+  c.mode_value = 7;
+  std::string why;
+  EXPECT_FALSE(safety_.HandleCommand(c, now_, rest_, &why));
+  EXPECT_EQ(why, "unknown command mode 7");
+  EXPECT_EQ(safety_.counters().rejected_malformed, 1u);
+  EXPECT_EQ(safety_.mode(), HandMode::kIdle);
+}
+
+TEST_F(HandSafetyTest, LastAppliedSeqSurvivesAWatchdogHold) {
+  ASSERT_TRUE(safety_.HandleCommand(Command(41, now_, rest_), now_, rest_));
+  EXPECT_EQ(safety_.last_applied_seq(), 41u);
+  safety_.Tick(now_ + kSecond);  // watchdog: hold
+  EXPECT_EQ(safety_.mode(), HandMode::kHolding);
+  EXPECT_EQ(safety_.last_applied_seq(), 41u);  // was reset to 0
+  // A new commander may restart its sequence after the hold.
+  const uint64_t later = now_ + 2 * kSecond;
+  EXPECT_TRUE(safety_.HandleCommand(Command(1, later, rest_), later, rest_));
+  EXPECT_EQ(safety_.last_applied_seq(), 1u);
 }
 
 TEST_F(HandSafetyTest, WatchdogHoldsPositionAfter250ms) {
