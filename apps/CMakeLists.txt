@@ -4,6 +4,7 @@ add_executable(tac2motion
     compare_command.cc
     controller_choice.cc
   render_command.cc
+  run_folder.cc
   video_encoder.cc
   eval_command.cc
   hw_commands.cc

@@ -2,7 +2,9 @@
 // CSV, atomic checkpoints, --resume and a clean Ctrl-C.
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +13,7 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/run_folder.h"
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_autoencoder.h"
 #include "rl/train_config.h"
@@ -19,14 +22,15 @@
 namespace t2m::apps {
 namespace {
 
-std::atomic<bool> interrupted{false};
-void OnSignal(int) { interrupted = true; }
+std::atomic<int> interrupted{0};  // the signal that asked to stop, or 0
+void OnSignal(int signal) { interrupted = signal; }
 
 struct TrainOptions {
   std::string config;
   std::string out;
   std::vector<std::string> overrides;
   bool resume = false;
+  bool force = false;  // replace an existing run
   std::string warm_start;  // demos folder or demos.csv
 };
 
@@ -69,19 +73,30 @@ std::string KeepRowsUpTo(const std::string& path, long iteration,
       first = false;
       continue;
     }
-    if (std::stol(line.substr(0, line.find(','))) <= iteration)
-      rows += line + "\n";
+    long row_iteration = 0;
+    try {
+      row_iteration = std::stol(line.substr(0, line.find(',')));
+    } catch (const std::exception&) {
+      throw std::runtime_error(path + ": damaged row '" + line.substr(0, 40) +
+                               "' (not an iteration number)");
+    }
+    if (row_iteration <= iteration) rows += line + "\n";
   }
   return rows;
 }
 
-void PrintProgress(const rl::IterationStats& s, long total, double elapsed) {
+// `elapsed` s since this session started at `start_steps` (a resumed run's
+// ETA is from its own rate, not from steps done before).
+void PrintProgress(const rl::IterationStats& s, long start_steps, long total,
+                   double elapsed) {
   double rs = 0;
   for (const auto& [name, value] : s.env_metrics)
     if (name == "rs") rs = value;
   const double fraction = std::min(1.0, double(s.env_steps) / total);
   const int width = 24, filled = static_cast<int>(fraction * width);
-  const double eta = fraction > 0 ? elapsed * (1 - fraction) / fraction : 0;
+  const double done = double(s.env_steps - start_steps);
+  const double eta =
+      done > 0 ? elapsed * std::max(0.0, double(total - s.env_steps)) / done : 0;
   std::printf(
       "%s[%s%s] %3.0f%% it %ld | %.2fM/%.2fM steps | %.0f steps/s | ETA "
       "%02d:%02d | "
@@ -93,14 +108,47 @@ void PrintProgress(const rl::IterationStats& s, long total, double elapsed) {
   std::fflush(stdout);
 }
 
-void RunTrain(const TrainOptions& o) {
-  namespace fs = std::filesystem;
-  fs::create_directories(o.out);
-  const std::string checkpoint = o.out + "/checkpoint.pt",
-                    policy = o.out + "/policy.pt",
-                    metrics = o.out + "/metrics.csv";
+// About 2.4 MB of MuJoCo and buffers per env (1000 envs use 2.4 GB).
+constexpr double kBytesPerEnv = 2.6e6;
+
+double AvailableMemoryBytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("MemAvailable:", 0) == 0)
+      return std::stod(line.substr(13)) * 1024;  // "MemAvailable:  N kB"
+  return 0;  // unknown: no bound
+}
+
+int RunTrain(const TrainOptions& o) {
+  // Parse first: a bad config must not touch the run folder.
   const rl::TrainConfig config = rl::LoadTrainConfig(o.config, o.overrides);
-  sim::WriteFileAtomically(o.out + "/config.yaml", config.source_text);
+  const double memory = AvailableMemoryBytes();
+  if (memory > 0 && config.ppo.num_envs * kBytesPerEnv > 0.8 * memory)
+    throw std::runtime_error(
+        "ppo.num_envs = " + std::to_string(config.ppo.num_envs) +
+        " needs about " +
+        std::to_string(int(config.ppo.num_envs * kBytesPerEnv / 1e9)) +
+        " GB, more than this machine has free (" +
+        std::to_string(int(memory / 1e9)) + " GB)");
+  const RunFolder run(o.out, o.resume, o.force);
+  const std::string checkpoint = run.File("checkpoint.pt"),
+                    policy = run.File("policy.pt"),
+                    metrics = run.File("metrics.csv"),
+                    saved_config = run.File("config.yaml");
+  const std::string effective =
+      ConfigWithOverrides(config.source_text, o.overrides);
+  if (o.resume && std::filesystem::exists(saved_config)) {
+    std::ifstream in(saved_config);
+    std::stringstream saved;
+    saved << in.rdbuf();
+    const std::string diff = FirstExperimentDifference(saved.str(), effective);
+    if (!diff.empty())
+      throw std::runtime_error(
+          "--resume with a different experiment (" + diff + ") than " +
+          saved_config + "; only the budget may change");
+  }
+  sim::WriteFileAtomically(saved_config, effective);
   auto scene = std::make_shared<const sim::Scene>(config.env.scene);
   const auto encoder = rl::MakeTactileEncoder(config.env.tactile.encoder,
                                               scene->taxels_per_finger());
@@ -131,6 +179,7 @@ void RunTrain(const TrainOptions& o) {
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
   const long total = config.ppo.total_steps;
+  const long start_steps = trainer.env_steps();
   const auto start = std::chrono::steady_clock::now();
   auto save = [&] {
     trainer.SaveCheckpoint(checkpoint, true);
@@ -142,7 +191,7 @@ void RunTrain(const TrainOptions& o) {
     rows += CsvRow(stats);
     sim::WriteFileAtomically(metrics, header + rows);
     PrintProgress(
-        stats, total,
+        stats, start_steps, total,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
             .count());
     if (stats.iteration % config.ppo.checkpoint_every == 0) save();
@@ -152,6 +201,8 @@ void RunTrain(const TrainOptions& o) {
               interrupted ? "interrupted" : "done", trainer.iteration(),
               trainer.env_steps(), checkpoint.c_str(), policy.c_str(),
               metrics.c_str());
+  // A stopped run is not a finished one: 128 + the signal, as a shell does.
+  return interrupted ? 128 + interrupted.load() : 0;
 }
 
 }  // namespace
@@ -172,7 +223,13 @@ void RegisterTrainCommands(CLI::App& app) {
   train->add_option("--warm-start", o->warm_start,
                     "behaviour-clone gait demos (a `tac2motion gait` folder) "
                     "before PPO; see ppo.warm_start_* and ppo.bc_*");
-  train->callback([o] { RunTrain(*o); });
+  train->add_flag("--force", o->force,
+                  "replace the run already in --out (checkpoint, policy and "
+                  "metrics are lost)");
+  train->callback([o] {
+    const int rc = RunTrain(*o);
+    if (rc != 0) std::exit(rc);  // after every output is written and closed
+  });
 }
 
 }  // namespace t2m::apps

@@ -1,9 +1,13 @@
 #include "rl/checkpoint.h"
 
 #include <torch/serialize.h>
+
+#include "sim/atomic_file.h"
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 namespace t2m::rl {
@@ -65,11 +69,44 @@ std::string Describe(const ActorCriticShape& s) {
          "], critic [" + list(s.critic_hidden) + "]";
 }
 
+// FNV-1a over the bytes of every weight and normalizer value: a flipped
+// byte anywhere in them changes it (the archive's own CRCs are not checked
+// when libtorch loads).
+int64_t Digest(ActorCritic& model, const Normalizers& norms) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  for (const auto& t : model->parameters()) {
+    const auto c = t.detach().contiguous().to(torch::kFloat32);
+    mix(c.data_ptr<float>(), sizeof(float) * c.numel());
+  }
+  for (const RunningMeanStd* r : {&norms.obs, &norms.state, &norms.value}) {
+    mix(r->mean().data(), sizeof(double) * r->mean().size());
+    mix(r->var().data(), sizeof(double) * r->var().size());
+    const double count = r->count();
+    mix(&count, sizeof(count));
+  }
+  mix(&norms.obs_clip, sizeof(norms.obs_clip));
+  return static_cast<int64_t>(h);
+}
+
+bool NormalizersFinite(const Normalizers& norms) {
+  for (const RunningMeanStd* r : {&norms.obs, &norms.state, &norms.value}) {
+    for (double v : r->mean())
+      if (!std::isfinite(v)) return false;
+    for (double v : r->var())
+      if (!std::isfinite(v)) return false;
+  }
+  return std::isfinite(norms.obs_clip);
+}
+
 torch::serialize::InputArchive OpenArchive(const std::string& path) {
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
-  } catch (const c10::Error&) {
+  } catch (const std::exception&) {  // c10::Error, or TorchScript's parser
     throw std::runtime_error("cannot read checkpoint '" + path +
                              "': missing, truncated or corrupt");
   }
@@ -78,9 +115,19 @@ torch::serialize::InputArchive OpenArchive(const std::string& path) {
 
 }  // namespace
 
+bool ParametersFinite(ActorCritic& model) {
+  torch::NoGradGuard no_grad;
+  for (const auto& t : model->parameters())
+    if (!torch::isfinite(t).all().item<bool>()) return false;
+  return true;
+}
+
 void SaveCheckpoint(const std::string& path, ActorCritic& model,
                     torch::optim::Adam* optimizer, const Normalizers& norms,
                     const TrainingState& state) {
+  if (!ParametersFinite(model) || !NormalizersFinite(norms))
+    throw std::runtime_error("refusing to write '" + path +
+                             "': the model has non-finite weights");
   torch::serialize::OutputArchive archive;
   archive.write("shape", ShapeTensor(model->shape()));
   torch::serialize::OutputArchive model_archive;
@@ -100,15 +147,24 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
                   torch::tensor({stats[i]->count()}, torch::kFloat64));
   }
   archive.write("obs_clip", torch::tensor({norms.obs_clip}, torch::kFloat64));
-  archive.write("progress", torch::tensor({static_cast<double>(state.iteration),
-                                           static_cast<double>(state.env_steps),
-                                           state.learning_rate},
-                                          torch::kFloat64));
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  archive.save_to(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write checkpoint '" + path + "'");
+  archive.write("progress",
+                torch::tensor({static_cast<double>(state.iteration),
+                               static_cast<double>(state.env_steps),
+                               state.learning_rate, state.episode_return,
+                               state.have_return ? 1.0 : 0.0},
+                              torch::kFloat64));
+  archive.write("digest",
+                torch::tensor({Digest(model, norms)}, torch::kInt64));
+  // Serialized in memory first: libtorch's file writer cannot fail cleanly
+  // (a short write ends in std::terminate from its destructor).
+  std::ostringstream buffer;
+  archive.save_to(buffer);
+  try {
+    sim::WriteFileAtomically(path, buffer.str());
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("cannot write checkpoint '" + path +
+                             "' (disk full or not writable?); the previous "
+                             "one is kept");
   }
 }
 
@@ -160,10 +216,27 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
     torch::Tensor progress;
     archive.read("progress", progress);
     const auto p = FromTensor(progress);
-    return {static_cast<long>(p[0]), static_cast<long>(p[1]), p[2]};
+    if (p.size() < 3)
+      throw std::runtime_error("checkpoint '" + path + "' is corrupt");
+    TrainingState state{static_cast<long>(p[0]), static_cast<long>(p[1]), p[2]};
+    if (p.size() >= 5) {
+      state.episode_return = p[3];
+      state.have_return = p[4] != 0;
+    }
+    if (!ParametersFinite(model) || !NormalizersFinite(norms))
+      throw std::runtime_error("checkpoint '" + path +
+                               "' is corrupt: it holds non-finite weights");
+    torch::Tensor digest;
+    if (archive.try_read("digest", digest) &&
+        digest.item<int64_t>() != Digest(model, norms))
+      throw std::runtime_error("checkpoint '" + path +
+                               "' is corrupt: its contents do not match the "
+                               "digest stored with them");
+    return state;
   } catch (const c10::Error& e) {
     throw std::runtime_error("checkpoint '" + path +
-                             "' is incomplete: " + e.what_without_backtrace());
+                             "' is incomplete or corrupt: " +
+                             e.what_without_backtrace());
   }
 }
 

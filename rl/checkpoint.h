@@ -18,6 +18,10 @@ struct TrainingState {
   long iteration = 0;
   long env_steps = 0;
   double learning_rate = 0;
+  // Running episode return (EMA over finished episodes) for metrics.csv; in
+  // the checkpoint so that a resumed run's log continues it.
+  double episode_return = 0;
+  bool have_return = false;
 };
 
 struct Normalizers {
@@ -28,12 +32,19 @@ struct Normalizers {
   double obs_clip = 10.0;
 };
 
+// True when every weight of `model` is finite.
+bool ParametersFinite(ActorCritic& model);
+
+// Throws std::runtime_error (the previous file at `path` stays intact, no
+// temporary is left) when the weights are not finite or the write fails,
+// e.g. on a full disk. A digest of the weights and normalizers is stored.
 void SaveCheckpoint(const std::string& path, ActorCritic& model,
                     torch::optim::Adam* optimizer, const Normalizers& norms,
                     const TrainingState& state);
 
-// Throws std::runtime_error naming the file and what is wrong. `model` must
-// have been built with the expected shape; `optimizer` may be null.
+// Throws std::runtime_error naming the file and what is wrong ("corrupt"
+// when the stored digest does not match or a weight is not finite). `model`
+// must have been built with the expected shape; `optimizer` may be null.
 TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
                              torch::optim::Adam* optimizer, Normalizers& norms);
 

@@ -111,10 +111,11 @@ void PpoTrainer::Collect(IterationStats& stats) {
       next[i] = 0;
       episode_return_acc_[i] += env_.reward()[i];
       if (done[i]) {
-        recent_return_ =
-            have_return_ ? 0.95 * recent_return_ + 0.05 * episode_return_acc_[i]
-                         : episode_return_acc_[i];
-        have_return_ = true;
+        state_.episode_return =
+            state_.have_return
+                ? 0.95 * state_.episode_return + 0.05 * episode_return_acc_[i]
+                : episode_return_acc_[i];
+        state_.have_return = true;
         episode_return_acc_[i] = 0;
       }
       if (env_.truncated()[i] && !env_.terminated()[i])
@@ -242,6 +243,14 @@ void PpoTrainer::Update(IterationStats& stats) {
         loss = loss + bc_weight * bc;
         stats.bc_loss += bc.item<double>();
       }
+      const double loss_value = loss.item<double>();
+      if (!std::isfinite(loss_value))
+        throw std::runtime_error(
+            "training diverged at iteration " +
+            std::to_string(state_.iteration + 1) + ": the PPO loss is " +
+            std::to_string(loss_value) +
+            " (check the reward weights and ppo.* settings); nothing of this "
+            "iteration was saved");
       optimizer_->zero_grad();
       loss.backward();
       torch::nn::utils::clip_grad_norm_(model_->parameters(),
@@ -277,6 +286,12 @@ void PpoTrainer::Update(IterationStats& stats) {
   }
   state_.learning_rate = lr;
   stats.learning_rate = lr;
+  if (!ParametersFinite(model_))
+    throw std::runtime_error(
+        "training diverged at iteration " +
+        std::to_string(state_.iteration + 1) +
+        ": the network's weights became non-finite; nothing of this "
+        "iteration was saved");
 }
 
 IterationStats PpoTrainer::Iterate() {
@@ -297,7 +312,7 @@ IterationStats PpoTrainer::Iterate() {
   state_.env_steps += static_cast<long>(env_.num_envs()) * params_.horizon;
   stats.iteration = state_.iteration;
   stats.env_steps = state_.env_steps;
-  stats.episode_return = recent_return_;
+  stats.episode_return = state_.episode_return;
   stats.steps_per_second = env_.num_envs() * params_.horizon / Since(start);
   return stats;
 }

@@ -83,8 +83,6 @@ class PpoTrainer {
       next_values_, terminated_, done_;
   torch::Tensor rollout_log_std_;
   std::vector<double> episode_return_acc_;
-  double recent_return_ = 0;
-  bool have_return_ = false;
   bool needs_reset_ = true;  // fresh episodes on the next iteration
   DemoDataset demos_;        // raw demos for the BC term (empty: none)
 };

@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
+#include <type_traits>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -15,10 +17,22 @@ namespace {
 
 using Setter = std::function<void(PpoParams&, const YAML::Node&)>;
 
+// .nan and .inf parse as doubles: refuse them where they are read.
+template <typename T>
+void RequireFinite(const char* key, const YAML::Node& n, const T& value) {
+  if constexpr (std::is_floating_point_v<T>)
+    if (!std::isfinite(value))
+      throw std::invalid_argument(std::string("ppo.") + key + " = " +
+                                  n.Scalar() + " is not a finite number");
+}
+
 std::map<std::string, Setter> PpoBindings() {
   std::map<std::string, Setter> b;
-#define T2M_BIND(key, type) \
-  b[#key] = [](PpoParams& p, const YAML::Node& n) { p.key = n.as<type>(); }
+#define T2M_BIND(key, type)                          \
+  b[#key] = [](PpoParams& p, const YAML::Node& n) { \
+    p.key = n.as<type>();                           \
+    RequireFinite(#key, n, p.key);                  \
+  }
   T2M_BIND(actor_hidden, std::vector<int>);
   T2M_BIND(critic_hidden, std::vector<int>);
   T2M_BIND(init_log_std, double);
@@ -66,6 +80,8 @@ void ApplyPpo(PpoParams& p, const std::string& key, const YAML::Node& value,
     it->second(p, value);
   } catch (const YAML::Exception&) {
     throw std::invalid_argument(source + ": bad value for 'ppo." + key + "'");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
   }
 }
 
@@ -130,6 +146,28 @@ void PpoParams::Validate() const {
       throw std::invalid_argument("ppo." + key + " is out of range: expected " +
                                   expected);
   };
+  auto finite = [&](double v, const std::string& key, const std::string& r) {
+    require(std::isfinite(v), key, r);
+  };
+  for (auto [v, key] : {std::pair{init_log_std, "init_log_std"},
+                        {learning_rate, "learning_rate"},
+                        {kl_threshold, "kl_threshold"},
+                        {gamma, "gamma"},
+                        {lambda, "lambda"},
+                        {clip, "clip"},
+                        {critic_coef, "critic_coef"},
+                        {entropy_coef, "entropy_coef"},
+                        {bounds_coef, "bounds_coef"},
+                        {grad_norm, "grad_norm"},
+                        {reward_scale, "reward_scale"},
+                        {obs_clip, "obs_clip"},
+                        {bc_weight, "bc_weight"},
+                        {bc_decay, "bc_decay"}})
+    finite(v, key, "a finite number");
+  require(init_log_std >= -10 && init_log_std <= 2, "init_log_std",
+          "[-10, 2]");
+  require(entropy_coef >= 0 && entropy_coef <= 1, "entropy_coef", "[0, 1]");
+  require(bounds_coef >= 0, "bounds_coef", ">= 0");
   require(!actor_hidden.empty(), "actor_hidden", "at least one layer");
   require(!critic_hidden.empty(), "critic_hidden", "at least one layer");
   for (int h : actor_hidden) require(h > 0, "actor_hidden", "positive sizes");

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -14,8 +15,12 @@ using Setter = std::function<void(EnvParams&, const YAML::Node&)>;
 std::map<std::string, Setter> Bindings() {
   std::map<std::string, Setter> b;
   auto num = [&b](const std::string& key, double& (*ref)(EnvParams&)) {
-    b[key] = [ref](EnvParams& p, const YAML::Node& n) {
-      ref(p) = n.as<double>();
+    b[key] = [ref, key](EnvParams& p, const YAML::Node& n) {
+      const double v = n.as<double>();
+      if (!std::isfinite(v))  // .nan / .inf parse as doubles
+        throw std::invalid_argument(key + " = " + n.Scalar() +
+                                    " is not a finite number");
+      ref(p) = v;
     };
   };
   auto integer = [&b](const std::string& key, int& (*ref)(EnvParams&)) {

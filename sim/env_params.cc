@@ -66,6 +66,33 @@ void EnvParams::Validate() const {
                                 "pretrained encoder file (*.pt)");
   Require(virtual_torque.max_torque > 0, "virtual_torque.max_torque",
           virtual_torque.max_torque, "> 0 N·m");
+  Require(virtual_torque.max_torque <= 10, "virtual_torque.max_torque",
+          virtual_torque.max_torque, "(0, 10] N·m");
+  Require(virtual_torque.model.tangential.mu > 0, "virtual_torque.mu",
+          virtual_torque.model.tangential.mu, "> 0");
+  Require(virtual_torque.model.tangential.sigma0 > 0, "virtual_torque.sigma0",
+          virtual_torque.model.tangential.sigma0, "> 0");
+  Require(init.lid_angle_range <= 100, "init.lid_angle_range",
+          init.lid_angle_range, "[0, 100] rad");
+  Require(randomization.action_noise_std <= 10,
+          "randomization.action_noise_std", randomization.action_noise_std,
+          "[0, 10]");
+  Require(randomization.joint_noise_std <= 1, "randomization.joint_noise_std",
+          randomization.joint_noise_std, "[0, 1] rad");
+  Require(randomization.lid_friction_max <= 100,
+          "randomization.lid_friction_max", randomization.lid_friction_max,
+          "[lid_friction_min, 100]");
+  Require(control.action_clip <= 100, "control.action_clip",
+          control.action_clip, "(0, 100]");
+  const double weights[] = {
+      reward.contact_pressure, reward.contact_release, reward.rotation,
+      reward.angle,           reward.action,          reward.work,
+      reward.gaiting,         reward.baseline_twist,  reward.baseline_distance,
+      reward.baseline_pose,   reward.baseline_action, reward.baseline_work};
+  for (double w : weights)
+    Require(w >= 0 && w <= 1e6, "reward weight", w, "[0, 1e6]");
+  Require(termination_distance <= 1, "termination_distance",
+          termination_distance, "(tactile.epsilon, 1] m");
   Require(termination_distance > tactile.epsilon, "termination_distance",
           termination_distance, "> tactile.epsilon");
 }

@@ -32,9 +32,13 @@ void SceneParams::Validate() const {
   Require(lid.height >= 0.005 && lid.height <= 0.05, "lid.height", lid.height,
           "[0.005, 0.05] m");
   Require(lid.mass > 0, "lid.mass", lid.mass, "> 0 kg");
-  Require(lid.friction > 0, "lid.friction", lid.friction, "> 0");
+  Require(lid.friction > 0 && lid.friction <= 10, "lid.friction", lid.friction,
+          "(0, 10]");
+  Require(fingertip_friction > 0 && fingertip_friction <= 10,
+          "scene.fingertip_friction", fingertip_friction, "(0, 10]");
   Require(lid.stiffness >= 0, "lid.stiffness", lid.stiffness, ">= 0");
-  Require(lid.damping >= 0, "lid.damping", lid.damping, ">= 0");
+  Require(lid.damping >= 0 && lid.damping <= 100, "lid.damping", lid.damping,
+          "[0, 100] N·m·s/rad");
   Require(lid.friction_loss >= 0, "lid.friction_loss", lid.friction_loss,
           ">= 0");
   Require(lid.armature > 0, "lid.armature", lid.armature, "> 0");
@@ -47,8 +51,6 @@ void SceneParams::Validate() const {
   Require(timestep > 0 && timestep <= 0.02, "timestep", timestep,
           "(0, 0.02] s");
   Require(bottle_height > 0.02, "bottle_height", bottle_height, "> 0.02 m");
-  Require(fingertip_friction > 0, "fingertip_friction", fingertip_friction,
-          "> 0");
   Require(hand.joint_damping >= 0, "hand.joint_damping", hand.joint_damping,
           ">= 0");
   Require(hand.joint_armature > 0, "hand.joint_armature", hand.joint_armature,

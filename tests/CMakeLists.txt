@@ -11,6 +11,7 @@ add_subdirectory(sim)
 add_subdirectory(rl)
 add_subdirectory(optimization)
 add_subdirectory(hw)
+add_subdirectory(apps)
 
 # The notebooks run on the committed sample outputs so that they cannot rot.
 find_program(JUPYTER_NBCONVERT jupyter-nbconvert)

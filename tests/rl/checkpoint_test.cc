@@ -3,7 +3,11 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 
@@ -160,6 +164,133 @@ TEST(Checkpoint, RefusesTruncatedAndMismatchedFiles) {
   }
   std::remove(path.c_str());
   std::remove(cut.c_str());
+}
+
+TEST(Checkpoint, ResumeContinuesTheEpisodeReturn) {
+  // metrics.csv's episode_return used to restart from 0 after a resume.
+  // Episodes last 100 steps: reset rollouts every 16 × 8 = 128 steps.
+  PpoParams params = TinyParams();
+  params.checkpoint_every = 16;
+  PointMassEnv env_a(4);
+  PpoTrainer a(env_a, params);
+  std::vector<double> straight;
+  for (int i = 0; i < 32; ++i) straight.push_back(a.Iterate().episode_return);
+  const std::string path = Temp("t2m_return.pt");
+  {
+    PointMassEnv env_b(4);
+    PpoTrainer b(env_b, params);
+    for (int i = 0; i < 16; ++i) b.Iterate();
+    b.SaveCheckpoint(path);
+  }
+  ASSERT_NE(straight[15], 0.0) << "no episode finished in 16 iterations";
+  PointMassEnv env_c(4);
+  PpoTrainer c(env_c, params);
+  c.LoadCheckpoint(path);
+  for (int i = 16; i < 32; ++i)
+    EXPECT_EQ(c.Iterate().episode_return, straight[i]) << "iteration " << i;
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, FlippedBytesAreCorrupt) {
+  PointMassEnv env(4);
+  PpoTrainer trainer(env, TinyParams());
+  trainer.Iterate();
+  const std::string path = Temp("t2m_flip.pt"), bad = Temp("t2m_flipped.pt");
+  trainer.SaveCheckpoint(path, false);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  // Flip one byte inside each stored tensor region in turn until loading
+  // notices; every flip inside tensor data must be caught.
+  int caught = 0, loaded_wrong = 0;
+  for (size_t at = bytes.size() / 4; at < bytes.size() * 3 / 4;
+       at += bytes.size() / 16) {
+    std::string copy = bytes;
+    copy[at] = static_cast<char>(copy[at] ^ 0x5A);
+    std::ofstream(bad, std::ios::binary) << copy;
+    try {
+      PolicyController controller(bad, 6);
+      // Loaded: then the weights it holds must be the saved ones (the flip
+      // hit archive metadata that does not change them).
+      sim::ObservationLayout layout;
+      layout.obs_dim = 6;
+      const double obs[6] = {0.1, -0.2, 0.3, 0.0, 0.25, -0.4};
+      double x[2], y[2];
+      PolicyController good(path, 6);
+      controller.Act(layout, obs, x);
+      good.Act(layout, obs, y);
+      if (x[0] != y[0] || x[1] != y[1]) ++loaded_wrong;
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("corrupt") != std::string::npos ||
+                  what.find("truncated") != std::string::npos)
+          << what;
+      ++caught;
+    }
+  }
+  EXPECT_EQ(loaded_wrong, 0);
+  EXPECT_GT(caught, 0);
+  std::remove(path.c_str());
+  std::remove(bad.c_str());
+}
+
+TEST(Checkpoint, NeverWritesNonFiniteWeights) {
+  PointMassEnv env(4);
+  PpoTrainer trainer(env, TinyParams());
+  trainer.Iterate();
+  const std::string path = Temp("t2m_nan.pt");
+  trainer.SaveCheckpoint(path, false);
+  {
+    torch::NoGradGuard no_grad;
+    trainer.model()->parameters()[0].view(-1)[0] = NAN;
+  }
+  EXPECT_FALSE(ParametersFinite(trainer.model()));
+  try {
+    trainer.SaveCheckpoint(path, false);
+    FAIL() << "non-finite weights written";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos);
+  }
+  EXPECT_NO_THROW(PolicyController(path, 6));  // the previous file is intact
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, AFullDiskKeepsThePreviousCheckpoint) {
+  PointMassEnv env(4);
+  PpoParams params = TinyParams();
+  params.actor_hidden = params.critic_hidden = {256};  // a file of ~1 MB
+  PpoTrainer trainer(env, params);
+  trainer.Iterate();
+  const std::string dir = Temp("t2m_full");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/checkpoint.pt";
+  trainer.SaveCheckpoint(path);
+  const auto size = std::filesystem::file_size(path);
+  trainer.Iterate();
+  // A file-size limit makes the next write fail as a full disk would.
+  struct rlimit old_limit;
+  getrlimit(RLIMIT_FSIZE, &old_limit);
+  signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = old_limit;
+  small.rlim_cur = size / 4;
+  setrlimit(RLIMIT_FSIZE, &small);
+  std::string error;
+  try {
+    trainer.SaveCheckpoint(path);
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &old_limit);
+  EXPECT_NE(error.find("the previous one is kept"), std::string::npos)
+      << error;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_EQ(entry.path().filename().string(), "checkpoint.pt")
+        << "temporary left behind";
+  PointMassEnv env2(4);
+  PpoTrainer resumed(env2, params);
+  EXPECT_NO_THROW(resumed.LoadCheckpoint(path));
+  EXPECT_EQ(resumed.iteration(), 1);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

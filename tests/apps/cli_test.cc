@@ -1,0 +1,188 @@
+// The CLI under hostile but realistic use: shell metacharacters in paths,
+// replacing or sharing a run folder, resuming a different experiment,
+// non-finite config values, signals. Each case checks the exit code and that
+// the error is one line naming the problem.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "tests/hw/process.h"
+
+namespace t2m {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::Process;
+
+struct Result {
+  int rc = -1;
+  std::string output;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Dir() {
+  static const std::string dir = [] {
+    const std::string d = ::testing::TempDir() + "/t2m_cli_" +
+                          std::to_string(::getpid());
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+Result RunCli(std::vector<std::string> args, double timeout = 120) {
+  args.insert(args.begin(), T2M_BINARY);
+  const std::string log = Dir() + "/last.log";
+  Process p(args, log);
+  Result r;
+  r.rc = p.Wait(timeout);
+  r.output = Slurp(log);
+  return r;
+}
+
+int Lines(const std::string& text) {
+  int n = 0;
+  for (char c : text) n += c == '\n';
+  return n + (!text.empty() && text.back() != '\n');
+}
+
+// A training run small enough for a test: 4 envs, tiny networks.
+std::vector<std::string> TinyTrain(const std::string& out, long steps = 64) {
+  return {"train",
+          "--config",
+          std::string(T2M_SOURCE_DIR) + "/configs/tac2motion_cylinder.yaml",
+          "--out",
+          out,
+          "--set",
+          "tactile.encoder=pooled",
+          "--set",
+          "ppo.num_envs=4",
+          "--set",
+          "ppo.horizon=8",
+          "--set",
+          "ppo.minibatch_size=16",
+          "--set",
+          "ppo.actor_hidden=[16]",
+          "--set",
+          "ppo.critic_hidden=[16]",
+          "--set",
+          "ppo.checkpoint_every=2",
+          "--set",
+          "ppo.total_steps=" + std::to_string(steps)};
+}
+
+TEST(Cli, RenderNeverRunsAPathThroughAShell) {
+  const std::string marker = Dir() + "/PWNED";
+  const std::string hostile = Dir() + "/x'; touch " + marker + "; echo '.mp4";
+  Result r = RunCli({"render", "--controller", "scripted", "--steps", "4",
+                  "--width", "32", "--height", "32", "--out", hostile});
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_FALSE(fs::exists(marker)) << "the shell ran the path";
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+  r = RunCli({"render", "--controller", "scripted", "--steps", "4", "--out",
+           Dir() + "/missing/folder/a.mp4"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
+  // Spaces and quotes are just characters of a file name.
+  const std::string odd = Dir() + "/it's a video.mp4";
+  r = RunCli({"render", "--controller", "scripted", "--steps", "4", "--width",
+           "32", "--height", "32", "--out", odd});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(fs::exists(odd));
+  EXPECT_FALSE(fs::exists(odd + ".partial.mp4"));
+}
+
+TEST(Cli, TrainNeverReplacesARunSilently) {
+  const std::string out = Dir() + "/run_replace";
+  ASSERT_EQ(RunCli(TinyTrain(out)).rc, 0);
+  const std::string metrics = Slurp(out + "/metrics.csv");
+  Result r = RunCli(TinyTrain(out));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("already holds a run"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+  EXPECT_EQ(Slurp(out + "/metrics.csv"), metrics);  // untouched
+  std::vector<std::string> force = TinyTrain(out);
+  force.push_back("--force");
+  EXPECT_EQ(RunCli(force).rc, 0);
+}
+
+TEST(Cli, ResumeRefusesAnotherExperimentButTakesALongerBudget) {
+  const std::string out = Dir() + "/run_resume";
+  ASSERT_EQ(RunCli(TinyTrain(out)).rc, 0);
+  std::vector<std::string> other = TinyTrain(out);
+  other.insert(other.end(), {"--resume", "--set", "reward.variant=baseline"});
+  Result r = RunCli(other);
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("reward.variant"), std::string::npos) << r.output;
+  EXPECT_NE(Slurp(out + "/config.yaml").find("tac2motion"), std::string::npos);
+  std::vector<std::string> longer = TinyTrain(out, 128);
+  longer.push_back("--resume");
+  r = RunCli(longer);
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("128 steps"), std::string::npos) << r.output;
+  // --resume of a folder without a run says so.
+  std::vector<std::string> none = TinyTrain(Dir() + "/run_empty");
+  none.push_back("--resume");
+  r = RunCli(none);
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("no checkpoint.pt"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
+  const std::string out = Dir() + "/run_locked";
+  Process first([&] {
+    std::vector<std::string> a = TinyTrain(out, 100000000);
+    a.insert(a.begin(), T2M_BINARY);
+    return a;
+  }(), Dir() + "/first.log");
+  // Wait until the first one has started writing.
+  for (int i = 0; i < 600 && !fs::exists(out + "/metrics.csv"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(fs::exists(out + "/metrics.csv"));
+  std::vector<std::string> second = TinyTrain(out);
+  second.push_back("--resume");
+  const Result r = RunCli(second);
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("in use by another train (PID"), std::string::npos)
+      << r.output;
+  // SIGTERM: the first saves and exits 143 (a finished run exits 0).
+  first.Kill(SIGTERM);
+  EXPECT_EQ(first.Wait(60), 143) << Slurp(Dir() + "/first.log");
+  EXPECT_TRUE(fs::exists(out + "/checkpoint.pt"));
+  std::vector<std::string> resume = TinyTrain(out, 64);
+  resume.push_back("--resume");
+  EXPECT_EQ(RunCli(resume).rc, 0);  // the lock went with the process
+}
+
+TEST(Cli, NonFiniteConfigValuesAreOneLineErrors) {
+  for (const std::string set :
+       {"ppo.init_log_std=.nan", "ppo.entropy_coef=.nan", "lid.friction=.inf",
+        "lid.damping=.inf", "init.lid_angle_range=.inf",
+        "reward.rotation=.nan", "randomization.action_noise_std=.inf",
+        "termination_distance=.inf", "virtual_torque.max_torque=.nan"}) {
+    std::vector<std::string> args = TinyTrain(Dir() + "/run_nan");
+    args.insert(args.end(), {"--set", set});
+    const Result r = RunCli(args);
+    EXPECT_EQ(r.rc, 1) << set;
+    EXPECT_NE(r.output.find("finite"), std::string::npos)
+        << set << ": " << r.output;
+    EXPECT_EQ(Lines(r.output), 1) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(Dir() + "/run_nan/checkpoint.pt"));
+}
+
+}  // namespace
+}  // namespace t2m
