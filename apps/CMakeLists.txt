@@ -5,6 +5,7 @@ add_executable(tac2motion
     controller_choice.cc
   render_command.cc
   run_folder.cc
+  output_paths.cc
   video_encoder.cc
   eval_command.cc
   hw_commands.cc

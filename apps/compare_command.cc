@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "apps/controller_choice.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
@@ -132,7 +133,11 @@ void RunCompare(const CompareOptions& o) {
   if (methods.empty()) throw std::invalid_argument("compare: no method to run");
   std::vector<std::string> shapes;
   std::stringstream lids(o.lids);
-  for (std::string s; std::getline(lids, s, ',');) shapes.push_back(s);
+  for (std::string s; std::getline(lids, s, ',');) {
+    sim::ParseLidShape(s);  // every shape is checked before the first runs
+    shapes.push_back(s);
+  }
+  CheckWritableFolder(o.out);
   std::vector<std::string> names;
   std::vector<std::vector<sim::EvalResult>> results;
   for (const Method& m : methods) {

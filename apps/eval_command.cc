@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "apps/controller_choice.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
@@ -24,10 +25,17 @@ struct EvalOptions {
 };
 
 void RunEval(const EvalOptions& o) {
-  std::vector<sim::EvalResult> results;
+  CheckWritableFile(o.csv);
+  // Every shape is checked before the first is evaluated.
+  std::vector<std::string> shapes;
   std::stringstream lids(o.lids);
-  std::string shape;
-  while (std::getline(lids, shape, ',')) {
+  for (std::string s; std::getline(lids, s, ',');) {
+    sim::ParseLidShape(s);  // throws on "" or an unknown name
+    shapes.push_back(s);
+  }
+  if (shapes.empty()) throw std::invalid_argument("--lid: no shape given");
+  std::vector<sim::EvalResult> results;
+  for (const std::string& shape : shapes) {
     const sim::EnvParams params =
         sim::LoadEnvConfigForLid(o.config, o.overrides, shape);
     const double rate = 1.0 / params.PolicyDt();

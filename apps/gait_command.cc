@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "optimization/gait_check.h"
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
@@ -35,6 +36,7 @@ struct GaitOptions {
 };
 
 void RunGait(const GaitOptions& o) {
+  CheckWritableFolder(o.out);
   const sim::EnvParams env =
       sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
   const optimization::GaitSchedule gait =

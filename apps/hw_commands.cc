@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "apps/controller_choice.h"
 #include "apps/stop_signal.h"
 #include "hw/dds_participant.h"
@@ -60,6 +61,7 @@ struct HwsimOptions {
 };
 
 void RunHwsim(const HwsimOptions& o) {
+  CheckWritableFile(o.summary);
   const hw::BridgeConfig bridge = o.bridge.Bridge();
   spdlog::info("hwsim: simulated hand on DDS domain {} ({}{})",
                bridge.dds.domain_id,
@@ -82,6 +84,7 @@ struct DeployCmdOptions {
 };
 
 void RunDeployCmd(const DeployCmdOptions& o) {
+  CheckWritableFile(o.deploy.log_path);
   hw::BridgeConfig bridge = o.bridge.Bridge();
   if (o.rate > 0) bridge.deploy.rate = o.rate;
   if (o.state_timeout > 0) bridge.deploy.state_timeout = o.state_timeout;
@@ -108,6 +111,7 @@ struct PingOptions {
 
 // Round trips against `hwsim --echo`: command out, echoed state back.
 void RunPing(const PingOptions& o) {
+  CheckWritableFile(o.csv);
   const hw::BridgeConfig bridge = o.bridge.Bridge();
   hw::DdsParticipant participant(bridge.dds, "t2m_hwping");
   hw::Writer<t2m::msg::JointCommand, t2m::msg::JointCommandPubSubType> commands(

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "apps/commands.h"
 #include "sim/mujoco_handles.h"
@@ -33,10 +34,30 @@ int main(int argc, char** argv) {
   t2m::apps::RegisterHwCommands(app);
   t2m::apps::RegisterCompareCommands(app);
   t2m::apps::RegisterRenderCommands(app);
+  // An unknown command is named (CLI11 would only say one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known += (known.empty() ? "" : ", ") + sub->get_name();
+      found = found || sub->get_name() == argv[1];
+    }
+    if (!found) {
+      std::cerr << "tac2motion: error: unknown command '" << argv[1]
+                << "' (commands: " << known << ")\n";
+      return 1;
+    }
+  }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other error (CLI11 adds a "Run with --help" line).
+    std::cerr << "tac2motion: error: " << e.what() << " (see --help)\n";
+    return e.get_exit_code() != 0 ? e.get_exit_code() : 1;
   } catch (const std::exception& e) {
     std::cerr << "tac2motion: error: " << e.what() << "\n";
     return 1;

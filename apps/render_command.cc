@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
+#include "apps/output_paths.h"
 #include "apps/video_encoder.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/env_config.h"
@@ -26,7 +27,7 @@ struct RenderOptions {
 };
 
 void RunRender(const RenderOptions& o) {
-  CheckWritableOutput(o.out);  // before the scene and the controller load
+  CheckWritableFile(o.out);  // before the scene and the controller load
   const sim::EnvParams env =
       sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
   const double rate = 1.0 / env.PolicyDt();

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/env_config.h"
 
@@ -21,6 +22,7 @@ struct PretrainOptions {
 };
 
 void RunPretrain(const PretrainOptions& o) {
+  CheckWritableFile(o.out);
   // Policies trained on an encoder see its embedding; replacing it silently
   // would feed them different observations of the same size.
   if (!o.force && std::filesystem::exists(o.out))

@@ -1,7 +1,8 @@
 #include "apps/video_encoder.h"
 
+#include "apps/output_paths.h"
+
 #include <spawn.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,38 +15,12 @@
 extern char** environ;
 
 namespace t2m::apps {
-namespace {
-
-std::string Folder(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  return parent.empty() ? "." : parent.string();
-}
-
-}  // namespace
-
-void CheckWritableOutput(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (path.empty()) throw std::runtime_error("output path is empty");
-  if (fs::is_directory(path, ec))
-    throw std::runtime_error("output '" + path + "' is a folder");
-  const std::string folder = Folder(path);
-  if (!fs::is_directory(folder, ec))
-    throw std::runtime_error("cannot write '" + path + "': folder '" + folder +
-                             "' does not exist");
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw std::runtime_error("cannot write '" + path + "': folder '" + folder +
-                             "' is not writable");
-  if (fs::exists(path, ec) && ::access(path.c_str(), W_OK) != 0)
-    throw std::runtime_error("cannot write '" + path + "': it is read-only");
-}
-
 VideoEncoder::VideoEncoder(const std::string& out, int width, int height,
                            double fps)
     : out_(out),
       partial_(out + ".partial.mp4"),
       frame_bytes_(static_cast<size_t>(width) * height * 3) {
-  CheckWritableOutput(out);
+  CheckWritableFile(out);
   int fds[2];
   if (::pipe(fds) != 0)
     throw std::runtime_error(std::string("render: pipe: ") +

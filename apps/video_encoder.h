@@ -13,10 +13,6 @@
 
 namespace t2m::apps {
 
-// Throws std::runtime_error with one line if `path` cannot be created (a
-// missing or read-only folder, or `path` is a folder).
-void CheckWritableOutput(const std::string& path);
-
 class VideoEncoder {
  public:
   // Checks the output and starts ffmpeg; throws std::runtime_error if

@@ -3,7 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <set>
 #include <type_traits>
 #include <functional>
 #include <map>
@@ -106,8 +108,14 @@ TrainConfig ParseTrainConfig(const std::string& text,
     const YAML::Node ppo = root["ppo"];
     if (!ppo.IsMap())
       throw std::invalid_argument(source + ": 'ppo' must be a mapping");
-    for (const auto& item : ppo)
-      ApplyPpo(config.ppo, item.first.as<std::string>(), item.second, source);
+    std::set<std::string> seen;
+    for (const auto& item : ppo) {
+      const std::string key = item.first.as<std::string>();
+      if (!seen.insert(key).second)
+        throw std::invalid_argument(source + ": duplicate key 'ppo." + key +
+                                    "'");
+      ApplyPpo(config.ppo, key, item.second, source);
+    }
     env_root.remove("ppo");
   }
   YAML::Emitter emitter;
@@ -132,6 +140,11 @@ TrainConfig ParseTrainConfig(const std::string& text,
 
 TrainConfig LoadTrainConfig(const std::string& path,
                             const std::vector<std::string>& overrides) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::invalid_argument("cannot read config '" + path + "': " +
+                                (std::filesystem::exists(path)
+                                     ? "not a regular file"
+                                     : "no such file"));
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read config '" + path + "'");
   std::stringstream buffer;
@@ -170,9 +183,15 @@ void PpoParams::Validate() const {
   require(bounds_coef >= 0, "bounds_coef", ">= 0");
   require(!actor_hidden.empty(), "actor_hidden", "at least one layer");
   require(!critic_hidden.empty(), "critic_hidden", "at least one layer");
-  for (int h : actor_hidden) require(h > 0, "actor_hidden", "positive sizes");
-  for (int h : critic_hidden) require(h > 0, "critic_hidden", "positive sizes");
-  require(num_envs >= 1, "num_envs", ">= 1");
+  // Bounds a 2-core, 24 GB machine can hold (a 200000-unit layer would
+  // allocate for minutes and ignore SIGTERM meanwhile).
+  require(actor_hidden.size() <= 16, "actor_hidden", "at most 16 layers");
+  require(critic_hidden.size() <= 16, "critic_hidden", "at most 16 layers");
+  for (int h : actor_hidden)
+    require(h > 0 && h <= 8192, "actor_hidden", "sizes in [1, 8192]");
+  for (int h : critic_hidden)
+    require(h > 0 && h <= 8192, "critic_hidden", "sizes in [1, 8192]");
+  require(num_envs >= 1 && num_envs <= 65536, "num_envs", "[1, 65536]");
   require(horizon >= 1, "horizon", ">= 1");
   require(mini_epochs >= 1, "mini_epochs", ">= 1");
   require(minibatch_size >= 1 && minibatch_size <= num_envs * horizon,

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <functional>
+#include <filesystem>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace t2m::sim {
@@ -159,8 +161,11 @@ void Apply(const std::map<std::string, Setter>& bindings, EnvParams& p,
 void Walk(const std::map<std::string, Setter>& bindings, EnvParams& p,
           const YAML::Node& node, const std::string& prefix,
           const std::string& source) {
+  std::set<std::string> seen;  // yaml-cpp keeps duplicate keys silently
   for (const auto& item : node) {
     const std::string key = prefix + item.first.as<std::string>();
+    if (!seen.insert(key).second)
+      throw std::invalid_argument(source + ": duplicate key '" + key + "'");
     if (item.second.IsMap())
       Walk(bindings, p, item.second, key + ".", source);
     else
@@ -203,6 +208,11 @@ EnvParams ParseEnvConfig(const std::string& text,
 
 EnvParams LoadEnvConfig(const std::string& path,
                         const std::vector<std::string>& overrides) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::invalid_argument("cannot read config '" + path + "': " +
+                                (std::filesystem::exists(path)
+                                     ? "not a regular file"
+                                     : "no such file"));
   YAML::Node probe;
   try {
     probe = YAML::LoadFile(path);

@@ -37,15 +37,25 @@ void ThreadPool::ParallelFor(int n, const std::function<void(int, int)>& fn) {
     job_ = &fn;
     job_size_ = n;
     pending_ = static_cast<int>(workers_.size());
+    error_ = nullptr;
     ++generation_;
   }
   start_.notify_all();
   int begin, end;
   Chunk(n, size(), 0, &begin, &end);
-  fn(begin, end);
+  std::exception_ptr mine;
+  try {
+    fn(begin, end);
+  } catch (...) {
+    mine = std::current_exception();
+  }
   std::unique_lock<std::mutex> lock(mutex_);
   done_.wait(lock, [this] { return pending_ == 0; });
   job_ = nullptr;
+  std::exception_ptr error = mine ? mine : error_;
+  error_ = nullptr;
+  lock.unlock();
+  if (error) std::rethrow_exception(error);
 }
 
 int ThreadPool::ChunkOf(int n, int item) const {
@@ -73,9 +83,15 @@ void ThreadPool::WorkerLoop(int worker) {
     }
     int begin, end;
     Chunk(n, size(), worker, &begin, &end);
-    if (begin < end) (*job)(begin, end);
+    std::exception_ptr error;
+    try {
+      if (begin < end) (*job)(begin, end);
+    } catch (...) {
+      error = std::current_exception();  // carried to the caller
+    }
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      if (error && !error_) error_ = error;
       if (--pending_ == 0) done_.notify_one();
     }
   }

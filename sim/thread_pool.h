@@ -5,6 +5,7 @@
 #define T2M_SIM_THREAD_POOL_H_
 
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -21,7 +22,8 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
   // Calls fn(begin, end) on disjoint chunks covering [0, n); returns when all
-  // are done. fn must not throw.
+  // are done. If fn throws on any thread, the other chunks still finish and
+  // the first exception is rethrown here, on the caller's thread.
   void ParallelFor(int n, const std::function<void(int, int)>& fn);
   // Which chunk (0 .. size()-1) item `item` of [0, n) belongs to: items of
   // one chunk always run on one thread, one after another.
@@ -38,6 +40,7 @@ class ThreadPool {
   long generation_ = 0;
   int pending_ = 0;
   bool stop_ = false;
+  std::exception_ptr error_;  // the first exception of the current job
 };
 
 }  // namespace t2m::sim

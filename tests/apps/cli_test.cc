@@ -184,5 +184,34 @@ TEST(Cli, NonFiniteConfigValuesAreOneLineErrors) {
   EXPECT_FALSE(fs::exists(Dir() + "/run_nan/checkpoint.pt"));
 }
 
+TEST(Cli, BadInputIsNamedInOneLineBeforeAnyWork) {
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::string dup = Dir() + "/dup.yaml";
+  std::ofstream(dup) << "lid:\n  radius: 0.04\nlid:\n  radius: 0.03\n";
+  const std::vector<Case> cases = {
+      {{"frobnicate"}, "unknown command 'frobnicate'"},
+      {{"eval", "--controller", "zero", "--lid", "cylinder,,foo"},
+       "unknown lid shape ''"},
+      {{"eval", "--controller", "zero", "--config", Dir()},
+       "not a regular file"},
+      {{"eval", "--controller", "zero", "--config", dup}, "duplicate key 'lid'"},
+      {{"eval", "--controller", "zero", "--csv", Dir() + "/no/such/x.csv"},
+       "does not exist"},
+      {{"eval", "--agents", "abc"}, "--agents"},
+      {{"train", "--config", Dir(), "--out", Dir() + "/run_dir_config"},
+       "not a regular file"},
+  };
+  for (const Case& c : cases) {
+    const Result r = RunCli(c.args, 60);
+    EXPECT_NE(r.rc, 0) << c.args[0];
+    EXPECT_NE(r.output.find(c.expected), std::string::npos)
+        << c.expected << " in: " << r.output;
+    EXPECT_EQ(Lines(r.output), 1) << r.output;
+  }
+}
+
 }  // namespace
 }  // namespace t2m

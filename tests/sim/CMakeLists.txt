@@ -7,6 +7,7 @@ t2m_add_test(sim_scene_test
 t2m_add_test(sim_env_test
   reward_tactile_test.cc
   rotation_metrics_test.cc
+  thread_pool_test.cc
   env_test.cc
   LIBS tac2motion::sim)
 target_compile_definitions(sim_env_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
