@@ -40,6 +40,7 @@ constexpr const char* kPaperTable =
 struct Method {
   std::string name;
   ControllerChoice choice;
+  std::string config;  // the method's own env config ("" = --config)
 };
 
 struct CompareOptions {
@@ -54,7 +55,7 @@ struct CompareOptions {
 // The default line-up; trained policies that are not there are skipped.
 std::vector<std::string> DefaultMethods() {
   return {"Gait (model-based)=gait",
-          "Baseline=models/baseline_cylinder.pt",
+          "Baseline=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml",
           "CPR+RR=models/cpr_rr_cylinder.pt",
           "CRR+RR=models/crr_rr_cylinder.pt",
           "Tac2Motion=models/tac2motion_cylinder.pt",
@@ -67,10 +68,17 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
       throw std::invalid_argument("--method '" + spec +
-                                  "': expected name=policy.pt or name=gait");
+                                  "': expected name=policy.pt, name=gait "
+                                  "or name=policy.pt@config.yaml");
     Method m;
     m.name = spec.substr(0, eq);
-    const std::string what = spec.substr(eq + 1);
+    std::string what = spec.substr(eq + 1);
+    // "name=policy.pt@config.yaml": the env the method was trained in (a
+    // baseline policy runs without the Tac2Motion variants' virtual torque).
+    if (const auto at = what.rfind('@'); at != std::string::npos) {
+      m.config = what.substr(at + 1);
+      what = what.substr(0, at);
+    }
     if (what == "gait" || what == "scripted") {
       m.choice.controller = what;
     } else if (!fs::exists(what)) {
@@ -82,6 +90,9 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
     } else {
       m.choice.policy = what;
     }
+    if (!m.config.empty() && !fs::is_regular_file(m.config))
+      throw std::invalid_argument("--method '" + spec + "': config '" +
+                                  m.config + "' not found");
     methods.push_back(m);
   }
   return methods;
@@ -144,8 +155,8 @@ void RunCompare(const CompareOptions& o) {
     names.push_back(m.name);
     results.emplace_back();
     for (const std::string& shape : shapes) {
-      const sim::EnvParams env =
-          sim::LoadEnvConfigForLid(o.config, o.overrides, shape);
+      const sim::EnvParams env = sim::LoadEnvConfigForLid(
+          m.config.empty() ? o.config : m.config, o.overrides, shape);
       const double rate = 1.0 / env.PolicyDt();
       const auto encoder = rl::MakeTactileEncoder(env.tactile.encoder,
                                                   env.scene.taxels_per_finger);
@@ -183,7 +194,8 @@ void RegisterCompareCommands(CLI::App& app) {
       "compare", "model-based vs learned controllers on the paper's metrics");
   cmd->add_option("--lid", o->lids, "comma-separated shapes");
   cmd->add_option("--method", o->methods,
-                  "name=policy.pt or name=gait (repeatable; default: gait, "
+                  "name=policy.pt[@config.yaml] or name=gait (repeatable; "
+                  "@config evaluates that method in its own env; default: gait, "
                   "baseline, CPR+RR, CRR+RR, Tac2Motion, warm-started from "
                   "models/)");
   cmd->add_option("--config", o->config, "env config for every method");

@@ -175,6 +175,13 @@ int RunTrain(const TrainOptions& o) {
     rows = KeepRowsUpTo(metrics, trainer.iteration(), &header);
     std::printf("resumed %s at iteration %ld (%ld steps)\n", checkpoint.c_str(),
                 trainer.iteration(), trainer.env_steps());
+    // Rollouts restart at checkpoint_every boundaries; a checkpoint written
+    // between them (Ctrl-C) resumes validly but not bit-identically.
+    if (trainer.iteration() % config.ppo.checkpoint_every != 0)
+      std::printf(
+          "note: this checkpoint was written between checkpoint_every "
+          "boundaries (an interrupted run): the continuation is valid but "
+          "not bit-identical to an uninterrupted run\n");
   }
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);

@@ -9,7 +9,7 @@ bin=${T2M_BIN:-"$build/apps/tac2motion"}
 mkdir -p runs
 for variant in tac2motion baseline; do
   /usr/bin/time -v "$bin" train --config "configs/${variant}_cylinder.yaml" \
-    --out "runs/${variant}_cylinder" --set ppo.total_steps="$steps" \
+    --out "runs/${variant}_cylinder" --force --set ppo.total_steps="$steps" \
     2> "runs/${variant}_cylinder.time" | tail -n 3
 done
 for variant in tac2motion baseline; do

@@ -12,8 +12,8 @@ bin=${T2M_BIN:-$build/apps/tac2motion}
 config=configs/tac2motion_cylinder.yaml
 mkdir -p "$out"
 [ -f "$out/demos/demos.csv" ] || "$bin" gait --config "$config" --lid cylinder --out "$out/demos" --episodes 8
-"$bin" train --config "$config" --out "$out/scratch" --set ppo.total_steps="$steps" | tail -n 1
-"$bin" train --config "$config" --out "$out/warm" --warm-start "$out/demos" \
+"$bin" train --config "$config" --out "$out/scratch" --force --set ppo.total_steps="$steps" | tail -n 1
+"$bin" train --config "$config" --out "$out/warm" --force --warm-start "$out/demos" \
   --set ppo.total_steps="$steps" --set ppo.bc_weight=0.5 | tail -n 3
 /usr/bin/python3 - "$out" <<'PY'
 import csv, sys

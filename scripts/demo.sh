@@ -24,13 +24,13 @@ echo "== 2. finger gait for the cylinder (Ceres IK, Ipopt NLP), tracked in the e
 "$bin" gait --config "$config" --lid cylinder --out "$out/gait" --episodes 2
 
 echo "== 3. PPO warm-started from the gait demos, 40k steps"
-"$bin" train --config "$config" --out "$out/warm" --warm-start "$out/gait" \
+"$bin" train --config "$config" --out "$out/warm" --force --warm-start "$out/gait" \
   --set ppo.total_steps=40000 --set ppo.bc_weight=0.5 | grep -E "warm start|done"
 
 echo "== 4. compare (10 agents per shape, 10 s each)"
 "$bin" compare --config "$config" --lid cylinder,square,hexagon --agents 10 --out "$out" \
   --method "Gait (model-based)=gait" \
-  --method "Baseline=models/baseline_cylinder.pt" \
+  --method "Baseline=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml" \
   --method "Tac2Motion=models/tac2motion_cylinder.pt" \
   --method "Tac2Motion warm start (40k demo steps)=$out/warm/policy.pt" | tail -n 8
 
