@@ -10,6 +10,7 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "apps/controller_choice.h"
@@ -204,7 +205,8 @@ void RegisterCompareCommands(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--steps", o->eval.steps, "policy steps per agent")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seed", o->eval.seed, "evaluation seed (all methods)");
+  cmd->add_option("--seed", o->eval.seed, "evaluation seed (all methods)")
+      ->check(Seed());
   cmd->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o->out, "output folder");

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/batched_env.h"
@@ -125,7 +126,8 @@ void RegisterEnvCommands(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   rollout->add_option("--steps", o->steps, "policy steps")
       ->check(CLI::Range(1, 100000000));
-  rollout->add_option("--seed", o->seed, "random seed");
+  rollout->add_option("--seed", o->seed, "random seed")
+      ->check(Seed());
   rollout->callback([o] { RunRollout(*o); });
 }
 

@@ -4,6 +4,7 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "apps/controller_choice.h"
@@ -75,7 +76,8 @@ void RegisterEvalCommands(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   eval->add_option("--steps", o->eval.steps, "policy steps per agent")
       ->check(CLI::Range(1, 1000000));
-  eval->add_option("--seed", o->eval.seed, "evaluation seed");
+  eval->add_option("--seed", o->eval.seed, "evaluation seed")
+      ->check(Seed());
   eval->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   eval->add_option("--csv", o->csv, "write the results as CSV");

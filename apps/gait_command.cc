@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "optimization/gait_check.h"
@@ -130,7 +131,8 @@ void RegisterGaitCommands(CLI::App& app) {
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--steps", o->demo.steps, "policy steps per demo episode")
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seed", o->demo.seed, "first demo episode seed");
+  cmd->add_option("--seed", o->demo.seed, "first demo episode seed")
+      ->check(Seed());
   cmd->callback([o] { RunGait(*o); });
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "apps/controller_choice.h"
@@ -183,6 +184,12 @@ void RunEStop(const EStopOptions& o) {
   for (int i = 0; i < 40 && writer.Matched() == 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // The sample stays available to a hand that joins later (transient
+  // local), but nobody has it now: an operator must know.
+  if (writer.Matched() == 0)
+    throw std::runtime_error(
+        "estop: no hand on DDS domain " + std::to_string(bridge.dds.domain_id) +
+        " received it (is the hand running, same domain and security?)");
   std::printf("estop: %s sent (%d hand%s matched)\n",
               o.reset ? "reset" : "engage", writer.Matched(),
               writer.Matched() == 1 ? "" : "s");
@@ -195,7 +202,8 @@ void RegisterHwCommands(CLI::App& app) {
   CLI::App* hwsim = app.add_subcommand(
       "hwsim", "simulated Shadow Hand speaking the DDS protocol");
   AddBridgeOptions(*hwsim, hs->bridge);
-  hwsim->add_option("--duration", hs->sim.duration, "s (0 = until Ctrl-C)");
+  hwsim->add_option("--duration", hs->sim.duration, "s (0 = until Ctrl-C)")
+      ->check(FiniteIn(0, 1e7));
   hwsim->add_option("--lid-angle", hs->sim.lid_angle,
                     "initial lid angle (rad)");
   hwsim->add_flag("--echo", hs->sim.echo,
@@ -208,7 +216,8 @@ void RegisterHwCommands(CLI::App& app) {
       app.add_subcommand("deploy", "run a controller against a hand over DDS");
   AddBridgeOptions(*deploy, d->bridge);
   AddControllerOptions(*deploy, d->choice);
-  deploy->add_option("--duration", d->deploy.duration, "s (0 = until Ctrl-C)");
+  deploy->add_option("--duration", d->deploy.duration, "s (0 = until Ctrl-C)")
+      ->check(FiniteIn(0, 1e7));
   deploy->add_option("--log", d->deploy.log_path, "per-cycle CSV log");
   deploy
       ->add_option("--rate", d->rate, "control rate, Hz (default deploy.rate)")

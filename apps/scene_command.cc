@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "sim/atomic_file.h"
 #include "sim/scene.h"
@@ -85,8 +86,10 @@ void RegisterSceneCommands(CLI::App& app) {
   CLI::App* check =
       scene->add_subcommand("check", "load, settle, report size and step time");
   AddSceneOptions(check, *options);
-  check->add_option("--seconds", options->seconds,
-                    "simulated settling time [s]");
+  check
+      ->add_option("--seconds", options->seconds,
+                   "simulated settling time [s]")
+      ->check(FiniteIn(0.01, 3600));
   check->callback([options] { RunCheck(*options); });
 }
 

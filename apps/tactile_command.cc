@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "rl/tactile_autoencoder.h"
@@ -65,7 +66,8 @@ void RegisterTactileCommands(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   pre->add_option("--epochs", o->params.epochs, "training epochs")
       ->check(CLI::Range(1, 10000));
-  pre->add_option("--seed", o->params.seed, "seed");
+  pre->add_option("--seed", o->params.seed, "seed")
+      ->check(Seed());
   pre->add_flag("--force", o->force, "overwrite an existing encoder file");
   pre->callback([o] { RunPretrain(*o); });
 }

@@ -198,8 +198,12 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
     model->load(model_archive);
     if (optimizer) {
       torch::serialize::InputArchive optimizer_archive;
-      if (archive.try_read("optimizer", optimizer_archive))
-        optimizer->load(optimizer_archive);
+      if (!archive.try_read("optimizer", optimizer_archive))
+        throw std::runtime_error(
+            "'" + path +
+            "' is a policy file (no optimizer state), not a training "
+            "checkpoint: resume from the run's checkpoint.pt");
+      optimizer->load(optimizer_archive);
     }
     RunningMeanStd* stats[3] = {&norms.obs, &norms.state, &norms.value};
     const char* names[3] = {"obs", "state", "value"};

@@ -107,9 +107,14 @@ std::string FormatPaperTable(
       if (shapes > 0) {
         avg.mean /= shapes;
         avg.std /= shapes;
-        avg.count = avg.of = shapes;
+        avg.count = shapes;
       }
-      out += " " + FormatMetric(avg, metric == 0 ? 4 : 2) + " |";
+      // RT's average says over how many shapes it is ("(1/3)").
+      avg.of = static_cast<int>(results[m].size());
+      out += " " +
+             FormatMetric(avg, metric == 0 ? 4 : 2,
+                          metric == 1 && shapes < avg.of) +
+             " |";
     }
     out += "\n";
   }

@@ -128,6 +128,17 @@ TEST(Cli, ResumeRefusesAnotherExperimentButTakesALongerBudget) {
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.output.find("reward.variant"), std::string::npos) << r.output;
   EXPECT_NE(Slurp(out + "/config.yaml").find("tac2motion"), std::string::npos);
+  // A policy file is not a checkpoint (it has no optimizer state).
+  fs::copy_file(out + "/policy.pt", out + "/checkpoint.pt",
+                fs::copy_options::overwrite_existing);
+  std::vector<std::string> from_policy = TinyTrain(out, 128);
+  from_policy.push_back("--resume");
+  r = RunCli(from_policy);
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("is a policy file"), std::string::npos) << r.output;
+  ASSERT_EQ(RunCli(TinyTrain(out + "_again")).rc, 0);
+  fs::copy_file(out + "_again/checkpoint.pt", out + "/checkpoint.pt",
+                fs::copy_options::overwrite_existing);
   std::vector<std::string> longer = TinyTrain(out, 128);
   longer.push_back("--resume");
   r = RunCli(longer);
@@ -201,6 +212,11 @@ TEST(Cli, BadInputIsNamedInOneLineBeforeAnyWork) {
       {{"eval", "--controller", "zero", "--csv", Dir() + "/no/such/x.csv"},
        "does not exist"},
       {{"eval", "--agents", "abc"}, "--agents"},
+      {{"env", "rollout", "--seed", "-1"}, "not a non-negative integer"},
+      {{"scene", "check", "--seconds", "nan"}, "not a number in"},
+      {{"scene", "check", "--seconds", "1e12"}, "not a number in"},
+      {{"hwsim", "--duration", "-5"}, "not a number in"},
+      {{"estop", "--domain", "231"}, "no hand on DDS domain 231"},
       {{"train", "--config", Dir(), "--out", Dir() + "/run_dir_config"},
        "not a regular file"},
   };

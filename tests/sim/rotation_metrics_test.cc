@@ -3,6 +3,8 @@
 // shape's limit, and the table cells.
 #include "sim/rotation_metrics.h"
 
+#include "sim/evaluator.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -101,6 +103,26 @@ TEST(RotationMetrics, TrainingSuccessUsesTheShapesLimit) {
   EXPECT_FALSE(RevolvedWithinLimit(8.0, cylinder));
   EXPECT_FALSE(RevolvedWithinLimit(-1, cylinder));
   EXPECT_TRUE(RevolvedWithinLimit(4.9, SuccessTimeLimit(LidShape::kSquare)));
+}
+
+TEST(RotationMetrics, PaperTableShowsCountsAndDashes) {
+  EvalResult turned, stalled;
+  turned.label = "cylinder";
+  stalled.label = "square";
+  std::vector<AgentRotation> a(2), b(2);
+  a[0] = MeasureAgent(Constant(0.05, 600), 600, kDt, 2.5);
+  a[1] = MeasureAgent(Constant(0.001, 600), 600, kDt, 2.5);
+  b[0] = b[1] = MeasureAgent(Constant(0.0, 600), 600, kDt, 5.0);
+  const RotationSummary sa = SummarizeAgents(a), sb = SummarizeAgents(b);
+  turned.rs = sa.rs, turned.rt = sa.rt, turned.sr = sa.sr;
+  stalled.rs = sb.rs, stalled.rt = sb.rt, stalled.sr = sb.sr;
+  const std::string table = FormatPaperTable({"m"}, {{turned, stalled}});
+  EXPECT_NE(table.find("(1/2)"), std::string::npos) << table;  // RT cylinder
+  EXPECT_NE(table.find("| – |"), std::string::npos) << table;  // RT square
+  const std::string csv = FormatEvalCsv({"m"}, {{turned, stalled}});
+  EXPECT_NE(csv.find("m,square,0,0.000000,0.000000,,,0,0.0000"),
+            std::string::npos)
+      << csv;
 }
 
 TEST(RotationMetrics, CellsAndErrors) {
