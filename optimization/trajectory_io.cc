@@ -81,8 +81,19 @@ GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
   if (!(g.params.period > 0) || g.params.knots < 2)
     fail(line, "period must be > 0 and knots >= 2");
   ++line;
-  std::getline(in, text);  // column names
+  // The column names must be the ones written (a renamed joint column would
+  // silently move a joint's targets to another joint).
+  {
+    std::string expected = FormatTrajectoryCsv(GaitTrajectory{});
+    for (int skip = 0; skip < 2; ++skip)
+      expected = expected.substr(expected.find('\n') + 1);
+    expected = expected.substr(0, expected.find('\n'));
+    if (!std::getline(in, text) || text != expected)
+      fail(line, "unexpected column names (expected '" +
+                     expected.substr(0, 60) + "...')");
+  }
   const int columns = kFixedColumns + sim::kNumHandJoints;
+  double previous_time = -1;
   while (std::getline(in, text)) {
     ++line;
     if (text.empty()) continue;
@@ -98,6 +109,20 @@ GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
     if (static_cast<int>(values.size()) != columns)
       fail(line, "expected " + std::to_string(columns) + " columns, got " +
                      std::to_string(values.size()));
+    if (!(values[1] >= 0) || values[1] <= previous_time ||
+        values[1] > g.params.period + 1e-9)
+      fail(line, "knot time " + std::to_string(values[1]) +
+                     " must increase within [0, period]");
+    previous_time = values[1];
+    for (int j = 0; j < sim::kNumHandJoints; ++j) {
+      const auto& spec = sim::kHandJoints[j];
+      const double q = values[kFixedColumns + j];
+      if (q < spec.lower - 0.05 || q > spec.upper + 0.05)
+        fail(line, std::string(spec.name) + " = " + std::to_string(q) +
+                       " rad is outside its range [" +
+                       std::to_string(spec.lower) + ", " +
+                       std::to_string(spec.upper) + "]");
+    }
     g.schedule.phase.push_back(static_cast<int>(values[2]));
     g.lid_angle.push_back(values[3]);
     FingerSet contact{};

@@ -56,6 +56,7 @@ DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
   std::vector<char> done;
   long line = 1;
   std::vector<double> v(width);
+  double last_step = -1;
   while (std::getline(in, text)) {
     ++line;
     if (text.empty()) continue;
@@ -72,7 +73,23 @@ DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
         ++p;
       }
     }
-    episode.push_back(static_cast<int>(v[0]));
+    // Episode ids are non-negative integers in blocks, steps count up by
+    // one within an episode: shuffled rows would mix the discounted returns.
+    if (v[0] < 0 || v[0] != std::floor(v[0]) || v[0] > 1e9)
+      fail(line, "episode id " + std::to_string(v[0]) +
+                     " is not a non-negative integer");
+    const int id = static_cast<int>(v[0]);
+    const bool same = !episode.empty() && episode.back() == id;
+    if (!episode.empty() && !same && id < episode.back())
+      fail(line, "episode " + std::to_string(id) + " after episode " +
+                     std::to_string(episode.back()) +
+                     " (rows must be in recording order)");
+    if (same ? v[1] != last_step + 1 : v[1] != 0)
+      fail(line, "step " + std::to_string(v[1]) + " of episode " +
+                     std::to_string(id) + " out of order (expected " +
+                     std::to_string(same ? last_step + 1 : 0.0) + ")");
+    last_step = v[1];
+    episode.push_back(id);
     size_t at = 2;
     for (int i = 0; i < n_obs; ++i) obs.push_back(static_cast<float>(v[at++]));
     for (int i = 0; i < n_state; ++i)

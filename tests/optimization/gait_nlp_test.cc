@@ -76,6 +76,36 @@ TEST_F(GaitNlpTest, TrajectoryCsvRoundTripAndMalformedFiles) {
       EXPECT_NEAR(back.q[k][j], result_->trajectory.q[k][j], 1e-8);
   std::ofstream(dir + "/bad.csv") << "hello\n";
   EXPECT_THROW(ReadTrajectoryCsv(dir + "/bad.csv"), std::runtime_error);
+  // Joints far outside their range, time running backwards, a renamed
+  // joint column: each is refused with the line that is wrong.
+  auto refused = [&](std::string contents, const std::string& expected) {
+    std::ofstream(dir + "/edited.csv") << contents;
+    try {
+      ReadTrajectoryCsv(dir + "/edited.csv");
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos)
+          << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted; expected: " << expected;
+  };
+  const std::string good = FormatTrajectoryCsv(result_->trajectory);
+  std::string huge = good;  // the last joint of the last knot = 1e300
+  const size_t cell = huge.rfind(',') + 1;
+  huge.replace(cell, huge.find('\n', cell) - cell, "1e300");
+  refused(huge, "outside its range");
+  std::string renamed = good;
+  renamed.replace(renamed.find("rh_FFJ4"), 7, "rh_XXJ4");
+  refused(renamed, "unexpected column names");
+  std::string backwards = good;
+  {
+    // The time of the last knot set to -1.
+    const size_t last = backwards.rfind('\n', backwards.size() - 2) + 1;
+    const size_t first_comma = backwards.find(',', last);
+    const size_t second_comma = backwards.find(',', first_comma + 1);
+    backwards.replace(first_comma + 1, second_comma - first_comma - 1, "-1");
+  }
+  refused(backwards, "must increase");
   std::string text = FormatTrajectoryCsv(result_->trajectory);
   text.replace(text.rfind(','), 1, ",nan,");
   std::ofstream(dir + "/nan.csv") << text;

@@ -46,6 +46,26 @@ TEST(DemoDataset, DiscountedReturnsRestartAtEpisodeEnds) {
   EXPECT_FLOAT_EQ(d.actions[1][0].item<float>(), 1.0f);  // clamped to [-1, 1]
 }
 
+TEST(DemoDataset, RefusesNegativeIdsAndShuffledRows) {
+  auto error = [](const std::vector<std::vector<double>>& rows) {
+    const std::string path = WriteDemos("demos_bad_rows.csv", 1, 1, 1, rows);
+    try {
+      LoadDemos(path, 1, 1, 1, 0.5, 0.01);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({{-1, 0, 0, 0, 0, 1, 0, 0}}).find("not a non-negative"),
+            std::string::npos);
+  EXPECT_NE(error({{1, 0, 0, 0, 0, 1, 0, 0}, {0, 0, 0, 0, 0, 1, 0, 0}})
+                .find("recording order"),
+            std::string::npos);
+  EXPECT_NE(error({{0, 1, 0, 0, 0, 1, 0, 0}, {0, 0, 0, 0, 0, 1, 0, 0}})
+                .find("out of order"),
+            std::string::npos);
+}
+
 TEST(DemoDataset, RefusesDemosOfAnotherEnvWithAClearMessage) {
   const std::string path =
       WriteDemos("demos_dims.csv", 2, 2, 1, {{0, 0, 1, 2, 3, 4, 0.5, 1, 0, 2}});
