@@ -12,8 +12,8 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
-#include "apps/output_paths.h"
 #include "apps/controller_choice.h"
+#include "apps/output_paths.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
 #include "sim/env_config.h"
@@ -194,11 +194,12 @@ void RegisterCompareCommands(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "model-based vs learned controllers on the paper's metrics");
   cmd->add_option("--lid", o->lids, "comma-separated shapes");
-  cmd->add_option("--method", o->methods,
-                  "name=policy.pt[@config.yaml] or name=gait (repeatable; "
-                  "@config evaluates that method in its own env; default: gait, "
-                  "baseline, CPR+RR, CRR+RR, Tac2Motion, warm-started from "
-                  "models/)");
+  cmd->add_option(
+      "--method", o->methods,
+      "name=policy.pt[@config.yaml] or name=gait (repeatable; "
+      "@config evaluates that method in its own env; default: gait, "
+      "baseline, CPR+RR, CRR+RR, Tac2Motion, warm-started from "
+      "models/)");
   cmd->add_option("--config", o->config, "env config for every method");
   cmd->add_option("--set", o->overrides, "env override key=value");
   cmd->add_option("--agents", o->eval.agents, "agents per shape")

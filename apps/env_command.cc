@@ -126,8 +126,7 @@ void RegisterEnvCommands(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   rollout->add_option("--steps", o->steps, "policy steps")
       ->check(CLI::Range(1, 100000000));
-  rollout->add_option("--seed", o->seed, "random seed")
-      ->check(Seed());
+  rollout->add_option("--seed", o->seed, "random seed")->check(Seed());
   rollout->callback([o] { RunRollout(*o); });
 }
 

@@ -6,8 +6,8 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
-#include "apps/output_paths.h"
 #include "apps/controller_choice.h"
+#include "apps/output_paths.h"
 #include "rl/tactile_autoencoder.h"
 #include "sim/atomic_file.h"
 #include "sim/env_config.h"
@@ -76,8 +76,7 @@ void RegisterEvalCommands(CLI::App& app) {
       ->check(CLI::Range(1, 100000));
   eval->add_option("--steps", o->eval.steps, "policy steps per agent")
       ->check(CLI::Range(1, 1000000));
-  eval->add_option("--seed", o->eval.seed, "evaluation seed")
-      ->check(Seed());
+  eval->add_option("--seed", o->eval.seed, "evaluation seed")->check(Seed());
   eval->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   eval->add_option("--csv", o->csv, "write the results as CSV");

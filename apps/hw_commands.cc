@@ -9,8 +9,8 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
-#include "apps/output_paths.h"
 #include "apps/controller_choice.h"
+#include "apps/output_paths.h"
 #include "apps/stop_signal.h"
 #include "hw/dds_participant.h"
 #include "hw/deploy_node.h"

@@ -78,8 +78,7 @@ void RegisterRenderCommands(CLI::App& app) {
   cmd->add_option("--out", o->out, "video file (.mp4)");
   cmd->add_option("--steps", o->steps, "policy steps")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--seed", o->seed, "episode seed")
-      ->check(Seed());
+  cmd->add_option("--seed", o->seed, "episode seed")->check(Seed());
   cmd->add_option("--width", o->render.width, "pixels")
       ->check(CLI::Range(16, 1280));
   cmd->add_option("--height", o->render.height, "pixels")

@@ -87,8 +87,7 @@ void RegisterSceneCommands(CLI::App& app) {
       scene->add_subcommand("check", "load, settle, report size and step time");
   AddSceneOptions(check, *options);
   check
-      ->add_option("--seconds", options->seconds,
-                   "simulated settling time [s]")
+      ->add_option("--seconds", options->seconds, "simulated settling time [s]")
       ->check(FiniteIn(0.01, 3600));
   check->callback([options] { RunCheck(*options); });
 }

@@ -66,8 +66,7 @@ void RegisterTactileCommands(CLI::App& app) {
       ->check(CLI::Range(1, 256));
   pre->add_option("--epochs", o->params.epochs, "training epochs")
       ->check(CLI::Range(1, 10000));
-  pre->add_option("--seed", o->params.seed, "seed")
-      ->check(Seed());
+  pre->add_option("--seed", o->params.seed, "seed")->check(Seed());
   pre->add_flag("--force", o->force, "overwrite an existing encoder file");
   pre->callback([o] { RunPretrain(*o); });
 }

@@ -30,7 +30,7 @@ struct TrainOptions {
   std::string out;
   std::vector<std::string> overrides;
   bool resume = false;
-  bool force = false;  // replace an existing run
+  bool force = false;      // replace an existing run
   std::string warm_start;  // demos folder or demos.csv
 };
 
@@ -96,7 +96,8 @@ void PrintProgress(const rl::IterationStats& s, long start_steps, long total,
   const int width = 24, filled = static_cast<int>(fraction * width);
   const double done = double(s.env_steps - start_steps);
   const double eta =
-      done > 0 ? elapsed * std::max(0.0, double(total - s.env_steps)) / done : 0;
+      done > 0 ? elapsed * std::max(0.0, double(total - s.env_steps)) / done
+               : 0;
   std::printf(
       "%s[%s%s] %3.0f%% it %ld | %.2fM/%.2fM steps | %.0f steps/s | ETA "
       "%02d:%02d | "
@@ -117,7 +118,7 @@ double AvailableMemoryBytes() {
   while (std::getline(in, line))
     if (line.rfind("MemAvailable:", 0) == 0)
       return std::stod(line.substr(13)) * 1024;  // "MemAvailable:  N kB"
-  return 0;  // unknown: no bound
+  return 0;                                      // unknown: no bound
 }
 
 int RunTrain(const TrainOptions& o) {
@@ -144,9 +145,9 @@ int RunTrain(const TrainOptions& o) {
     saved << in.rdbuf();
     const std::string diff = FirstExperimentDifference(saved.str(), effective);
     if (!diff.empty())
-      throw std::runtime_error(
-          "--resume with a different experiment (" + diff + ") than " +
-          saved_config + "; only the budget may change");
+      throw std::runtime_error("--resume with a different experiment (" + diff +
+                               ") than " + saved_config +
+                               "; only the budget may change");
   }
   sim::WriteFileAtomically(saved_config, effective);
   auto scene = std::make_shared<const sim::Scene>(config.env.scene);

@@ -34,24 +34,24 @@ VideoEncoder::VideoEncoder(const std::string& out, int width, int height,
   const std::string rate = std::to_string(fps);
   // The path is one argument, whatever characters it holds.
   std::vector<std::string> args = {
-      "ffmpeg", "-nostdin",  "-loglevel", "error",   "-y",      "-f",
-      "rawvideo", "-pix_fmt", "rgb24",   "-s",      size,      "-r",
-      rate,     "-i",        "-",        "-pix_fmt", "yuv420p", "-vcodec",
-      "libx264", "-f",       "mp4",      partial_};
+      "ffmpeg",   "-nostdin", "-loglevel", "error",    "-y",      "-f",
+      "rawvideo", "-pix_fmt", "rgb24",     "-s",       size,      "-r",
+      rate,       "-i",       "-",         "-pix_fmt", "yuv420p", "-vcodec",
+      "libx264",  "-f",       "mp4",       partial_};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const int rc = posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(),
-                              environ);
+  const int rc =
+      posix_spawnp(&pid_, "ffmpeg", &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(fds[0]);
   if (rc != 0) {
     ::close(fds[1]);
     pid_ = -1;
     throw std::runtime_error(
-        rc == ENOENT ? "render: ffmpeg not found (apt-get install ffmpeg)"
-                     : std::string("render: cannot start ffmpeg: ") +
-                           std::strerror(rc));
+        rc == ENOENT
+            ? "render: ffmpeg not found (apt-get install ffmpeg)"
+            : std::string("render: cannot start ffmpeg: ") + std::strerror(rc));
   }
   pipe_ = fds[1];
   // A write to a pipe whose reader died must fail with EPIPE, not kill us.

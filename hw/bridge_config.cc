@@ -110,10 +110,9 @@ BridgeConfig ParseBridgeConfig(const std::string& text,
     }
   }
   if (const YAML::Node h = root["hand"]) {
-    CheckKeys(
-        h, "hand",
-        {"kind", "rate", "ema", "watchdog_timeout", "stale_after", "max_step",
-         "limit_margin"});
+    CheckKeys(h, "hand",
+              {"kind", "rate", "ema", "watchdog_timeout", "stale_after",
+               "max_step", "limit_margin"});
     std::string kind = "sim";
     Read(h, "kind", "hand", kind);
     c.hand.kind = ParseHandKind(kind);

@@ -89,7 +89,7 @@ class HandSafety {
   HandMode mode_ = HandMode::kIdle;
   SafetyCounters counters_;
   Targets desired_{}, applied_{};
-  uint64_t last_seq_ = 0;        // newest accepted seq in this session
+  uint64_t last_seq_ = 0;  // newest accepted seq in this session
   uint64_t last_applied_seq_ = 0;
   uint64_t last_accept_ns_ = 0;  // receive time of that command
 };

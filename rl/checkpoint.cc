@@ -2,8 +2,8 @@
 
 #include <torch/serialize.h>
 
-#include "sim/atomic_file.h"
 #include <unistd.h>
+#include "sim/atomic_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -147,14 +147,13 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
                   torch::tensor({stats[i]->count()}, torch::kFloat64));
   }
   archive.write("obs_clip", torch::tensor({norms.obs_clip}, torch::kFloat64));
-  archive.write("progress",
-                torch::tensor({static_cast<double>(state.iteration),
-                               static_cast<double>(state.env_steps),
-                               state.learning_rate, state.episode_return,
-                               state.have_return ? 1.0 : 0.0},
-                              torch::kFloat64));
-  archive.write("digest",
-                torch::tensor({Digest(model, norms)}, torch::kInt64));
+  archive.write(
+      "progress",
+      torch::tensor({static_cast<double>(state.iteration),
+                     static_cast<double>(state.env_steps), state.learning_rate,
+                     state.episode_return, state.have_return ? 1.0 : 0.0},
+                    torch::kFloat64));
+  archive.write("digest", torch::tensor({Digest(model, norms)}, torch::kInt64));
   // Serialized in memory first: libtorch's file writer cannot fail cleanly
   // (a short write ends in std::terminate from its destructor).
   std::ostringstream buffer;
@@ -238,9 +237,9 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
                                "digest stored with them");
     return state;
   } catch (const c10::Error& e) {
-    throw std::runtime_error("checkpoint '" + path +
-                             "' is incomplete or corrupt: " +
-                             e.what_without_backtrace());
+    throw std::runtime_error(
+        "checkpoint '" + path +
+        "' is incomplete or corrupt: " + e.what_without_backtrace());
   }
 }
 

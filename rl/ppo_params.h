@@ -43,8 +43,8 @@ struct PpoParams {
   // of the actor's mean and regression of the critic on the demos' returns,
   // then optionally a BC term in the PPO loss, weight bc_weight·bc_decay^i
   // at iteration i (demo-augmented policy gradient; 0 = off).
-  int warm_start_epochs = 30;   // passes over the demos before PPO
-  int warm_start_batch = 512;   // samples per BC gradient step
+  int warm_start_epochs = 30;  // passes over the demos before PPO
+  int warm_start_batch = 512;  // samples per BC gradient step
   double bc_weight = 0.0;
   double bc_decay = 0.98;
 

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <set>
-#include <type_traits>
 #include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "sim/env_config.h"
 
@@ -30,7 +30,7 @@ void RequireFinite(const char* key, const YAML::Node& n, const T& value) {
 
 std::map<std::string, Setter> PpoBindings() {
   std::map<std::string, Setter> b;
-#define T2M_BIND(key, type)                          \
+#define T2M_BIND(key, type)                         \
   b[#key] = [](PpoParams& p, const YAML::Node& n) { \
     p.key = n.as<type>();                           \
     RequireFinite(#key, n, p.key);                  \
@@ -74,8 +74,9 @@ void ApplyPpo(PpoParams& p, const std::string& key, const YAML::Node& value,
   const auto it = bindings.find(key);
   if (key == "tactile_encoder")  // parsed but never read before 2026-12
     throw std::invalid_argument(
-        source + ": 'ppo.tactile_encoder' was removed: the encoder is "
-                 "'tactile.encoder' (a built-in name or a .pt file)");
+        source +
+        ": 'ppo.tactile_encoder' was removed: the encoder is "
+        "'tactile.encoder' (a built-in name or a .pt file)");
   if (it == bindings.end())
     throw std::invalid_argument(source + ": unknown key 'ppo." + key + "'");
   try {
@@ -177,8 +178,7 @@ void PpoParams::Validate() const {
                         {bc_weight, "bc_weight"},
                         {bc_decay, "bc_decay"}})
     finite(v, key, "a finite number");
-  require(init_log_std >= -10 && init_log_std <= 2, "init_log_std",
-          "[-10, 2]");
+  require(init_log_std >= -10 && init_log_std <= 2, "init_log_std", "[-10, 2]");
   require(entropy_coef >= 0 && entropy_coef <= 1, "entropy_coef", "[0, 1]");
   require(bounds_coef >= 0, "bounds_coef", ">= 0");
   require(!actor_hidden.empty(), "actor_hidden", "at least one layer");

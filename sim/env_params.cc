@@ -84,11 +84,18 @@ void EnvParams::Validate() const {
           "[lid_friction_min, 100]");
   Require(control.action_clip <= 100, "control.action_clip",
           control.action_clip, "(0, 100]");
-  const double weights[] = {
-      reward.contact_pressure, reward.contact_release, reward.rotation,
-      reward.angle,           reward.action,          reward.work,
-      reward.gaiting,         reward.baseline_twist,  reward.baseline_distance,
-      reward.baseline_pose,   reward.baseline_action, reward.baseline_work};
+  const double weights[] = {reward.contact_pressure,
+                            reward.contact_release,
+                            reward.rotation,
+                            reward.angle,
+                            reward.action,
+                            reward.work,
+                            reward.gaiting,
+                            reward.baseline_twist,
+                            reward.baseline_distance,
+                            reward.baseline_pose,
+                            reward.baseline_action,
+                            reward.baseline_work};
   for (double w : weights)
     Require(w >= 0 && w <= 1e6, "reward weight", w, "[0, 1e6]");
   Require(termination_distance <= 1, "termination_distance",

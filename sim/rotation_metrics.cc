@@ -36,10 +36,9 @@ AgentRotation MeasureAgent(const RotationTrace& trace, int evaluation_steps,
   Require(success_limit > 0, "success limit", success_limit, "> 0 s");
   const int n = static_cast<int>(trace.rotation.size());
   if (n > evaluation_steps)
-    throw std::invalid_argument(
-        "rotation trace of " + std::to_string(n) +
-        " steps is longer than the evaluation's " +
-        std::to_string(evaluation_steps));
+    throw std::invalid_argument("rotation trace of " + std::to_string(n) +
+                                " steps is longer than the evaluation's " +
+                                std::to_string(evaluation_steps));
   AgentRotation a;
   a.steps = n;
   a.rotation = n > 0 ? trace.rotation.back() : 0.0;
@@ -80,11 +79,11 @@ std::string FormatMetric(const MetricSummary& m, int digits, bool with_count) {
   if (m.count == 0) return with_count ? "–" : "n/a";
   char buffer[96];
   if (with_count)
-    std::snprintf(buffer, sizeof(buffer), "%.*f ± %.*f (%d/%d)", digits,
-                  m.mean, digits, m.std, m.count, m.of);
+    std::snprintf(buffer, sizeof(buffer), "%.*f ± %.*f (%d/%d)", digits, m.mean,
+                  digits, m.std, m.count, m.of);
   else
-    std::snprintf(buffer, sizeof(buffer), "%.*f ± %.*f", digits, m.mean,
-                  digits, m.std);
+    std::snprintf(buffer, sizeof(buffer), "%.*f ± %.*f", digits, m.mean, digits,
+                  m.std);
   return buffer;
 }
 

@@ -34,8 +34,8 @@ std::string Slurp(const std::string& path) {
 
 std::string Dir() {
   static const std::string dir = [] {
-    const std::string d = ::testing::TempDir() + "/t2m_cli_" +
-                          std::to_string(::getpid());
+    const std::string d =
+        ::testing::TempDir() + "/t2m_cli_" + std::to_string(::getpid());
     fs::create_directories(d);
     return d;
   }();
@@ -87,18 +87,18 @@ TEST(Cli, RenderNeverRunsAPathThroughAShell) {
   const std::string marker = Dir() + "/PWNED";
   const std::string hostile = Dir() + "/x'; touch " + marker + "; echo '.mp4";
   Result r = RunCli({"render", "--controller", "scripted", "--steps", "4",
-                  "--width", "32", "--height", "32", "--out", hostile});
+                     "--width", "32", "--height", "32", "--out", hostile});
   EXPECT_EQ(r.rc, 1) << r.output;
   EXPECT_FALSE(fs::exists(marker)) << "the shell ran the path";
   EXPECT_EQ(Lines(r.output), 1) << r.output;
   r = RunCli({"render", "--controller", "scripted", "--steps", "4", "--out",
-           Dir() + "/missing/folder/a.mp4"});
+              Dir() + "/missing/folder/a.mp4"});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
   // Spaces and quotes are just characters of a file name.
   const std::string odd = Dir() + "/it's a video.mp4";
   r = RunCli({"render", "--controller", "scripted", "--steps", "4", "--width",
-           "32", "--height", "32", "--out", odd});
+              "32", "--height", "32", "--out", odd});
   EXPECT_EQ(r.rc, 0) << r.output;
   EXPECT_TRUE(fs::exists(odd));
   EXPECT_FALSE(fs::exists(odd + ".partial.mp4"));
@@ -154,11 +154,13 @@ TEST(Cli, ResumeRefusesAnotherExperimentButTakesALongerBudget) {
 
 TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
   const std::string out = Dir() + "/run_locked";
-  Process first([&] {
-    std::vector<std::string> a = TinyTrain(out, 100000000);
-    a.insert(a.begin(), T2M_BINARY);
-    return a;
-  }(), Dir() + "/first.log");
+  Process first(
+      [&] {
+        std::vector<std::string> a = TinyTrain(out, 100000000);
+        a.insert(a.begin(), T2M_BINARY);
+        return a;
+      }(),
+      Dir() + "/first.log");
   // Wait until the first one has started writing.
   for (int i = 0; i < 600 && !fs::exists(out + "/metrics.csv"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -181,9 +183,9 @@ TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
 TEST(Cli, NonFiniteConfigValuesAreOneLineErrors) {
   for (const std::string set :
        {"ppo.init_log_std=.nan", "ppo.entropy_coef=.nan", "lid.friction=.inf",
-        "lid.damping=.inf", "init.lid_angle_range=.inf",
-        "reward.rotation=.nan", "randomization.action_noise_std=.inf",
-        "termination_distance=.inf", "virtual_torque.max_torque=.nan"}) {
+        "lid.damping=.inf", "init.lid_angle_range=.inf", "reward.rotation=.nan",
+        "randomization.action_noise_std=.inf", "termination_distance=.inf",
+        "virtual_torque.max_torque=.nan"}) {
     std::vector<std::string> args = TinyTrain(Dir() + "/run_nan");
     args.insert(args.end(), {"--set", set});
     const Result r = RunCli(args);
@@ -208,7 +210,8 @@ TEST(Cli, BadInputIsNamedInOneLineBeforeAnyWork) {
        "unknown lid shape ''"},
       {{"eval", "--controller", "zero", "--config", Dir()},
        "not a regular file"},
-      {{"eval", "--controller", "zero", "--config", dup}, "duplicate key 'lid'"},
+      {{"eval", "--controller", "zero", "--config", dup},
+       "duplicate key 'lid'"},
       {{"eval", "--controller", "zero", "--csv", Dir() + "/no/such/x.csv"},
        "does not exist"},
       {{"eval", "--agents", "abc"}, "--agents"},

@@ -90,7 +90,8 @@ TEST_F(HandSafetyTest, ClampsSmallExcursionsAndRejectsFarOnes) {
   Targets wild = rest_;
   wild[3] = sim::kHandJoints[3].upper + 10.0;
   std::string why;
-  EXPECT_FALSE(safety_.HandleCommand(Command(2, now_, wild), now_, rest_, &why));
+  EXPECT_FALSE(
+      safety_.HandleCommand(Command(2, now_, wild), now_, rest_, &why));
   EXPECT_NE(why.find("rh_FFJ1 target"), std::string::npos) << why;
   EXPECT_EQ(safety_.counters().rejected_out_of_range, 1u);
   EXPECT_EQ(safety_.counters().rejected(), 1u);

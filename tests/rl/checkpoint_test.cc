@@ -7,8 +7,8 @@
 
 #include <cmath>
 #include <csignal>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "point_mass_env.h"
@@ -90,7 +90,7 @@ TEST(Checkpoint, InferenceClipsLikeTraining) {
   for (int i = 0; i < 6; ++i) {
     const double sd = std::sqrt(n.var()[i] + 1e-8);
     far[i] = n.mean()[i] + 100 * sd;
-    beyond[i] = n.mean()[i] + 5 * sd;  // clipped at 0.5, not at 10
+    beyond[i] = n.mean()[i] + 5 * sd;     // clipped at 0.5, not at 10
     at_clip[i] = n.mean()[i] + 0.6 * sd;  // just past the clip
   }
   double a_far[2], a_beyond[2], a_clip[2];
@@ -281,8 +281,7 @@ TEST(Checkpoint, AFullDiskKeepsThePreviousCheckpoint) {
     error = e.what();
   }
   setrlimit(RLIMIT_FSIZE, &old_limit);
-  EXPECT_NE(error.find("the previous one is kept"), std::string::npos)
-      << error;
+  EXPECT_NE(error.find("the previous one is kept"), std::string::npos) << error;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string(), "checkpoint.pt")
         << "temporary left behind";

@@ -380,8 +380,8 @@ TEST(VirtualTorque, ModeSwitchAndDefaultPerVariant) {
     EXPECT_TRUE(ParseEnvConfig(std::string("reward:\n  variant: ") + v + "\n")
                     .VirtualTorqueEnabled())
         << v;
-  EXPECT_FALSE(ParseEnvConfig("reward:\n  variant: baseline\n")
-                   .VirtualTorqueEnabled());
+  EXPECT_FALSE(
+      ParseEnvConfig("reward:\n  variant: baseline\n").VirtualTorqueEnabled());
   EXPECT_TRUE(ParseEnvConfig("reward:\n  variant: baseline\n"
                              "virtual_torque: on\n")
                   .VirtualTorqueEnabled());
@@ -456,7 +456,7 @@ TEST(BaselineDistance, FallsAsAPadMovesOffTheRim) {
     previous = term;
     values.push_back(term);
   }
-  EXPECT_NEAR(values.front(), 5 * 2.0, 1e-12);      // capped on the rim
+  EXPECT_NEAR(values.front(), 5 * 2.0, 1e-12);       // capped on the rim
   EXPECT_NEAR(values.back(), 5 * 0.1 / 0.09, 1e-9);  // 3 cm off: 0.1/0.09
   EXPECT_LT(values.back(), 0.6 * values.front());
   // In the env the pads at the pre-grasp are a few mm from a guide centre.

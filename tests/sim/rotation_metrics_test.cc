@@ -77,14 +77,14 @@ TEST(RotationMetrics, RevolutionJustBeforeAndAfterEachShapesLimit) {
     const int limit_steps = static_cast<int>(std::lround(limit / kDt));
     // Reaches 2π exactly on the step that lands on the limit: success.
     const double on_time = kTwoPi / limit_steps + 1e-12;
-    const AgentRotation in = MeasureAgent(Constant(on_time, 600), 600, kDt,
-                                          limit);
+    const AgentRotation in =
+        MeasureAgent(Constant(on_time, 600), 600, kDt, limit);
     EXPECT_NEAR(in.first_revolution_time, limit, 1e-9) << LidShapeName(shape);
     EXPECT_TRUE(in.success) << LidShapeName(shape);
     // One step later: not a success, but RT still counts it.
     const double late = kTwoPi / (limit_steps + 1) + 1e-12;
-    const AgentRotation out = MeasureAgent(Constant(late, 600), 600, kDt,
-                                           limit);
+    const AgentRotation out =
+        MeasureAgent(Constant(late, 600), 600, kDt, limit);
     EXPECT_NEAR(out.first_revolution_time, limit + kDt, 1e-9);
     EXPECT_FALSE(out.success) << LidShapeName(shape);
     const RotationSummary s = SummarizeAgents({in, out});

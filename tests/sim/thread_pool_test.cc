@@ -27,8 +27,8 @@ TEST(ThreadPool, AWorkersExceptionReachesTheCaller) {
   std::atomic<int> finished{0};
   // The last chunk runs on the worker thread.
   auto job = [&](int begin, int end) {
-    if (end == 10) throw std::runtime_error("worker failed at " +
-                                            std::to_string(begin));
+    if (end == 10)
+      throw std::runtime_error("worker failed at " + std::to_string(begin));
     ++finished;
   };
   try {
@@ -50,11 +50,12 @@ TEST(ThreadPool, AControllerThatThrowsFailsTheEvaluationCleanly) {
   e.agents = 4;
   e.steps = 2;
   e.threads = 2;
-  EXPECT_THROW(Evaluate(p,
-                        []() -> std::unique_ptr<Controller> {
-                          throw std::runtime_error("cannot load the policy");
-                        },
-                        e),
+  EXPECT_THROW(Evaluate(
+                   p,
+                   []() -> std::unique_ptr<Controller> {
+                     throw std::runtime_error("cannot load the policy");
+                   },
+                   e),
                std::runtime_error);
 }
 
