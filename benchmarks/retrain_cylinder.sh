@@ -66,3 +66,21 @@ for name in ${runs//,/ }; do
   echo "== $name"
   cat "$out/$name.eval.txt"
 done
+
+# Every method side by side, each in the env it was trained in (the run's
+# config.yaml; the baseline's has no virtual torque), same seeds.
+[[ ",$runs," == *",tac2motion_warm,"* ]] || exit 0
+methods=(--method "Gait (model-based)=gait")
+for name in baseline tac2motion tac2motion_no_vt tac2motion_warm; do
+  [ -f "$out/$name/policy.pt" ] || continue
+  label=$name
+  case $name in
+    baseline) label="Baseline" ;;
+    tac2motion) label="Tac2Motion" ;;
+    tac2motion_no_vt) label="Tac2Motion without the virtual torque" ;;
+    tac2motion_warm) label="Tac2Motion + gait warm start" ;;
+  esac
+  methods+=(--method "$label=$out/$name/policy.pt@$out/$name/config.yaml")
+done
+"$bin" compare --config configs/tac2motion_cylinder.yaml \
+  --lid cylinder,square,hexagon --agents 100 --out "$out/compare" "${methods[@]}"

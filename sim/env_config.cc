@@ -186,8 +186,13 @@ EnvParams ParseEnvConfig(const std::string& text,
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ": YAML syntax error: " + e.msg);
   }
-  if (root.IsMap())
-    Walk(bindings, params, root, "", source);
+  if (root.IsMap()) {
+    // A train config (or a run's config.yaml) also has a `ppo:` section,
+    // which is the trainer's: the env reads everything else.
+    YAML::Node env = YAML::Clone(root);
+    env.remove("ppo");
+    Walk(bindings, params, env, "", source);
+  }
   else if (!root.IsNull())
     throw std::invalid_argument(source +
                                 ": expected a mapping at the top level");

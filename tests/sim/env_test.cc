@@ -226,6 +226,13 @@ TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_DOUBLE_EQ(ok.scene.lid.radius, 0.035);
 }
 
+TEST(EnvConfig, ARunsConfigWithItsPpoSectionIsAnEnvConfig) {
+  const EnvParams p = ParseEnvConfig(
+      "ppo:\n  num_envs: 4\nlid:\n  radius: 0.035\nvirtual_torque: off\n");
+  EXPECT_DOUBLE_EQ(p.scene.lid.radius, 0.035);
+  EXPECT_FALSE(p.VirtualTorqueEnabled());
+}
+
 TEST(EnvConfig, ForLidAppliesTheShapeLastAndDefaultsWithoutAFile) {
   const EnvParams p = LoadEnvConfigForLid(
       "", {"lid.shape=square", "lid.radius=0.035"}, "hexagon");
