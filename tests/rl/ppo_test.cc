@@ -66,6 +66,15 @@ TEST(TrainConfig, PpoKeysAndOverrides) {
   EXPECT_NE(error("", {"ppo.gamma=2"}).find("ppo.gamma"), std::string::npos);
   EXPECT_NE(error("ppo:\n  clip: abc\n").find("ppo.clip"), std::string::npos);
   EXPECT_NE(error("lid:\n  radius: 1\n").find("lid.radius"), std::string::npos);
+  // Parsed but never read before: now an error that names the real key.
+  EXPECT_NE(error("ppo:\n  tactile_encoder: x.pt\n").find("tactile.encoder"),
+            std::string::npos);
+  EXPECT_NE(error("ppo:\n  horizon: 4\n  horizon: 8\n").find("duplicate"),
+            std::string::npos);
+  EXPECT_NE(error("", {"ppo.init_log_std=.nan"}).find("finite"),
+            std::string::npos);
+  EXPECT_NE(error("", {"ppo.actor_hidden=[200000]"}).find("8192"),
+            std::string::npos);
 }
 
 }  // namespace
