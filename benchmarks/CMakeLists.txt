@@ -2,3 +2,6 @@ add_executable(sim_benchmark sim_benchmark.cc)
 target_link_libraries(sim_benchmark PRIVATE tac2motion::sim tac2motion::model benchmark::benchmark benchmark::benchmark_main)
 add_executable(gait_benchmark gait_benchmark.cc)
 target_link_libraries(gait_benchmark PRIVATE tac2motion::optimization benchmark::benchmark benchmark::benchmark_main)
+# Lid clearance probe (README, "Why no method turns the square").
+add_executable(lid_clearance lid_clearance.cc)
+target_link_libraries(lid_clearance PRIVATE tac2motion::sim)
