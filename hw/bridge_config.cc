@@ -69,8 +69,8 @@ void ValidateBridgeConfig(const BridgeConfig& c) {
   }
 }
 
-BridgeConfig ParseBridgeConfig(const std::string& text,
-                               const std::string& base_dir) {
+static BridgeConfig ParseBridgeConfigImpl(const std::string& text,
+                                          const std::string& base_dir) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -130,6 +130,15 @@ BridgeConfig ParseBridgeConfig(const std::string& text,
   }
   ValidateBridgeConfig(c);
   return c;
+}
+
+BridgeConfig ParseBridgeConfig(const std::string& text,
+                               const std::string& base_dir) {
+  try {
+    return ParseBridgeConfigImpl(text, base_dir);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is not a name
+    throw std::invalid_argument("bridge config: malformed YAML: " + e.msg);
+  }
 }
 
 BridgeConfig LoadBridgeConfig(const std::string& path) {

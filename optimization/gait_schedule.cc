@@ -76,7 +76,7 @@ void ValidateGait(const GaitSchedule& gait) {
   }
 }
 
-GaitSchedule ParseGaitSchedule(const std::string& yaml_text) {
+static GaitSchedule ParseGaitScheduleImpl(const std::string& yaml_text) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -111,6 +111,14 @@ GaitSchedule ParseGaitSchedule(const std::string& yaml_text) {
   }
   ValidateGait(gait);
   return gait;
+}
+
+GaitSchedule ParseGaitSchedule(const std::string& yaml_text) {
+  try {
+    return ParseGaitScheduleImpl(yaml_text);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is not a name
+    throw std::invalid_argument("gait: malformed YAML: " + e.msg);
+  }
 }
 
 GaitSchedule LoadGaitSchedule(const std::string& path) {

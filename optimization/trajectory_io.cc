@@ -46,6 +46,10 @@ void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait) {
 GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("trajectory: cannot read '" + path + "'");
+  return ParseTrajectoryCsv(in, path);
+}
+
+GaitTrajectory ParseTrajectoryCsv(std::istream& in, const std::string& path) {
   auto fail = [&](int line, const std::string& what) {
     throw std::runtime_error("trajectory " + path + ":" + std::to_string(line) +
                              ": " + what);

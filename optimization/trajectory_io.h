@@ -5,6 +5,7 @@
 #ifndef T2M_OPTIMIZATION_TRAJECTORY_IO_H_
 #define T2M_OPTIMIZATION_TRAJECTORY_IO_H_
 
+#include <istream>
 #include <string>
 
 #include "optimization/gait_params.h"
@@ -15,6 +16,8 @@ std::string FormatTrajectoryCsv(const GaitTrajectory& gait);
 void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait);
 // Throws std::runtime_error with the file and line on anything malformed.
 GaitTrajectory ReadTrajectoryCsv(const std::string& path);
+// The same from a stream; `name` stands for the file in messages.
+GaitTrajectory ParseTrajectoryCsv(std::istream& in, const std::string& name);
 
 }  // namespace t2m::optimization
 

@@ -54,6 +54,18 @@ ActorCriticShape ParseShape(const torch::Tensor& t, const std::string& path) {
   for (int64_t i = 0; i < na && at < n; ++i) s.actor_hidden.push_back(v[at++]);
   const int64_t nc = at < n ? v[at++] : 0;
   for (int64_t i = 0; i < nc && at < n; ++i) s.critic_hidden.push_back(v[at++]);
+  // The header decides what is allocated before anything else is read: a
+  // damaged or hostile one must not ask for a giant network.
+  auto sane = [](int64_t x, int64_t hi) { return x >= 1 && x <= hi; };
+  bool ok = sane(v[2], 4096) && sane(v[3], 4096) && sane(v[4], 256) &&
+            sane(na, 16) && sane(nc, 16) &&
+            s.actor_hidden.size() == static_cast<size_t>(na) &&
+            s.critic_hidden.size() == static_cast<size_t>(nc);
+  for (int h : s.actor_hidden) ok = ok && sane(h, 8192);
+  for (int h : s.critic_hidden) ok = ok && sane(h, 8192);
+  if (!ok)
+    throw std::runtime_error("checkpoint '" + path +
+                             "' is corrupt: implausible network shape");
   return s;
 }
 

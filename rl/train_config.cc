@@ -90,9 +90,9 @@ void ApplyPpo(PpoParams& p, const std::string& key, const YAML::Node& value,
 
 }  // namespace
 
-TrainConfig ParseTrainConfig(const std::string& text,
-                             const std::vector<std::string>& overrides,
-                             const std::string& source) {
+static TrainConfig ParseTrainConfigImpl(
+    const std::string& text, const std::vector<std::string>& overrides,
+    const std::string& source) {
   TrainConfig config;
   config.source_text = text;
   YAML::Node root;
@@ -111,6 +111,9 @@ TrainConfig ParseTrainConfig(const std::string& text,
       throw std::invalid_argument(source + ": 'ppo' must be a mapping");
     std::set<std::string> seen;
     for (const auto& item : ppo) {
+      if (!item.first.IsScalar())
+        throw std::invalid_argument(source +
+                                    ": a key under 'ppo' is not a name");
       const std::string key = item.first.as<std::string>();
       if (!seen.insert(key).second)
         throw std::invalid_argument(source + ": duplicate key 'ppo." + key +
@@ -137,6 +140,16 @@ TrainConfig ParseTrainConfig(const std::string& text,
     throw std::invalid_argument(source + ": " + e.what());
   }
   return config;
+}
+
+TrainConfig ParseTrainConfig(const std::string& text,
+                             const std::vector<std::string>& overrides,
+                             const std::string& source) {
+  try {
+    return ParseTrainConfigImpl(text, overrides, source);
+  } catch (const YAML::Exception& e) {  // e.g. a key that is not a name
+    throw std::invalid_argument(source + ": malformed YAML: " + e.msg);
+  }
 }
 
 TrainConfig LoadTrainConfig(const std::string& path,

@@ -22,6 +22,7 @@ packages=(
   libspdlog-dev                               # logging
   libcli11-dev                                # command line
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+  clang libclang-rt-14-dev                    # tests/fuzz: libFuzzer + ASan/UBSan
 )
 
 missing=()

@@ -163,6 +163,9 @@ void Walk(const std::map<std::string, Setter>& bindings, EnvParams& p,
           const std::string& source) {
   std::set<std::string> seen;  // yaml-cpp keeps duplicate keys silently
   for (const auto& item : node) {
+    if (!item.first.IsScalar())  // e.g. "? [a, b]: 1" or a null key
+      throw std::invalid_argument(source + ": a key under '" + prefix +
+                                  "' is not a name");
     const std::string key = prefix + item.first.as<std::string>();
     if (!seen.insert(key).second)
       throw std::invalid_argument(source + ": duplicate key '" + key + "'");
@@ -190,10 +193,13 @@ EnvParams ParseEnvConfig(const std::string& text,
     // A train config (or a run's config.yaml) also has a `ppo:` section,
     // which is the trainer's: the env reads everything else.
     YAML::Node env = YAML::Clone(root);
-    env.remove("ppo");
-    Walk(bindings, params, env, "", source);
-  }
-  else if (!root.IsNull())
+    try {
+      env.remove("ppo");
+      Walk(bindings, params, env, "", source);
+    } catch (const YAML::Exception& e) {  // anything yaml-cpp still refuses
+      throw std::invalid_argument(source + ": malformed YAML: " + e.msg);
+    }
+  } else if (!root.IsNull())
     throw std::invalid_argument(source +
                                 ": expected a mapping at the top level");
   for (const std::string& o : overrides) {

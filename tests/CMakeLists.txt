@@ -12,6 +12,7 @@ add_subdirectory(rl)
 add_subdirectory(optimization)
 add_subdirectory(hw)
 add_subdirectory(apps)
+add_subdirectory(fuzz)
 
 # The notebooks run on the committed sample outputs so that they cannot rot.
 find_program(JUPYTER_NBCONVERT jupyter-nbconvert)

@@ -226,6 +226,14 @@ TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
   EXPECT_DOUBLE_EQ(ok.scene.lid.radius, 0.035);
 }
 
+TEST(EnvConfig, KeysThatAreNotNamesAreInvalidArguments) {
+  // Found by tests/fuzz/env_config_fuzzer: yaml-cpp's bad conversion used
+  // to escape as another exception type.
+  for (const char* text :
+       {"\n? :\n", "? [a, b]\n: 1\n", "lid:\n  ? {x: 1}\n  : 2\n"})
+    EXPECT_THROW(ParseEnvConfig(text), std::invalid_argument) << text;
+}
+
 TEST(EnvConfig, ARunsConfigWithItsPpoSectionIsAnEnvConfig) {
   const EnvParams p = ParseEnvConfig(
       "ppo:\n  num_envs: 4\nlid:\n  radius: 0.035\nvirtual_torque: off\n");

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Coverage-guided fuzzing of the parsers and the hand's command validation
+# with libFuzzer (Debian's clang), under AddressSanitizer and
+# UndefinedBehaviorSanitizer. Builds each harness of tests/fuzz/ with its
+# sources, seeds a corpus from the shipped files, runs it for `seconds` and
+# prints executions, corpus size and whether anything crashed.
+#   benchmarks/fuzz.sh [seconds per target, default 600] [out-dir] [targets]
+# Exit status 1 if any target crashed or a sanitizer reported.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-600}
+out=${2:-runs/fuzz}
+targets=${3:-env_config,train_config,bridge_config,gait_schedule,trajectory_csv,hand_safety,demos_csv,checkpoint}
+cxx=${CXX_FUZZ:-clang++}
+command -v "$cxx" > /dev/null || { echo "fuzz: $cxx not found (apt-get install clang libclang-rt-dev)"; exit 2; }
+mkdir -p "$out"
+flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
+       -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3)
+sim_params=(sim/env_config.cc sim/env_params.cc sim/scene_params.cc)
+hand=(hw/hand_safety.cc hw/joint_map.cc sim/shadow_hand_spec.cc)
+declare -A sources=(
+  [env_config]="${sim_params[*]}"
+  [train_config]="rl/train_config.cc ${sim_params[*]}"
+  [bridge_config]="hw/bridge_config.cc ${hand[*]}"
+  [gait_schedule]="optimization/gait_schedule.cc sim/shadow_hand_spec.cc"
+  [trajectory_csv]="optimization/trajectory_io.cc sim/atomic_file.cc sim/shadow_hand_spec.cc"
+  [hand_safety]="${hand[*]}"
+  [demos_csv]="rl/demo_dataset.cc"
+  [checkpoint]="rl/policy_controller.cc rl/checkpoint.cc rl/actor_critic.cc rl/running_stats.cc sim/atomic_file.cc"
+)
+# libtorch (not instrumented; its own allocations are not ours to leak-check)
+torch_flags=(-I/usr/include/torch/csrc/api/include -ltorch -ltorch_cpu -lc10)
+declare -A uses_torch=([demos_csv]=1 [checkpoint]=1)
+declare -A seeds=(
+  [env_config]="configs/*.yaml"
+  [train_config]="configs/*.yaml"
+  [bridge_config]="configs/bridge/*.yaml"
+  [gait_schedule]="configs/gaits/*.yaml"
+  [trajectory_csv]="notebooks/sample/gait/trajectory.csv"
+  [hand_safety]=""
+  [demos_csv]=""
+  [checkpoint]=""
+)
+failed=0
+printf "%-16s %10s %8s %8s  %s\n" target execs corpus seconds result
+for t in ${targets//,/ }; do
+  bin="$out/${t}_fuzzer"
+  extra=()
+  leaks=1
+  if [ -n "${uses_torch[$t]:-}" ]; then extra=("${torch_flags[@]}"); leaks=0; fi
+  # shellcheck disable=SC2086
+  "$cxx" "${flags[@]}" "tests/fuzz/${t}_fuzzer.cc" ${sources[$t]} -lyaml-cpp "${extra[@]}" -o "$bin" \
+    2> "$out/$t.build.log" || { echo "$t: build failed, see $out/$t.build.log"; failed=1; continue; }
+  corpus="$out/corpus_$t"
+  mkdir -p "$corpus"
+  # shellcheck disable=SC2086
+  for f in ${seeds[$t]}; do [ -f "$f" ] && cp "$f" "$corpus/"; done
+  log="$out/$t.log"
+  rc=0
+  ASAN_OPTIONS=detect_leaks=$leaks:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "$bin" "$corpus" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+    -artifact_prefix="$out/${t}_" -print_final_stats=1 > "$log" 2>&1 || rc=$?
+  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  files=$(find "$corpus" -type f | wc -l)
+  result="0 crashes"
+  if [ "$rc" -ne 0 ] || grep -q "ERROR: \(AddressSanitizer\|libFuzzer\)\|runtime error:" "$log"; then
+    result="FAILED (rc $rc), see $log"
+    failed=1
+  fi
+  printf "%-16s %10s %8s %8s  %s\n" "$t" "$execs" "$files" "$seconds" "$result"
+done
+exit $failed
