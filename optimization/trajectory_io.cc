@@ -127,6 +127,10 @@ GaitTrajectory ParseTrajectoryCsv(std::istream& in, const std::string& path) {
                        std::to_string(spec.lower) + ", " +
                        std::to_string(spec.upper) + "]");
     }
+    // Found by tests/fuzz: a huge phase overflowed the int conversion.
+    if (values[2] < 0 || values[2] > 1000 || values[2] != std::floor(values[2]))
+      fail(line, "phase " + std::to_string(values[2]) +
+                     " is not a phase index in [0, 1000]");
     g.schedule.phase.push_back(static_cast<int>(values[2]));
     g.lid_angle.push_back(values[3]);
     FingerSet contact{};

@@ -106,6 +106,14 @@ TEST_F(GaitNlpTest, TrajectoryCsvRoundTripAndMalformedFiles) {
     backwards.replace(first_comma + 1, second_comma - first_comma - 1, "-1");
   }
   refused(backwards, "must increase");
+  std::string phase = good;  // found by the fuzzer: 1e126 as the phase
+  {
+    const size_t last = phase.rfind('\n', phase.size() - 2) + 1;
+    const size_t c1 = phase.find(',', last), c2 = phase.find(',', c1 + 1),
+                 c3 = phase.find(',', c2 + 1);
+    phase.replace(c2 + 1, c3 - c2 - 1, "1e126");
+  }
+  refused(phase, "not a phase index");
   std::string text = FormatTrajectoryCsv(result_->trajectory);
   text.replace(text.rfind(','), 1, ",nan,");
   std::ofstream(dir + "/nan.csv") << text;
