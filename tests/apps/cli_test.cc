@@ -158,6 +158,8 @@ TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
       [&] {
         std::vector<std::string> a = TinyTrain(out, 100000000);
         a.insert(a.begin(), T2M_BINARY);
+        // Periodic checkpoints far apart: the SIGTERM one falls between.
+        a.insert(a.end(), {"--set", "ppo.checkpoint_every=100000"});
         return a;
       }(),
       Dir() + "/first.log");
@@ -177,7 +179,19 @@ TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
   EXPECT_TRUE(fs::exists(out + "/checkpoint.pt"));
   std::vector<std::string> resume = TinyTrain(out, 64);
   resume.push_back("--resume");
-  EXPECT_EQ(RunCli(resume).rc, 0);  // the lock went with the process
+  Result resumed = RunCli(resume);
+  EXPECT_EQ(resumed.rc, 0) << resumed.output;  // the lock went with it
+  // Resuming from a checkpoint between boundaries says it is not exact.
+  EXPECT_NE(resumed.output.find("not bit-identical"), std::string::npos)
+      << resumed.output;
+  // A damaged metrics.csv row is named, not a bare "stol".
+  std::ofstream(out + "/metrics.csv", std::ios::app) << "garbage,row\n";
+  std::vector<std::string> again = TinyTrain(out, 100000);
+  again.push_back("--resume");
+  resumed = RunCli(again);
+  EXPECT_EQ(resumed.rc, 1);
+  EXPECT_NE(resumed.output.find("damaged row 'garbage"), std::string::npos)
+      << resumed.output;
 }
 
 TEST(Cli, NonFiniteConfigValuesAreOneLineErrors) {
