@@ -1,5 +1,7 @@
 #include "apps/run_folder.h"
 
+#include "apps/output_paths.h"
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -40,13 +42,7 @@ void Flatten(const YAML::Node& node, const std::string& prefix,
 
 RunFolder::RunFolder(const std::string& path, bool resume, bool force)
     : path_(path) {
-  std::error_code ec;
-  if (fs::exists(path, ec) && !fs::is_directory(path, ec))
-    throw std::runtime_error("run folder '" + path + "' is a file");
-  fs::create_directories(path, ec);
-  if (ec)
-    throw std::runtime_error("cannot create run folder '" + path +
-                             "': " + ec.message());
+  CheckWritableFolder(path);
   const std::string lock = File(".lock");
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
@@ -75,6 +71,7 @@ RunFolder::RunFolder(const std::string& path, bool resume, bool force)
                              "' already holds a run: continue it with "
                              "--resume or replace it with --force");
   // Temporaries of writers that died before their rename.
+  std::error_code ec;
   for (const auto& entry : fs::directory_iterator(path, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.find(".tmp.") != std::string::npos) fs::remove(entry.path(), ec);

@@ -104,7 +104,6 @@ static TrainConfig ParseTrainConfigImpl(
   std::vector<std::string> env_overrides;
   for (const std::string& o : overrides)
     if (o.rfind("ppo.", 0) != 0) env_overrides.push_back(o);
-  YAML::Node env_root = YAML::Clone(root);
   if (root.IsMap() && root["ppo"]) {
     const YAML::Node ppo = root["ppo"];
     if (!ppo.IsMap())
@@ -120,12 +119,9 @@ static TrainConfig ParseTrainConfigImpl(
                                     "'");
       ApplyPpo(config.ppo, key, item.second, source);
     }
-    env_root.remove("ppo");
   }
-  YAML::Emitter emitter;
-  emitter << env_root;
-  config.env = sim::ParseEnvConfig(root.IsNull() ? "" : emitter.c_str(),
-                                   env_overrides, source);
+  // The env parser reads everything but the ppo section.
+  config.env = sim::ParseEnvConfig(text, env_overrides, source);
   for (const std::string& o : overrides) {
     if (o.rfind("ppo.", 0) != 0) continue;
     const auto eq = o.find('=');
@@ -154,11 +150,7 @@ TrainConfig ParseTrainConfig(const std::string& text,
 
 TrainConfig LoadTrainConfig(const std::string& path,
                             const std::vector<std::string>& overrides) {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::invalid_argument("cannot read config '" + path + "': " +
-                                (std::filesystem::exists(path)
-                                     ? "not a regular file"
-                                     : "no such file"));
+  sim::RequireConfigFile(path);
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read config '" + path + "'");
   std::stringstream buffer;

@@ -217,13 +217,17 @@ EnvParams ParseEnvConfig(const std::string& text,
   return params;
 }
 
-EnvParams LoadEnvConfig(const std::string& path,
-                        const std::vector<std::string>& overrides) {
+void RequireConfigFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path))
     throw std::invalid_argument("cannot read config '" + path + "': " +
                                 (std::filesystem::exists(path)
                                      ? "not a regular file"
                                      : "no such file"));
+}
+
+EnvParams LoadEnvConfig(const std::string& path,
+                        const std::vector<std::string>& overrides) {
+  RequireConfigFile(path);
   YAML::Node probe;
   try {
     probe = YAML::LoadFile(path);

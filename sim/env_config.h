@@ -11,6 +11,10 @@
 
 namespace t2m::sim {
 
+// Throws std::invalid_argument with one line unless `path` is a regular
+// file (a folder would read as an empty config, i.e. the defaults).
+void RequireConfigFile(const std::string& path);
+
 // Parses a YAML document (from a file if `is_path`), applies it over the
 // defaults, then the overrides ("key=value"), then validates.
 EnvParams LoadEnvConfig(const std::string& path,

@@ -178,7 +178,8 @@ TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
   EXPECT_EQ(first.Wait(60), 143) << Slurp(Dir() + "/first.log");
   EXPECT_TRUE(fs::exists(out + "/checkpoint.pt"));
   std::vector<std::string> resume = TinyTrain(out, 64);
-  resume.push_back("--resume");
+  resume.insert(resume.end(),
+                {"--resume", "--set", "ppo.checkpoint_every=100000"});
   Result resumed = RunCli(resume);
   EXPECT_EQ(resumed.rc, 0) << resumed.output;  // the lock went with it
   // Resuming from a checkpoint between boundaries says it is not exact.
