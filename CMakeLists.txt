@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(Torch REQUIRED)
 
 # Each source folder is one library; apps/ links them into `tac2motion`.
+add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(sim)
 add_subdirectory(optimization)

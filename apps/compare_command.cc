@@ -14,10 +14,10 @@
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/atomic_file.h"
-#include "sim/env_config.h"
-#include "sim/evaluator.h"
+#include "rl/tactile_encoder_factory.h"
+#include "common/atomic_file.h"
+#include "sim/task/env_config.h"
+#include "sim/eval/evaluator.h"
 
 namespace t2m::apps {
 namespace {
@@ -179,10 +179,10 @@ void RunCompare(const CompareOptions& o) {
   const std::string markdown = "# Comparison\n\nThis toolkit, " +
                                std::string(setup) + ":\n\n" + table +
                                "\nThe paper:\n\n" + kPaperTable;
-  sim::WriteFileAtomically(o.out + "/compare.md", markdown);
-  sim::WriteFileAtomically(o.out + "/compare.csv",
+  common::WriteFileAtomically(o.out + "/compare.md", markdown);
+  common::WriteFileAtomically(o.out + "/compare.csv",
                            sim::FormatEvalCsv(names, results));
-  sim::WriteFileAtomically(o.out + "/curves.csv", Curves(methods));
+  common::WriteFileAtomically(o.out + "/curves.csv", Curves(methods));
   std::printf("\n%s\nwrote %s/compare.md, %s/compare.csv, %s/curves.csv\n",
               table.c_str(), o.out.c_str(), o.out.c_str(), o.out.c_str());
 }

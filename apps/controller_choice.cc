@@ -2,15 +2,18 @@
 
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <cstdio>
+#include <memory>
+#include <random>
 
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
 #include "optimization/trajectory_io.h"
 #include "rl/policy_controller.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/lid_env.h"
-#include "sim/scripted_twist.h"
+#include "rl/tactile_encoder_factory.h"
+#include "sim/task/lid_env.h"
+#include "sim/control/scripted_twist.h"
 
 namespace t2m::apps {
 namespace {
@@ -23,13 +26,27 @@ class ZeroController : public sim::Controller {
   }
 };
 
+// Uniform actions in [-1, 1]: the floor any controller should beat.
+class RandomController : public sim::Controller {
+ public:
+  explicit RandomController(uint64_t seed) : rng_(seed) {}
+  void Act(const sim::ObservationLayout&, const double*,
+           double* action) override {
+    std::uniform_real_distribution<double> uniform(-1, 1);
+    for (int i = 0; i < sim::kNumHandJoints; ++i) action[i] = uniform(rng_);
+  }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
 }  // namespace
 
 void AddControllerOptions(CLI::App& command, ControllerChoice& choice) {
   command.add_option("--policy", choice.policy,
                      "trained policy (runs/<name>/policy.pt)");
   command.add_option("--controller", choice.controller,
-                     "scripted | gait | zero (instead of --policy)");
+                     "scripted | gait | zero | random (instead of --policy)");
   command.add_option("--trajectory", choice.trajectory,
                      "gait trajectory.csv for --controller gait (default: "
                      "solve the gait NLP)");
@@ -41,7 +58,8 @@ std::string ControllerLabel(const ControllerChoice& choice) {
 
 sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
                                              const sim::EnvParams& env,
-                                             double control_rate) {
+                                             double control_rate,
+                                             uint64_t seed) {
   if (choice.policy.empty() == choice.controller.empty())
     throw std::invalid_argument("give exactly one of --policy or --controller");
   if (!choice.policy.empty()) {
@@ -57,17 +75,20 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
   }
   const std::string& c = choice.controller;
   if (c == "zero") return [] { return std::make_unique<ZeroController>(); };
+  if (c == "random") {
+    auto made = std::make_shared<std::atomic<uint64_t>>(0);
+    return [made, seed] {
+      return std::make_unique<RandomController>(seed * 7919 + (*made)++);
+    };
+  }
   if (c != "scripted" && c != "gait")
     throw std::invalid_argument("--controller '" + c +
-                                "': expected scripted, gait or zero");
+                                "': expected scripted, gait, zero or random");
   auto scene = std::make_shared<const sim::Scene>(env.scene);
   const auto pregrasp = sim::LidEnv::PregraspPose(*scene, env);
   if (c == "scripted") {
-    return [scene, pregrasp, env] {
-      sim::ScriptedTwistParams sp;
-      sp.action_scale = env.control.action_scale;
-      return std::make_unique<sim::ScriptedTwistController>(*scene, pregrasp,
-                                                            sp);
+    return [scene, pregrasp] {
+      return std::make_unique<sim::ScriptedTwistController>(*scene, pregrasp);
     };
   }
   optimization::GaitTrajectory gait;
@@ -89,16 +110,13 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
                                ")");
     gait = solved.trajectory;
   }
-  optimization::GaitControllerParams tracker =
-      optimization::TrackerParamsFor(env);
-  tracker.policy_dt = 1.0 / control_rate;
-  tracker.time_scale = optimization::TimeScaleFor(gait, tracker);
-  if (tracker.time_scale > 1)
+  const double time_scale = optimization::TimeScaleFor(
+      gait, sim::ControlContextFor(env, control_rate));
+  if (time_scale > 1)
     spdlog::info("gait played {:.2f}x slower to fit {:.0f} Hz control",
-                 tracker.time_scale, control_rate);
-  return [gait, pregrasp, tracker] {
-    return std::make_unique<optimization::GaitController>(gait, pregrasp,
-                                                          tracker);
+                 time_scale, control_rate);
+  return [gait, pregrasp] {
+    return std::make_unique<optimization::GaitController>(gait, pregrasp);
   };
 }
 

@@ -1,19 +1,21 @@
 // Which controller a command runs (--policy, or --controller scripted |
-// gait | zero with an optional --trajectory), built for one env config and
-// control rate. Shared by `eval` and `deploy`.
+// gait | zero | random with an optional --trajectory), built for one env
+// config and control rate. Shared by `eval`, `env rollout`, `render`,
+// `compare` and `deploy`.
 #ifndef T2M_APPS_CONTROLLER_CHOICE_H_
 #define T2M_APPS_CONTROLLER_CHOICE_H_
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 
-#include "sim/evaluator.h"
+#include "sim/eval/evaluator.h"
 
 namespace t2m::apps {
 
 struct ControllerChoice {
   std::string policy;      // a trained policy (.pt)
-  std::string controller;  // scripted | gait | zero
+  std::string controller;  // scripted | gait | zero | random
   std::string trajectory;  // gait: a trajectory.csv instead of solving
 };
 
@@ -22,9 +24,12 @@ void AddControllerOptions(CLI::App& command, ControllerChoice& choice);
 // Throws std::invalid_argument unless exactly one of policy/controller is
 // set (and the policy fits this env's observation). `control_rate` (Hz)
 // is the rate Act() will be called at (the env's 60, or deploy's 10).
+// `seed` seeds the random controller (each controller made draws its own
+// stream from it).
 sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
                                              const sim::EnvParams& env,
-                                             double control_rate);
+                                             double control_rate,
+                                             uint64_t seed = 1);
 
 // A short label for tables ("scripted", "gait", the policy path).
 std::string ControllerLabel(const ControllerChoice& choice);

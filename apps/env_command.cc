@@ -1,17 +1,17 @@
-// `tac2motion env rollout`: run a controller (scripted squeeze-and-rotate,
-// zero or random actions) in the batched env and print what happened.
+// `tac2motion env rollout`: run any controller (a policy, the scripted
+// squeeze-and-rotate, the gait, zero or random actions; the same choice as
+// `eval`) in the batched env and print what happened.
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/batched_env.h"
-#include "sim/env_config.h"
-#include "sim/scripted_twist.h"
+#include "apps/controller_choice.h"
+#include "rl/tactile_encoder_factory.h"
+#include "sim/task/batched_env.h"
+#include "sim/task/env_config.h"
 
 namespace t2m::apps {
 namespace {
@@ -19,7 +19,7 @@ namespace {
 struct RolloutOptions {
   std::string config;
   std::vector<std::string> overrides;
-  std::string controller = "scripted";
+  ControllerChoice choice;
   int envs = 8;
   int threads = 2;
   int steps = 300;
@@ -35,19 +35,17 @@ void RunRollout(const RolloutOptions& o) {
                         rl::MakeTactileEncoder(params.tactile.encoder,
                                                scene->taxels_per_finger()));
   const sim::ObservationLayout& l = batch.layout();
-  std::vector<std::unique_ptr<sim::ScriptedTwistController>> scripted;
-  if (o.controller == "scripted") {
-    sim::ScriptedTwistParams sp;
-    sp.action_scale = params.control.action_scale;
-    for (int i = 0; i < o.envs; ++i)
-      scripted.push_back(std::make_unique<sim::ScriptedTwistController>(
-          *scene, batch.env(0).pregrasp(), sp));
-  } else if (o.controller != "zero" && o.controller != "random") {
-    throw std::invalid_argument("--controller '" + o.controller +
-                                "': expected scripted, zero or random");
+  ControllerChoice choice = o.choice;
+  if (choice.policy.empty() && choice.controller.empty())
+    choice.controller = "scripted";
+  const sim::ControllerFactory factory =
+      MakeControllerFactory(choice, params, 1.0 / params.PolicyDt(), o.seed);
+  const sim::ControlContext context = sim::ControlContextFor(params);
+  std::vector<std::unique_ptr<sim::Controller>> controllers;
+  for (int i = 0; i < o.envs; ++i) {
+    controllers.push_back(factory());
+    controllers.back()->Reset(context);
   }
-  std::mt19937 rng(static_cast<unsigned>(o.seed));
-  std::uniform_real_distribution<float> uniform(-1, 1);
   std::vector<float> actions(o.envs * sim::kNumHandJoints, 0.0f);
   std::vector<double> obs(l.obs_dim), act(sim::kNumHandJoints);
   std::vector<double> rotation(o.envs, 0), term_sums(sim::kNumRewardTerms, 0);
@@ -57,15 +55,11 @@ void RunRollout(const RolloutOptions& o) {
   for (int t = 0; t < o.steps; ++t) {
     for (int i = 0; i < o.envs; ++i) {
       float* a = &actions[i * sim::kNumHandJoints];
-      if (!scripted.empty()) {
-        for (int j = 0; j < l.obs_dim; ++j)
-          obs[j] = batch.buffers().obs[i * l.obs_dim + j];
-        scripted[i]->Act(l, obs.data(), act.data());
-        for (int j = 0; j < sim::kNumHandJoints; ++j)
-          a[j] = static_cast<float>(act[j]);
-      } else if (o.controller == "random") {
-        for (int j = 0; j < sim::kNumHandJoints; ++j) a[j] = uniform(rng);
-      }
+      for (int j = 0; j < l.obs_dim; ++j)
+        obs[j] = batch.buffers().obs[i * l.obs_dim + j];
+      controllers[i]->Act(l, obs.data(), act.data());
+      for (int j = 0; j < sim::kNumHandJoints; ++j)
+        a[j] = static_cast<float>(act[j]);
     }
     batch.Step(actions.data());
     const auto& b = batch.buffers();
@@ -76,7 +70,7 @@ void RunRollout(const RolloutOptions& o) {
         term_sums[k] += b.reward_terms[i * sim::kNumRewardTerms + k];
       if (b.terminated[i] || b.truncated[i]) {
         ++dones;
-        if (!scripted.empty()) scripted[i]->Reset();
+        controllers[i]->Reset(context);
       }
     }
   }
@@ -89,7 +83,7 @@ void RunRollout(const RolloutOptions& o) {
   std::printf(
       "rollout: %s controller, %s lid r=%.3f m, reward %s, %d envs x %d "
       "steps\n",
-      o.controller.c_str(), sim::LidShapeName(params.scene.lid.shape).c_str(),
+      ControllerLabel(choice).c_str(), sim::LidShapeName(params.scene.lid.shape).c_str(),
       params.scene.lid.radius,
       sim::RewardVariantName(params.reward.variant).c_str(), o.envs, o.steps);
   std::printf(
@@ -118,8 +112,7 @@ void RegisterEnvCommands(CLI::App& app) {
   rollout->add_option("--config", o->config, "YAML config (configs/*.yaml)");
   rollout->add_option("--set", o->overrides,
                       "override: key=value (repeatable)");
-  rollout->add_option("--controller", o->controller,
-                      "scripted | zero | random");
+  AddControllerOptions(*rollout, o->choice);
   rollout->add_option("--envs", o->envs, "number of environments")
       ->check(CLI::Range(1, 100000));
   rollout->add_option("--threads", o->threads, "worker threads")

@@ -8,10 +8,10 @@
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/atomic_file.h"
-#include "sim/env_config.h"
-#include "sim/evaluator.h"
+#include "rl/tactile_encoder_factory.h"
+#include "common/atomic_file.h"
+#include "sim/task/env_config.h"
+#include "sim/eval/evaluator.h"
 
 namespace t2m::apps {
 namespace {
@@ -57,7 +57,7 @@ void RunEval(const EvalOptions& o) {
   const std::string method = ControllerLabel(o.choice);
   std::printf("\n%s", sim::FormatPaperTable({method}, {results}).c_str());
   if (!o.csv.empty()) {
-    sim::WriteFileAtomically(o.csv, sim::FormatEvalCsv({method}, {results}));
+    common::WriteFileAtomically(o.csv, sim::FormatEvalCsv({method}, {results}));
     std::printf("wrote %s\n", o.csv.c_str());
   }
 }

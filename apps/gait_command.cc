@@ -15,11 +15,11 @@
 #include "optimization/gait_nlp.h"
 #include "optimization/gait_tuner.h"
 #include "optimization/trajectory_io.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/atomic_file.h"
-#include "sim/demo_recorder.h"
-#include "sim/env_config.h"
-#include "sim/lid_env.h"
+#include "rl/tactile_encoder_factory.h"
+#include "common/atomic_file.h"
+#include "sim/eval/demo_recorder.h"
+#include "sim/task/env_config.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::apps {
 namespace {
@@ -85,11 +85,11 @@ void RunGait(const GaitOptions& o) {
       rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
   optimization::GaitController controller(solved.trajectory,
                                           sim::LidEnv::PregraspPose(scene, env),
-                                          optimization::TrackerParamsFor(env));
+                                          optimization::AtOptimizedSpeed());
   const sim::DemoSummary demos =
       sim::RecordDemos(env, controller, o.demo, encoder);
-  sim::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
-  sim::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
+  common::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
+  common::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
   const double seconds = o.demo.steps * env.PolicyDt();
   std::printf(
       "tracked in the env: %d episodes, mean lid rotation %.2f rad in "

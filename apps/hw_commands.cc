@@ -17,9 +17,9 @@
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "hw/sim_hand_node.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/atomic_file.h"
-#include "sim/env_config.h"
+#include "rl/tactile_encoder_factory.h"
+#include "common/atomic_file.h"
+#include "sim/task/env_config.h"
 
 namespace t2m::apps {
 namespace {
@@ -72,7 +72,7 @@ void RunHwsim(const HwsimOptions& o) {
       hw::RunSimHand(bridge, o.bridge.Env(), o.sim, StopOnSignal());
   std::printf("hwsim: %s\n", s.Describe().c_str());
   if (!o.summary.empty())
-    sim::WriteFileAtomically(o.summary, s.Describe() + "\n");
+    common::WriteFileAtomically(o.summary, s.Describe() + "\n");
 }
 
 struct DeployCmdOptions {
@@ -158,7 +158,7 @@ void RunPing(const PingOptions& o) {
     std::ostringstream out;
     out << "rtt_ms\n";
     for (double r : rtt) out << 1e3 * r << "\n";
-    sim::WriteFileAtomically(o.csv, out.str());
+    common::WriteFileAtomically(o.csv, out.str());
     std::printf("wrote %s\n", o.csv.c_str());
   }
 }

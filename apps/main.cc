@@ -12,7 +12,7 @@
 #include <string>
 
 #include "apps/commands.h"
-#include "sim/mujoco_handles.h"
+#include "sim/scene/mujoco_handles.h"
 
 int main(int argc, char** argv) {
   // libtorch's OpenMP threads spin after each op by default and steal the

@@ -10,10 +10,10 @@
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
 #include "apps/video_encoder.h"
-#include "rl/tactile_autoencoder.h"
-#include "sim/env_config.h"
-#include "sim/lid_env.h"
-#include "sim/offscreen_renderer.h"
+#include "rl/tactile_encoder_factory.h"
+#include "sim/task/env_config.h"
+#include "sim/task/lid_env.h"
+#include "sim/render/offscreen_renderer.h"
 
 namespace t2m::apps {
 namespace {
@@ -41,7 +41,7 @@ void RunRender(const RenderOptions& o) {
   const int every = std::max(1, static_cast<int>(std::lround(rate / 30)));
   VideoEncoder video(o.out, renderer.width(), renderer.height(), rate / every);
   lid_env.Reset(o.seed);
-  controller->Reset();
+  controller->Reset(sim::ControlContextFor(env));
   std::vector<double> obs(lid_env.layout().obs_dim);
   std::array<double, sim::kNumHandJoints> action{};
   int frames = 0;

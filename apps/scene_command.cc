@@ -10,8 +10,8 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
-#include "sim/atomic_file.h"
-#include "sim/scene.h"
+#include "common/atomic_file.h"
+#include "sim/scene/scene.h"
 
 namespace t2m::apps {
 namespace {
@@ -78,7 +78,7 @@ void RegisterSceneCommands(CLI::App& app) {
   exp->add_option("--out", options->out, "output MJCF path");
   exp->callback([options] {
     const sim::Scene scene(ToParams(*options));  // compiles: proves it loads
-    sim::WriteFileAtomically(options->out, scene.xml());
+    common::WriteFileAtomically(options->out, scene.xml());
     std::printf("wrote %s (%zu bytes)\n", options->out.c_str(),
                 scene.xml().size());
   });

@@ -9,7 +9,7 @@
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "rl/tactile_autoencoder.h"
-#include "sim/env_config.h"
+#include "sim/task/env_config.h"
 
 namespace t2m::apps {
 namespace {

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,15 +14,13 @@
 #include "apps/commands.h"
 #include "apps/run_folder.h"
 #include "rl/ppo_trainer.h"
-#include "rl/tactile_autoencoder.h"
+#include "rl/tactile_encoder_factory.h"
 #include "rl/train_config.h"
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
+#include "apps/stop_signal.h"
 
 namespace t2m::apps {
 namespace {
-
-std::atomic<int> interrupted{0};  // the signal that asked to stop, or 0
-void OnSignal(int signal) { interrupted = signal; }
 
 struct TrainOptions {
   std::string config;
@@ -149,7 +146,7 @@ int RunTrain(const TrainOptions& o) {
                                ") than " + saved_config +
                                "; only the budget may change");
   }
-  sim::WriteFileAtomically(saved_config, effective);
+  common::WriteFileAtomically(saved_config, effective);
   auto scene = std::make_shared<const sim::Scene>(config.env.scene);
   const auto encoder = rl::MakeTactileEncoder(config.env.tactile.encoder,
                                               scene->taxels_per_finger());
@@ -184,8 +181,7 @@ int RunTrain(const TrainOptions& o) {
           "boundaries (an interrupted run): the continuation is valid but "
           "not bit-identical to an uninterrupted run\n");
   }
-  std::signal(SIGINT, OnSignal);
-  std::signal(SIGTERM, OnSignal);
+  const std::atomic<bool>& interrupted = StopOnSignal();
   const long total = config.ppo.total_steps;
   const long start_steps = trainer.env_steps();
   const auto start = std::chrono::steady_clock::now();
@@ -197,7 +193,7 @@ int RunTrain(const TrainOptions& o) {
     const rl::IterationStats stats = trainer.Iterate();
     if (header.empty()) header = CsvHeader(stats);
     rows += CsvRow(stats);
-    sim::WriteFileAtomically(metrics, header + rows);
+    common::WriteFileAtomically(metrics, header + rows);
     PrintProgress(
         stats, start_steps, total,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
@@ -210,7 +206,7 @@ int RunTrain(const TrainOptions& o) {
               trainer.env_steps(), checkpoint.c_str(), policy.c_str(),
               metrics.c_str());
   // A stopped run is not a finished one: 128 + the signal, as a shell does.
-  return interrupted ? 128 + interrupted.load() : 0;
+  return interrupted ? 128 + StopSignalNumber() : 0;
 }
 
 }  // namespace

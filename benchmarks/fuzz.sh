@@ -16,17 +16,17 @@ command -v "$cxx" > /dev/null || { echo "fuzz: $cxx not found (apt-get install c
 mkdir -p "$out"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
        -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3)
-sim_params=(sim/env_config.cc sim/env_params.cc sim/scene_params.cc)
-hand=(hw/hand_safety.cc hw/joint_map.cc sim/shadow_hand_spec.cc)
+sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/scene/scene_params.cc)
+hand=(hw/hand_safety.cc hw/joint_map.cc sim/scene/shadow_hand_spec.cc)
 declare -A sources=(
   [env_config]="${sim_params[*]}"
   [train_config]="rl/train_config.cc ${sim_params[*]}"
   [bridge_config]="hw/bridge_config.cc ${hand[*]}"
-  [gait_schedule]="optimization/gait_schedule.cc sim/shadow_hand_spec.cc"
-  [trajectory_csv]="optimization/trajectory_io.cc sim/atomic_file.cc sim/shadow_hand_spec.cc"
+  [gait_schedule]="optimization/gait_schedule.cc sim/scene/shadow_hand_spec.cc"
+  [trajectory_csv]="optimization/trajectory_io.cc common/atomic_file.cc sim/scene/shadow_hand_spec.cc"
   [hand_safety]="${hand[*]}"
   [demos_csv]="rl/demo_dataset.cc"
-  [checkpoint]="rl/policy_controller.cc rl/checkpoint.cc rl/actor_critic.cc rl/running_stats.cc sim/atomic_file.cc"
+  [checkpoint]="rl/policy_controller.cc rl/checkpoint.cc rl/actor_critic.cc rl/running_stats.cc common/atomic_file.cc"
 )
 # libtorch (not instrumented; its own allocations are not ours to leak-check)
 torch_flags=(-I/usr/include/torch/csrc/api/include -ltorch -ltorch_cpu -lc10)

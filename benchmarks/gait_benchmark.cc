@@ -5,7 +5,7 @@
 
 #include "optimization/gait_nlp.h"
 #include "optimization/grasp_ik.h"
-#include "sim/grasp_pose.h"
+#include "sim/kinematics/grasp_pose.h"
 
 namespace t2m::optimization {
 namespace {

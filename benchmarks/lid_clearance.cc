@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "sim/lid_env.h"
-#include "sim/tactile_encoder.h"
+#include "sim/task/lid_env.h"
+#include "sim/sensing/tactile_encoder.h"
 
 int main(int argc, char** argv) {
   using namespace t2m::sim;
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       p.virtual_torque.mode = VirtualTorqueMode::kOff;
       p.termination_distance = 1.0;  // keep stepping however far the lid goes
       const Scene scene(p.scene);
-      LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+      LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
       env.Reset(1);
       double corner = radius;
       for (const auto& c : scene.profile().Corners())

@@ -7,11 +7,12 @@
 #include <vector>
 
 #include "model/soft_finger_model.h"
-#include "sim/batched_env.h"
-#include "sim/grasp_pose.h"
-#include "sim/thread_pool.h"
+#include "sim/task/batched_env.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "common/thread_pool.h"
 
 namespace t2m::sim {
+using common::ThreadPool;
 namespace {
 
 // The hand squeezing a 40 mm cylinder: a realistic contact load.
@@ -51,7 +52,8 @@ EnvParams OverheadParams() {
 std::unique_ptr<BatchedEnv> WarmBatch(int n, int threads) {
   const EnvParams p = OverheadParams();
   auto batch = std::make_unique<BatchedEnv>(
-      std::make_shared<const Scene>(p.scene), p, n, threads, 0);
+      std::make_shared<const Scene>(p.scene), p, n, threads, 0,
+      MakeBuiltinTactileEncoder(p.tactile.encoder, p.scene.taxels_per_finger));
   std::vector<float> close(n * kNumHandJoints, 0.3f);
   for (int t = 0; t < 20; ++t) batch->Step(close.data());
   return batch;

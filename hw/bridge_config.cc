@@ -8,9 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/param_check.h"
+#include "common/param_check.h"
 
 namespace t2m::hw {
+using common::Require;
 namespace {
 
 void CheckKeys(const YAML::Node& node, const std::string& where,
@@ -40,7 +41,6 @@ void Read(const YAML::Node& node, const char* key, const std::string& where,
 }  // namespace
 
 void ValidateBridgeConfig(const BridgeConfig& c) {
-  using sim::Require;
   Require(c.dds.domain_id >= 0 && c.dds.domain_id <= 232, "dds.domain_id",
           c.dds.domain_id, "[0, 232]");
   Require(c.hand.rate >= 1 && c.hand.rate <= 1000, "hand.rate", c.hand.rate,

@@ -9,17 +9,17 @@
 #include "hw/dds_participant.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
-#include "sim/action_filter.h"
-#include "sim/atomic_file.h"
-#include "sim/observation_layout.h"
-#include "sim/scene.h"
-#include "sim/tactile.h"
+#include "sim/task/action_filter.h"
+#include "common/atomic_file.h"
+#include "sim/task/observation_layout.h"
+#include "sim/scene/scene.h"
+#include "sim/sensing/tactile.h"
 
 namespace t2m::hw {
 namespace {
 
 // Joint positions and velocities of a state message in policy order.
-void ReadJointState(const msg::JointState& s, Targets* q, Targets* qd) {
+void ReadJointState(const msg::JointState& s, sim::JointValues* q, sim::JointValues* qd) {
   std::string error;
   const std::vector<std::string> names = Names(s.name());
   if (!NamedToPolicyOrder(names, s.position(), true, q, &error) ||
@@ -115,11 +115,11 @@ DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
   states.TakeLatest(&state);
   tactiles.TakeLatest(&tactile_msg);
 
-  Targets q{}, qd{};
+  sim::JointValues q{}, qd{};
   ReadJointState(state, &q, &qd);
   sim::ActionFilter filter(env.control);
   filter.Reset(q);  // the hand holds where it is
-  controller.Reset();
+  controller.Reset(sim::ControlContextFor(env, config.deploy.rate));
   sim::TactileReadings readings;
   readings.Resize(k);
   std::vector<double> embedding(encoder->dim()), obs(layout.obs_dim);
@@ -176,7 +176,7 @@ DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
     in.lid_center = lid_center;
     sim::WriteActorObservation(layout, in, obs.data());
     controller.Act(layout, obs.data(), action.data());
-    const Targets& targets = filter.Apply(action.data());
+    const sim::JointValues& targets = filter.Apply(action.data());
 
     command.header().stamp_ns(NowNs());
     command.header().seq(static_cast<uint64_t>(timer.ticks()));
@@ -194,7 +194,7 @@ DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
   summary.loop = timer.Stats();
   summary.lid_rotation = lid_last - lid_first;
   if (!options.log_path.empty())
-    sim::WriteFileAtomically(options.log_path, log.str());
+    common::WriteFileAtomically(options.log_path, log.str());
   return summary;
 }
 

@@ -14,9 +14,9 @@
 #include "hw/bridge_config.h"
 #include "hw/hand_safety.h"
 #include "hw/loop_timer.h"
-#include "sim/controller.h"
-#include "sim/env_params.h"
-#include "sim/tactile_encoder.h"
+#include "sim/control/controller.h"
+#include "sim/task/env_params.h"
+#include "sim/sensing/tactile_encoder.h"
 
 namespace t2m::hw {
 

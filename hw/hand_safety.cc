@@ -21,7 +21,7 @@ const char* HandModeName(HandMode mode) {
 
 HandSafety::HandSafety(const SafetyParams& params) : params_(params) {}
 
-void HandSafety::Reset(const Targets& measured) {
+void HandSafety::Reset(const sim::JointValues& measured) {
   mode_ = HandMode::kIdle;
   counters_ = {};
   last_seq_ = last_applied_seq_ = 0;
@@ -38,7 +38,7 @@ void HandSafety::Hold() {
 }
 
 bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
-                               const Targets& measured, std::string* why) {
+                               const sim::JointValues& measured, std::string* why) {
   auto reject = [&](uint64_t& counter, const std::string& reason) {
     ++counter;
     if (why) *why = reason;
@@ -52,7 +52,7 @@ bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
   for (double v : c.positions)
     if (!std::isfinite(v))
       return reject(counters_.rejected_non_finite, "non-finite target");
-  Targets targets{};
+  sim::JointValues targets{};
   std::string error;
   if (!c.hold &&
       !NamedToPolicyOrder(c.names, c.positions, false, &targets, &error))
@@ -107,13 +107,13 @@ void HandSafety::HandleEStop(bool engaged) {
   }
 }
 
-void HandSafety::Fault(const Targets& at) {
+void HandSafety::Fault(const sim::JointValues& at) {
   applied_ = at;
   Hold();
   mode_ = HandMode::kEStopped;
 }
 
-const Targets& HandSafety::Tick(uint64_t now_ns) {
+const sim::JointValues& HandSafety::Tick(uint64_t now_ns) {
   if (mode_ == HandMode::kRunning &&
       (now_ns - last_accept_ns_) * 1e-9 > params_.watchdog_timeout) {
     ++counters_.watchdog_trips;

@@ -62,22 +62,22 @@ class HandSafety {
   explicit HandSafety(const SafetyParams& params = {});
 
   // Starts idle, holding `measured` (the joint positions now).
-  void Reset(const Targets& measured);
+  void Reset(const sim::JointValues& measured);
   // Returns true if accepted; otherwise `why` says which check failed.
   bool HandleCommand(const CommandInput& command, uint64_t now_ns,
-                     const Targets& measured, std::string* why = nullptr);
+                     const sim::JointValues& measured, std::string* why = nullptr);
   // engaged: freeze (keep the current targets) and refuse commands;
   // !engaged: reset to idle (still holding) until the next valid command.
   void HandleEStop(bool engaged);
   // The hand itself failed (e.g. a physics reset): e-stop holding `at`.
-  void Fault(const Targets& at);
+  void Fault(const sim::JointValues& at);
   // Once per control tick: watchdog, then the target to apply, moved at
   // most max_step from the previous one.
-  const Targets& Tick(uint64_t now_ns);
+  const sim::JointValues& Tick(uint64_t now_ns);
 
   HandMode mode() const { return mode_; }
   const SafetyCounters& counters() const { return counters_; }
-  const Targets& applied() const { return applied_; }
+  const sim::JointValues& applied() const { return applied_; }
   // The newest command applied (0: none yet); kept across holds, which
   // only restart the ordering check for a new commander.
   uint64_t last_applied_seq() const { return last_applied_seq_; }
@@ -88,7 +88,7 @@ class HandSafety {
   SafetyParams params_;
   HandMode mode_ = HandMode::kIdle;
   SafetyCounters counters_;
-  Targets desired_{}, applied_{};
+  sim::JointValues desired_{}, applied_{};
   uint64_t last_seq_ = 0;  // newest accepted seq in this session
   uint64_t last_applied_seq_ = 0;
   uint64_t last_accept_ns_ = 0;  // receive time of that command

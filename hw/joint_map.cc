@@ -58,7 +58,7 @@ std::vector<std::string> CommandJointNames(HandKind kind) {
   return names;
 }
 
-std::vector<double> TargetsToCommand(HandKind kind, const Targets& targets) {
+std::vector<double> TargetsToCommand(HandKind kind, const sim::JointValues& targets) {
   std::vector<double> values;
   for (const std::string& name : CommandJointNames(kind)) {
     int j2 = -1, j1 = -1;
@@ -72,7 +72,7 @@ std::vector<double> TargetsToCommand(HandKind kind, const Targets& targets) {
 
 bool NamedToPolicyOrder(const std::vector<std::string>& names,
                         const std::vector<double>& values, bool allow_extra,
-                        Targets* out, std::string* error) {
+                        sim::JointValues* out, std::string* error) {
   if (names.size() != values.size()) {
     *error = std::to_string(names.size()) + " names but " +
              std::to_string(values.size()) + " values";

@@ -15,21 +15,20 @@
 #include <string>
 #include <vector>
 
-#include "sim/shadow_hand_spec.h"
+#include "sim/scene/shadow_hand_spec.h"
 
 namespace t2m::hw {
 
 enum class HandKind { kSimulated, kReal };
 HandKind ParseHandKind(const std::string& name);  // "sim" | "real"
 
-using Targets = std::array<double, sim::kNumHandJoints>;
 
 // The 24 joints a hand reports: the 22 finger joints, then rh_WRJ1, rh_WRJ2.
 const std::vector<std::string>& StateJointNames();
 // Command names for a hand: the 22 finger joints, or the real hand's 20.
 std::vector<std::string> CommandJointNames(HandKind kind);
 // The policy's targets as command values in CommandJointNames(kind) order.
-std::vector<double> TargetsToCommand(HandKind kind, const Targets& targets);
+std::vector<double> TargetsToCommand(HandKind kind, const sim::JointValues& targets);
 
 // Index in sim::kHandJoints of a finger joint name, or -1.
 int FingerJointIndex(const std::string& name);
@@ -42,7 +41,7 @@ bool CoupledJointIndices(const std::string& name, int* j2, int* j1);
 // Returns false and says why in `error`.
 bool NamedToPolicyOrder(const std::vector<std::string>& names,
                         const std::vector<double>& values, bool allow_extra,
-                        Targets* out, std::string* error);
+                        sim::JointValues* out, std::string* error);
 
 }  // namespace t2m::hw
 

@@ -8,8 +8,8 @@
 #include "hw/dds_participant.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
-#include "sim/lid_env.h"
-#include "sim/tactile.h"
+#include "sim/task/lid_env.h"
+#include "sim/sensing/tactile.h"
 
 namespace t2m::hw {
 namespace {
@@ -122,7 +122,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   const mjModel* m = scene.model();
   sim::DataPtr data = sim::MakeData(m);
   const sim::SceneIndex& index = scene.index();
-  const Targets pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
   auto reset_physics = [&] {
     scene.Reset(m, data.get());
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
@@ -137,7 +137,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       1, static_cast<int>(std::lround(1.0 / (rate * m->opt.timestep))));
   const std::vector<std::string>& state_names = StateJointNames();
 
-  Targets measured{}, smoothed = pregrasp;
+  sim::JointValues measured{}, smoothed = pregrasp;
   auto measure = [&] {
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       measured[j] = data->qpos[index.joint_qpos[j]];
@@ -184,7 +184,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
         spdlog::warn("hwsim: rejected command seq {}: {}", c.header().seq(),
                      why);
     }
-    const Targets& applied = safety.Tick(now);
+    const sim::JointValues& applied = safety.Tick(now);
     const bool running = safety.mode() == HandMode::kRunning;
     // Running smooths the controller's steps; idle, holding and e-stopped
     // keep the joints' current targets exactly (no force step).

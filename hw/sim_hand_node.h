@@ -12,7 +12,7 @@
 #include "hw/bridge_config.h"
 #include "hw/hand_safety.h"
 #include "hw/loop_timer.h"
-#include "sim/env_params.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::hw {
 

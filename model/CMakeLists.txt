@@ -11,4 +11,4 @@ add_library(t2m_model
 )
 add_library(tac2motion::model ALIAS t2m_model)
 target_include_directories(t2m_model PUBLIC ${PROJECT_SOURCE_DIR} ${SUNDIALS_INCLUDE_DIR})
-target_link_libraries(t2m_model PUBLIC ${SUNDIALS_LIBRARIES})
+target_link_libraries(t2m_model PUBLIC tac2motion::common ${SUNDIALS_LIBRARIES})

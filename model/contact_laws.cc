@@ -1,4 +1,5 @@
 #include "model/contact_laws.h"
+#include "common/math_constants.h"
 
 #include <cmath>
 
@@ -22,7 +23,7 @@ double PatchRadius(const HertzParams& p, double normal_force) {
 }
 
 double TorsionalCapacity(double mu, double patch_radius, double normal_force) {
-  return 3 * M_PI / 16 * mu * patch_radius * normal_force;
+  return 3 * common::kPi / 16 * mu * patch_radius * normal_force;
 }
 
 double StribeckLimit(double fc, double fs, double vs, double v) {

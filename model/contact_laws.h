@@ -15,11 +15,13 @@
 #ifndef T2M_MODEL_CONTACT_LAWS_H_
 #define T2M_MODEL_CONTACT_LAWS_H_
 
+#include "common/fingertip.h"
+
 namespace t2m::model {
 
 struct HertzParams {
   double modulus = 2.0e5;             // E*, Pa (silicone-like fingertip skin)
-  double radius = 0.009;              // R, m (fingertip pad)
+  double radius = common::kFingertipRadius;  // R, m (fingertip pad)
   double damping = 0.5;               // c, s/m (Hunt–Crossley)
   double patch_exponent = 1.0 / 3.0;  // γ in a ∝ F_n^γ
 };

@@ -5,7 +5,8 @@
 #include <cstdio>
 
 #include "optimization/gait_problem.h"
-#include "sim/grasp_pose.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "common/fingertip.h"
 
 namespace t2m::optimization {
 
@@ -39,7 +40,7 @@ GaitCheck CheckGait(const sim::Scene& scene, const GaitTrajectory& gait) {
       sp.bottle_height + gait.params.height_fraction * sp.lid.height;
   sim::DataPtr data = sim::MakeData(scene.model());
   std::vector<std::array<Vec3, sim::kNumFingers>> tips;
-  for (const HandPose& q : gait.q)
+  for (const sim::JointValues& q : gait.q)
     tips.push_back(TipCenters(scene, data.get(), q));
   // Lid-frame position of a pad at knot k; `next_cycle` adds the rotation.
   auto lid_frame = [&](int k, int f, bool next_cycle) {
@@ -57,7 +58,7 @@ GaitCheck CheckGait(const sim::Scene& scene, const GaitTrajectory& gait) {
       holding += hold;
       const Vec2 p = lid_frame(k, f, false);
       const double depth =
-          scene.profile().SignedDistance(p[0], p[1]) - sim::kFingertipRadius;
+          scene.profile().SignedDistance(p[0], p[1]) - common::kFingertipRadius;
       if (hold) {
         check.hold_depth_error = std::max(
             check.hold_depth_error, std::abs(depth - gait.params.squeeze));

@@ -6,27 +6,18 @@
 
 namespace t2m::optimization {
 
-GaitControllerParams TrackerParamsFor(const sim::EnvParams& env) {
-  GaitControllerParams p;
-  p.policy_dt = env.PolicyDt();
-  p.action_scale = env.control.action_scale;
-  p.ema = env.control.ema;
-  return p;
-}
-
-GaitController::GaitController(GaitTrajectory gait, const HandPose& pregrasp,
+GaitController::GaitController(GaitTrajectory gait, const sim::JointValues& pregrasp,
                                const GaitControllerParams& params)
     : gait_(std::move(gait)), pregrasp_(pregrasp), params_(params) {
   if (gait_.knots() < 2)
     throw std::invalid_argument("gait controller: trajectory has < 2 knots");
-  if (!(params_.ema > 0 && params_.ema <= 1))
-    throw std::invalid_argument("gait controller: ema must be in (0, 1]");
-  if (!(params_.time_scale >= 1))
-    throw std::invalid_argument("gait controller: time_scale must be >= 1");
+  if (!(params_.time_scale == 0 || params_.time_scale >= 1))
+    throw std::invalid_argument(
+        "gait controller: time_scale must be 0 (fit the control rate) or >= 1");
 }
 
 double TimeScaleFor(const GaitTrajectory& gait,
-                    const GaitControllerParams& params) {
+                    const sim::ControlContext& context) {
   double fastest = 0;  // rad/s
   for (int k = 0; k < gait.knots(); ++k) {
     const int next = (k + 1) % gait.knots();
@@ -34,17 +25,22 @@ double TimeScaleFor(const GaitTrajectory& gait,
       fastest = std::max(fastest,
                          std::abs(gait.q[next][j] - gait.q[k][j]) / gait.dt());
   }
-  const double allowed = 0.8 * params.action_scale / params.policy_dt;
+  const double allowed = 0.8 * context.action_scale / context.policy_dt;
   return std::max(1.0, fastest / allowed);
 }
 
-void GaitController::Reset() {
+void GaitController::Reset(const sim::ControlContext& context) {
+  if (!(context.ema > 0 && context.ema <= 1))
+    throw std::invalid_argument("gait controller: ema must be in (0, 1]");
+  context_ = context;
+  time_scale_ = params_.time_scale > 0 ? params_.time_scale
+                                       : TimeScaleFor(gait_, context);
   step_ = 0;
   smoothed_.fill(0);
 }
 
-HandPose GaitController::TargetAt(double t) const {
-  HandPose out;
+sim::JointValues GaitController::TargetAt(double t) const {
+  sim::JointValues out;
   if (t < params_.approach_time) {
     const double s = t / params_.approach_time;
     for (int i = 0; i < sim::kNumHandJoints; ++i)
@@ -52,7 +48,7 @@ HandPose GaitController::TargetAt(double t) const {
     return out;
   }
   const double knots = gait_.knots();
-  const double period = gait_.params.period * params_.time_scale;
+  const double period = gait_.params.period * time_scale_;
   double phase = std::fmod((t - params_.approach_time) / period, 1.0);
   const double u = phase * knots;
   const int k = std::min(static_cast<int>(u), gait_.knots() - 1);
@@ -65,13 +61,13 @@ HandPose GaitController::TargetAt(double t) const {
 
 void GaitController::Act(const sim::ObservationLayout& layout,
                          const double* obs, double* action) {
-  const HandPose target = TargetAt((step_ + 1) * params_.policy_dt);
+  const sim::JointValues target = TargetAt((step_ + 1) * context_.policy_dt);
   ++step_;
   const double* previous = obs + layout.previous_target.offset;
-  const double eta = params_.ema;
+  const double eta = context_.ema;
   for (int i = 0; i < sim::kNumHandJoints; ++i) {
     // Wanted filtered action d; the env applies ā = η·a + (1−η)·ā_prev.
-    const double d = (target[i] - previous[i]) / params_.action_scale;
+    const double d = (target[i] - previous[i]) / context_.action_scale;
     const double a =
         std::clamp((d - (1 - eta) * smoothed_[i]) / eta, -1.0, 1.0);
     smoothed_[i] = eta * a + (1 - eta) * smoothed_[i];

@@ -7,47 +7,55 @@
 #define T2M_OPTIMIZATION_GAIT_CONTROLLER_H_
 
 #include "optimization/gait_params.h"
-#include "sim/controller.h"
-#include "sim/env_params.h"
+#include "sim/control/controller.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::optimization {
 
+// The control rate, action scale and smoothing come from the ControlContext
+// at every Reset (the env's, or the hand bridge's at its rate).
 struct GaitControllerParams {
-  double policy_dt = 1.0 / 60;  // s per Act() call (the env's policy step)
-  double approach_time = 0.3;   // s from the pre-grasp to the first knot
-  double action_scale = 0.1;    // must match the env's control.action_scale
-  double ema = 0.75;            // the env's control.ema, compensated for
-  // >= 1 plays the gait this many times slower: for control rates whose
-  // per-step action bound cannot follow the gait's joint speeds (10 Hz).
-  double time_scale = 1.0;
+  double approach_time = 0.3;  // s from the pre-grasp to the first knot
+  // >= 1 plays the gait this many times slower; 0 (default) picks the
+  // slow-down the control rate needs (TimeScaleFor), e.g. at 10 Hz.
+  double time_scale = 0;
 };
+
+// The gait at its optimized speed (time_scale 1), as the tuner scores it and
+// the demonstrations record it.
+inline GaitControllerParams AtOptimizedSpeed() {
+  GaitControllerParams p;
+  p.time_scale = 1;
+  return p;
+}
 
 // The slow-down a control rate needs: the gait's fastest joint against
 // what the action interface can move per step (with 20% margin), >= 1.
 double TimeScaleFor(const GaitTrajectory& gait,
-                    const GaitControllerParams& params);
-
-// The env's control settings as tracker settings.
-GaitControllerParams TrackerParamsFor(const sim::EnvParams& env);
+                    const sim::ControlContext& context);
 
 class GaitController : public sim::Controller {
  public:
-  GaitController(GaitTrajectory gait, const HandPose& pregrasp,
+  GaitController(GaitTrajectory gait, const sim::JointValues& pregrasp,
                  const GaitControllerParams& params = {});
-  void Reset() override;
+  void Reset(const sim::ControlContext& context) override;
   void Act(const sim::ObservationLayout& layout, const double* obs,
            double* action) override;
 
   // Joint targets at time t (s) since the episode began.
-  HandPose TargetAt(double t) const;
+  sim::JointValues TargetAt(double t) const;
   const GaitTrajectory& gait() const { return gait_; }
+  // The slow-down in use since the last Reset.
+  double time_scale() const { return time_scale_; }
 
  private:
   GaitTrajectory gait_;
-  HandPose pregrasp_;
+  sim::JointValues pregrasp_;
   GaitControllerParams params_;
+  sim::ControlContext context_;
+  double time_scale_ = 1;
   int step_ = 0;
-  HandPose smoothed_{};  // our copy of the env's EMA-filtered action
+  sim::JointValues smoothed_{};  // our copy of the env's EMA-filtered action
 };
 
 }  // namespace t2m::optimization

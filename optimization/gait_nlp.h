@@ -7,7 +7,7 @@
 #include <string>
 
 #include "optimization/gait_params.h"
-#include "sim/scene.h"
+#include "sim/scene/scene.h"
 
 namespace t2m::optimization {
 

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "sim/param_check.h"
+#include "common/param_check.h"
 
 namespace t2m::optimization {
+using common::Require;
 
 void ValidateGaitParams(const GaitNlpParams& p) {
-  using sim::Require;
   Require(p.knots >= 4 && p.knots <= 400, "gait.knots", p.knots, "[4, 400]");
   Require(p.period > 0.05 && p.period < 60, "gait.period", p.period,
           "(0.05, 60) s");

@@ -62,7 +62,7 @@ struct GaitTrajectory {
   GaitNlpParams params;
   GaitSchedule gait;
   KnotSchedule schedule;
-  std::vector<HandPose> q;        // [k], rad
+  std::vector<sim::JointValues> q;        // [k], rad
   std::vector<double> lid_angle;  // [k], rad (lid_angle[0] = 0)
   double rotation = 0;            // rad per cycle
   std::array<double, sim::kNumFingers> contact_angles{};  // rad, world rays

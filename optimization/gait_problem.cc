@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/grasp_pose.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "common/fingertip.h"
 
 namespace t2m::optimization {
 
@@ -81,7 +82,7 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
         gl[r] = gu[r] = 0;
         break;
       case RowType::kSwing:
-        gl[r] = sim::kFingertipRadius +
+        gl[r] = common::kFingertipRadius +
                 RequiredClearance(schedule_, params_, rows_[r].knot,
                                   rows_[r].finger_or_joint);
         gu[r] = 1e19;  // Ipopt's "no bound"
@@ -162,7 +163,7 @@ void GaitProblem::ObjectiveGradient(const double* x, double* grad) const {
 
 void GaitProblem::Constraints(const double* x, double* g) {
   UpdateKinematics(x);
-  const double offset = sim::kFingertipRadius + params_.squeeze;
+  const double offset = common::kFingertipRadius + params_.squeeze;
   for (size_t r = 0; r < rows_.size(); ++r) {
     const Row& row = rows_[r];
     const int k = row.knot;
@@ -205,7 +206,7 @@ void GaitProblem::Constraints(const double* x, double* g) {
 
 void GaitProblem::JacobianValues(const double* x, double* values) {
   UpdateKinematics(x);
-  const double offset = sim::kFingertipRadius + params_.squeeze;
+  const double offset = common::kFingertipRadius + params_.squeeze;
   size_t e = 0;  // walks the sparsity in construction order
   for (const Row& row : rows_) {
     const int k = row.knot;
@@ -271,12 +272,12 @@ std::vector<double> GaitProblem::InitialGuess() const {
   const sim::SceneParams& sp = scene_.params();
   const sim::LidProfile hover_profile(
       sp.lid.shape,
-      sp.lid.radius + sim::kFingertipRadius + params_.swing_clearance + 0.003);
-  const double offset = sim::kFingertipRadius + params_.squeeze;
+      sp.lid.radius + common::kFingertipRadius + params_.swing_clearance + 0.003);
+  const double offset = common::kFingertipRadius + params_.squeeze;
   sim::DataPtr scratch = sim::MakeData(scene_.model());
   GraspIkParams ik;
   ik.max_iterations = 50;
-  HandPose q = RestPose(scene_);
+  sim::JointValues q = RestPose(scene_);
   for (int k = 0; k < knots_; ++k) {
     const double theta = x[ThetaIndex(k)];
     GraspTargets targets;
@@ -292,7 +293,7 @@ std::vector<double> GaitProblem::InitialGuess() const {
       }
       targets[f].active = true;
       targets[f].center = {xy[0], xy[1], contact_z_};
-      targets[f].end = {xy[0], xy[1], contact_z_ - sim::kTipAxisDrop};
+      targets[f].end = {xy[0], xy[1], contact_z_ - common::kTipAxisDrop};
     }
     ik.approach = k == 0;
     q = SolveGraspIk(scene_, scratch.get(), targets, q, ik).q;
@@ -311,7 +312,7 @@ GaitTrajectory GaitProblem::ToTrajectory(const double* x) const {
   t.schedule = schedule_;
   t.contact_angles = contact_angles_;
   for (int k = 0; k < knots_; ++k) {
-    HandPose q;
+    sim::JointValues q;
     for (int j = 0; j < kJoints; ++j) q[j] = x[QIndex(k, j)];
     t.q.push_back(q);
     t.lid_angle.push_back(x[ThetaIndex(k)]);

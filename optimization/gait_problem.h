@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "optimization/gait_params.h"
-#include "sim/scene.h"
+#include "sim/scene/scene.h"
 
 namespace t2m::optimization {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/shadow_hand_spec.h"
+#include "sim/scene/shadow_hand_spec.h"
 
 namespace t2m::optimization {
 

@@ -8,8 +8,9 @@
 
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
-#include "sim/evaluator.h"
-#include "sim/lid_env.h"
+#include "sim/eval/evaluator.h"
+#include "sim/task/lid_env.h"
+#include "sim/sensing/tactile_encoder.h"
 
 namespace t2m::optimization {
 namespace {
@@ -77,8 +78,7 @@ double Normalized(double v, double lo, double hi) {
 double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
                        int agents, int steps, uint64_t seed) {
   const sim::Scene scene(env.scene);
-  const HandPose pregrasp = sim::LidEnv::PregraspPose(scene, env);
-  const GaitControllerParams tracker = TrackerParamsFor(env);
+  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
   sim::EvalParams eval;
   eval.agents = agents;
   eval.steps = steps;
@@ -86,9 +86,14 @@ double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
   eval.threads = 1;
   const sim::EvalResult r = sim::Evaluate(
       env,
-      [&] { return std::make_unique<GaitController>(gait, pregrasp, tracker); },
-      eval);
-  return r.rs.mean / tracker.policy_dt;
+      [&] {
+        return std::make_unique<GaitController>(gait, pregrasp,
+                                                AtOptimizedSpeed());
+      },
+      eval,
+      sim::MakeBuiltinTactileEncoder(env.tactile.encoder,
+                                     env.scene.taxels_per_finger));
+  return r.rs.mean / env.PolicyDt();
 }
 
 TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "optimization/gait_params.h"
-#include "sim/env_params.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::optimization {
 

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/grasp_pose.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "common/fingertip.h"
 
 namespace t2m::optimization {
 namespace {
@@ -130,17 +131,17 @@ GraspTargets RimGraspTargets(
   GraspTargets targets;
   for (int f = 0; f < sim::kNumFingers; ++f) {
     const RimContact rim = RimContactAt(scene.profile(), rim_angles[f],
-                                        sim::kFingertipRadius + params.squeeze);
+                                        common::kFingertipRadius + params.squeeze);
     const Vec2 xy = Rotate(lid_angle, rim.point);
     targets[f].active = true;
     targets[f].center = {xy[0], xy[1], z};
-    targets[f].end = {xy[0], xy[1], z - sim::kTipAxisDrop};
+    targets[f].end = {xy[0], xy[1], z - common::kTipAxisDrop};
   }
   return targets;
 }
 
 GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
-                           const GraspTargets& targets, const HandPose& start,
+                           const GraspTargets& targets, const sim::JointValues& start,
                            const GraspIkParams& params) {
   const sim::SceneIndex& index = scene.index();
   GraspIkResult result;
@@ -167,7 +168,7 @@ GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
           approach.center[i] += kApproaches[a][0] * target.center[i] / radial;
         approach.center[2] += kApproaches[a][1];
         approach.end = approach.center;
-        approach.end[2] -= sim::kTipAxisDrop;
+        approach.end[2] -= common::kTipAxisDrop;
         result.iterations += SolveFinger(scene, scratch, finger, approach,
                                          params.orientation_weight, params, q);
       }
@@ -191,8 +192,8 @@ GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
   return result;
 }
 
-HandPose RestPose(const sim::Scene& scene) {
-  HandPose q{};
+sim::JointValues RestPose(const sim::Scene& scene) {
+  sim::JointValues q{};
   for (int i = 0; i < sim::kNumHandJoints; ++i)
     q[i] = scene.model()->qpos0[scene.index().joint_qpos[i]];
   return q;
@@ -200,7 +201,7 @@ HandPose RestPose(const sim::Scene& scene) {
 
 std::array<Vec3, sim::kNumFingers> TipCenters(const sim::Scene& scene,
                                               mjData* scratch,
-                                              const HandPose& q) {
+                                              const sim::JointValues& q) {
   const sim::SceneIndex& index = scene.index();
   for (int i = 0; i < sim::kNumHandJoints; ++i)
     scratch->qpos[index.joint_qpos[i]] = q[i];

@@ -8,11 +8,9 @@
 #include <array>
 
 #include "optimization/rim_geometry.h"
-#include "sim/scene.h"
+#include "sim/scene/scene.h"
 
 namespace t2m::optimization {
-
-using HandPose = std::array<double, sim::kNumHandJoints>;
 
 struct GraspIkParams {
   double squeeze = -0.004;        // m, pad offset along the rim normal (< 0 in)
@@ -45,7 +43,7 @@ GraspTargets RimGraspTargets(
     const GraspIkParams& params);
 
 struct GraspIkResult {
-  HandPose q{};
+  sim::JointValues q{};
   std::array<double, sim::kNumFingers> pad_error{};  // m, centre to target
   double worst_error = 0;                            // m, over active fingers
   int iterations = 0;                                // Ceres, all solves
@@ -55,16 +53,16 @@ struct GraspIkResult {
 // Solves every active finger from `start` (an independent problem per
 // finger). Uses `scratch` as workspace; its qpos is overwritten.
 GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
-                           const GraspTargets& targets, const HandPose& start,
+                           const GraspTargets& targets, const sim::JointValues& start,
                            const GraspIkParams& params = {});
 
 // The hand's rest pose (qpos0), a neutral start for SolveGraspIk.
-HandPose RestPose(const sim::Scene& scene);
+sim::JointValues RestPose(const sim::Scene& scene);
 
 // Capsule-centre positions of every fingertip for a hand pose (world, m).
 std::array<Vec3, sim::kNumFingers> TipCenters(const sim::Scene& scene,
                                               mjData* scratch,
-                                              const HandPose& q);
+                                              const sim::JointValues& q);
 
 }  // namespace t2m::optimization
 

@@ -1,10 +1,11 @@
 #include "optimization/rim_geometry.h"
+#include "common/math_constants.h"
 
 #include <cmath>
 
 namespace t2m::optimization {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using common::kPi;
 }
 
 RimContact RimContactAt(const sim::LidProfile& profile, double psi,

@@ -7,7 +7,7 @@
 
 #include <array>
 
-#include "sim/lid_profile.h"
+#include "sim/scene/lid_profile.h"
 
 namespace t2m::optimization {
 

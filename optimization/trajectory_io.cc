@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 namespace t2m::optimization {
 namespace {
@@ -40,7 +40,7 @@ std::string FormatTrajectoryCsv(const GaitTrajectory& g) {
 }
 
 void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait) {
-  sim::WriteFileAtomically(path, FormatTrajectoryCsv(gait));
+  common::WriteFileAtomically(path, FormatTrajectoryCsv(gait));
 }
 
 GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
@@ -136,7 +136,7 @@ GaitTrajectory ParseTrajectoryCsv(std::istream& in, const std::string& path) {
     FingerSet contact{};
     for (int f = 0; f < sim::kNumFingers; ++f) contact[f] = values[4 + f] != 0;
     g.schedule.contact.push_back(contact);
-    HandPose q;
+    sim::JointValues q;
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       q[j] = values[kFixedColumns + j];
     g.q.push_back(q);

@@ -10,6 +10,7 @@ add_library(t2m_rl
   demo_dataset.cc
   running_stats.cc
   tactile_autoencoder.cc
+  tactile_encoder_factory.cc
   train_config.cc
   vector_env.cc
 )

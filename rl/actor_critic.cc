@@ -1,4 +1,5 @@
 #include "rl/actor_critic.h"
+#include "common/math_constants.h"
 
 #include <torch/nn/modules/activation.h>
 #include <torch/nn/modules/linear.h>
@@ -43,11 +44,11 @@ torch::Tensor GaussianLogProb(const torch::Tensor& mean,
                               const torch::Tensor& log_std,
                               const torch::Tensor& action) {
   const auto z = (action - mean) * torch::exp(-log_std);
-  return (-0.5 * z * z - log_std - 0.5 * std::log(2 * M_PI)).sum(-1);
+  return (-0.5 * z * z - log_std - 0.5 * std::log(common::kTwoPi)).sum(-1);
 }
 
 torch::Tensor GaussianEntropy(const torch::Tensor& log_std) {
-  return (log_std + 0.5 * (1.0 + std::log(2 * M_PI))).sum(-1);
+  return (log_std + 0.5 * (1.0 + std::log(common::kTwoPi))).sum(-1);
 }
 
 torch::Tensor GaussianKl(const torch::Tensor& mu0, const torch::Tensor& ls0,

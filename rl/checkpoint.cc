@@ -3,7 +3,7 @@
 #include <torch/serialize.h>
 
 #include <unistd.h>
-#include "sim/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -171,7 +171,7 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
   std::ostringstream buffer;
   archive.save_to(buffer);
   try {
-    sim::WriteFileAtomically(path, buffer.str());
+    common::WriteFileAtomically(path, buffer.str());
   } catch (const std::runtime_error&) {
     throw std::runtime_error("cannot write checkpoint '" + path +
                              "' (disk full or not writable?); the previous "

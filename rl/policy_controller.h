@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "sim/controller.h"
+#include "sim/control/controller.h"
 
 namespace t2m::rl {
 

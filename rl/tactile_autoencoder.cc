@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "rl/learned_tactile_encoder.h"
-#include "sim/batched_env.h"
-#include "sim/scripted_twist.h"
+#include "sim/task/batched_env.h"
+#include "sim/control/scripted_twist.h"
 
 namespace t2m::rl {
 namespace {
@@ -42,16 +42,20 @@ TactileAutoencoderImpl::TactileAutoencoderImpl(int input_dim, int hidden,
 torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
                                     const TactilePretrainParams& p) {
   auto scene = std::make_shared<const sim::Scene>(env.scene);
-  sim::BatchedEnv batch(scene, env, p.envs, p.threads, p.seed);
+  // The samples are the raw readings, not the encoder's features, so the
+  // cheapest built-in encoder serves.
+  sim::BatchedEnv batch(scene, env, p.envs, p.threads, p.seed,
+                        sim::MakeBuiltinTactileEncoder("pooled", 1));
   const int k = scene->taxels_per_finger();
   const int features = 2 * sim::kNumFingers * k;
   const sim::ObservationLayout& l = batch.layout();
   std::vector<std::unique_ptr<sim::ScriptedTwistController>> scripted;
-  sim::ScriptedTwistParams sp;
-  sp.action_scale = env.control.action_scale;
-  for (int i = 0; i < p.envs; ++i)
+  const sim::ControlContext context = sim::ControlContextFor(env);
+  for (int i = 0; i < p.envs; ++i) {
     scripted.push_back(std::make_unique<sim::ScriptedTwistController>(
-        *scene, batch.env(0).pregrasp(), sp));
+        *scene, batch.env(0).pregrasp()));
+    scripted.back()->Reset(context);
+  }
   std::mt19937 rng(static_cast<unsigned>(p.seed));
   std::uniform_real_distribution<float> uniform(-1, 1);
   torch::Tensor data = torch::empty({int64_t(p.envs) * p.steps, features});
@@ -74,7 +78,7 @@ torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
     batch.Step(actions.data());
     for (int i = 0; i < p.envs; ++i) {
       if (batch.buffers().terminated[i] || batch.buffers().truncated[i])
-        scripted[i]->Reset();
+        scripted[i]->Reset(context);
       TactileFeatures(batch.env(i).tactile(),
                       out + (int64_t(t) * p.envs + i) * features);
     }
@@ -163,15 +167,6 @@ TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
   }
   model->eval();
   return model;
-}
-
-std::shared_ptr<const sim::TactileEncoder> MakeTactileEncoder(
-    const std::string& name, int k) {
-  const bool is_file =
-      name.size() > 3 && name.compare(name.size() - 3, 3, ".pt") == 0;
-  if (!is_file) return sim::MakeTactileEncoder(name, k);
-  TactileAutoencoder model = LoadTactileAutoencoder(name, k);
-  return std::make_shared<LearnedTactileEncoder>(model);
 }
 
 }  // namespace t2m::rl

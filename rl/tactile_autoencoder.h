@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "sim/env_params.h"
-#include "sim/tactile.h"
-#include "sim/tactile_encoder.h"
+#include "sim/task/env_params.h"
+#include "sim/sensing/tactile.h"
+#include "sim/sensing/tactile_encoder.h"
 
 namespace t2m::rl {
 
@@ -72,10 +72,6 @@ void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,
 // Throws with the file name if missing, corrupt, or made for another k.
 TactileAutoencoder LoadTactileAutoencoder(const std::string& path,
                                           int taxels_per_finger);
-
-// "pooled" | "identity" | a path to a pretrained autoencoder (*.pt), frozen.
-std::shared_ptr<const sim::TactileEncoder> MakeTactileEncoder(
-    const std::string& name, int taxels_per_finger);
 
 }  // namespace t2m::rl
 

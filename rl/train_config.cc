@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "sim/env_config.h"
+#include "sim/task/env_config.h"
 
 namespace t2m::rl {
 namespace {

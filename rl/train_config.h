@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "rl/ppo_params.h"
-#include "sim/env_params.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::rl {
 

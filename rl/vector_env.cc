@@ -1,6 +1,6 @@
 #include "rl/vector_env.h"
 
-#include "sim/rotation_metrics.h"
+#include "sim/eval/rotation_metrics.h"
 
 namespace t2m::rl {
 

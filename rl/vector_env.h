@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/batched_env.h"
+#include "sim/task/batched_env.h"
 
 namespace t2m::rl {
 

@@ -1,36 +1,75 @@
-# tac2motion::sim — everything MuJoCo: scene generation, env, tactile, rewards.
-add_library(t2m_sim
-  atomic_file.cc
-  action_filter.cc
-  batched_env.cc
-  demo_recorder.cc
-  env_config.cc
-  env_params.cc
-  evaluator.cc
-  rotation_metrics.cc
-  finger_ik.cc
-  grasp_pose.cc
-  hand_builder.cc
-  lid_builder.cc
-  lid_env.cc
-  lid_profile.cc
-  mujoco_handles.cc
-  observation_layout.cc
-  offscreen_renderer.cc
-  reward.cc
-  reward_terms.cc
-  scene.cc
-  scene_builder.cc
-  scene_params.cc
-  scripted_twist.cc
-  shadow_hand_spec.cc
-  tactile.cc
-  tactile_encoder.cc
-  virtual_torque.cc
-  thread_pool.cc
-  xml_element.cc
+# tac2motion::sim — everything MuJoCo, in rooms (one CMake target each; a
+# room may use only the rooms listed before it):
+#   scene       the MJCF generator, the compiled scene and its index
+#   kinematics  grasp poses and finger IK on the scene's model
+#   sensing     taxels, guide distances, tactile encoders
+#   task        the lid-twisting env: params, config, rewards, virtual torque,
+#               and its batched form
+#   control     the Controller interface and the scripted twist
+#   eval        evaluation, the RS/RT/SR metrics, demonstration recording
+#   render      offscreen EGL rendering
+add_library(t2m_sim_scene
+  scene/hand_builder.cc
+  scene/lid_builder.cc
+  scene/lid_profile.cc
+  scene/mujoco_handles.cc
+  scene/scene.cc
+  scene/scene_builder.cc
+  scene/scene_params.cc
+  scene/shadow_hand_spec.cc
+  scene/xml_element.cc
 )
-add_library(tac2motion::sim ALIAS t2m_sim)
-target_include_directories(t2m_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_sim_scene PUBLIC tac2motion::common mujoco::mujoco spdlog::spdlog)
+
+add_library(t2m_sim_kinematics
+  kinematics/finger_ik.cc
+  kinematics/grasp_pose.cc
+)
+target_link_libraries(t2m_sim_kinematics PUBLIC t2m_sim_scene)
+
+add_library(t2m_sim_sensing
+  sensing/tactile.cc
+  sensing/tactile_encoder.cc
+)
+target_link_libraries(t2m_sim_sensing PUBLIC t2m_sim_scene)
+
+add_library(t2m_sim_task
+  task/action_filter.cc
+  task/batched_env.cc
+  task/env_config.cc
+  task/env_params.cc
+  task/lid_env.cc
+  task/observation_layout.cc
+  task/reward.cc
+  task/reward_terms.cc
+  task/virtual_torque.cc
+)
+target_link_libraries(t2m_sim_task
+  PUBLIC t2m_sim_sensing t2m_sim_kinematics tac2motion::model yaml-cpp)
+
+add_library(t2m_sim_control
+  control/controller.cc
+  control/scripted_twist.cc
+)
+target_link_libraries(t2m_sim_control PUBLIC t2m_sim_task)
+
+add_library(t2m_sim_eval
+  eval/demo_recorder.cc
+  eval/evaluator.cc
+  eval/rotation_metrics.cc
+)
+target_link_libraries(t2m_sim_eval PUBLIC t2m_sim_control)
+
 find_package(OpenGL REQUIRED COMPONENTS EGL)
-target_link_libraries(t2m_sim PUBLIC tac2motion::model mujoco::mujoco spdlog::spdlog yaml-cpp Threads::Threads PRIVATE OpenGL::EGL)
+add_library(t2m_sim_render
+  render/offscreen_renderer.cc
+)
+target_link_libraries(t2m_sim_render
+  PUBLIC tac2motion::common mujoco::mujoco PRIVATE OpenGL::EGL)
+
+# Everything above, for the layers that use sim/ as a whole.
+add_library(t2m_sim INTERFACE)
+add_library(tac2motion::sim ALIAS t2m_sim)
+target_link_libraries(t2m_sim INTERFACE
+  t2m_sim_scene t2m_sim_kinematics t2m_sim_sensing t2m_sim_task
+  t2m_sim_control t2m_sim_eval t2m_sim_render)

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rl/policy_controller.h"
-#include "sim/observation_layout.h"
+#include "sim/task/observation_layout.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string path =

@@ -15,12 +15,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzedDataProvider in(data, size);
   hw::SafetyParams params;
   hw::HandSafety safety(params);
-  hw::Targets rest{};
+  sim::JointValues rest{};
   for (int j = 0; j < sim::kNumHandJoints; ++j)
     rest[j] = 0.5 * (sim::kHandJoints[j].lower + sim::kHandJoints[j].upper);
   safety.Reset(rest);
   uint64_t now = 1'000'000'000ull;
-  hw::Targets previous = safety.applied();
+  sim::JointValues previous = safety.applied();
   while (in.remaining_bytes() > 0) {
     switch (in.ConsumeIntegralInRange<int>(0, 3)) {
       case 0: {
@@ -46,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         break;
       default: {
         now += in.ConsumeIntegralInRange<uint64_t>(0, 100'000'000);
-        const hw::Targets& a = safety.Tick(now);
+        const sim::JointValues& a = safety.Tick(now);
         for (int j = 0; j < sim::kNumHandJoints; ++j) {
           const auto& spec = sim::kHandJoints[j];
           if (!std::isfinite(a[j]) || a[j] < spec.lower - 1e-12 ||

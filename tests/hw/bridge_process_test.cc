@@ -124,8 +124,8 @@ class Client {
 };
 
 // Finger joint positions of a state, by name.
-Targets Positions(const msg::JointState& s) {
-  Targets q{};
+sim::JointValues Positions(const msg::JointState& s) {
+  sim::JointValues q{};
   std::string error;
   EXPECT_TRUE(
       NamedToPolicyOrder(Names(s.name()), s.position(), true, &q, &error))
@@ -133,15 +133,15 @@ Targets Positions(const msg::JointState& s) {
   return q;
 }
 // The set points the hand's joint controllers track.
-Targets SetPoints(const msg::JointState& s) {
-  Targets q{};
+sim::JointValues SetPoints(const msg::JointState& s) {
+  sim::JointValues q{};
   std::string error;
   EXPECT_TRUE(NamedToPolicyOrder(Names(s.name()), s.target(), true, &q, &error))
       << error;
   return q;
 }
 
-double MaxDifference(const Targets& a, const Targets& b) {
+double MaxDifference(const sim::JointValues& a, const sim::JointValues& b) {
   double d = 0;
   int worst = 0;
   for (int j = 0; j < sim::kNumHandJoints; ++j)
@@ -152,7 +152,7 @@ double MaxDifference(const Targets& a, const Targets& b) {
   return d;
 }
 
-msg::JointCommand MakeCommand(uint64_t seq, const Targets& q) {
+msg::JointCommand MakeCommand(uint64_t seq, const sim::JointValues& q) {
   msg::JointCommand c;
   c.header().stamp_ns(NowNs());
   c.header().seq(seq);
@@ -220,8 +220,8 @@ TEST(Bridge, EachBadCommandIsRejectedCountedAndTheHandDoesNotMove) {
   ASSERT_TRUE(client.WaitCommandMatched(5));
   Sleep(0.5);  // let the hand settle in its pre-grasp
   ASSERT_TRUE(client.State(&state));
-  const Targets rest = Positions(state);
-  Targets moved = rest;
+  const sim::JointValues rest = Positions(state);
+  sim::JointValues moved = rest;
   for (double& v : moved) v += 0.2;  // would visibly move the hand
   msg::JointCommand hold = MakeCommand(10, rest);
   client.Command(hold);  // a valid command: stay where you are
@@ -239,7 +239,7 @@ TEST(Bridge, EachBadCommandIsRejectedCountedAndTheHandDoesNotMove) {
   // 10 rad outside its joint's range.
   msg::JointCommand mode7 = MakeCommand(15, moved);
   mode7.mode(static_cast<msg::CommandMode>(7));
-  Targets far = rest;
+  sim::JointValues far = rest;
   far[3] += 10.0;
   msg::JointCommand out_of_range = MakeCommand(16, far);
   for (msg::JointCommand* c :
@@ -289,7 +289,7 @@ TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
   // Holding: the set points stay exactly where they were; the joints only
   // yield a little to the lid's spring.
   ASSERT_TRUE(client.State(&state));
-  const Targets held = SetPoints(state), position = Positions(state);
+  const sim::JointValues held = SetPoints(state), position = Positions(state);
   Sleep(1.0);
   ASSERT_TRUE(client.State(&state));
   EXPECT_EQ(MaxDifference(SetPoints(state), held), 0.0);
@@ -315,7 +315,7 @@ TEST(Bridge, EStopStopsMotionUntilReset) {
   client.EStop(true);
   ASSERT_GE(client.WaitForMode(msg::HAND_ESTOPPED, 2), 0);
   ASSERT_TRUE(client.State(&state));
-  const Targets frozen = SetPoints(state), position = Positions(state);
+  const sim::JointValues frozen = SetPoints(state), position = Positions(state);
   Sleep(1.0);  // deploy keeps commanding all along
   ASSERT_TRUE(client.State(&state));
   EXPECT_EQ(MaxDifference(SetPoints(state), frozen), 0.0);
@@ -350,7 +350,7 @@ TEST(Bridge, SecurityKeepsOutParticipantsWithoutValidCredentials) {
   msg::JointState state;
   ASSERT_TRUE(authorized.State(&state, kStartup))
       << "authorized participant reads nothing";
-  const Targets rest = Positions(state);
+  const sim::JointValues rest = Positions(state);
   {
     Client intruder(LoadBridgeConfig(pki + "/t2m_intruder.yaml").dds);
     Client plain(domain);  // no security at all
@@ -358,7 +358,7 @@ TEST(Bridge, SecurityKeepsOutParticipantsWithoutValidCredentials) {
       msg::JointState stolen;
       EXPECT_FALSE(c->State(&stolen, 3))
           << "read state without valid credentials";
-      Targets moved = rest;
+      sim::JointValues moved = rest;
       for (double& v : moved) v += 0.2;
       for (uint64_t seq = 1; seq <= 20; ++seq) {
         msg::JointCommand cmd = MakeCommand(seq, moved);

@@ -9,14 +9,14 @@ namespace {
 
 constexpr uint64_t kSecond = 1000000000ull;
 
-Targets Mid() {
-  Targets q{};
+sim::JointValues Mid() {
+  sim::JointValues q{};
   for (int j = 0; j < sim::kNumHandJoints; ++j)
     q[j] = 0.5 * (sim::kHandJoints[j].lower + sim::kHandJoints[j].upper);
   return q;
 }
 
-CommandInput Command(uint64_t seq, uint64_t stamp, const Targets& q) {
+CommandInput Command(uint64_t seq, uint64_t stamp, const sim::JointValues& q) {
   CommandInput c;
   c.seq = seq;
   c.stamp_ns = stamp;
@@ -30,17 +30,17 @@ CommandInput Command(uint64_t seq, uint64_t stamp, const Targets& q) {
 class HandSafetyTest : public ::testing::Test {
  protected:
   void SetUp() override { safety_.Reset(rest_); }
-  Targets rest_ = Mid();
+  sim::JointValues rest_ = Mid();
   HandSafety safety_;
   uint64_t now_ = 100 * kSecond;
 };
 
 TEST_F(HandSafetyTest, AcceptsAValidCommandAndStepsTowardItAtMostMaxStep) {
-  Targets goal = rest_;
+  sim::JointValues goal = rest_;
   goal[1] += 0.25;
   ASSERT_TRUE(safety_.HandleCommand(Command(1, now_, goal), now_, rest_));
   EXPECT_EQ(safety_.mode(), HandMode::kRunning);
-  const Targets& a = safety_.Tick(now_);
+  const sim::JointValues& a = safety_.Tick(now_);
   EXPECT_NEAR(a[1], rest_[1] + 0.1, 1e-12);  // limited to max_step
   EXPECT_EQ(safety_.counters().rate_limited, 1u);
   safety_.Tick(now_);
@@ -49,7 +49,7 @@ TEST_F(HandSafetyTest, AcceptsAValidCommandAndStepsTowardItAtMostMaxStep) {
 
 TEST_F(HandSafetyTest, EachBadCommandIsRejectedCountedAndDoesNotMoveTheHand) {
   std::string why;
-  Targets nan = rest_;
+  sim::JointValues nan = rest_;
   nan[3] = std::nan("");
   EXPECT_FALSE(safety_.HandleCommand(Command(1, now_, nan), now_, rest_, &why));
   EXPECT_EQ(safety_.counters().rejected_non_finite, 1u);
@@ -73,21 +73,21 @@ TEST_F(HandSafetyTest, EachBadCommandIsRejectedCountedAndDoesNotMoveTheHand) {
   EXPECT_EQ(safety_.counters().rejected_out_of_order, 2u);
   EXPECT_EQ(safety_.counters().accepted, 1u);
   EXPECT_EQ(safety_.counters().rejected(), 6u);
-  const Targets& a = safety_.Tick(now_);
+  const sim::JointValues& a = safety_.Tick(now_);
   for (int j = 0; j < sim::kNumHandJoints; ++j) EXPECT_EQ(a[j], rest_[j]);
 }
 
 TEST_F(HandSafetyTest, ClampsSmallExcursionsAndRejectsFarOnes) {
   // Within the 0.05 rad margin: clamped to the limit and executed.
-  Targets near = rest_;
+  sim::JointValues near = rest_;
   near[0] = sim::kHandJoints[0].upper + 0.04;  // FFJ4 upper limit 0.349
   ASSERT_TRUE(safety_.HandleCommand(Command(1, now_, near), now_, rest_));
   EXPECT_EQ(safety_.counters().clamped, 1u);
-  Targets a;
+  sim::JointValues a;
   for (int i = 0; i < 20; ++i) a = safety_.Tick(now_);
   EXPECT_DOUBLE_EQ(a[0], sim::kHandJoints[0].upper);
   // 10 rad outside: the whole command is rejected and the hand stays put.
-  Targets wild = rest_;
+  sim::JointValues wild = rest_;
   wild[3] = sim::kHandJoints[3].upper + 10.0;
   std::string why;
   EXPECT_FALSE(
@@ -95,10 +95,10 @@ TEST_F(HandSafetyTest, ClampsSmallExcursionsAndRejectsFarOnes) {
   EXPECT_NE(why.find("rh_FFJ1 target"), std::string::npos) << why;
   EXPECT_EQ(safety_.counters().rejected_out_of_range, 1u);
   EXPECT_EQ(safety_.counters().rejected(), 1u);
-  const Targets& b = safety_.Tick(now_);
+  const sim::JointValues& b = safety_.Tick(now_);
   EXPECT_DOUBLE_EQ(b[3], a[3]);
   // Below the lower limit too, and a configurable margin.
-  Targets low = rest_;
+  sim::JointValues low = rest_;
   low[2] = sim::kHandJoints[2].lower - 0.06;
   EXPECT_FALSE(safety_.HandleCommand(Command(3, now_, low), now_, rest_));
   SafetyParams wide;
@@ -133,15 +133,15 @@ TEST_F(HandSafetyTest, LastAppliedSeqSurvivesAWatchdogHold) {
 }
 
 TEST_F(HandSafetyTest, WatchdogHoldsPositionAfter250ms) {
-  Targets goal = rest_;
+  sim::JointValues goal = rest_;
   goal[5] += 0.05;
   ASSERT_TRUE(safety_.HandleCommand(Command(1, now_, goal), now_, rest_));
   safety_.Tick(now_ + kSecond / 10);
   EXPECT_EQ(safety_.mode(), HandMode::kRunning);
   const double tracking = safety_.applied()[5];
-  Targets measured = rest_;
+  sim::JointValues measured = rest_;
   measured[5] += 0.02;
-  const Targets& held = safety_.Tick(now_ + kSecond * 26 / 100);
+  const sim::JointValues& held = safety_.Tick(now_ + kSecond * 26 / 100);
   EXPECT_EQ(safety_.mode(), HandMode::kHolding);
   EXPECT_EQ(safety_.counters().watchdog_trips, 1u);
   EXPECT_EQ(held[5], tracking);  // keeps the target it was tracking
@@ -154,11 +154,11 @@ TEST_F(HandSafetyTest, WatchdogHoldsPositionAfter250ms) {
 
 TEST_F(HandSafetyTest, EStopFreezesAndRefusesUntilReset) {
   ASSERT_TRUE(safety_.HandleCommand(Command(1, now_, rest_), now_, rest_));
-  Targets measured = rest_;
+  sim::JointValues measured = rest_;
   measured[2] += 0.01;
   safety_.HandleEStop(true);
   EXPECT_EQ(safety_.mode(), HandMode::kEStopped);
-  Targets goal = rest_;
+  sim::JointValues goal = rest_;
   goal[2] += 0.3;
   EXPECT_FALSE(safety_.HandleCommand(Command(2, now_, goal), now_, measured));
   EXPECT_EQ(safety_.counters().rejected_estopped, 1u);

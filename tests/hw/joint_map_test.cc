@@ -10,8 +10,8 @@
 namespace t2m::hw {
 namespace {
 
-Targets Ramp() {
-  Targets t{};
+sim::JointValues Ramp() {
+  sim::JointValues t{};
   for (int j = 0; j < sim::kNumHandJoints; ++j) t[j] = 0.01 * (j + 1);
   return t;
 }
@@ -20,13 +20,13 @@ TEST(JointMap, MapsByNameNotByPosition) {
   // The real driver lists joints alphabetically, wrist included.
   std::vector<std::string> names = StateJointNames();
   std::sort(names.begin(), names.end());
-  const Targets truth = Ramp();
+  const sim::JointValues truth = Ramp();
   std::vector<double> values;
   for (const std::string& n : names) {
     const int j = FingerJointIndex(n);
     values.push_back(j >= 0 ? truth[j] : 99.0);
   }
-  Targets out{};
+  sim::JointValues out{};
   std::string error;
   ASSERT_TRUE(NamedToPolicyOrder(names, values, true, &out, &error)) << error;
   EXPECT_EQ(out, truth);
@@ -40,14 +40,14 @@ TEST(JointMap, RealHandCommandsCoupledJ0) {
   EXPECT_NE(std::find(names.begin(), names.end(), "rh_FFJ0"), names.end());
   EXPECT_EQ(std::find(names.begin(), names.end(), "rh_FFJ1"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "rh_THJ1"), names.end());
-  const Targets t = Ramp();
+  const sim::JointValues t = Ramp();
   const std::vector<double> v = TargetsToCommand(HandKind::kReal, t);
   const size_t ff0 =
       std::find(names.begin(), names.end(), "rh_FFJ0") - names.begin();
   EXPECT_DOUBLE_EQ(
       v[ff0], t[FingerJointIndex("rh_FFJ1")] + t[FingerJointIndex("rh_FFJ2")]);
   // A simulated hand receiving J0 splits it evenly (J1 <= J2 holds).
-  Targets back{};
+  sim::JointValues back{};
   std::string error;
   ASSERT_TRUE(NamedToPolicyOrder(names, v, false, &back, &error)) << error;
   EXPECT_DOUBLE_EQ(back[FingerJointIndex("rh_FFJ1")], v[ff0] / 2);
@@ -59,7 +59,7 @@ TEST(JointMap, MissingAndDuplicateJointsAreErrors) {
   std::vector<std::string> names = CommandJointNames(HandKind::kSimulated);
   std::vector<double> values(names.size(), 0.1);
   names[3] = names[2];
-  Targets out{};
+  sim::JointValues out{};
   std::string error;
   EXPECT_FALSE(NamedToPolicyOrder(names, values, false, &out, &error));
   EXPECT_NE(error.find("duplicate joint"), std::string::npos) << error;

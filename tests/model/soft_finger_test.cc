@@ -6,6 +6,7 @@
 
 #include "model/contact_laws.h"
 #include "model/soft_finger_model.h"
+#include "common/math_constants.h"
 
 namespace t2m::model {
 namespace {
@@ -20,7 +21,7 @@ TEST(ContactLaws, HertzForceAndPatchRadiusMatchClosedForms) {
     // γ = 1/3 is Hertz: a = √(R·δ).
     EXPECT_NEAR(PatchRadius(p, f), std::sqrt(p.radius * depth), 1e-12);
     EXPECT_NEAR(TorsionalCapacity(0.8, 0.004, f),
-                3 * M_PI / 16 * 0.8 * 0.004 * f, 1e-15);
+                3 * common::kPi / 16 * 0.8 * 0.004 * f, 1e-15);
   }
   EXPECT_EQ(HertzNormalForce(p, -1e-3, 0), 0.0);
   p.damping = 0.5;  // Hunt–Crossley: pressing in adds force, pulling out less

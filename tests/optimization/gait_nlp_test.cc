@@ -11,9 +11,9 @@
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
 #include "optimization/trajectory_io.h"
-#include "sim/demo_recorder.h"
-#include "sim/env_config.h"
-#include "sim/lid_env.h"
+#include "sim/eval/demo_recorder.h"
+#include "sim/task/env_config.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::optimization {
 namespace {
@@ -131,13 +131,13 @@ TEST_F(GaitNlpTest, TrackedGaitTurnsTheLidTheOpeningWay) {
   const sim::Scene scene(env.scene);
   GaitController controller(result_->trajectory,
                             sim::LidEnv::PregraspPose(scene, env),
-                            TrackerParamsFor(env));
+                            AtOptimizedSpeed());
   sim::DemoParams demo;
   demo.episodes = 2;
   demo.steps = 300;  // 5 s
   const sim::DemoSummary s = sim::RecordDemos(
       env, controller, demo,
-      sim::MakeTactileEncoder("pooled", env.scene.taxels_per_finger));
+      sim::MakeBuiltinTactileEncoder("pooled", env.scene.taxels_per_finger));
   EXPECT_EQ(s.rows, 600);
   // Counter-clockwise (opening), at least half a revolution in 5 s.
   EXPECT_GT(s.mean_rotation, 3.14);

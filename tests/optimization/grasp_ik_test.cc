@@ -2,7 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/grasp_pose.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "common/fingertip.h"
 
 namespace t2m::optimization {
 namespace {
@@ -33,7 +34,7 @@ TEST_P(GraspIkTest, PutsEveryPadOnTheRimWithinOneMillimetre) {
     // The pad surface is squeezed into the rim by the requested depth.
     const double depth =
         scene.profile().SignedDistance(tips[f][0], tips[f][1]) -
-        sim::kFingertipRadius;
+        common::kFingertipRadius;
     EXPECT_NEAR(depth, ik.squeeze, 1e-3) << "finger " << f;
   }
   for (int j = 0; j < sim::kNumHandJoints; ++j) {
@@ -53,7 +54,7 @@ TEST(GraspIk, InactiveFingersKeepTheirStartingPose) {
   GraspTargets targets =
       RimGraspTargets(scene, sim::ContactAngles(scene), 0.0, {});
   for (int f = 1; f < sim::kNumFingers; ++f) targets[f].active = false;
-  const HandPose start = RestPose(scene);
+  const sim::JointValues start = RestPose(scene);
   const GraspIkResult r = SolveGraspIk(scene, data.get(), targets, start);
   for (int j = 0; j < sim::kNumHandJoints; ++j) {
     if (sim::kHandJoints[j].finger != sim::Finger::kFirst) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rl/actor_critic.h"
+#include "common/math_constants.h"
 
 namespace t2m::rl {
 namespace {
@@ -16,11 +17,11 @@ TEST(Gaussian, LogProbAndEntropyMatchClosedForm) {
   const double mu[2] = {0.5, -1.0}, sigma[2] = {0.5, 2.0}, a[2] = {1, 1};
   for (int i = 0; i < 2; ++i)
     expected += -0.5 * std::pow((a[i] - mu[i]) / sigma[i], 2) -
-                std::log(sigma[i]) - 0.5 * std::log(2 * M_PI);
+                std::log(sigma[i]) - 0.5 * std::log(common::kTwoPi);
   EXPECT_NEAR(GaussianLogProb(mean, log_std, action).item<double>(), expected,
               1e-5);
-  const double entropy = 0.5 * std::log(2 * M_PI * M_E * 0.25) +
-                         0.5 * std::log(2 * M_PI * M_E * 4);
+  const double entropy = 0.5 * std::log(common::kTwoPi * M_E * 0.25) +
+                         0.5 * std::log(common::kTwoPi * M_E * 4);
   EXPECT_NEAR(GaussianEntropy(log_std).item<double>(), entropy, 1e-5);
   // KL of a distribution with itself is 0, and is positive otherwise.
   EXPECT_NEAR(GaussianKl(mean, log_std, mean, log_std).item<double>(), 0, 1e-6);

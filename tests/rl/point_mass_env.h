@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "rl/vector_env.h"
-#include "sim/mujoco_handles.h"
+#include "sim/scene/mujoco_handles.h"
 
 namespace t2m::rl {
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "rl/learned_tactile_encoder.h"
+#include "rl/tactile_encoder_factory.h"
 
 namespace t2m::rl {
 namespace {

@@ -1,17 +1,25 @@
+# One test binary per sim/ room, linked to the room it tests (plus, for the
+# scene test, the grasp poses it starts from).
 t2m_add_test(sim_scene_test
-  scene_params_test.cc
-  scene_test.cc
-  lid_profile_test.cc
-  reachability_test.cc
-  LIBS tac2motion::sim)
-t2m_add_test(sim_env_test
-  reward_tactile_test.cc
-  rotation_metrics_test.cc
-  thread_pool_test.cc
-  env_test.cc
-  LIBS tac2motion::sim)
-target_compile_definitions(sim_env_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-t2m_add_test(sim_render_test render_test.cc LIBS tac2motion::sim)
+  scene/lid_profile_test.cc
+  scene/scene_params_test.cc
+  scene/scene_test.cc
+  LIBS t2m_sim_kinematics)
+t2m_add_test(sim_kinematics_test kinematics/reachability_test.cc
+  LIBS t2m_sim_kinematics)
+t2m_add_test(sim_sensing_test sensing/tactile_test.cc LIBS t2m_sim_sensing)
+t2m_add_test(sim_task_test
+  task/batched_env_test.cc
+  task/env_config_test.cc
+  task/lid_env_test.cc
+  task/reward_test.cc
+  task/virtual_torque_test.cc
+  LIBS t2m_sim_control)
+target_compile_definitions(sim_task_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+t2m_add_test(sim_control_test control/scripted_twist_test.cc LIBS t2m_sim_control)
+t2m_add_test(sim_eval_test eval/evaluator_test.cc eval/rotation_metrics_test.cc
+  LIBS t2m_sim_eval)
+t2m_add_test(sim_render_test render/render_test.cc LIBS t2m_sim_render t2m_sim_scene)
 # The render command end to end: a short scripted rollout encoded by ffmpeg.
 add_test(NAME render_command
   COMMAND $<TARGET_FILE:tac2motion> render --controller scripted --steps 30

@@ -1,0 +1,9 @@
+# tac2motion::common — helpers with no MuJoCo in them, used by every layer:
+# atomic file writes, parameter checks, the thread pool, constants.
+add_library(t2m_common
+  atomic_file.cc
+  thread_pool.cc
+)
+add_library(tac2motion::common ALIAS t2m_common)
+target_include_directories(t2m_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_common PUBLIC Threads::Threads)

@@ -1,0 +1,19 @@
+#include "sim/control/controller.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace t2m::sim {
+
+ControlContext ControlContextFor(const EnvParams& env, double rate) {
+  if (rate < 0 || !(rate == rate))
+    throw std::invalid_argument("control rate " + std::to_string(rate) +
+                                " Hz must be > 0");
+  ControlContext context;
+  context.policy_dt = rate > 0 ? 1.0 / rate : env.PolicyDt();
+  context.action_scale = env.control.action_scale;
+  context.ema = env.control.ema;
+  return context;
+}
+
+}  // namespace t2m::sim

@@ -1,0 +1,37 @@
+// The interface every controller implements (learned policies in rl/, the
+// gait tracker in optimization/, scripted motions here), so that one
+// evaluator and one hardware bridge run them all.
+#ifndef T2M_SIM_CONTROL_CONTROLLER_H_
+#define T2M_SIM_CONTROL_CONTROLLER_H_
+
+#include "sim/task/env_params.h"
+#include "sim/task/observation_layout.h"
+
+namespace t2m::sim {
+
+// How the env (or the hand bridge) turns an action into joint targets, given
+// to a controller at every reset: a controller that plans joint targets
+// inverts exactly this, instead of keeping its own copy of the settings.
+struct ControlContext {
+  double policy_dt = 1.0 / 60;  // s between two Act() calls
+  double action_scale = 0.1;    // rad of target motion per unit action
+  double ema = 0.75;            // η of the action smoothing (ActionFilter)
+};
+// The env's settings, at its own policy rate or at `rate` (Hz, e.g. 10 for
+// deployment) when given.
+ControlContext ControlContextFor(const EnvParams& env, double rate = 0);
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // Called at the start of every episode.
+  virtual void Reset(const ControlContext& /*context*/) {}
+  // obs: the raw actor observation (layout as given); writes 22 actions in
+  // [-1, 1].
+  virtual void Act(const ObservationLayout& layout, const double* obs,
+                   double* action) = 0;
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_CONTROL_CONTROLLER_H_

@@ -1,0 +1,41 @@
+// Demonstrations for warm-starting RL: runs a Controller in the env for a
+// few episodes and records what a learner needs (the actor observation, the
+// action taken, the reward, the lid's motion and episode ends) as CSV, plus
+// the lid angle over time of every episode.
+#ifndef T2M_SIM_EVAL_DEMO_RECORDER_H_
+#define T2M_SIM_EVAL_DEMO_RECORDER_H_
+
+#include <memory>
+#include <string>
+
+#include "sim/control/controller.h"
+#include "sim/task/env_params.h"
+#include "sim/sensing/tactile_encoder.h"
+
+namespace t2m::sim {
+
+struct DemoParams {
+  int episodes = 4;
+  int steps = 600;  // policy steps per episode (10 s at 60 Hz)
+  uint64_t seed = 1;
+};
+
+struct DemoSummary {
+  int rows = 0;
+  double mean_return = 0;
+  double mean_rotation =
+      0;  // rad per episode
+          // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
+  // observation, the critic's state, the action, the unscaled reward.
+  std::string demos_csv;
+  std::string lid_csv;  // episode,time,lid_angle,lid_rotation
+};
+
+// Records and returns both CSV texts (write them with WriteFileAtomically).
+DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
+                        const DemoParams& demo,
+                        std::shared_ptr<const TactileEncoder> encoder);
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_EVAL_DEMO_RECORDER_H_

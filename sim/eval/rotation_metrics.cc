@@ -1,0 +1,92 @@
+#include "sim/eval/rotation_metrics.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "common/param_check.h"
+#include "common/math_constants.h"
+
+namespace t2m::sim {
+using common::Require;
+namespace {
+using common::kTwoPi;
+}  // namespace
+
+double SuccessTimeLimit(LidShape shape) {
+  switch (shape) {
+    case LidShape::kCylinder:
+      return 2.5;
+    case LidShape::kSquare:
+      return 5.0;
+    case LidShape::kHexagon:
+      return 3.5;
+  }
+  return 2.5;
+}
+
+bool RevolvedWithinLimit(double first_revolution_time, double limit) {
+  // A small tolerance so that a revolution completed on the step that lands
+  // on the limit counts (t·dt accumulates rounding).
+  return first_revolution_time >= 0 && first_revolution_time <= limit + 1e-9;
+}
+
+AgentRotation MeasureAgent(const RotationTrace& trace, int evaluation_steps,
+                           double dt, double success_limit) {
+  Require(evaluation_steps >= 1, "evaluation steps", evaluation_steps, ">= 1");
+  Require(dt > 0, "dt", dt, "> 0 s");
+  Require(success_limit > 0, "success limit", success_limit, "> 0 s");
+  const int n = static_cast<int>(trace.rotation.size());
+  if (n > evaluation_steps)
+    throw std::invalid_argument("rotation trace of " + std::to_string(n) +
+                                " steps is longer than the evaluation's " +
+                                std::to_string(evaluation_steps));
+  AgentRotation a;
+  a.steps = n;
+  a.rotation = n > 0 ? trace.rotation.back() : 0.0;
+  a.rs = a.rotation / evaluation_steps;
+  for (int t = 0; t < n; ++t)
+    if (trace.rotation[t] >= kTwoPi) {
+      a.first_revolution_time = (t + 1) * dt;
+      break;
+    }
+  a.success = RevolvedWithinLimit(a.first_revolution_time, success_limit);
+  return a;
+}
+
+MetricSummary Summarize(const std::vector<double>& values) {
+  MetricSummary s;
+  s.count = s.of = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  for (double v : values) s.mean += v;
+  s.mean /= values.size();
+  for (double v : values) s.std += (v - s.mean) * (v - s.mean);
+  s.std = std::sqrt(s.std / values.size());
+  return s;
+}
+
+RotationSummary SummarizeAgents(const std::vector<AgentRotation>& agents) {
+  std::vector<double> rs, rt, sr;
+  for (const AgentRotation& a : agents) {
+    rs.push_back(a.rs);
+    if (a.first_revolution_time >= 0) rt.push_back(a.first_revolution_time);
+    sr.push_back(a.success ? 1.0 : 0.0);
+  }
+  RotationSummary s{Summarize(rs), Summarize(rt), Summarize(sr)};
+  s.rt.of = static_cast<int>(agents.size());
+  return s;
+}
+
+std::string FormatMetric(const MetricSummary& m, int digits, bool with_count) {
+  if (m.count == 0) return with_count ? "–" : "n/a";
+  char buffer[96];
+  if (with_count)
+    std::snprintf(buffer, sizeof(buffer), "%.*f ± %.*f (%d/%d)", digits, m.mean,
+                  digits, m.std, m.count, m.of);
+  else
+    std::snprintf(buffer, sizeof(buffer), "%.*f ± %.*f", digits, m.mean, digits,
+                  m.std);
+  return buffer;
+}
+
+}  // namespace t2m::sim

@@ -1,0 +1,103 @@
+// The bottle (fixed) and the lid (hinge about +z, guides on the rim).
+#include <cmath>
+#include <string>
+
+#include "sim/scene/lid_profile.h"
+#include "sim/scene/scene_builder.h"
+
+namespace t2m::sim {
+namespace {
+
+constexpr int kLidContype = 0;
+// The bottle neck is narrower than the lid, so fingertips can reach under
+// the rim's mid-height without touching the bottle.
+constexpr double kBottleRadiusFraction = 0.75;
+constexpr int kLidConaffinity = 1;  // collides with the hand (contype 1)
+
+void AddLidGeom(const SceneParams& p, XmlElement& lid, XmlElement& asset) {
+  const double half_height = p.lid.height / 2;
+  XmlElement& geom = lid.Add("geom");
+  geom.Set("name", kLidGeomName)
+      .Set("mass", p.lid.mass)
+      .Set("friction", {p.lid.friction, 0.005, 0.0001})
+      .Set("contype", kLidContype)
+      .Set("conaffinity", kLidConaffinity)
+      .Set("condim", 3)
+      .Set("rgba", {0.85, 0.3, 0.2, 1});
+  switch (p.lid.shape) {
+    case LidShape::kCylinder:
+      geom.Set("type", "cylinder").Set("size", {p.lid.radius, half_height});
+      break;
+    case LidShape::kSquare:
+      geom.Set("type", "box")
+          .Set("size", {p.lid.radius, p.lid.radius, half_height});
+      break;
+    case LidShape::kHexagon: {
+      // A real hexagonal prism: 12 vertices, MuJoCo takes the convex hull.
+      std::vector<double> vertices;
+      for (double z : {-half_height, half_height})
+        for (const auto& c : LidProfile(p.lid.shape, p.lid.radius).Corners())
+          vertices.insert(vertices.end(), {c[0], c[1], z});
+      asset.Add("mesh").Set("name", "lid_hexagon").Set("vertex", vertices);
+      geom.Set("type", "mesh").Set("mesh", "lid_hexagon");
+      break;
+    }
+  }
+}
+
+void AddGuides(const SceneParams& p, XmlElement& lid) {
+  // Guides sit on the rim at mid-height of the lid's side, evenly spaced by
+  // arc length, each box aligned with the local rim tangent. Sites: they
+  // move with the lid but never collide.
+  const LidProfile profile(p.lid.shape, p.lid.radius);
+  const double spacing = profile.Perimeter() / p.lid.num_guides;
+  const double g = p.lid.guide_half_size;
+  for (int i = 0; i < p.lid.num_guides; ++i) {
+    const RimPoint rim = profile.PointAtArc(i * spacing);
+    const double yaw = std::atan2(rim.normal[1], rim.normal[0]);
+    lid.Add("site")
+        .Set("name", GuideSiteName(i))
+        .Set("type", "box")
+        .Set("size", {g, g, g})
+        .Set("pos", {rim.position[0], rim.position[1], 0.0})
+        .Set("quat", {std::cos(yaw / 2), 0, 0, std::sin(yaw / 2)})
+        .Set("group", 3)
+        .Set("rgba", {0.1, 0.8, 0.2, 0.8});
+  }
+}
+
+}  // namespace
+
+void AddBottleAndLid(const SceneParams& p, XmlElement& worldbody,
+                     XmlElement& asset) {
+  const double bottle_half = p.bottle_height / 2;
+  worldbody.Add("geom")
+      .Set("name", "bottle")
+      .Set("type", "cylinder")
+      .Set("size", {kBottleRadiusFraction * p.lid.radius, bottle_half})
+      .Set("pos", {0, 0, bottle_half})
+      .Set("contype", kLidContype)
+      .Set("conaffinity", kLidConaffinity)
+      .Set("rgba", {0.3, 0.5, 0.9, 0.6});
+
+  XmlElement& lid = worldbody.Add("body");
+  lid.Set("name", kLidBodyName)
+      .Set("pos", {0, 0, p.bottle_height + p.lid.height / 2});
+  lid.Add("joint")
+      .Set("name", kLidJointName)
+      .Set("type", "hinge")
+      .Set("axis", {0, 0, 1})
+      .Set("limited", "false")
+      .Set("stiffness", p.lid.stiffness)
+      .Set("damping", p.lid.damping)
+      .Set("frictionloss", p.lid.friction_loss)
+      // MuJoCo's dry friction is a soft constraint that lets a loaded joint
+      // creep; a high impedance keeps the creep under ~1e-3 rad/s.
+      .Set("solimpfriction", {0.99, 0.9999, 0.001})
+      .Set("armature", p.lid.armature);
+  AddLidGeom(p, lid, asset);
+  AddGuides(p, lid);
+  lid.Add("site").Set("name", "lid_top").Set("pos", {0, 0, p.lid.height / 2});
+}
+
+}  // namespace t2m::sim

@@ -1,0 +1,72 @@
+// Parameters of the generated lid-twisting scene. Units: metres, kilograms,
+// seconds, radians, N·m. Validate() throws std::invalid_argument naming the
+// offending field.
+#ifndef T2M_SIM_SCENE_SCENE_PARAMS_H_
+#define T2M_SIM_SCENE_SCENE_PARAMS_H_
+
+#include <array>
+#include <string>
+
+namespace t2m::sim {
+
+enum class LidShape { kCylinder, kSquare, kHexagon };
+
+// "cylinder", "square", "hexagon"; ParseLidShape throws on anything else.
+std::string LidShapeName(LidShape shape);
+LidShape ParseLidShape(const std::string& name);
+
+struct LidParams {
+  LidShape shape = LidShape::kCylinder;
+  // Cylinder radius, or for square/hexagon the inscribed radius (centre to
+  // the middle of a side, i.e. the square's half-width). [0.030, 0.045] m.
+  double radius = 0.040;
+  double height = 0.020;  // m
+  double mass = 0.03;     // kg
+  double friction = 1.0;  // sliding friction coefficient against fingertips
+  // Hinge about the bottle axis. A bottle cap has no return spring: by
+  // default the lid resists by dry friction and damping only, as the
+  // baseline code's cap joint does (stiffness 0). The paper's "torsional
+  // stiffness 0.5, damping 3.0" are IsaacGym drive gains, not a cap's. A
+  // non-zero stiffness is an option; the env then references the spring to
+  // each episode's start angle so no episode starts preloaded.
+  double stiffness = 0.0;       // N·m/rad
+  double damping = 0.03;        // N·m·s/rad
+  double friction_loss = 0.02;  // N·m, nominal; the env scales it in [0.9,1.5]
+  // Rotor inertia of the hinge (thread and seal), kg·m². Besides realism it
+  // keeps MuJoCo's soft dry-friction constraint from creeping under load.
+  double armature = 2e-4;
+  int num_guides = 16;             // contact guides evenly spaced on the rim
+  double guide_half_size = 0.003;  // m, half edge of each guide box
+};
+
+struct HandMountParams {
+  // Palm origin in the world, relative to the centre of the lid's top face,
+  // for a 40 mm lid. The palm faces down (-z), the fingers point along +x.
+  std::array<double, 3> palm_position = {-0.0967, -0.020, 0.030};
+  // The arm adapts the mount to the lid: palm x moves by this much per metre
+  // of lid radius away from 40 mm (from a grasp scan: -0.11 m at 30 mm,
+  // -0.09 m at 45 mm keep the pads on the rim without penetration).
+  double palm_x_per_radius = 1.333;  // m/m
+  // Polar angle (lid frame, about +z) where the thumb meets the rim; the
+  // four fingers take the far side (+x). From a reachability scan over the
+  // supported lid sizes (see tests/sim/reachability_test.cc).
+  double thumb_contact_angle = 2.0;   // rad
+  double joint_damping = 0.05;        // N·m·s/rad
+  double joint_armature = 0.0005;     // kg·m²
+  double joint_friction_loss = 0.01;  // N·m
+};
+
+struct SceneParams {
+  LidParams lid;
+  HandMountParams hand;
+  int taxels_per_finger = 8;      // k sites on each distal pad, >= 1
+  double timestep = 1.0 / 120.0;  // s, physics step
+  double bottle_height = 0.15;    // m, height of the lid's bottom face
+  double fingertip_friction = 1.0;
+
+  void Validate() const;
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_SCENE_SCENE_PARAMS_H_

@@ -1,0 +1,49 @@
+// Turns raw taxel readings into the tactile embedding z_t of the actor
+// observation. Pluggable: the learned, frozen autoencoder lives in rl/ and
+// implements this interface too.
+#ifndef T2M_SIM_SENSING_TACTILE_ENCODER_H_
+#define T2M_SIM_SENSING_TACTILE_ENCODER_H_
+
+#include <memory>
+#include <string>
+
+#include "sim/sensing/tactile.h"
+
+namespace t2m::sim {
+
+class TactileEncoder {
+ public:
+  virtual ~TactileEncoder() = default;
+  virtual int dim() const = 0;
+  // Writes dim() values; must not allocate (called in the env's step).
+  virtual void Encode(const TactileReadings& readings, double* out) const = 0;
+};
+
+// z = every taxel's cd (5·k values).
+class IdentityTactileEncoder : public TactileEncoder {
+ public:
+  explicit IdentityTactileEncoder(int taxels_per_finger)
+      : k_(taxels_per_finger) {}
+  int dim() const override { return kNumFingers * k_; }
+  void Encode(const TactileReadings& readings, double* out) const override;
+
+ private:
+  int k_;
+};
+
+// z = per finger (G_i, max_j cd, min_j d in cm): 15 values.
+class PooledTactileEncoder : public TactileEncoder {
+ public:
+  int dim() const override { return 3 * kNumFingers; }
+  void Encode(const TactileReadings& readings, double* out) const override;
+};
+
+// The encoders built into sim/: "identity" | "pooled"; throws naming the
+// value otherwise. Apps use rl::MakeTactileEncoder (rl/tactile_encoder_factory.h),
+// which also loads pretrained *.pt encoders.
+std::unique_ptr<TactileEncoder> MakeBuiltinTactileEncoder(
+    const std::string& name, int taxels_per_finger);
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_SENSING_TACTILE_ENCODER_H_

@@ -1,0 +1,112 @@
+#include "sim/task/batched_env.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace t2m::sim {
+
+BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
+                       const EnvParams& params, int num_envs, int num_threads,
+                       uint64_t seed,
+                       std::shared_ptr<const TactileEncoder> encoder)
+    : scene_(std::move(scene)), seed_(seed), pool_(num_threads) {
+  if (num_envs < 1)
+    throw std::invalid_argument("num_envs = " + std::to_string(num_envs) +
+                                " must be >= 1");
+  if (!encoder) throw std::invalid_argument("BatchedEnv needs a tactile encoder");
+  const auto pregrasp = LidEnv::PregraspPose(*scene_, params);
+  // One workspace model per chunk of envs (one per thread), not per env.
+  std::vector<std::shared_ptr<mjModel>> workspaces;
+  for (int c = 0; c < pool_.size(); ++c)
+    workspaces.push_back(CopyModel(scene_->model()));
+  for (int i = 0; i < num_envs; ++i)
+    envs_.push_back(
+        std::make_unique<LidEnv>(*scene_, params, encoder, pregrasp,
+                                 workspaces[pool_.ChunkOf(num_envs, i)]));
+  episode_count_.assign(num_envs, 0);
+  finished_.assign(num_envs, {});
+  physics_reset_.assign(num_envs, 0);
+  const ObservationLayout& l = layout();
+  buffers_.obs.assign(num_envs * l.obs_dim, 0);
+  buffers_.state.assign(num_envs * l.state_dim, 0);
+  buffers_.final_obs.assign(num_envs * l.obs_dim, 0);
+  buffers_.final_state.assign(num_envs * l.state_dim, 0);
+  buffers_.reward.assign(num_envs, 0);
+  buffers_.reward_terms.assign(num_envs * kNumRewardTerms, 0);
+  buffers_.lid_delta.assign(num_envs, 0);
+  buffers_.terminated.assign(num_envs, 0);
+  buffers_.truncated.assign(num_envs, 0);
+  Reset();
+}
+
+uint64_t BatchedEnv::NextEpisodeSeed(int env) {
+  // SplitMix-style mixing of (batch seed, env, episode): independent streams.
+  uint64_t z = seed_ +
+               0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(env) + 1) +
+               0xBF58476D1CE4E5B9ull * (episode_count_[env]++);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+void BatchedEnv::Reset(uint64_t seed) {
+  seed_ = seed;
+  std::fill(episode_count_.begin(), episode_count_.end(), 0);
+  Reset();
+}
+
+void BatchedEnv::Reset() {
+  const ObservationLayout& l = layout();
+  for (int i = 0; i < size(); ++i) {
+    envs_[i]->Reset(NextEpisodeSeed(i));
+    envs_[i]->WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
+                                       &buffers_.state[i * l.state_dim]);
+  }
+}
+
+void BatchedEnv::StepRange(const float* actions, int begin, int end) {
+  const ObservationLayout& l = layout();
+  double action[kNumHandJoints];
+  for (int i = begin; i < end; ++i) {
+    LidEnv& env = *envs_[i];
+    for (int j = 0; j < kNumHandJoints; ++j)
+      action[j] = actions[i * kNumHandJoints + j];
+    const StepResult r = env.Step(action);
+    buffers_.reward[i] = static_cast<float>(r.reward.total);
+    for (int t = 0; t < kNumRewardTerms; ++t)
+      buffers_.reward_terms[i * kNumRewardTerms + t] =
+          static_cast<float>(r.reward.weighted[t]);
+    buffers_.lid_delta[i] = static_cast<float>(r.lid_delta);
+    buffers_.terminated[i] = r.terminated;
+    buffers_.truncated[i] = r.truncated;
+    physics_reset_[i] = r.physics_reset;
+    if (r.terminated || r.truncated) {
+      env.WriteObservationAndState(&buffers_.final_obs[i * l.obs_dim],
+                                   &buffers_.final_state[i * l.state_dim]);
+      finished_[i] = env.metrics();
+      if (!r.physics_reset) env.Reset(NextEpisodeSeed(i));
+    }
+    env.WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
+                                 &buffers_.state[i * l.state_dim]);
+  }
+}
+
+void BatchedEnv::Step(const float* actions) {
+  pool_.ParallelFor(size(), [this, actions](int begin, int end) {
+    StepRange(actions, begin, end);
+  });
+  for (int i = 0; i < size(); ++i) {
+    if (buffers_.terminated[i] || buffers_.truncated[i]) ++info_.episodes;
+    if (physics_reset_[i]) {
+      ++info_.physics_resets;
+      spdlog::warn(
+          "env {}: physics blow-up (NaN/instability), episode reset "
+          "({} so far)",
+          i, info_.physics_resets);
+    }
+  }
+}
+
+}  // namespace t2m::sim

@@ -1,0 +1,94 @@
+// Parameters of the lid-twisting environment (method.md, "Control",
+// "Rewards", "Termination", "Domain randomization"). Units in comments.
+#ifndef T2M_SIM_TASK_ENV_PARAMS_H_
+#define T2M_SIM_TASK_ENV_PARAMS_H_
+
+#include <string>
+
+#include "sim/scene/scene_params.h"
+#include "sim/task/virtual_torque.h"
+#include "common/math_constants.h"
+
+namespace t2m::sim {
+
+enum class RewardVariant { kTac2Motion, kCprRr, kCrrRr, kBaseline };
+std::string RewardVariantName(RewardVariant v);
+RewardVariant ParseRewardVariant(const std::string& name);
+
+struct ControlParams {
+  int substeps = 2;           // physics steps per policy step (1/120 s each)
+  double ema = 0.75;          // η: ā_t = η·a_t + (1−η)·ā_{t−1}
+  double action_scale = 0.1;  // rad per unit action
+  double action_clip = 1.0;
+  int max_episode_steps = 1000;
+};
+
+// λ weights (paper appendix) for the Tac2Motion variants, and the
+// baseline's weights (Lin et al., baseline code). Each term's unweighted
+// value is defined in reward_terms.h.
+struct RewardWeights {
+  RewardVariant variant = RewardVariant::kTac2Motion;
+  double contact_pressure = 8.0;  // λ_cpr
+  double contact_release = 2.0;   // λ_crr
+  double rotation = 850.0;        // λ_rr
+  double angle = 20.0;            // λ_angle
+  double action = 0.001;          // λ_action
+  double work = 1.0;              // λ_work
+  double gaiting = 8.0;           // λ_gaiting
+  // Baseline: twist 500·clamp(Δq, ±0.02) carries its own scale.
+  double baseline_twist = 1.0;
+  double baseline_distance = 2.5;  // fingertip-to-guide term
+  double baseline_pose = 20.0;     // lid-axis pose penalty
+  double baseline_action = 0.001;  // −Σa²
+  double baseline_work = 1.0;      // −Σ|τ·q̇|·dt
+};
+
+struct RandomizationParams {
+  bool action_noise = true;
+  double action_noise_std = 0.2;  // on the normalized action
+  bool joint_noise = true;
+  // rad on the observed joint positions. The paper's 0.4 has no unit; as
+  // radians it would swamp joint ranges of ~1.5 rad, so the default is 0.02
+  // (configurable; README reports what runs used).
+  double joint_noise_std = 0.02;
+  bool lid_friction = true;
+  double lid_friction_min = 0.9;  // scale on the nominal lid friction loss
+  double lid_friction_max = 1.5;
+};
+
+struct InitParams {
+  double pregrasp_standoff = 0.006;  // m, pads hover this far outside the rim
+  double joint_range = 0.03;         // rad, uniform ± noise on the pre-grasp
+  double lid_angle_range = common::kPi;  // rad, uniform ± initial angle
+};
+
+struct TactileParams {
+  double epsilon = 0.005;          // m, contact threshold ε
+  std::string encoder = "pooled";  // "pooled" | "identity"
+};
+
+struct EnvParams {
+  SceneParams scene;
+  ControlParams control;
+  RewardWeights reward;
+  RandomizationParams randomization;
+  InitParams init;
+  TactileParams tactile;
+  // The paper's virtual torque from soft-finger patch contact
+  // (`virtual_torque: auto|on|off`; auto is on for the Tac2Motion variants).
+  VirtualTorqueParams virtual_torque;
+  double termination_distance = 0.06;  // m, ρ
+
+  void Validate() const;
+  bool VirtualTorqueEnabled() const {
+    return virtual_torque.mode == VirtualTorqueMode::kOn ||
+           (virtual_torque.mode == VirtualTorqueMode::kAuto &&
+            reward.variant != RewardVariant::kBaseline);
+  }
+  // s per policy step (physics timestep × substeps; 1/60 by default).
+  double PolicyDt() const { return scene.timestep * control.substeps; }
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_TASK_ENV_PARAMS_H_

@@ -1,0 +1,265 @@
+#include "sim/task/lid_env.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/kinematics/grasp_pose.h"
+#include "common/math_constants.h"
+
+namespace t2m::sim {
+namespace {
+using common::kTwoPi;
+constexpr int kMaxObsDim = 512;  // stack buffer in WriteObservationAndState
+}  // namespace
+
+std::array<double, kNumHandJoints> LidEnv::PregraspPose(const Scene& scene,
+                                                        const EnvParams& p) {
+  DataPtr scratch = MakeData(scene.model());
+  return SolveGraspPose(scene, scratch.get(),
+                        PregraspParams(p.init.pregrasp_standoff));
+}
+
+LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
+               std::shared_ptr<const TactileEncoder> encoder)
+    : LidEnv(scene, params, std::move(encoder), PregraspPose(scene, params)) {}
+
+LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
+               std::shared_ptr<const TactileEncoder> encoder,
+               const std::array<double, kNumHandJoints>& pregrasp,
+               std::shared_ptr<mjModel> workspace)
+    : scene_(scene),
+      params_(params),
+      encoder_(std::move(encoder)),
+      model_(workspace ? std::move(workspace) : CopyModel(scene.model())),
+      data_(MakeData(model_.get())),
+      pregrasp_(pregrasp),
+      filter_(params.control) {
+  params_.Validate();
+  if (params_.VirtualTorqueEnabled())
+    virtual_torque_ =
+        std::make_unique<VirtualTorque>(scene, params_.virtual_torque);
+  tactile_.Resize(scene.taxels_per_finger());
+  tactile_embedding_.assign(encoder_->dim(), 0.0);
+  layout_ = ObservationLayout::Make(
+      encoder_->dim(), scene.taxels_per_finger(),
+      static_cast<int>(scene.index().guide_site.size()));
+  if (layout_.obs_dim > kMaxObsDim)
+    throw std::invalid_argument(
+        "observation of " + std::to_string(layout_.obs_dim) +
+        " values exceeds the supported " + std::to_string(kMaxObsDim) +
+        " (fewer taxels?)");
+  Reset(0);
+}
+
+void LidEnv::Reset(uint64_t seed) {
+  rng_.seed(seed);
+  normal_.reset();
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const RandomizationParams& dr = params_.randomization;
+  const SceneIndex& index = scene_.index();
+  friction_scale_ = 1.0;
+  if (dr.lid_friction) {
+    std::uniform_real_distribution<double> scale(dr.lid_friction_min,
+                                                 dr.lid_friction_max);
+    friction_scale_ = scale(rng_);
+  }
+  // The spring (if any) rests at the episode's start angle: no preload.
+  lid_start_angle_ = params_.init.lid_angle_range * unit(rng_);
+  ApplyLidParams();
+  scene_.Reset(model_.get(), data_.get());  // also clears qfrc_applied
+  if (virtual_torque_) virtual_torque_->Reset();
+  JointValues start;
+  for (int i = 0; i < kNumHandJoints; ++i) {
+    const auto& spec = kHandJoints[i];
+    const double q =
+        std::clamp(pregrasp_[i] + params_.init.joint_range * unit(rng_),
+                   spec.lower, spec.upper);
+    data_->qpos[index.joint_qpos[i]] = q;
+    data_->ctrl[index.actuator[i]] = q;
+    start[i] = q;
+  }
+  filter_.Reset(start);
+  data_->qpos[index.lid_qpos] = lid_start_angle_;
+  mj_forward(model_.get(), data_.get());
+  joint_delta_.fill(0);
+  joint_vel_.fill(0);
+  torque_.fill(0);
+  metrics_ = {};
+  Sense();
+  tip_previous_ = tip_position_;
+  tip_velocity_ = {};
+  was_in_contact_ = tactile_.in_contact;
+}
+
+void LidEnv::ApplyLidParams() {
+  const SceneIndex& index = scene_.index();
+  model_->dof_frictionloss[index.lid_dof] =
+      scene_.model()->dof_frictionloss[index.lid_dof] * friction_scale_;
+  model_->qpos_spring[index.lid_qpos] = lid_start_angle_;
+}
+
+bool LidEnv::PhysicsBroken() const {
+  const mjData* d = data_.get();
+  if (d->warning[mjWARN_BADQACC].number > 0 ||
+      d->warning[mjWARN_BADQPOS].number > 0 ||
+      d->warning[mjWARN_BADQVEL].number > 0)
+    return true;
+  for (int i = 0; i < model_->nv; ++i)
+    if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3) return true;
+  return false;
+}
+
+void LidEnv::Sense() {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  ComputeTactile(scene_, m, d, params_.tactile.epsilon, tactile_);
+  encoder_->Encode(tactile_, tactile_embedding_.data());
+  const double* center = d->xpos + 3 * scene_.index().lid_body;
+  for (int f = 0; f < kNumFingers; ++f) {
+    const double* p = d->site_xpos + 3 * scene_.index().pad_site[f];
+    for (int a = 0; a < 3; ++a) tip_position_[f][a] = p[a] - center[a];
+  }
+  const bool noise = params_.randomization.joint_noise;
+  for (int i = 0; i < kNumHandJoints; ++i)
+    measured_q_[i] =
+        d->qpos[scene_.index().joint_qpos[i]] +
+        (noise ? params_.randomization.joint_noise_std * Gaussian() : 0);
+}
+
+StepResult LidEnv::Step(const double* action) {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  const SceneIndex& index = scene_.index();
+  const ControlParams& c = params_.control;
+  const RandomizationParams& dr = params_.randomization;
+  StepResult result;
+
+  if (dr.action_noise)
+    for (double& n : action_noise_) n = dr.action_noise_std * Gaussian();
+  const auto& target =
+      filter_.Apply(action, dr.action_noise ? action_noise_.data() : nullptr);
+  for (int i = 0; i < kNumHandJoints; ++i) {
+    d->ctrl[index.actuator[i]] = target[i];
+    joint_before_[i] = d->qpos[index.joint_qpos[i]];
+  }
+  const double lid_before = scene_.LidAngle(d);
+  ApplyLidParams();
+  // mj_step split as step2 (actuation, constraints, integration of the state
+  // whose step1 quantities are current) then step1 (positions and velocities
+  // of the new state). Equivalent to mj_step for Euler, and it leaves the
+  // kinematics current for sensing without an extra mj_kinematics.
+  const double physics_dt = m->opt.timestep;
+  for (int s = 0; s < c.substeps; ++s) {
+    mj_step2(m, d);
+    if (virtual_torque_) virtual_torque_->MeasureNormalForces(m, d);
+    mj_step1(m, d);
+    if (virtual_torque_) {
+      // Held over the next physics step.
+      const double torque = virtual_torque_->Compute(m, d, physics_dt);
+      d->qfrc_applied[index.lid_dof] = torque;
+      result.virtual_torque += torque / c.substeps;
+    }
+  }
+
+  if (PhysicsBroken()) {
+    // Counted, logged by the caller, and the episode restarts cleanly.
+    Reset(rng_());
+    result.physics_reset = true;
+    result.terminated = true;
+    return result;
+  }
+  const double dt = c.substeps * m->opt.timestep;
+  for (int i = 0; i < kNumHandJoints; ++i) {
+    joint_delta_[i] = d->qpos[index.joint_qpos[i]] - joint_before_[i];
+    joint_vel_[i] = d->qvel[index.joint_dof[i]];
+    torque_[i] = d->actuator_force[index.actuator[i]];
+  }
+  tip_previous_ = tip_position_;
+  Sense();
+  for (int f = 0; f < kNumFingers; ++f)
+    for (int a = 0; a < 3; ++a)
+      tip_velocity_[f][a] = (tip_position_[f][a] - tip_previous_[f][a]) / dt;
+
+  result.lid_delta = scene_.LidAngle(d) - lid_before;
+  RewardInputs in;
+  in.grasp_quality = tactile_.grasp_quality;
+  in.was_in_contact = was_in_contact_;
+  in.in_contact = tactile_.in_contact;
+  in.lid_delta = result.lid_delta;
+  const double* lid_z = d->xmat + 9 * index.lid_body;  // third column = axis
+  in.lid_axis = {lid_z[2], lid_z[5], lid_z[8]};
+  in.action = filter_.clipped().data();
+  in.torque = torque_.data();
+  in.joint_delta = joint_delta_.data();
+  in.joint_velocity = joint_vel_.data();
+  in.dt = dt;
+  in.tip_from_center = tip_position_;
+  in.tip_velocity = tip_velocity_;
+  if (VariantUses(params_.reward.variant, kTermBaselineDistance))
+    PadGuideDistances(scene_, d, in.tip_distance);
+  ComputeReward(params_.reward, in, result.reward);
+  was_in_contact_ = tactile_.in_contact;
+
+  metrics_.steps += 1;
+  metrics_.lid_rotation += result.lid_delta;
+  metrics_.return_sum += result.reward.total;
+  if (metrics_.first_revolution_time < 0 && metrics_.lid_rotation >= kTwoPi)
+    metrics_.first_revolution_time = metrics_.steps * dt;
+  result.terminated = tactile_.MaxDistance() >= params_.termination_distance;
+  result.truncated =
+      !result.terminated && metrics_.steps >= c.max_episode_steps;
+  return result;
+}
+
+void LidEnv::ObservationDouble(double* out) const {
+  const mjData* d = data_.get();
+  const SceneIndex& index = scene_.index();
+  std::array<double, kNumHandJoints> velocity;
+  for (int i = 0; i < kNumHandJoints; ++i)
+    velocity[i] = d->qvel[index.joint_dof[i]];
+  ActorInputs in;
+  in.joint_position = measured_q_.data();
+  in.joint_velocity = velocity.data();
+  in.previous_target = filter_.targets().data();
+  in.tactile = tactile_embedding_.data();
+  in.lid_center = d->xpos + 3 * index.lid_body;
+  WriteActorObservation(layout_, in, out);
+}
+
+void LidEnv::WriteObservationAndState(float* obs, float* state) const {
+  double buffer[kMaxObsDim];
+  ObservationDouble(buffer);
+  for (int i = 0; i < layout_.obs_dim; ++i)
+    obs[i] = state[i] = static_cast<float>(buffer[i]);
+  WritePrivileged(state);
+}
+
+void LidEnv::WritePrivileged(float* out) const {
+  const mjData* d = data_.get();
+  const SceneIndex& index = scene_.index();
+  const ObservationLayout& l = layout_;
+  // The critic sees joint positions without measurement noise.
+  for (int i = 0; i < kNumHandJoints; ++i)
+    out[l.joint_position.offset + i] =
+        static_cast<float>(d->qpos[index.joint_qpos[i]]);
+  out[l.lid_angle.offset] = static_cast<float>(scene_.LidAngle(d));
+  out[l.lid_velocity.offset] = static_cast<float>(scene_.LidVelocity(d));
+  out[l.friction_scale.offset] = static_cast<float>(friction_scale_);
+  for (int f = 0; f < kNumFingers; ++f)
+    for (int a = 0; a < 3; ++a)
+      out[l.tip_position.offset + 3 * f + a] =
+          static_cast<float>(tip_position_[f][a]);
+  for (int t = 0; t < l.taxel_distance.size; ++t)
+    out[l.taxel_distance.offset + t] = static_cast<float>(tactile_.distance[t]);
+  const auto& guides = index.guide_site;
+  for (size_t g = 0; g < guides.size(); ++g)
+    for (int a = 0; a < 3; ++a)
+      out[l.guide_position.offset + 3 * g + a] =
+          static_cast<float>(d->site_xpos[3 * guides[g] + a]);
+  for (int f = 0; f < kNumFingers; ++f)
+    out[l.grasp_quality.offset + f] =
+        static_cast<float>(tactile_.grasp_quality[f]);
+}
+
+}  // namespace t2m::sim

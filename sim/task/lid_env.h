@@ -1,0 +1,126 @@
+// One lid-twisting environment: an mjData, the action filter, tactile
+// sensing, rewards, termination and episode metrics. Step() does not
+// allocate. Not thread-safe.
+//
+// Physics runs on a "workspace" mjModel copy: before it steps, an env writes
+// its own randomized lid friction into it. Envs that are always stepped by
+// the same thread may share one workspace (the batched env gives one per
+// chunk), which keeps one model per core in cache instead of one per env.
+#ifndef T2M_SIM_TASK_LID_ENV_H_
+#define T2M_SIM_TASK_LID_ENV_H_
+
+#include <array>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "sim/task/action_filter.h"
+#include "sim/task/env_params.h"
+#include "sim/task/observation_layout.h"
+#include "sim/task/reward.h"
+#include "sim/scene/scene.h"
+#include "sim/sensing/tactile.h"
+#include "sim/sensing/tactile_encoder.h"
+#include "sim/task/virtual_torque.h"
+
+namespace t2m::sim {
+
+struct EpisodeMetrics {
+  int steps = 0;
+  double lid_rotation = 0;            // rad, cumulative Σ Δq_lid
+  double first_revolution_time = -1;  // s, when rotation first reached 2π
+  double return_sum = 0;
+};
+
+struct StepResult {
+  RewardBreakdown reward;
+  double lid_delta = 0;        // rad, this step's Δq_lid
+  bool terminated = false;     // failure: fingertips farther than ρ
+  bool truncated = false;      // timeout at max_episode_steps
+  bool physics_reset = false;  // NaN or instability: env was reset
+  double virtual_torque = 0;   // N·m, mean over the substeps (0 when off)
+};
+
+class LidEnv {
+ public:
+  // `scene` must outlive the env; the pre-grasp pose is computed here.
+  LidEnv(const Scene& scene, const EnvParams& params,
+         std::shared_ptr<const TactileEncoder> encoder);
+  // As above, with a pre-grasp pose computed elsewhere (shared by a batch)
+  // and optionally a workspace model shared with envs on the same thread.
+  LidEnv(const Scene& scene, const EnvParams& params,
+         std::shared_ptr<const TactileEncoder> encoder,
+         const std::array<double, kNumHandJoints>& pregrasp,
+         std::shared_ptr<mjModel> workspace = nullptr);
+
+  // Starts an episode from a seed; deterministic given the seed.
+  void Reset(uint64_t seed);
+  // Applies one policy step (action in [-1,1]^22); read the new
+  // observation with ObservationDouble or WriteObservationAndState.
+  StepResult Step(const double* action);
+
+  // The actor observation (layout().obs_dim values) and the critic state
+  // (layout().state_dim; it begins with the noise-free observation).
+  void WriteObservationAndState(float* obs, float* state) const;
+  void ObservationDouble(double* out) const;
+
+  const ObservationLayout& layout() const { return layout_; }
+  const EpisodeMetrics& metrics() const { return metrics_; }
+  const TactileReadings& tactile() const { return tactile_; }
+  // The workspace model (its lid friction is this env's only while it steps).
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  // For fault injection in tests and tools (e.g. forcing a blow-up).
+  mjData* mutable_data() { return data_.get(); }
+  const Scene& scene() const { return scene_; }
+  const EnvParams& params() const { return params_; }
+  const std::array<double, kNumHandJoints>& targets() const {
+    return filter_.targets();
+  }
+  const std::array<double, kNumHandJoints>& pregrasp() const {
+    return pregrasp_;
+  }
+  double friction_scale() const { return friction_scale_; }
+  // The soft-finger coupling, or null when the virtual torque is off.
+  const VirtualTorque* virtual_torque() const { return virtual_torque_.get(); }
+  double lid_start_angle() const { return lid_start_angle_; }
+
+  static std::array<double, kNumHandJoints> PregraspPose(const Scene& scene,
+                                                         const EnvParams& p);
+
+ private:
+  void WritePrivileged(float* state) const;  // state beyond the observation
+  // This env's lid friction and spring reference into the workspace model.
+  void ApplyLidParams();
+  void
+  Sense();  // tactile, tip positions, observation noise (kinematics current)
+  bool PhysicsBroken() const;
+  double Gaussian() { return normal_(rng_); }
+
+  const Scene& scene_;
+  EnvParams params_;
+  std::shared_ptr<const TactileEncoder> encoder_;
+  std::shared_ptr<mjModel> model_;
+  DataPtr data_;
+  ObservationLayout layout_;
+  std::array<double, kNumHandJoints> pregrasp_{};
+
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  double friction_scale_ = 1;
+  double lid_start_angle_ = 0;  // rad, also the spring's rest angle
+  ActionFilter filter_;
+  std::array<double, kNumHandJoints> action_noise_{}, joint_before_{};
+  std::array<double, kNumHandJoints> joint_delta_{}, torque_{}, joint_vel_{};
+  std::array<double, kNumHandJoints> measured_q_{};
+  FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};
+  TactileReadings tactile_;
+  std::array<bool, kNumFingers> was_in_contact_{};
+  std::vector<double> tactile_embedding_;
+  EpisodeMetrics metrics_;
+  std::unique_ptr<VirtualTorque> virtual_torque_;  // null when disabled
+};
+
+}  // namespace t2m::sim
+
+#endif  // T2M_SIM_TASK_LID_ENV_H_

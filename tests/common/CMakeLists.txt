@@ -1,0 +1,1 @@
+t2m_add_test(common_test thread_pool_test.cc LIBS tac2motion::common)

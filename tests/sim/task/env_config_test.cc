@@ -1,0 +1,80 @@
+// Env configs: errors name the key, runs configs load, shipped configs load.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/task/env_config.h"
+
+namespace t2m::sim {
+namespace {
+
+TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
+  auto error = [](const std::string& yaml, std::vector<std::string> sets = {}) {
+    try {
+      ParseEnvConfig(yaml, sets, "test.yaml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("lid:\n  radius: 0.09\n").find("lid.radius"),
+            std::string::npos);
+  EXPECT_NE(error("lid:\n  radios: 0.04\n").find("unknown key 'lid.radios'"),
+            std::string::npos);
+  EXPECT_NE(error("reward:\n  variant: best\n").find("reward.variant"),
+            std::string::npos);
+  EXPECT_NE(error("control:\n  ema: abc\n").find("control.ema"),
+            std::string::npos);
+  EXPECT_NE(error("", {"control.substeps=0"}).find("control.substeps"),
+            std::string::npos);
+  const EnvParams ok =
+      ParseEnvConfig("lid:\n  shape: hexagon\nreward:\n  variant: baseline\n",
+                     {"lid.radius=0.035"});
+  EXPECT_EQ(ok.scene.lid.shape, LidShape::kHexagon);
+  EXPECT_EQ(ok.reward.variant, RewardVariant::kBaseline);
+  EXPECT_DOUBLE_EQ(ok.scene.lid.radius, 0.035);
+}
+
+TEST(EnvConfig, KeysThatAreNotNamesAreInvalidArguments) {
+  // Found by tests/fuzz/env_config_fuzzer: yaml-cpp's bad conversion used
+  // to escape as another exception type.
+  for (const char* text :
+       {"\n? :\n", "? [a, b]\n: 1\n", "lid:\n  ? {x: 1}\n  : 2\n"})
+    EXPECT_THROW(ParseEnvConfig(text), std::invalid_argument) << text;
+}
+
+TEST(EnvConfig, ARunsConfigWithItsPpoSectionIsAnEnvConfig) {
+  const EnvParams p = ParseEnvConfig(
+      "ppo:\n  num_envs: 4\nlid:\n  radius: 0.035\nvirtual_torque: off\n");
+  EXPECT_DOUBLE_EQ(p.scene.lid.radius, 0.035);
+  EXPECT_FALSE(p.VirtualTorqueEnabled());
+}
+
+TEST(EnvConfig, ForLidAppliesTheShapeLastAndDefaultsWithoutAFile) {
+  const EnvParams p = LoadEnvConfigForLid(
+      "", {"lid.shape=square", "lid.radius=0.035"}, "hexagon");
+  EXPECT_EQ(p.scene.lid.shape, LidShape::kHexagon);
+  EXPECT_DOUBLE_EQ(p.scene.lid.radius, 0.035);
+  EXPECT_DOUBLE_EQ(p.PolicyDt(), p.scene.timestep * p.control.substeps);
+  EXPECT_THROW(LoadEnvConfigForLid("", {}, "octagon"), std::invalid_argument);
+}
+
+TEST(EnvConfig, ShippedConfigsLoad) {
+  for (const char* name :
+       {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
+        "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon"}) {
+    const std::string path =
+        std::string(T2M_SOURCE_DIR) + "/configs/" + name + ".yaml";
+    EXPECT_NO_THROW(LoadEnvConfig(path)) << path;
+  }
+  EXPECT_THROW(LoadEnvConfig("/nonexistent.yaml"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace t2m::sim
