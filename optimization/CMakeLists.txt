@@ -12,6 +12,9 @@ add_library(t2m_optimization
   gait_params.cc
   gait_problem.cc
   gait_schedule.cc
+  gait_constraint.cc
+  contact_constraints.cc
+  rate_constraints.cc
   gait_tuner.cc
   grasp_ik.cc
   rim_geometry.cc

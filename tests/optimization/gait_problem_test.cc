@@ -1,5 +1,6 @@
 // The NLP's exact sparse Jacobian and objective gradient against central
-// finite differences of its own constraint and objective functions.
+// finite differences of its own constraint and objective functions, on every
+// lid (the square's corners make the rim geometry piecewise).
 #include "optimization/gait_problem.h"
 
 #include <gtest/gtest.h>
@@ -71,7 +72,7 @@ TEST_P(GaitProblemTest, ObjectiveGradientMatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, GaitProblemTest,
-                         ::testing::Values("cylinder", "hexagon"));
+                         ::testing::Values("cylinder", "square", "hexagon"));
 
 TEST(GaitProblem, RejectsBadParameters) {
   const sim::Scene scene(sim::SceneParams{});
