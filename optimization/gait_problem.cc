@@ -145,9 +145,7 @@ std::vector<double> GaitProblem::InitialGuess() const {
             hover_profile.PointAtAngle(context_.contact_angles[f] - theta);
         xy = Rotate(theta, p.position);
       }
-      targets[f].active = true;
-      targets[f].center = {xy[0], xy[1], context_.contact_z};
-      targets[f].end = {xy[0], xy[1], context_.contact_z - common::kTipAxisDrop};
+      targets[f] = sim::FlatPadTarget({xy[0], xy[1], context_.contact_z});
     }
     ik.approach = k == 0;
     q = SolveGraspIk(scene_, scratch.get(), targets, q, ik).q;

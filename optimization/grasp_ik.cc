@@ -6,39 +6,23 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/kinematics/grasp_pose.h"
 #include "common/fingertip.h"
 
 namespace t2m::optimization {
 namespace {
 
-// Approach points (m outward of the rim, m above the contact height) tried
-// in turn until a pad is placed: the least-squares problem has local minima
-// (e.g. the thumb folding under the rim), so a few starts beat one.
-constexpr double kApproaches[][2] = {
-    {0.02, 0.02}, {0.03, 0.0}, {0.01, 0.03}, {0.04, -0.01}};
-
-std::vector<int> FingerJoints(sim::Finger finger) {
-  std::vector<int> joints;
-  for (int i = 0; i < sim::kNumHandJoints; ++i)
-    if (sim::kHandJoints[i].finger == finger) joints.push_back(i);
-  return joints;
-}
-
-// Residuals of one finger: centre − target (3), w·(end − target) (3), and
-// λ·(q − q_start) (n). Jacobians come from mj_jacSite on the scratch data.
-class FingerResidual : public ceres::CostFunction {
+// Residuals of one finger: the shared grasp residual (centre − target,
+// w·(end − target)) and λ·(q − q_start), on the scratch data's kinematics.
+class FingerCost : public ceres::CostFunction {
  public:
-  FingerResidual(const sim::Scene& scene, mjData* scratch, sim::Finger finger,
-                 const FingerTarget& target, const std::vector<double>& start,
-                 double end_weight, double regularization)
+  FingerCost(const sim::Scene& scene, mjData* scratch, sim::Finger finger,
+             const FingerTarget& target, const std::vector<double>& start,
+             double end_weight, double regularization)
       : scene_(scene),
         data_(scratch),
-        finger_(static_cast<int>(finger)),
-        joints_(FingerJoints(finger)),
-        target_(target),
+        joints_(sim::FingerJoints(finger)),
+        points_(sim::PadPoints(scene, finger, target, end_weight)),
         start_(start),
-        end_weight_(end_weight),
         regularization_(regularization),
         jacp_(3 * scene.model()->nv) {
     set_num_residuals(6 + static_cast<int>(joints_.size()));
@@ -55,27 +39,14 @@ class FingerResidual : public ceres::CostFunction {
       data_->qpos[index.joint_qpos[joints_[c]]] = parameters[0][c];
     mj_kinematics(m, data_);
     mj_comPos(m, data_);
-    const int sites[2] = {index.tip_center_site[finger_],
-                          index.tip_end_site[finger_]};
-    const double weights[2] = {1.0, end_weight_};
-    const Vec3* goals[2] = {&target_.center, &target_.end};
-    for (int p = 0; p < 2; ++p) {
-      const mjtNum* pos = data_->site_xpos + 3 * sites[p];
-      for (int a = 0; a < 3; ++a)
-        residuals[3 * p + a] = weights[p] * (pos[a] - (*goals[p])[a]);
-      if (jacobians && jacobians[0]) {
-        mj_jacSite(m, data_, jacp_.data(), nullptr, sites[p]);
-        for (int a = 0; a < 3; ++a)
-          for (int c = 0; c < n; ++c)
-            jacobians[0][(3 * p + a) * n + c] =
-                weights[p] * jacp_[a * m->nv + index.joint_dof[joints_[c]]];
-      }
-    }
+    double* jacobian = jacobians && jacobians[0] ? jacobians[0] : nullptr;
+    sim::SiteResidual(scene_, data_, joints_, points_, residuals, jacobian,
+                      jacp_.data());
     for (int c = 0; c < n; ++c) {
       residuals[6 + c] = regularization_ * (parameters[0][c] - start_[c]);
-      if (jacobians && jacobians[0])
+      if (jacobian)
         for (int c2 = 0; c2 < n; ++c2)
-          jacobians[0][(6 + c) * n + c2] = c == c2 ? regularization_ : 0.0;
+          jacobian[(6 + c) * n + c2] = c == c2 ? regularization_ : 0.0;
     }
     return true;
   }
@@ -83,11 +54,10 @@ class FingerResidual : public ceres::CostFunction {
  private:
   const sim::Scene& scene_;
   mjData* data_;
-  int finger_;
   std::vector<int> joints_;
-  FingerTarget target_;
+  std::vector<sim::IkPoint> points_;
   std::vector<double> start_;
-  double end_weight_, regularization_;
+  double regularization_;
   mutable std::vector<mjtNum> jacp_;
 };
 
@@ -95,13 +65,13 @@ class FingerResidual : public ceres::CostFunction {
 int SolveFinger(const sim::Scene& scene, mjData* scratch, sim::Finger finger,
                 const FingerTarget& target, double end_weight,
                 const GraspIkParams& params, std::vector<double>& q) {
-  const std::vector<int> joints = FingerJoints(finger);
+  const std::vector<int> joints = sim::FingerJoints(finger);
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
   problem.AddResidualBlock(
-      new FingerResidual(scene, scratch, finger, target, q, end_weight,
-                         params.regularization),
+      new FingerCost(scene, scratch, finger, target, q, end_weight,
+                     params.regularization),
       nullptr, q.data());
   for (size_t c = 0; c < joints.size(); ++c) {
     problem.SetParameterLowerBound(q.data(), c,
@@ -133,15 +103,14 @@ GraspTargets RimGraspTargets(
     const RimContact rim = RimContactAt(scene.profile(), rim_angles[f],
                                         common::kFingertipRadius + params.squeeze);
     const Vec2 xy = Rotate(lid_angle, rim.point);
-    targets[f].active = true;
-    targets[f].center = {xy[0], xy[1], z};
-    targets[f].end = {xy[0], xy[1], z - common::kTipAxisDrop};
+    targets[f] = sim::FlatPadTarget({xy[0], xy[1], z});
   }
   return targets;
 }
 
 GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
-                           const GraspTargets& targets, const sim::JointValues& start,
+                           const GraspTargets& targets,
+                           const sim::JointValues& start,
                            const GraspIkParams& params) {
   const sim::SceneIndex& index = scene.index();
   GraspIkResult result;
@@ -152,10 +121,10 @@ GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
     const FingerTarget& target = targets[f];
     if (!target.active) continue;
     const auto finger = static_cast<sim::Finger>(f);
-    const std::vector<int> joints = FingerJoints(finger);
+    const std::vector<int> joints = sim::FingerJoints(finger);
     std::vector<double> best;
     double best_error = 1e300;
-    const int starts = params.approach ? std::size(kApproaches) : 1;
+    const int starts = params.approach ? std::size(sim::kApproaches) : 1;
     for (int a = 0; a < starts && best_error > params.tolerance; ++a) {
       std::vector<double> q;
       for (int j : joints) q.push_back(start[j]);
@@ -163,12 +132,11 @@ GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
         // From outside and above the rim, so that the finger wraps over it
         // rather than through the lid; then the pad flat; then exactly.
         const double radial = std::hypot(target.center[0], target.center[1]);
-        FingerTarget approach = target;
+        sim::Vec3 center = target.center;
         for (int i = 0; i < 2; ++i)
-          approach.center[i] += kApproaches[a][0] * target.center[i] / radial;
-        approach.center[2] += kApproaches[a][1];
-        approach.end = approach.center;
-        approach.end[2] -= common::kTipAxisDrop;
+          center[i] += sim::kApproaches[a][0] * target.center[i] / radial;
+        center[2] += sim::kApproaches[a][1];
+        const FingerTarget approach = sim::FlatPadTarget(center);
         result.iterations += SolveFinger(scene, scratch, finger, approach,
                                          params.orientation_weight, params, q);
       }
@@ -190,27 +158,6 @@ GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
     if (result.pad_error[f] > params.tolerance) result.converged = false;
   }
   return result;
-}
-
-sim::JointValues RestPose(const sim::Scene& scene) {
-  sim::JointValues q{};
-  for (int i = 0; i < sim::kNumHandJoints; ++i)
-    q[i] = scene.model()->qpos0[scene.index().joint_qpos[i]];
-  return q;
-}
-
-std::array<Vec3, sim::kNumFingers> TipCenters(const sim::Scene& scene,
-                                              mjData* scratch,
-                                              const sim::JointValues& q) {
-  const sim::SceneIndex& index = scene.index();
-  for (int i = 0; i < sim::kNumHandJoints; ++i)
-    scratch->qpos[index.joint_qpos[i]] = q[i];
-  mj_kinematics(scene.model(), scratch);
-  std::array<Vec3, sim::kNumFingers> out{};
-  for (int f = 0; f < sim::kNumFingers; ++f)
-    for (int a = 0; a < 3; ++a)
-      out[f][a] = scratch->site_xpos[3 * index.tip_center_site[f] + a];
-  return out;
 }
 
 }  // namespace t2m::optimization

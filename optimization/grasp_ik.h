@@ -1,16 +1,24 @@
-// Grasp synthesis by nonlinear least squares (Ceres): joint angles that put
+// Grasp synthesis by bounded nonlinear least squares (Ceres) on the shared
+// grasp residual (sim/kinematics/grasp_residual.h): joint angles that put
 // each fingertip's pad on the rim at a target squeeze depth, within joint
-// limits, with analytic Jacobians from MuJoCo (mj_jacSite). Used for the
-// initial grasp and for the gait's contact keyframes.
+// limits, pulled toward the starting pose, from several approach points.
+// Used for the gait's contact keyframes; the env's pre-grasp uses the damped
+// least-squares solver on the same residual.
 #ifndef T2M_OPTIMIZATION_GRASP_IK_H_
 #define T2M_OPTIMIZATION_GRASP_IK_H_
 
 #include <array>
 
 #include "optimization/rim_geometry.h"
-#include "sim/scene/scene.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "sim/kinematics/grasp_residual.h"
 
 namespace t2m::optimization {
+
+using sim::FingerTarget;
+using sim::GraspTargets;
+using sim::RestPose;
+using sim::TipCenters;
 
 struct GraspIkParams {
   double squeeze = -0.004;        // m, pad offset along the rim normal (< 0 in)
@@ -21,19 +29,10 @@ struct GraspIkParams {
   double regularization = 1e-3;  // m/rad, pull toward the starting pose
   int max_iterations = 100;
   double tolerance = 1e-4;  // m, a pad counts as placed within this
-  // Start each finger from a point outside and above its target (needed
+  // Start each finger from the approach points (sim::kApproaches; needed
   // from a pose far from the lid; skip when warm-starting from a nearby one).
   bool approach = true;
 };
-
-// Where one finger should be: the capsule-axis centre behind the pad, and
-// (for orientation) the tip end below it. World frame, m.
-struct FingerTarget {
-  bool active = false;  // inactive fingers keep their starting pose
-  Vec3 center{};
-  Vec3 end{};
-};
-using GraspTargets = std::array<FingerTarget, sim::kNumFingers>;
 
 // Targets for pads on the rim at lid-frame polar angles `rim_angles`, with
 // the lid turned by `lid_angle` (rad). Every finger is active.
@@ -53,16 +52,9 @@ struct GraspIkResult {
 // Solves every active finger from `start` (an independent problem per
 // finger). Uses `scratch` as workspace; its qpos is overwritten.
 GraspIkResult SolveGraspIk(const sim::Scene& scene, mjData* scratch,
-                           const GraspTargets& targets, const sim::JointValues& start,
+                           const GraspTargets& targets,
+                           const sim::JointValues& start,
                            const GraspIkParams& params = {});
-
-// The hand's rest pose (qpos0), a neutral start for SolveGraspIk.
-sim::JointValues RestPose(const sim::Scene& scene);
-
-// Capsule-centre positions of every fingertip for a hand pose (world, m).
-std::array<Vec3, sim::kNumFingers> TipCenters(const sim::Scene& scene,
-                                              mjData* scratch,
-                                              const sim::JointValues& q);
 
 }  // namespace t2m::optimization
 

@@ -24,6 +24,7 @@ target_link_libraries(t2m_sim_scene PUBLIC tac2motion::common mujoco::mujoco spd
 add_library(t2m_sim_kinematics
   kinematics/finger_ik.cc
   kinematics/grasp_pose.cc
+  kinematics/grasp_residual.cc
 )
 target_link_libraries(t2m_sim_kinematics PUBLIC t2m_sim_scene)
 

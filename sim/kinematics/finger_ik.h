@@ -1,13 +1,16 @@
 // Damped least-squares inverse kinematics for one finger on MuJoCo
-// Jacobians: several (site, target) pairs solved together in the least-squares
-// sense. Used to build grasp poses and by the reachability tests.
+// Jacobians, over the shared grasp residual (grasp_residual.h): several
+// (site, target) points solved together in the least-squares sense. Builds
+// the env's pre-grasp and the scripted keyframes, and serves the
+// reachability tests; the gait's keyframes use the Ceres solver
+// (optimization/grasp_ik.h) on the same residual.
 #ifndef T2M_SIM_KINEMATICS_FINGER_IK_H_
 #define T2M_SIM_KINEMATICS_FINGER_IK_H_
 
 #include <array>
 #include <vector>
 
-#include "sim/scene/scene.h"
+#include "sim/kinematics/grasp_residual.h"
 
 namespace t2m::sim {
 
@@ -16,12 +19,6 @@ struct FingerIkParams {
   double damping = 0.01;    // λ of (JJᵀ + λ²I), m
   double tolerance = 2e-4;  // m, stop when every point is this close
   double max_step = 0.2;    // rad, per-iteration joint step bound
-};
-
-struct IkPoint {
-  int site = -1;                   // a site on the finger
-  std::array<double, 3> target{};  // world, m
-  double weight = 1.0;
 };
 
 struct FingerIkResult {
@@ -38,7 +35,7 @@ FingerIkResult SolveFingerIk(const Scene& scene, mjData* data, Finger finger,
 
 // The common case: the finger's pad site to one target.
 FingerIkResult SolveFingerIk(const Scene& scene, mjData* data, Finger finger,
-                             const std::array<double, 3>& target,
+                             const Vec3& target,
                              const FingerIkParams& params = {});
 
 }  // namespace t2m::sim

@@ -9,8 +9,6 @@
 
 namespace t2m::sim {
 namespace {
-constexpr double kApproachOut = 0.02;  // m, outward from the rim
-constexpr double kApproachUp = 0.02;   // m, above the contact height
 // Fingers spread over at most ±kMaxSpread·r across the far side, which keeps
 // them off a square lid's corners.
 constexpr double kMaxSpread = 0.65;
@@ -41,8 +39,8 @@ std::array<double, kNumFingers> ContactAngles(const Scene& scene) {
   return angles;
 }
 
-std::array<double, 3> GraspTarget(const Scene& scene, Finger finger,
-                                  const GraspParams& params, double outward) {
+Vec3 GraspTarget(const Scene& scene, Finger finger, const GraspParams& params,
+                 double outward) {
   const double angle = ContactAngles(scene)[static_cast<int>(finger)];
   const RimPoint rim = scene.profile().PointAtAngle(angle);
   if (params.clear_corners) {
@@ -62,40 +60,53 @@ std::array<double, 3> GraspTarget(const Scene& scene, Finger finger,
           p.bottle_height + params.height_fraction * p.lid.height};
 }
 
-std::array<double, kNumHandJoints> SolveGraspPose(const Scene& scene,
-                                                  mjData* scratch,
-                                                  const GraspParams& params,
-                                                  double* worst_error) {
+JointValues SolveGraspPose(const Scene& scene, mjData* scratch,
+                           const GraspParams& params, double* worst_error) {
   const mjModel* m = scene.model();
   mju_copy(scratch->qpos, m->qpos0, m->nq);
   double worst = 0;
   for (int f = 0; f < kNumFingers; ++f) {
     const auto finger = static_cast<Finger>(f);
-    const SceneIndex& index = scene.index();
     // Seed from an approach point outside and above the rim so that the
     // solution wraps the finger over the rim instead of through the lid.
     const double out = common::kFingertipRadius + params.standoff;
-    std::array<double, 3> seed =
-        GraspTarget(scene, finger, params, out + kApproachOut);
-    seed[2] += kApproachUp;
+    Vec3 seed =
+        GraspTarget(scene, finger, params, out + kApproaches[0][0]);
+    seed[2] += kApproaches[0][1];
     SolveFingerIk(scene, scratch, finger, seed);
     // Then the capsule axis behind the pad at `out` from the rim, and the
     // tip end straight below it: the pad lies flat against the side.
-    const std::array<double, 3> center =
-        GraspTarget(scene, finger, params, out);
-    std::array<double, 3> below = center;
-    below[2] -= common::kTipAxisDrop;
-    const std::vector<IkPoint> points = {
-        {index.tip_center_site[f], center, 1.0},
-        {index.tip_end_site[f], below, 0.5}};
-    worst =
-        std::max(worst, SolveFingerIk(scene, scratch, finger, points).error);
+    const FingerTarget target =
+        FlatPadTarget(GraspTarget(scene, finger, params, out));
+    worst = std::max(worst, SolveFingerIk(scene, scratch, finger,
+                                          PadPoints(scene, finger, target, 0.5))
+                                .error);
   }
   if (worst_error) *worst_error = worst;
-  std::array<double, kNumHandJoints> q{};
+  JointValues q{};
   for (int i = 0; i < kNumHandJoints; ++i)
     q[i] = scratch->qpos[scene.index().joint_qpos[i]];
   return q;
+}
+
+JointValues RestPose(const Scene& scene) {
+  JointValues q{};
+  for (int i = 0; i < kNumHandJoints; ++i)
+    q[i] = scene.model()->qpos0[scene.index().joint_qpos[i]];
+  return q;
+}
+
+std::array<Vec3, kNumFingers> TipCenters(const Scene& scene, mjData* scratch,
+                                         const JointValues& q) {
+  const SceneIndex& index = scene.index();
+  for (int i = 0; i < kNumHandJoints; ++i)
+    scratch->qpos[index.joint_qpos[i]] = q[i];
+  mj_kinematics(scene.model(), scratch);
+  std::array<Vec3, kNumFingers> out{};
+  for (int f = 0; f < kNumFingers; ++f)
+    for (int a = 0; a < 3; ++a)
+      out[f][a] = scratch->site_xpos[3 * index.tip_center_site[f] + a];
+  return out;
 }
 
 }  // namespace t2m::sim

@@ -1,5 +1,6 @@
 // Grasp poses around the lid: where each fingertip meets the rim, and the
-// joint angles that put every pad there (by FingerIk). The four fingers take
+// joint angles that put every pad there (by FingerIk on the shared grasp
+// residual). The four fingers take
 // the far side of the rim (+x), each at the rim point level with its knuckle;
 // the thumb opposes them on the near side.
 #ifndef T2M_SIM_KINEMATICS_GRASP_POSE_H_
@@ -7,6 +8,7 @@
 
 #include <array>
 
+#include "sim/kinematics/grasp_residual.h"
 #include "sim/scene/scene.h"
 
 namespace t2m::sim {
@@ -31,14 +33,22 @@ std::array<double, kNumFingers> ContactAngles(const Scene& scene);
 
 // World position of a finger's grasp target: the rim point at the contact
 // height, moved out along the rim normal by `outward` (m).
-std::array<double, 3> GraspTarget(const Scene& scene, Finger finger,
-                                  const GraspParams& params, double outward);
+Vec3 GraspTarget(const Scene& scene, Finger finger, const GraspParams& params,
+                 double outward);
 
 // Joint angles (kHandJoints order) of the grasp; uses `scratch` as workspace
 // (its qpos is overwritten). Also returns the worst pad error (m).
-std::array<double, kNumHandJoints> SolveGraspPose(
-    const Scene& scene, mjData* scratch, const GraspParams& params,
-    double* worst_error = nullptr);
+JointValues SolveGraspPose(const Scene& scene, mjData* scratch,
+                           const GraspParams& params,
+                           double* worst_error = nullptr);
+
+// The hand's rest pose (qpos0), a neutral start for grasp IK.
+JointValues RestPose(const Scene& scene);
+
+// Capsule-centre positions of every fingertip for a hand pose (world, m);
+// `scratch`'s qpos is overwritten.
+std::array<Vec3, kNumFingers> TipCenters(const Scene& scene, mjData* scratch,
+                                         const JointValues& q);
 
 }  // namespace t2m::sim
 
