@@ -1,18 +1,24 @@
+# The `tac2motion` command-line program: one file per command family, each
+# parsing its options and calling the libraries.
 add_executable(tac2motion
-  main.cc
+  cli_checks.h
+  compare_command.cc
+  controller_choice.cc
   env_command.cc
-    compare_command.cc
-    controller_choice.cc
+  eval_command.cc
+  gait_command.cc
+  hw_commands.cc
+  main.cc
+  output_paths.cc
   render_command.cc
   run_folder.cc
-  output_paths.cc
-  video_encoder.cc
-  eval_command.cc
-  hw_commands.cc
-  stop_signal.cc
-  gait_command.cc
-  train_command.cc
   scene_command.cc
+  stop_signal.cc
   tactile_command.cc
+  train_command.cc
+  video_encoder.cc
 )
-target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl tac2motion::optimization tac2motion::hw CLI11::CLI11)
+target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl
+  tac2motion::optimization tac2motion::hw CLI11::CLI11)
+# Where `compare` finds benchmarks/paper_results.csv when run from elsewhere.
+target_compile_definitions(tac2motion PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

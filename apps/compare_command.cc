@@ -18,25 +18,20 @@
 #include "common/atomic_file.h"
 #include "sim/task/env_config.h"
 #include "sim/eval/evaluator.h"
+#include "sim/eval/paper_results.h"
 
 namespace t2m::apps {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The paper's Table (method.md, "Results"): RS / RT / SR per shape.
-constexpr const char* kPaperTable =
-    "| method (paper, IsaacGym, trained per shape) | RS cyl / sq / hex / avg "
-    "| RT [s/rev] cyl / sq / hex / avg | SR cyl / sq / hex / avg |\n"
-    "|---|---|---|---|\n"
-    "| Baseline | 0.0087 / 0.005 / 0.0035 / 0.0057 | 3.88 / 6.29 / 5.68 / 5.28 "
-    "| 0.38 / 0.35 / 0.05 / 0.26 |\n"
-    "| Tac2Motion | 0.0108 / 0.0086 / 0.0094 / 0.0096 | 2.36 / 5.26 / 3.28 / "
-    "3.63 | 0.78 / 0.72 / 0.73 / 0.74 |\n"
-    "| CPR+RR | 0.0097 / 0.0078 / 0.008 / 0.0085 | 3.24 / 6.17 / 3.83 / 4.41 | "
-    "0.48 / 0.54 / 0.53 / 0.51 |\n"
-    "| CRR+RR | 0.009 / 0.0068 / 0.007 / 0.0076 | 3.08 / 6.5 / 5.71 / 5.09 | "
-    "0.49 / 0.39 / 0.10 / 0.32 |\n";
+// The paper's table as data; relative paths are tried from the working
+// directory, then from the source tree this binary was built from.
+std::string ResolvePaperResults(const std::string& path) {
+  if (path.empty() || path[0] == '/' || fs::exists(path)) return path;
+  const std::string in_source = std::string(T2M_SOURCE_DIR) + "/" + path;
+  return fs::exists(in_source) ? in_source : path;
+}
 
 struct Method {
   std::string name;
@@ -50,6 +45,7 @@ struct CompareOptions {
   std::string config = "configs/tac2motion_cylinder.yaml";
   std::vector<std::string> overrides;
   std::string out = "runs/compare";
+  std::string paper = "benchmarks/paper_results.csv";
   sim::EvalParams eval;
 };
 
@@ -143,6 +139,9 @@ void RunCompare(const CompareOptions& o) {
   const std::vector<Method> methods =
       ParseMethods(o.methods.empty() ? DefaultMethods() : o.methods);
   if (methods.empty()) throw std::invalid_argument("compare: no method to run");
+  // Read before the first evaluation: a bad file fails in a second.
+  const std::vector<sim::PaperResult> paper =
+      sim::ReadPaperResults(ResolvePaperResults(o.paper));
   std::vector<std::string> shapes;
   std::stringstream lids(o.lids);
   for (std::string s; std::getline(lids, s, ',');) {
@@ -178,7 +177,8 @@ void RunCompare(const CompareOptions& o) {
   const std::string table = sim::FormatPaperTable(names, results);
   const std::string markdown = "# Comparison\n\nThis toolkit, " +
                                std::string(setup) + ":\n\n" + table +
-                               "\nThe paper:\n\n" + kPaperTable;
+                               "\nThe paper (" + o.paper + "):\n\n" +
+                               sim::FormatPaperResults(paper);
   common::WriteFileAtomically(o.out + "/compare.md", markdown);
   common::WriteFileAtomically(o.out + "/compare.csv",
                            sim::FormatEvalCsv(names, results));
@@ -211,6 +211,8 @@ void RegisterCompareCommands(CLI::App& app) {
   cmd->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o->out, "output folder");
+  cmd->add_option("--paper", o->paper,
+                  "the paper's results (CSV: method,shape,rs,rt,sr)");
   cmd->callback([o] { RunCompare(*o); });
 }
 

@@ -57,6 +57,7 @@ target_link_libraries(t2m_sim_control PUBLIC t2m_sim_task)
 add_library(t2m_sim_eval
   eval/demo_recorder.cc
   eval/evaluator.cc
+  eval/paper_results.cc
   eval/rotation_metrics.cc
 )
 target_link_libraries(t2m_sim_eval PUBLIC t2m_sim_control)

@@ -17,8 +17,10 @@ t2m_add_test(sim_task_test
   LIBS t2m_sim_control)
 target_compile_definitions(sim_task_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 t2m_add_test(sim_control_test control/scripted_twist_test.cc LIBS t2m_sim_control)
-t2m_add_test(sim_eval_test eval/evaluator_test.cc eval/rotation_metrics_test.cc
+t2m_add_test(sim_eval_test eval/evaluator_test.cc eval/paper_results_test.cc
+  eval/rotation_metrics_test.cc
   LIBS t2m_sim_eval)
+target_compile_definitions(sim_eval_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 t2m_add_test(sim_render_test render/render_test.cc LIBS t2m_sim_render t2m_sim_scene)
 # The render command end to end: a short scripted rollout encoded by ffmpeg.
 add_test(NAME render_command
