@@ -1,9 +1,11 @@
 # tac2motion::common — helpers with no MuJoCo in them, used by every layer:
-# atomic file writes, parameter checks, the thread pool, constants.
+# atomic file writes, parameter checks, config bindings (yaml-cpp), the
+# thread pool, fingertip geometry and constants.
 add_library(t2m_common
   atomic_file.cc
+  config_bindings.cc
   thread_pool.cc
 )
 add_library(tac2motion::common ALIAS t2m_common)
 target_include_directories(t2m_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(t2m_common PUBLIC Threads::Threads)
+target_link_libraries(t2m_common PUBLIC Threads::Threads yaml-cpp)

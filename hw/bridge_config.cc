@@ -4,38 +4,75 @@
 
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config_bindings.h"
 #include "common/param_check.h"
 
 namespace t2m::hw {
 using common::Require;
 namespace {
 
-void CheckKeys(const YAML::Node& node, const std::string& where,
-               const std::set<std::string>& allowed) {
-  if (!node.IsMap())
-    throw std::invalid_argument("bridge config: '" + where + "' must be a map");
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key))
-      throw std::invalid_argument("bridge config: unknown key '" + where + "." +
-                                  key + "'");
-  }
-}
+using Bindings = common::ConfigBindings<BridgeConfig>;
 
-template <typename T>
-void Read(const YAML::Node& node, const char* key, const std::string& where,
-          T& value) {
-  if (!node[key]) return;
-  try {
-    value = node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument("bridge config: bad value for '" + where + "." +
-                                key + "'");
-  }
+Bindings MakeBindings() {
+  Bindings b;
+  b.Field<int>("dds.domain_id",
+               [](BridgeConfig& c) -> int& { return c.dds.domain_id; });
+  b.Field<bool>("dds.loopback_only",
+                [](BridgeConfig& c) -> bool& { return c.dds.loopback_only; });
+  b.Field<bool>("dds.shared_memory",
+                [](BridgeConfig& c) -> bool& { return c.dds.shared_memory; });
+  b.Field<std::string>("dds.topic_prefix", [](BridgeConfig& c) -> std::string& {
+    return c.dds.topic_prefix;
+  });
+  b.Field<bool>("dds.security.enabled", [](BridgeConfig& c) -> bool& {
+    return c.dds.security.enabled;
+  });
+  b.Field<std::string>(
+      "dds.security.identity_ca",
+      [](BridgeConfig& c) -> std::string& { return c.dds.security.identity_ca; });
+  b.Field<std::string>("dds.security.identity_certificate",
+                       [](BridgeConfig& c) -> std::string& {
+                         return c.dds.security.identity_certificate;
+                       });
+  b.Field<std::string>(
+      "dds.security.private_key",
+      [](BridgeConfig& c) -> std::string& { return c.dds.security.private_key; });
+  b.Field<std::string>("dds.security.permissions_ca",
+                       [](BridgeConfig& c) -> std::string& {
+                         return c.dds.security.permissions_ca;
+                       });
+  b.Field<std::string>(
+      "dds.security.governance",
+      [](BridgeConfig& c) -> std::string& { return c.dds.security.governance; });
+  b.Field<std::string>(
+      "dds.security.permissions",
+      [](BridgeConfig& c) -> std::string& { return c.dds.security.permissions; });
+  b.Bind("hand.kind", [](BridgeConfig& c, const YAML::Node& n) {
+    c.hand.kind = ParseHandKind(n.as<std::string>());
+  });
+  b.Field<double>("hand.rate", [](BridgeConfig& c) -> double& { return c.hand.rate; });
+  b.Field<double>("hand.ema", [](BridgeConfig& c) -> double& { return c.hand.ema; });
+  b.Field<double>("hand.watchdog_timeout", [](BridgeConfig& c) -> double& {
+    return c.hand.safety.watchdog_timeout;
+  });
+  b.Field<double>("hand.stale_after", [](BridgeConfig& c) -> double& {
+    return c.hand.safety.stale_after;
+  });
+  b.Field<double>("hand.max_step", [](BridgeConfig& c) -> double& {
+    return c.hand.safety.max_step;
+  });
+  b.Field<double>("hand.limit_margin", [](BridgeConfig& c) -> double& {
+    return c.hand.safety.limit_margin;
+  });
+  b.Field<double>("deploy.rate",
+                  [](BridgeConfig& c) -> double& { return c.deploy.rate; });
+  b.Field<double>("deploy.state_timeout", [](BridgeConfig& c) -> double& {
+    return c.deploy.state_timeout;
+  });
+  return b;
 }
 
 }  // namespace
@@ -69,76 +106,26 @@ void ValidateBridgeConfig(const BridgeConfig& c) {
   }
 }
 
-static BridgeConfig ParseBridgeConfigImpl(const std::string& text,
-                                          const std::string& base_dir) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(std::string("bridge config: not YAML: ") +
-                                e.what());
-  }
-  BridgeConfig c;
-  if (!root || root.IsNull()) return c;
-  CheckKeys(root, "", {"dds", "hand", "deploy"});
-  if (const YAML::Node d = root["dds"]) {
-    CheckKeys(d, "dds",
-              {"domain_id", "loopback_only", "shared_memory", "topic_prefix",
-               "security"});
-    Read(d, "domain_id", "dds", c.dds.domain_id);
-    Read(d, "loopback_only", "dds", c.dds.loopback_only);
-    Read(d, "shared_memory", "dds", c.dds.shared_memory);
-    Read(d, "topic_prefix", "dds", c.dds.topic_prefix);
-    if (const YAML::Node s = d["security"]) {
-      CheckKeys(s, "dds.security",
-                {"enabled", "identity_ca", "identity_certificate",
-                 "private_key", "permissions_ca", "governance", "permissions"});
-      SecurityParams& sec = c.dds.security;
-      const std::string w = "dds.security";
-      Read(s, "enabled", w, sec.enabled);
-      Read(s, "identity_ca", w, sec.identity_ca);
-      Read(s, "identity_certificate", w, sec.identity_certificate);
-      Read(s, "private_key", w, sec.private_key);
-      Read(s, "permissions_ca", w, sec.permissions_ca);
-      Read(s, "governance", w, sec.governance);
-      Read(s, "permissions", w, sec.permissions);
-      for (std::string* file :
-           {&sec.identity_ca, &sec.identity_certificate, &sec.private_key,
-            &sec.permissions_ca, &sec.governance, &sec.permissions})
-        if (!file->empty() && std::filesystem::path(*file).is_relative())
-          *file = (std::filesystem::path(base_dir) / *file).string();
-    }
-  }
-  if (const YAML::Node h = root["hand"]) {
-    CheckKeys(h, "hand",
-              {"kind", "rate", "ema", "watchdog_timeout", "stale_after",
-               "max_step", "limit_margin"});
-    std::string kind = "sim";
-    Read(h, "kind", "hand", kind);
-    c.hand.kind = ParseHandKind(kind);
-    Read(h, "rate", "hand", c.hand.rate);
-    Read(h, "ema", "hand", c.hand.ema);
-    Read(h, "watchdog_timeout", "hand", c.hand.safety.watchdog_timeout);
-    Read(h, "stale_after", "hand", c.hand.safety.stale_after);
-    Read(h, "max_step", "hand", c.hand.safety.max_step);
-    Read(h, "limit_margin", "hand", c.hand.safety.limit_margin);
-  }
-  if (const YAML::Node d = root["deploy"]) {
-    CheckKeys(d, "deploy", {"rate", "state_timeout"});
-    Read(d, "rate", "deploy", c.deploy.rate);
-    Read(d, "state_timeout", "deploy", c.deploy.state_timeout);
-  }
-  ValidateBridgeConfig(c);
-  return c;
-}
-
 BridgeConfig ParseBridgeConfig(const std::string& text,
                                const std::string& base_dir) {
+  static const Bindings bindings = MakeBindings();
+  const std::string source = "bridge config";
+  const YAML::Node root = common::LoadYaml(text, source);
+  BridgeConfig c;
   try {
-    return ParseBridgeConfigImpl(text, base_dir);
-  } catch (const YAML::Exception& e) {  // e.g. a key that is not a name
-    throw std::invalid_argument("bridge config: malformed YAML: " + e.msg);
+    if (root && !root.IsNull()) bindings.ApplyMap(c, root, "", source);
+  } catch (const YAML::Exception& e) {  // anything yaml-cpp still refuses
+    throw std::invalid_argument(source + ": malformed YAML: " + e.msg);
   }
+  // Security files are relative to the config's folder.
+  SecurityParams& sec = c.dds.security;
+  for (std::string* file :
+       {&sec.identity_ca, &sec.identity_certificate, &sec.private_key,
+        &sec.permissions_ca, &sec.governance, &sec.permissions})
+    if (!file->empty() && std::filesystem::path(*file).is_relative())
+      *file = (std::filesystem::path(base_dir) / *file).string();
+  ValidateBridgeConfig(c);
+  return c;
 }
 
 BridgeConfig LoadBridgeConfig(const std::string& path) {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config_bindings.h"
+
 namespace t2m::optimization {
 namespace {
 
@@ -76,49 +78,49 @@ void ValidateGait(const GaitSchedule& gait) {
   }
 }
 
-static GaitSchedule ParseGaitScheduleImpl(const std::string& yaml_text) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(std::string("gait: not YAML: ") + e.what());
-  }
-  if (!root.IsMap() || !root["phases"] || !root["phases"].IsSequence())
-    throw std::invalid_argument("gait: expected a map with a 'phases' list");
-  for (const auto& key : root) {
-    const std::string k = key.first.as<std::string>();
-    if (k != "name" && k != "phases" && k != "min_holding")
-      throw std::invalid_argument("gait: unknown key '" + k +
-                                  "' (expected name, min_holding, phases)");
-  }
-  GaitSchedule gait;
-  try {
-    gait.name = root["name"] ? root["name"].as<std::string>() : "custom";
-    if (root["min_holding"]) gait.min_holding = root["min_holding"].as<int>();
-    for (const auto& node : root["phases"]) {
+namespace {
+
+common::ConfigBindings<GaitSchedule> MakeBindings() {
+  common::ConfigBindings<GaitSchedule> b;
+  b.Member("name", &GaitSchedule::name);
+  b.Member("min_holding", &GaitSchedule::min_holding);
+  b.Bind("phases", [](GaitSchedule& gait, const YAML::Node& phases) {
+    if (!phases.IsSequence())
+      throw std::invalid_argument("'phases' must be a list");
+    for (const auto& node : phases) {
+      if (!node.IsMap())
+        throw std::invalid_argument("every phase must be a map");
       GaitPhase phase;
       phase.name = node["name"] ? node["name"].as<std::string>() : "";
       phase.duration = node["duration"] ? node["duration"].as<double>() : 1.0;
       if (!node["contact"] || !node["contact"].IsSequence())
-        throw std::invalid_argument("gait: phase '" + phase.name +
+        throw std::invalid_argument("phase '" + phase.name +
                                     "' needs a 'contact' list");
       for (const auto& code : node["contact"])
         phase.contact[FingerFromCode(code.as<std::string>())] = true;
       gait.phases.push_back(phase);
     }
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(std::string("gait: bad value: ") + e.what());
+  });
+  return b;
+}
+
+}  // namespace
+
+GaitSchedule ParseGaitSchedule(const std::string& yaml_text) {
+  static const auto bindings = MakeBindings();
+  const std::string source = "gait";
+  const YAML::Node root = common::LoadYaml(yaml_text, source);
+  if (!root.IsMap() || !root["phases"])
+    throw std::invalid_argument("gait: expected a map with a 'phases' list");
+  GaitSchedule gait;
+  gait.name = "custom";
+  try {
+    bindings.ApplyMap(gait, root, "", source);
+  } catch (const YAML::Exception& e) {  // anything yaml-cpp still refuses
+    throw std::invalid_argument("gait: malformed YAML: " + e.msg);
   }
   ValidateGait(gait);
   return gait;
-}
-
-GaitSchedule ParseGaitSchedule(const std::string& yaml_text) {
-  try {
-    return ParseGaitScheduleImpl(yaml_text);
-  } catch (const YAML::Exception& e) {  // e.g. a key that is not a name
-    throw std::invalid_argument("gait: malformed YAML: " + e.msg);
-  }
 }
 
 GaitSchedule LoadGaitSchedule(const std::string& path) {

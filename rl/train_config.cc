@@ -5,87 +5,56 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <map>
-#include <set>
 #include <sstream>
 #include <stdexcept>
-#include <type_traits>
 
+#include "common/config_bindings.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::rl {
 namespace {
 
-using Setter = std::function<void(PpoParams&, const YAML::Node&)>;
+using Bindings = common::ConfigBindings<PpoParams>;
 
-// .nan and .inf parse as doubles: refuse them where they are read.
-template <typename T>
-void RequireFinite(const char* key, const YAML::Node& n, const T& value) {
-  if constexpr (std::is_floating_point_v<T>)
-    if (!std::isfinite(value))
-      throw std::invalid_argument(std::string("ppo.") + key + " = " +
-                                  n.Scalar() + " is not a finite number");
-}
-
-std::map<std::string, Setter> PpoBindings() {
-  std::map<std::string, Setter> b;
-#define T2M_BIND(key, type)                         \
-  b[#key] = [](PpoParams& p, const YAML::Node& n) { \
-    p.key = n.as<type>();                           \
-    RequireFinite(#key, n, p.key);                  \
-  }
-  T2M_BIND(actor_hidden, std::vector<int>);
-  T2M_BIND(critic_hidden, std::vector<int>);
-  T2M_BIND(init_log_std, double);
-  T2M_BIND(num_envs, int);
-  T2M_BIND(horizon, int);
-  T2M_BIND(mini_epochs, int);
-  T2M_BIND(minibatch_size, int);
-  T2M_BIND(learning_rate, double);
-  T2M_BIND(adaptive_lr, bool);
-  T2M_BIND(kl_threshold, double);
-  T2M_BIND(gamma, double);
-  T2M_BIND(lambda, double);
-  T2M_BIND(clip, double);
-  T2M_BIND(critic_coef, double);
-  T2M_BIND(entropy_coef, double);
-  T2M_BIND(bounds_coef, double);
-  T2M_BIND(grad_norm, double);
-  T2M_BIND(reward_scale, double);
-  T2M_BIND(obs_clip, double);
-  T2M_BIND(normalize_value, bool);
-  T2M_BIND(total_steps, long);
-  T2M_BIND(checkpoint_every, int);
-  T2M_BIND(threads, int);
-  T2M_BIND(torch_threads, int);
-  T2M_BIND(seed, unsigned long);
-  T2M_BIND(warm_start_epochs, int);
-  T2M_BIND(warm_start_batch, int);
-  T2M_BIND(bc_weight, double);
-  T2M_BIND(bc_decay, double);
-#undef T2M_BIND
-  return b;
-}
-
-void ApplyPpo(PpoParams& p, const std::string& key, const YAML::Node& value,
-              const std::string& source) {
-  static const auto bindings = PpoBindings();
-  const auto it = bindings.find(key);
-  if (key == "tactile_encoder")  // parsed but never read before 2026-12
+// Every key of the `ppo:` section, as "ppo.<member>".
+Bindings MakePpoBindings() {
+  Bindings b;
+  b.Member("ppo.actor_hidden", &PpoParams::actor_hidden);
+  b.Member("ppo.critic_hidden", &PpoParams::critic_hidden);
+  b.Member("ppo.init_log_std", &PpoParams::init_log_std);
+  b.Member("ppo.num_envs", &PpoParams::num_envs);
+  b.Member("ppo.horizon", &PpoParams::horizon);
+  b.Member("ppo.mini_epochs", &PpoParams::mini_epochs);
+  b.Member("ppo.minibatch_size", &PpoParams::minibatch_size);
+  b.Member("ppo.learning_rate", &PpoParams::learning_rate);
+  b.Member("ppo.adaptive_lr", &PpoParams::adaptive_lr);
+  b.Member("ppo.kl_threshold", &PpoParams::kl_threshold);
+  b.Member("ppo.gamma", &PpoParams::gamma);
+  b.Member("ppo.lambda", &PpoParams::lambda);
+  b.Member("ppo.clip", &PpoParams::clip);
+  b.Member("ppo.critic_coef", &PpoParams::critic_coef);
+  b.Member("ppo.entropy_coef", &PpoParams::entropy_coef);
+  b.Member("ppo.bounds_coef", &PpoParams::bounds_coef);
+  b.Member("ppo.grad_norm", &PpoParams::grad_norm);
+  b.Member("ppo.reward_scale", &PpoParams::reward_scale);
+  b.Member("ppo.obs_clip", &PpoParams::obs_clip);
+  b.Member("ppo.normalize_value", &PpoParams::normalize_value);
+  b.Member("ppo.total_steps", &PpoParams::total_steps);
+  b.Member("ppo.checkpoint_every", &PpoParams::checkpoint_every);
+  b.Member("ppo.threads", &PpoParams::threads);
+  b.Member("ppo.torch_threads", &PpoParams::torch_threads);
+  b.Member("ppo.seed", &PpoParams::seed);
+  b.Member("ppo.warm_start_epochs", &PpoParams::warm_start_epochs);
+  b.Member("ppo.warm_start_batch", &PpoParams::warm_start_batch);
+  b.Member("ppo.bc_weight", &PpoParams::bc_weight);
+  b.Member("ppo.bc_decay", &PpoParams::bc_decay);
+  b.Bind("ppo.tactile_encoder", [](PpoParams&, const YAML::Node&) {
+    // Parsed but never read before 2026-12.
     throw std::invalid_argument(
-        source +
-        ": 'ppo.tactile_encoder' was removed: the encoder is "
+        "'ppo.tactile_encoder' was removed: the encoder is "
         "'tactile.encoder' (a built-in name or a .pt file)");
-  if (it == bindings.end())
-    throw std::invalid_argument(source + ": unknown key 'ppo." + key + "'");
-  try {
-    it->second(p, value);
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(source + ": bad value for 'ppo." + key + "'");
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
-  }
+  });
+  return b;
 }
 
 }  // namespace
@@ -95,41 +64,17 @@ static TrainConfig ParseTrainConfigImpl(
     const std::string& source) {
   TrainConfig config;
   config.source_text = text;
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": YAML syntax error: " + e.msg);
-  }
+  static const Bindings bindings = MakePpoBindings();
+  const YAML::Node root = common::LoadYaml(text, source);
   std::vector<std::string> env_overrides;
   for (const std::string& o : overrides)
     if (o.rfind("ppo.", 0) != 0) env_overrides.push_back(o);
-  if (root.IsMap() && root["ppo"]) {
-    const YAML::Node ppo = root["ppo"];
-    if (!ppo.IsMap())
-      throw std::invalid_argument(source + ": 'ppo' must be a mapping");
-    std::set<std::string> seen;
-    for (const auto& item : ppo) {
-      if (!item.first.IsScalar())
-        throw std::invalid_argument(source +
-                                    ": a key under 'ppo' is not a name");
-      const std::string key = item.first.as<std::string>();
-      if (!seen.insert(key).second)
-        throw std::invalid_argument(source + ": duplicate key 'ppo." + key +
-                                    "'");
-      ApplyPpo(config.ppo, key, item.second, source);
-    }
-  }
+  if (root.IsMap() && root["ppo"])
+    bindings.ApplyMap(config.ppo, root["ppo"], "ppo.", source);
   // The env parser reads everything but the ppo section.
   config.env = sim::ParseEnvConfig(text, env_overrides, source);
-  for (const std::string& o : overrides) {
-    if (o.rfind("ppo.", 0) != 0) continue;
-    const auto eq = o.find('=');
-    if (eq == std::string::npos)
-      throw std::invalid_argument("--set '" + o + "': expected key=value");
-    ApplyPpo(config.ppo, o.substr(4, eq - 4), YAML::Load(o.substr(eq + 1)),
-             "--set");
-  }
+  for (const std::string& o : overrides)
+    if (o.rfind("ppo.", 0) == 0) bindings.ApplyOverride(config.ppo, o);
   try {
     config.ppo.Validate();
   } catch (const std::invalid_argument& e) {

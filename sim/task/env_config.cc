@@ -2,40 +2,30 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <cmath>
 #include <filesystem>
-#include <functional>
-#include <map>
-#include <set>
 #include <stdexcept>
+
+#include "common/config_bindings.h"
 
 namespace t2m::sim {
 namespace {
 
-using Setter = std::function<void(EnvParams&, const YAML::Node&)>;
+using Bindings = common::ConfigBindings<EnvParams>;
 
-std::map<std::string, Setter> Bindings() {
-  std::map<std::string, Setter> b;
+Bindings MakeBindings() {
+  Bindings b;
   auto num = [&b](const std::string& key, double& (*ref)(EnvParams&)) {
-    b[key] = [ref, key](EnvParams& p, const YAML::Node& n) {
-      const double v = n.as<double>();
-      if (!std::isfinite(v))  // .nan / .inf parse as doubles
-        throw std::invalid_argument(key + " = " + n.Scalar() +
-                                    " is not a finite number");
-      ref(p) = v;
-    };
+    b.Field(key, ref);
   };
   auto integer = [&b](const std::string& key, int& (*ref)(EnvParams&)) {
-    b[key] = [ref](EnvParams& p, const YAML::Node& n) { ref(p) = n.as<int>(); };
+    b.Field(key, ref);
   };
   auto flag = [&b](const std::string& key, bool& (*ref)(EnvParams&)) {
-    b[key] = [ref](EnvParams& p, const YAML::Node& n) {
-      ref(p) = n.as<bool>();
-    };
+    b.Field(key, ref);
   };
-  b["lid.shape"] = [](EnvParams& p, const YAML::Node& n) {
+  b.Bind("lid.shape", [](EnvParams& p, const YAML::Node& n) {
     p.scene.lid.shape = ParseLidShape(n.as<std::string>());
-  };
+  });
   num("lid.radius", [](EnvParams& p) -> double& { return p.scene.lid.radius; });
   num("lid.height", [](EnvParams& p) -> double& { return p.scene.lid.height; });
   num("lid.mass", [](EnvParams& p) -> double& { return p.scene.lid.mass; });
@@ -66,9 +56,9 @@ std::map<std::string, Setter> Bindings() {
       [](EnvParams& p) -> double& { return p.control.action_clip; });
   integer("control.max_episode_steps",
           [](EnvParams& p) -> int& { return p.control.max_episode_steps; });
-  b["reward.variant"] = [](EnvParams& p, const YAML::Node& n) {
+  b.Bind("reward.variant", [](EnvParams& p, const YAML::Node& n) {
     p.reward.variant = ParseRewardVariant(n.as<std::string>());
-  };
+  });
   num("reward.contact_pressure",
       [](EnvParams& p) -> double& { return p.reward.contact_pressure; });
   num("reward.contact_release",
@@ -112,9 +102,9 @@ std::map<std::string, Setter> Bindings() {
       [](EnvParams& p) -> double& { return p.init.lid_angle_range; });
   num("tactile.epsilon",
       [](EnvParams& p) -> double& { return p.tactile.epsilon; });
-  b["tactile.encoder"] = [](EnvParams& p, const YAML::Node& n) {
+  b.Bind("tactile.encoder", [](EnvParams& p, const YAML::Node& n) {
     p.tactile.encoder = n.as<std::string>();
-  };
+  });
   num("termination_distance",
       [](EnvParams& p) -> double& { return p.termination_distance; });
   // `virtual_torque: auto|on|off`, or a section with `mode` and the details.
@@ -130,8 +120,8 @@ std::map<std::string, Setter> Bindings() {
       throw std::invalid_argument("virtual_torque '" + v +
                                   "': expected auto, on or off");
   };
-  b["virtual_torque"] = mode;
-  b["virtual_torque.mode"] = mode;
+  b.Bind("virtual_torque", mode);
+  b.Bind("virtual_torque.mode", mode);
   num("virtual_torque.max_torque",
       [](EnvParams& p) -> double& { return p.virtual_torque.max_torque; });
   num("virtual_torque.mu", [](EnvParams& p) -> double& {
@@ -143,72 +133,28 @@ std::map<std::string, Setter> Bindings() {
   return b;
 }
 
-void Apply(const std::map<std::string, Setter>& bindings, EnvParams& p,
-           const std::string& key, const YAML::Node& value,
-           const std::string& source) {
-  const auto it = bindings.find(key);
-  if (it == bindings.end())
-    throw std::invalid_argument(source + ": unknown key '" + key + "'");
-  try {
-    it->second(p, value);
-  } catch (const YAML::Exception&) {
-    throw std::invalid_argument(source + ": bad value for '" + key + "'");
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
-  }
-}
-
-void Walk(const std::map<std::string, Setter>& bindings, EnvParams& p,
-          const YAML::Node& node, const std::string& prefix,
-          const std::string& source) {
-  std::set<std::string> seen;  // yaml-cpp keeps duplicate keys silently
-  for (const auto& item : node) {
-    if (!item.first.IsScalar())  // e.g. "? [a, b]: 1" or a null key
-      throw std::invalid_argument(source + ": a key under '" + prefix +
-                                  "' is not a name");
-    const std::string key = prefix + item.first.as<std::string>();
-    if (!seen.insert(key).second)
-      throw std::invalid_argument(source + ": duplicate key '" + key + "'");
-    if (item.second.IsMap())
-      Walk(bindings, p, item.second, key + ".", source);
-    else
-      Apply(bindings, p, key, item.second, source);
-  }
-}
-
 }  // namespace
 
 EnvParams ParseEnvConfig(const std::string& text,
                          const std::vector<std::string>& overrides,
                          const std::string& source) {
-  const auto bindings = Bindings();
+  static const Bindings bindings = MakeBindings();
   EnvParams params;
-  YAML::Node root;
+  const YAML::Node root = common::LoadYaml(text, source);
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": YAML syntax error: " + e.msg);
-  }
-  if (root.IsMap()) {
-    // A train config (or a run's config.yaml) also has a `ppo:` section,
-    // which is the trainer's: the env reads everything else.
-    YAML::Node env = YAML::Clone(root);
-    try {
+    if (root.IsMap()) {
+      // A train config (or a run's config.yaml) also has a `ppo:` section,
+      // which is the trainer's: the env reads everything else.
+      YAML::Node env = YAML::Clone(root);
       env.remove("ppo");
-      Walk(bindings, params, env, "", source);
-    } catch (const YAML::Exception& e) {  // anything yaml-cpp still refuses
-      throw std::invalid_argument(source + ": malformed YAML: " + e.msg);
+      bindings.ApplyMap(params, env, "", source);
+    } else if (!root.IsNull()) {
+      bindings.ApplyMap(params, root, "", source);  // names the problem
     }
-  } else if (!root.IsNull())
-    throw std::invalid_argument(source +
-                                ": expected a mapping at the top level");
-  for (const std::string& o : overrides) {
-    const auto eq = o.find('=');
-    if (eq == std::string::npos)
-      throw std::invalid_argument("--set '" + o + "': expected key=value");
-    Apply(bindings, params, o.substr(0, eq), YAML::Load(o.substr(eq + 1)),
-          "--set");
+  } catch (const YAML::Exception& e) {  // anything yaml-cpp still refuses
+    throw std::invalid_argument(source + ": malformed YAML: " + e.msg);
   }
+  for (const std::string& o : overrides) bindings.ApplyOverride(params, o);
   try {
     params.Validate();
   } catch (const std::invalid_argument& e) {
