@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: deps configure build test demo bench notebooks format clean
+.PHONY: deps configure build test demo bench notebooks format lint clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -33,8 +33,13 @@ notebooks: deps
 bench: build
 	bash benchmarks/run_all.sh $(BUILD_DIR)
 
+# Every C++ file in the repository, with .clang-format.
 format:
-	find sim apps tests benchmarks -name '*.h' -o -name '*.cc' | xargs clang-format -i
+	git ls-files '*.h' '*.cc' | xargs clang-format -i
+
+# clang-format check and clang-tidy (.clang-tidy) over the whole build; CI runs it.
+lint: build
+	bash scripts/lint.sh $(BUILD_DIR)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -6,16 +6,24 @@
 
 namespace t2m::apps {
 
-void RegisterSceneCommands(CLI::App& app);    // scene export | check
-void RegisterEnvCommands(CLI::App& app);      // env rollout
-void RegisterTrainCommands(CLI::App& app);    // train (PPO)
-void RegisterEvalCommands(CLI::App& app);     // eval (RS, RT, SR)
-void RegisterTactileCommands(CLI::App& app);  // tactile pretrain
-void RegisterGaitCommands(CLI::App& app);     // gait (optimize + demos)
+// scene export | check
+void RegisterSceneCommands(CLI::App& app);
+// env rollout
+void RegisterEnvCommands(CLI::App& app);
+// train (PPO)
+void RegisterTrainCommands(CLI::App& app);
+// eval (RS, RT, SR)
+void RegisterEvalCommands(CLI::App& app);
+// tactile pretrain
+void RegisterTactileCommands(CLI::App& app);
+// gait (optimize + demos)
+void RegisterGaitCommands(CLI::App& app);
+// hwsim | deploy | hwping | estop
 void RegisterHwCommands(CLI::App& app);
-void RegisterCompareCommands(CLI::App& app);  // compare (paper's table)
-void RegisterRenderCommands(
-    CLI::App& app);  // render (video)       // hwsim | deploy | hwping | estop
+// compare (the paper's table)
+void RegisterCompareCommands(CLI::App& app);
+// render (video)
+void RegisterRenderCommands(CLI::App& app);
 
 }  // namespace t2m::apps
 

@@ -14,11 +14,11 @@
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
-#include "rl/tactile_encoder_factory.h"
 #include "common/atomic_file.h"
-#include "sim/task/env_config.h"
+#include "rl/tactile_encoder_factory.h"
 #include "sim/eval/evaluator.h"
 #include "sim/eval/paper_results.h"
+#include "sim/task/env_config.h"
 
 namespace t2m::apps {
 namespace {
@@ -175,13 +175,12 @@ void RunCompare(const CompareOptions& o) {
                 o.eval.agents, o.eval.steps, o.eval.steps / 60.0,
                 static_cast<unsigned long long>(o.eval.seed), o.config.c_str());
   const std::string table = sim::FormatPaperTable(names, results);
-  const std::string markdown = "# Comparison\n\nThis toolkit, " +
-                               std::string(setup) + ":\n\n" + table +
-                               "\nThe paper (" + o.paper + "):\n\n" +
-                               sim::FormatPaperResults(paper);
+  const std::string markdown =
+      "# Comparison\n\nThis toolkit, " + std::string(setup) + ":\n\n" + table +
+      "\nThe paper (" + o.paper + "):\n\n" + sim::FormatPaperResults(paper);
   common::WriteFileAtomically(o.out + "/compare.md", markdown);
   common::WriteFileAtomically(o.out + "/compare.csv",
-                           sim::FormatEvalCsv(names, results));
+                              sim::FormatEvalCsv(names, results));
   common::WriteFileAtomically(o.out + "/curves.csv", Curves(methods));
   std::printf("\n%s\nwrote %s/compare.md, %s/compare.csv, %s/curves.csv\n",
               table.c_str(), o.out.c_str(), o.out.c_str(), o.out.c_str());

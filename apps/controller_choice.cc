@@ -12,8 +12,8 @@
 #include "optimization/trajectory_io.h"
 #include "rl/policy_controller.h"
 #include "rl/tactile_encoder_factory.h"
-#include "sim/task/lid_env.h"
 #include "sim/control/scripted_twist.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::apps {
 namespace {

@@ -83,7 +83,8 @@ void RunRollout(const RolloutOptions& o) {
   std::printf(
       "rollout: %s controller, %s lid r=%.3f m, reward %s, %d envs x %d "
       "steps\n",
-      ControllerLabel(choice).c_str(), sim::LidShapeName(params.scene.lid.shape).c_str(),
+      ControllerLabel(choice).c_str(),
+      sim::LidShapeName(params.scene.lid.shape).c_str(),
       params.scene.lid.radius,
       sim::RewardVariantName(params.reward.variant).c_str(), o.envs, o.steps);
   std::printf(

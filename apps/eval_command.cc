@@ -8,10 +8,10 @@
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
-#include "rl/tactile_encoder_factory.h"
 #include "common/atomic_file.h"
-#include "sim/task/env_config.h"
+#include "rl/tactile_encoder_factory.h"
 #include "sim/eval/evaluator.h"
+#include "sim/task/env_config.h"
 
 namespace t2m::apps {
 namespace {

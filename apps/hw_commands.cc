@@ -12,13 +12,13 @@
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
 #include "apps/stop_signal.h"
+#include "common/atomic_file.h"
 #include "hw/dds_participant.h"
 #include "hw/deploy_node.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "hw/sim_hand_node.h"
 #include "rl/tactile_encoder_factory.h"
-#include "common/atomic_file.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::apps {

@@ -14,7 +14,9 @@
 #include "apps/commands.h"
 #include "sim/scene/mujoco_handles.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Run(int argc, char** argv) {
   // libtorch's OpenMP threads spin after each op by default and steal the
   // cores from the env workers (3x slower training here). libgomp reads
   // OMP_WAIT_POLICY when it loads, before main, so set it and re-exec once.
@@ -63,4 +65,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Setting up the commands can fail too (e.g. out of memory): one line.
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "tac2motion: error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << "tac2motion: error: unknown exception\n";
+  }
+  return 1;
 }

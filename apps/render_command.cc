@@ -11,9 +11,9 @@
 #include "apps/output_paths.h"
 #include "apps/video_encoder.h"
 #include "rl/tactile_encoder_factory.h"
+#include "sim/render/offscreen_renderer.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
-#include "sim/render/offscreen_renderer.h"
 
 namespace t2m::apps {
 namespace {
@@ -43,7 +43,7 @@ void RunRender(const RenderOptions& o) {
   lid_env.Reset(o.seed);
   controller->Reset(sim::ControlContextFor(env));
   std::vector<double> obs(lid_env.layout().obs_dim);
-  std::array<double, sim::kNumHandJoints> action{};
+  sim::JointValues action{};
   int frames = 0;
   double rotation = 0;
   for (int t = 0; t < o.steps; ++t) {

@@ -100,7 +100,13 @@ std::string FirstExperimentDifference(const std::string& saved_yaml,
     const auto ia = ma.find(k), ib = mb.find(k);
     const std::string va = ia == ma.end() ? "(unset)" : ia->second;
     const std::string vb = ib == mb.end() ? "(unset)" : ib->second;
-    if (va != vb) return k + ": " + va + " -> " + vb;
+    if (va != vb) {
+      std::string difference = k;
+      difference += ": ";
+      difference += va;
+      difference += " -> ";
+      return difference += vb;
+    }
   }
   return "";
 }

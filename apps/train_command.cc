@@ -13,11 +13,11 @@
 
 #include "apps/commands.h"
 #include "apps/run_folder.h"
+#include "apps/stop_signal.h"
+#include "common/atomic_file.h"
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_encoder_factory.h"
 #include "rl/train_config.h"
-#include "common/atomic_file.h"
-#include "apps/stop_signal.h"
 
 namespace t2m::apps {
 namespace {

@@ -16,13 +16,14 @@ command -v "$cxx" > /dev/null || { echo "fuzz: $cxx not found (apt-get install c
 mkdir -p "$out"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
        -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3)
-sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/scene/scene_params.cc)
+sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/scene/scene_params.cc
+            common/config_bindings.cc)
 hand=(hw/hand_safety.cc hw/joint_map.cc sim/scene/shadow_hand_spec.cc)
 declare -A sources=(
   [env_config]="${sim_params[*]}"
   [train_config]="rl/train_config.cc ${sim_params[*]}"
-  [bridge_config]="hw/bridge_config.cc ${hand[*]}"
-  [gait_schedule]="optimization/gait_schedule.cc sim/scene/shadow_hand_spec.cc"
+  [bridge_config]="hw/bridge_config.cc common/config_bindings.cc ${hand[*]}"
+  [gait_schedule]="optimization/gait_schedule.cc common/config_bindings.cc sim/scene/shadow_hand_spec.cc"
   [trajectory_csv]="optimization/trajectory_io.cc common/atomic_file.cc sim/scene/shadow_hand_spec.cc"
   [hand_safety]="${hand[*]}"
   [demos_csv]="rl/demo_dataset.cc"

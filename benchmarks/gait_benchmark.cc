@@ -20,7 +20,8 @@ void BM_GaitSolve(benchmark::State& state) {
   params.knots = static_cast<int>(state.range(1));
   GaitSolveResult result;
   for (auto _ : state) result = SolveGait(scene, DefaultGait(), params);
-  state.SetLabel(std::string(kShapes[state.range(0)]) + " " + result.solver_message);
+  state.SetLabel(std::string(kShapes[state.range(0)]) + " " +
+                 result.solver_message);
   state.counters["iterations"] = result.iterations;
   state.counters["ipopt_s"] = result.seconds;
   state.counters["rotation_rad"] = result.trajectory.rotation;
@@ -41,7 +42,8 @@ void BM_GraspIk(benchmark::State& state) {
       RimGraspTargets(scene, sim::ContactAngles(scene), 0.0, {});
   double worst = 0;
   for (auto _ : state)
-    worst = SolveGraspIk(scene, data.get(), targets, RestPose(scene)).worst_error;
+    worst =
+        SolveGraspIk(scene, data.get(), targets, RestPose(scene)).worst_error;
   state.SetLabel(kShapes[state.range(0)]);
   state.counters["worst_mm"] = 1e3 * worst;
 }

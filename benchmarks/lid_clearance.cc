@@ -8,14 +8,17 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "sim/task/lid_env.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/lid_env.h"
 
-int main(int argc, char** argv) {
-  using namespace t2m::sim;
+namespace t2m::sim {
+namespace {
+
+int Run(int argc, char** argv) {
   const double torque = argc > 1 ? std::atof(argv[1]) : 0.1;
-  std::printf("shape     radius  corner radius  lid turned in 2 s by %.2f N·m\n",
-              torque);
+  std::printf(
+      "shape     radius  corner radius  lid turned in 2 s by %.2f N·m\n",
+      torque);
   for (LidShape shape :
        {LidShape::kCylinder, LidShape::kSquare, LidShape::kHexagon})
     for (double radius : {0.030, 0.040, 0.045}) {
@@ -45,3 +48,8 @@ int main(int argc, char** argv) {
     }
   return 0;
 }
+
+}  // namespace
+}  // namespace t2m::sim
+
+int main(int argc, char** argv) { return t2m::sim::Run(argc, argv); }

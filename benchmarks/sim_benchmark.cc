@@ -6,10 +6,10 @@
 #include <memory>
 #include <vector>
 
-#include "model/soft_finger_model.h"
-#include "sim/task/batched_env.h"
-#include "sim/kinematics/grasp_pose.h"
 #include "common/thread_pool.h"
+#include "model/soft_finger_model.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "sim/task/batched_env.h"
 
 namespace t2m::sim {
 using common::ThreadPool;

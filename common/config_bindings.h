@@ -78,9 +78,10 @@ class ConfigBindings {
                 const std::string& source) const {
     if (!map.IsMap())
       throw std::invalid_argument(
-          source + (prefix.empty() ? ": expected a mapping at the top level"
-                                   : ": '" + prefix.substr(0, prefix.size() - 1) +
-                                         "' must be a mapping"));
+          source + (prefix.empty()
+                        ? ": expected a mapping at the top level"
+                        : ": '" + prefix.substr(0, prefix.size() - 1) +
+                              "' must be a mapping"));
     std::set<std::string> seen;  // yaml-cpp keeps duplicate keys silently
     for (const auto& item : map) {
       if (!item.first.IsScalar())  // e.g. "? [a, b]: 1" or a null key

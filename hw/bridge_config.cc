@@ -30,31 +30,37 @@ Bindings MakeBindings() {
   b.Field<bool>("dds.security.enabled", [](BridgeConfig& c) -> bool& {
     return c.dds.security.enabled;
   });
-  b.Field<std::string>(
-      "dds.security.identity_ca",
-      [](BridgeConfig& c) -> std::string& { return c.dds.security.identity_ca; });
+  b.Field<std::string>("dds.security.identity_ca",
+                       [](BridgeConfig& c) -> std::string& {
+                         return c.dds.security.identity_ca;
+                       });
   b.Field<std::string>("dds.security.identity_certificate",
                        [](BridgeConfig& c) -> std::string& {
                          return c.dds.security.identity_certificate;
                        });
-  b.Field<std::string>(
-      "dds.security.private_key",
-      [](BridgeConfig& c) -> std::string& { return c.dds.security.private_key; });
+  b.Field<std::string>("dds.security.private_key",
+                       [](BridgeConfig& c) -> std::string& {
+                         return c.dds.security.private_key;
+                       });
   b.Field<std::string>("dds.security.permissions_ca",
                        [](BridgeConfig& c) -> std::string& {
                          return c.dds.security.permissions_ca;
                        });
-  b.Field<std::string>(
-      "dds.security.governance",
-      [](BridgeConfig& c) -> std::string& { return c.dds.security.governance; });
-  b.Field<std::string>(
-      "dds.security.permissions",
-      [](BridgeConfig& c) -> std::string& { return c.dds.security.permissions; });
+  b.Field<std::string>("dds.security.governance",
+                       [](BridgeConfig& c) -> std::string& {
+                         return c.dds.security.governance;
+                       });
+  b.Field<std::string>("dds.security.permissions",
+                       [](BridgeConfig& c) -> std::string& {
+                         return c.dds.security.permissions;
+                       });
   b.Bind("hand.kind", [](BridgeConfig& c, const YAML::Node& n) {
     c.hand.kind = ParseHandKind(n.as<std::string>());
   });
-  b.Field<double>("hand.rate", [](BridgeConfig& c) -> double& { return c.hand.rate; });
-  b.Field<double>("hand.ema", [](BridgeConfig& c) -> double& { return c.hand.ema; });
+  b.Field<double>("hand.rate",
+                  [](BridgeConfig& c) -> double& { return c.hand.rate; });
+  b.Field<double>("hand.ema",
+                  [](BridgeConfig& c) -> double& { return c.hand.ema; });
   b.Field<double>("hand.watchdog_timeout", [](BridgeConfig& c) -> double& {
     return c.hand.safety.watchdog_timeout;
   });

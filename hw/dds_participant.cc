@@ -21,7 +21,8 @@ std::string FileUri(const std::string& path) { return "file://" + path; }
 
 DdsParticipant::DdsParticipant(const DdsParams& params, const std::string& name)
     : params_(params) {
-  using namespace eprosima::fastdds::rtps;
+  using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
+  using eprosima::fastdds::rtps::UDPv4TransportDescriptor;
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name(name);
   qos.transport().use_builtin_transports = false;

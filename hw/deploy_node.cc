@@ -6,20 +6,21 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.h"
 #include "hw/dds_participant.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
-#include "sim/task/action_filter.h"
-#include "common/atomic_file.h"
-#include "sim/task/observation_layout.h"
 #include "sim/scene/scene.h"
 #include "sim/sensing/tactile.h"
+#include "sim/task/action_filter.h"
+#include "sim/task/observation_layout.h"
 
 namespace t2m::hw {
 namespace {
 
 // Joint positions and velocities of a state message in policy order.
-void ReadJointState(const msg::JointState& s, sim::JointValues* q, sim::JointValues* qd) {
+void ReadJointState(const msg::JointState& s, sim::JointValues* q,
+                    sim::JointValues* qd) {
   std::string error;
   const std::vector<std::string> names = Names(s.name());
   if (!NamedToPolicyOrder(names, s.position(), true, q, &error) ||
@@ -70,11 +71,11 @@ std::string DeploySummary::Describe() const {
   return text;
 }
 
-DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
-                        std::shared_ptr<const sim::TactileEncoder> encoder,
-                        sim::Controller& controller,
-                        const DeployOptions& options,
-                        const std::atomic<bool>& stop) {
+DeploySummary RunDeploy(
+    const BridgeConfig& config, const sim::EnvParams& env,
+    const std::shared_ptr<const sim::TactileEncoder>& encoder,
+    sim::Controller& controller, const DeployOptions& options,
+    const std::atomic<bool>& stop) {
   ValidateBridgeConfig(config);
   const double rate = config.deploy.rate;
   DdsParticipant participant(config.dds, "t2m_deploy");
@@ -123,7 +124,7 @@ DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
   sim::TactileReadings readings;
   readings.Resize(k);
   std::vector<double> embedding(encoder->dim()), obs(layout.obs_dim);
-  std::array<double, sim::kNumHandJoints> action{};
+  sim::JointValues action{};
   const std::vector<std::string> names = CommandJointNames(config.hand.kind);
   msg::JointCommand command;
   command.mode(msg::COMMAND_POSITION);

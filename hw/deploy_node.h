@@ -15,8 +15,8 @@
 #include "hw/hand_safety.h"
 #include "hw/loop_timer.h"
 #include "sim/control/controller.h"
-#include "sim/task/env_params.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::hw {
 
@@ -37,11 +37,11 @@ struct DeploySummary {
   std::string Describe() const;
 };
 
-DeploySummary RunDeploy(const BridgeConfig& config, const sim::EnvParams& env,
-                        std::shared_ptr<const sim::TactileEncoder> encoder,
-                        sim::Controller& controller,
-                        const DeployOptions& options,
-                        const std::atomic<bool>& stop);
+DeploySummary RunDeploy(
+    const BridgeConfig& config, const sim::EnvParams& env,
+    const std::shared_ptr<const sim::TactileEncoder>& encoder,
+    sim::Controller& controller, const DeployOptions& options,
+    const std::atomic<bool>& stop);
 
 }  // namespace t2m::hw
 

@@ -38,7 +38,8 @@ void HandSafety::Hold() {
 }
 
 bool HandSafety::HandleCommand(const CommandInput& c, uint64_t now_ns,
-                               const sim::JointValues& measured, std::string* why) {
+                               const sim::JointValues& measured,
+                               std::string* why) {
   auto reject = [&](uint64_t& counter, const std::string& reason) {
     ++counter;
     if (why) *why = reason;

@@ -65,7 +65,8 @@ class HandSafety {
   void Reset(const sim::JointValues& measured);
   // Returns true if accepted; otherwise `why` says which check failed.
   bool HandleCommand(const CommandInput& command, uint64_t now_ns,
-                     const sim::JointValues& measured, std::string* why = nullptr);
+                     const sim::JointValues& measured,
+                     std::string* why = nullptr);
   // engaged: freeze (keep the current targets) and refuse commands;
   // !engaged: reset to idle (still holding) until the next valid command.
   void HandleEStop(bool engaged);

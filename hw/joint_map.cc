@@ -58,7 +58,8 @@ std::vector<std::string> CommandJointNames(HandKind kind) {
   return names;
 }
 
-std::vector<double> TargetsToCommand(HandKind kind, const sim::JointValues& targets) {
+std::vector<double> TargetsToCommand(HandKind kind,
+                                     const sim::JointValues& targets) {
   std::vector<double> values;
   for (const std::string& name : CommandJointNames(kind)) {
     int j2 = -1, j1 = -1;

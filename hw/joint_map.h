@@ -22,13 +22,13 @@ namespace t2m::hw {
 enum class HandKind { kSimulated, kReal };
 HandKind ParseHandKind(const std::string& name);  // "sim" | "real"
 
-
 // The 24 joints a hand reports: the 22 finger joints, then rh_WRJ1, rh_WRJ2.
 const std::vector<std::string>& StateJointNames();
 // Command names for a hand: the 22 finger joints, or the real hand's 20.
 std::vector<std::string> CommandJointNames(HandKind kind);
 // The policy's targets as command values in CommandJointNames(kind) order.
-std::vector<double> TargetsToCommand(HandKind kind, const sim::JointValues& targets);
+std::vector<double> TargetsToCommand(HandKind kind,
+                                     const sim::JointValues& targets);
 
 // Index in sim::kHandJoints of a finger joint name, or -1.
 int FingerJointIndex(const std::string& name);

@@ -3,7 +3,16 @@
 namespace t2m::hw {
 namespace {
 
-using namespace eprosima::fastdds::dds;
+using eprosima::fastdds::dds::AUTOMATIC_LIVELINESS_QOS;
+using eprosima::fastdds::dds::BEST_EFFORT_RELIABILITY_QOS;
+using eprosima::fastdds::dds::DATAREADER_QOS_DEFAULT;
+using eprosima::fastdds::dds::DataReaderQos;
+using eprosima::fastdds::dds::DATAWRITER_QOS_DEFAULT;
+using eprosima::fastdds::dds::DataWriterQos;
+using eprosima::fastdds::dds::KEEP_LAST_HISTORY_QOS;
+using eprosima::fastdds::dds::RELIABLE_RELIABILITY_QOS;
+using eprosima::fastdds::dds::TRANSIENT_LOCAL_DURABILITY_QOS;
+using eprosima::fastdds::dds::VOLATILE_DURABILITY_QOS;
 using eprosima::fastrtps::Duration_t;
 
 double DeadlineSeconds(TopicKind kind, double rate) {

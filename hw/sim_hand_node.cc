@@ -8,8 +8,8 @@
 #include "hw/dds_participant.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
-#include "sim/task/lid_env.h"
 #include "sim/sensing/tactile.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::hw {
 namespace {

@@ -20,10 +20,10 @@
 namespace t2m::model {
 
 struct HertzParams {
-  double modulus = 2.0e5;             // E*, Pa (silicone-like fingertip skin)
+  double modulus = 2.0e5;  // E*, Pa (silicone-like fingertip skin)
   double radius = common::kFingertipRadius;  // R, m (fingertip pad)
-  double damping = 0.5;               // c, s/m (Hunt–Crossley)
-  double patch_exponent = 1.0 / 3.0;  // γ in a ∝ F_n^γ
+  double damping = 0.5;                      // c, s/m (Hunt–Crossley)
+  double patch_exponent = 1.0 / 3.0;         // γ in a ∝ F_n^γ
 };
 
 struct LuGreParams {

@@ -15,8 +15,7 @@ std::vector<int> JointsOf(int finger) {
 }
 }  // namespace
 
-HoldConstraint::HoldConstraint(const GaitContext& context, int knot,
-                               int finger)
+HoldConstraint::HoldConstraint(const GaitContext& context, int knot, int finger)
     : context_(context),
       knot_(knot),
       finger_(finger),
@@ -63,11 +62,11 @@ void HoldConstraint::JacobianValues(const double* x,
   const int joints = static_cast<int>(kinematics.FingerJoints(finger_).size());
   const double offset = common::kFingertipRadius + context_.params->squeeze;
   const double theta = x[context_.layout.ThetaIndex(knot_)];
-  const RimContact rim = RimContactAt(
-      *context_.profile,
-      context_.contact_angles[finger_] -
-          context_.HoldStartAngle(x, knot_, finger_),
-      offset);
+  const RimContact rim =
+      RimContactAt(*context_.profile,
+                   context_.contact_angles[finger_] -
+                       context_.HoldStartAngle(x, knot_, finger_),
+                   offset);
   // c = p − R(θ_k)·P(φ − α_s): ∂c/∂θ_k = −R'P, ∂c/∂α_s = +R·P'.
   const Vec2 d_theta = RotateDerivative(theta, rim.point);
   const Vec2 d_start = Rotate(theta, rim.dpoint);
@@ -102,9 +101,9 @@ void SwingConstraint::Sparsity(std::vector<int>& rows,
 }
 
 void SwingConstraint::Bounds(double* lower, double* upper) const {
-  lower[0] = common::kFingertipRadius +
-             RequiredClearance(*context_.schedule, *context_.params, knot_,
-                               finger_);
+  lower[0] =
+      common::kFingertipRadius +
+      RequiredClearance(*context_.schedule, *context_.params, knot_, finger_);
   upper[0] = 1e19;  // Ipopt's "no bound"
 }
 

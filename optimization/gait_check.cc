@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/fingertip.h"
 #include "optimization/gait_problem.h"
 #include "sim/kinematics/grasp_pose.h"
-#include "common/fingertip.h"
 
 namespace t2m::optimization {
 

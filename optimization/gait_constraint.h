@@ -75,8 +75,7 @@ class GaitConstraint {
   virtual void Bounds(double* lower, double* upper) const = 0;
   virtual void Values(const double* x, const KnotKinematics& kinematics,
                       double* g) const = 0;
-  virtual void JacobianValues(const double* x,
-                              const KnotKinematics& kinematics,
+  virtual void JacobianValues(const double* x, const KnotKinematics& kinematics,
                               double* values) const = 0;
 };
 

@@ -6,7 +6,8 @@
 
 namespace t2m::optimization {
 
-GaitController::GaitController(GaitTrajectory gait, const sim::JointValues& pregrasp,
+GaitController::GaitController(GaitTrajectory gait,
+                               const sim::JointValues& pregrasp,
                                const GaitControllerParams& params)
     : gait_(std::move(gait)), pregrasp_(pregrasp), params_(params) {
   if (gait_.knots() < 2)

@@ -62,9 +62,9 @@ struct GaitTrajectory {
   GaitNlpParams params;
   GaitSchedule gait;
   KnotSchedule schedule;
-  std::vector<sim::JointValues> q;        // [k], rad
-  std::vector<double> lid_angle;  // [k], rad (lid_angle[0] = 0)
-  double rotation = 0;            // rad per cycle
+  std::vector<sim::JointValues> q;  // [k], rad
+  std::vector<double> lid_angle;    // [k], rad (lid_angle[0] = 0)
+  double rotation = 0;              // rad per cycle
   std::array<double, sim::kNumFingers> contact_angles{};  // rad, world rays
 
   int knots() const { return static_cast<int>(q.size()); }

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/fingertip.h"
 #include "optimization/contact_constraints.h"
 #include "optimization/rate_constraints.h"
 #include "sim/kinematics/grasp_pose.h"
-#include "common/fingertip.h"
 
 namespace t2m::optimization {
 
@@ -78,7 +78,8 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
 double GaitProblem::Objective(const double* x) const {
   double f = -params_.rotation_weight * x[DeltaIndex()];
   for (int k = 0; k < context_.layout.knots; ++k) {
-    const int next = (k + 1) % context_.layout.knots, prev = (k + context_.layout.knots - 1) % context_.layout.knots;
+    const int next = (k + 1) % context_.layout.knots,
+              prev = (k + context_.layout.knots - 1) % context_.layout.knots;
     for (int j = 0; j < kJoints; ++j) {
       const double a =
           x[QIndex(next, j)] - 2 * x[QIndex(k, j)] + x[QIndex(prev, j)];
@@ -94,7 +95,8 @@ void GaitProblem::ObjectiveGradient(const double* x, double* grad) const {
   grad[DeltaIndex()] = -params_.rotation_weight;
   const double ws = params_.smoothness_weight, we = params_.effort_weight;
   for (int k = 0; k < context_.layout.knots; ++k) {
-    const int next = (k + 1) % context_.layout.knots, prev = (k + context_.layout.knots - 1) % context_.layout.knots;
+    const int next = (k + 1) % context_.layout.knots,
+              prev = (k + context_.layout.knots - 1) % context_.layout.knots;
     for (int j = 0; j < kJoints; ++j) {
       const double a =
           x[QIndex(next, j)] - 2 * x[QIndex(k, j)] + x[QIndex(prev, j)];
@@ -124,9 +126,9 @@ std::vector<double> GaitProblem::InitialGuess() const {
     x[ThetaIndex(k)] = params_.initial_rotation * k / context_.layout.knots;
   x[DeltaIndex()] = params_.initial_rotation;
   const sim::SceneParams& sp = scene_.params();
-  const sim::LidProfile hover_profile(
-      sp.lid.shape,
-      sp.lid.radius + common::kFingertipRadius + params_.swing_clearance + 0.003);
+  const sim::LidProfile hover_profile(sp.lid.shape,
+                                      sp.lid.radius + common::kFingertipRadius +
+                                          params_.swing_clearance + 0.003);
   const double offset = common::kFingertipRadius + params_.squeeze;
   sim::DataPtr scratch = sim::MakeData(scene_.model());
   GraspIkParams ik;
@@ -138,7 +140,8 @@ std::vector<double> GaitProblem::InitialGuess() const {
     for (int f = 0; f < sim::kNumFingers; ++f) {
       Vec2 xy;
       if (schedule_.contact[k][f]) {
-        const double psi = context_.contact_angles[f] - context_.HoldStartAngle(x.data(), k, f);
+        const double psi = context_.contact_angles[f] -
+                           context_.HoldStartAngle(x.data(), k, f);
         xy = Rotate(theta, RimContactAt(scene_.profile(), psi, offset).point);
       } else {
         const sim::RimPoint p =

@@ -19,7 +19,8 @@ int FingerFromCode(const std::string& code) {
                               "' (expected FF, MF, RF, LF or TH)");
 }
 
-GaitPhase Phase(const std::string& name, std::vector<sim::Finger> holding) {
+GaitPhase Phase(const std::string& name,
+                const std::vector<sim::Finger>& holding) {
   GaitPhase phase;
   phase.name = name;
   for (sim::Finger f : holding) phase.contact[static_cast<int>(f)] = true;

@@ -9,8 +9,8 @@
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
 #include "sim/eval/evaluator.h"
-#include "sim/task/lid_env.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::optimization {
 namespace {

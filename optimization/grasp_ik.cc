@@ -69,10 +69,9 @@ int SolveFinger(const sim::Scene& scene, mjData* scratch, sim::Finger finger,
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
-  problem.AddResidualBlock(
-      new FingerCost(scene, scratch, finger, target, q, end_weight,
-                     params.regularization),
-      nullptr, q.data());
+  problem.AddResidualBlock(new FingerCost(scene, scratch, finger, target, q,
+                                          end_weight, params.regularization),
+                           nullptr, q.data());
   for (size_t c = 0; c < joints.size(); ++c) {
     problem.SetParameterLowerBound(q.data(), c,
                                    sim::kHandJoints[joints[c]].lower);
@@ -100,8 +99,9 @@ GraspTargets RimGraspTargets(
   const double z = p.bottle_height + params.height_fraction * p.lid.height;
   GraspTargets targets;
   for (int f = 0; f < sim::kNumFingers; ++f) {
-    const RimContact rim = RimContactAt(scene.profile(), rim_angles[f],
-                                        common::kFingertipRadius + params.squeeze);
+    const RimContact rim =
+        RimContactAt(scene.profile(), rim_angles[f],
+                     common::kFingertipRadius + params.squeeze);
     const Vec2 xy = Rotate(lid_angle, rim.point);
     targets[f] = sim::FlatPadTarget({xy[0], xy[1], z});
   }

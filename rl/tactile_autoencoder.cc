@@ -9,8 +9,8 @@
 #include <stdexcept>
 
 #include "rl/learned_tactile_encoder.h"
-#include "sim/task/batched_env.h"
 #include "sim/control/scripted_twist.h"
+#include "sim/task/batched_env.h"
 
 namespace t2m::rl {
 namespace {

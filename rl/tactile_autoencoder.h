@@ -11,9 +11,9 @@
 #include <memory>
 #include <string>
 
-#include "sim/task/env_params.h"
 #include "sim/sensing/tactile.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::rl {
 

@@ -23,6 +23,7 @@ packages=(
   libcli11-dev                                # command line
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   clang libclang-rt-14-dev                    # tests/fuzz: libFuzzer + ASan/UBSan
+  clang-format clang-tidy                     # make lint
 )
 
 missing=()

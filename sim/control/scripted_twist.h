@@ -27,8 +27,7 @@ struct ScriptedTwistParams {
 
 class ScriptedTwistController : public Controller {
  public:
-  ScriptedTwistController(const Scene& scene,
-                          const JointValues& pregrasp,
+  ScriptedTwistController(const Scene& scene, const JointValues& pregrasp,
                           const ScriptedTwistParams& params = {});
   void Reset(const ControlContext& context) override {
     step_ = 0;
@@ -42,7 +41,7 @@ class ScriptedTwistController : public Controller {
 
   ScriptedTwistParams params_;
   std::vector<JointValues> keyframes_;  // pregrasp, closed, turned, lifted
-  std::vector<int> durations_;   // steps from keyframe i to i+1 (cyclic)
+  std::vector<int> durations_;          // steps from keyframe i to i+1 (cyclic)
   int step_ = 0;
   double action_scale_ = ControlContext{}.action_scale;  // from Reset
 };

@@ -15,7 +15,7 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
   const ObservationLayout& layout = env.layout();
   std::vector<double> obs(layout.obs_dim);
   std::vector<float> obs_f(layout.obs_dim), state(layout.state_dim);
-  std::array<double, kNumHandJoints> action{};
+  JointValues action{};
   std::ostringstream demos, lid;
   demos.precision(7);
   lid.precision(7);

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "sim/control/controller.h"
-#include "sim/task/env_params.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::sim {
 
@@ -23,9 +23,8 @@ struct DemoParams {
 struct DemoSummary {
   int rows = 0;
   double mean_return = 0;
-  double mean_rotation =
-      0;  // rad per episode
-          // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
+  double mean_rotation = 0;  // rad per episode
+  // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
   // observation, the critic's state, the action, the unscaled reward.
   std::string demos_csv;
   std::string lid_csv;  // episode,time,lid_angle,lid_rotation

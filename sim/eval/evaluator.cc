@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sim/task/lid_env.h"
 #include "common/thread_pool.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::sim {
 using common::ThreadPool;

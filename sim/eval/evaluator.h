@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "sim/control/controller.h"
-#include "sim/task/env_params.h"
 #include "sim/eval/rotation_metrics.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::sim {
 

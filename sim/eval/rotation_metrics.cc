@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "common/param_check.h"
 #include "common/math_constants.h"
+#include "common/param_check.h"
 
 namespace t2m::sim {
 using common::Require;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/kinematics/finger_ik.h"
 #include "common/fingertip.h"
 #include "common/math_constants.h"
+#include "sim/kinematics/finger_ik.h"
 
 namespace t2m::sim {
 namespace {
@@ -48,8 +48,7 @@ Vec3 GraspTarget(const Scene& scene, Finger finger, const GraspParams& params,
     const double circum =
         profile.num_sides() == 0
             ? profile.radius()
-            : profile.radius() /
-                  std::cos(common::kPi / profile.num_sides());
+            : profile.radius() / std::cos(common::kPi / profile.num_sides());
     outward += circum - std::hypot(rim.position[0], rim.position[1]);
   }
   const double x = rim.position[0] + outward * rim.normal[0];
@@ -70,8 +69,7 @@ JointValues SolveGraspPose(const Scene& scene, mjData* scratch,
     // Seed from an approach point outside and above the rim so that the
     // solution wraps the finger over the rim instead of through the lid.
     const double out = common::kFingertipRadius + params.standoff;
-    Vec3 seed =
-        GraspTarget(scene, finger, params, out + kApproaches[0][0]);
+    Vec3 seed = GraspTarget(scene, finger, params, out + kApproaches[0][0]);
     seed[2] += kApproaches[0][1];
     SolveFingerIk(scene, scratch, finger, seed);
     // Then the capsule axis behind the pad at `out` from the rim, and the

@@ -18,8 +18,8 @@ using Vec3 = std::array<double, 3>;
 
 // A site on a finger and where it should be.
 struct IkPoint {
-  int site = -1;   // a site on the finger
-  Vec3 target{};   // world, m
+  int site = -1;  // a site on the finger
+  Vec3 target{};  // world, m
   double weight = 1.0;
 };
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <string>
 
+#include "common/fingertip.h"
 #include "sim/scene/scene_builder.h"
 #include "sim/scene/shadow_hand_spec.h"
-#include "common/fingertip.h"
 
 namespace t2m::sim {
 namespace {

@@ -39,8 +39,8 @@ class PooledTactileEncoder : public TactileEncoder {
 };
 
 // The encoders built into sim/: "identity" | "pooled"; throws naming the
-// value otherwise. Apps use rl::MakeTactileEncoder (rl/tactile_encoder_factory.h),
-// which also loads pretrained *.pt encoders.
+// value otherwise. Apps use rl::MakeTactileEncoder
+// (rl/tactile_encoder_factory.h), which also loads pretrained *.pt encoders.
 std::unique_ptr<TactileEncoder> MakeBuiltinTactileEncoder(
     const std::string& name, int taxels_per_finger);
 

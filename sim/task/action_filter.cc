@@ -12,7 +12,7 @@ void ActionFilter::Reset(const JointValues& start) {
 }
 
 const JointValues& ActionFilter::Apply(const double* action,
-                                                const double* noise) {
+                                       const double* noise) {
   const ControlParams& c = control_;
   for (int i = 0; i < kNumHandJoints; ++i) {
     double a = std::isfinite(action[i]) ? action[i] : 0.0;

@@ -7,8 +7,8 @@
 
 #include <array>
 
-#include "sim/task/env_params.h"
 #include "sim/scene/shadow_hand_spec.h"
+#include "sim/task/env_params.h"
 
 namespace t2m::sim {
 

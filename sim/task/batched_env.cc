@@ -10,12 +10,13 @@ namespace t2m::sim {
 BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
                        const EnvParams& params, int num_envs, int num_threads,
                        uint64_t seed,
-                       std::shared_ptr<const TactileEncoder> encoder)
+                       const std::shared_ptr<const TactileEncoder>& encoder)
     : scene_(std::move(scene)), seed_(seed), pool_(num_threads) {
   if (num_envs < 1)
     throw std::invalid_argument("num_envs = " + std::to_string(num_envs) +
                                 " must be >= 1");
-  if (!encoder) throw std::invalid_argument("BatchedEnv needs a tactile encoder");
+  if (!encoder)
+    throw std::invalid_argument("BatchedEnv needs a tactile encoder");
   const auto pregrasp = LidEnv::PregraspPose(*scene_, params);
   // One workspace model per chunk of envs (one per thread), not per env.
   std::vector<std::shared_ptr<mjModel>> workspaces;

@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "sim/task/lid_env.h"
 #include "common/thread_pool.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::sim {
 
@@ -32,7 +32,7 @@ class BatchedEnv {
  public:
   BatchedEnv(std::shared_ptr<const Scene> scene, const EnvParams& params,
              int num_envs, int num_threads, uint64_t seed,
-             std::shared_ptr<const TactileEncoder> encoder);
+             const std::shared_ptr<const TactileEncoder>& encoder);
 
   // Resets every env (episode seeds derive from the batch seed).
   void Reset();

@@ -5,9 +5,9 @@
 
 #include <string>
 
+#include "common/math_constants.h"
 #include "sim/scene/scene_params.h"
 #include "sim/task/virtual_torque.h"
-#include "common/math_constants.h"
 
 namespace t2m::sim {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sim/kinematics/grasp_pose.h"
 #include "common/math_constants.h"
+#include "sim/kinematics/grasp_pose.h"
 
 namespace t2m::sim {
 namespace {
@@ -13,8 +13,7 @@ using common::kTwoPi;
 constexpr int kMaxObsDim = 512;  // stack buffer in WriteObservationAndState
 }  // namespace
 
-std::array<double, kNumHandJoints> LidEnv::PregraspPose(const Scene& scene,
-                                                        const EnvParams& p) {
+JointValues LidEnv::PregraspPose(const Scene& scene, const EnvParams& p) {
   DataPtr scratch = MakeData(scene.model());
   return SolveGraspPose(scene, scratch.get(),
                         PregraspParams(p.init.pregrasp_standoff));
@@ -26,8 +25,7 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
 
 LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
                std::shared_ptr<const TactileEncoder> encoder,
-               const std::array<double, kNumHandJoints>& pregrasp,
-               std::shared_ptr<mjModel> workspace)
+               const JointValues& pregrasp, std::shared_ptr<mjModel> workspace)
     : scene_(scene),
       params_(params),
       encoder_(std::move(encoder)),
@@ -215,7 +213,7 @@ StepResult LidEnv::Step(const double* action) {
 void LidEnv::ObservationDouble(double* out) const {
   const mjData* d = data_.get();
   const SceneIndex& index = scene_.index();
-  std::array<double, kNumHandJoints> velocity;
+  JointValues velocity;
   for (int i = 0; i < kNumHandJoints; ++i)
     velocity[i] = d->qvel[index.joint_dof[i]];
   ActorInputs in;

@@ -14,13 +14,13 @@
 #include <random>
 #include <vector>
 
+#include "sim/scene/scene.h"
+#include "sim/sensing/tactile.h"
+#include "sim/sensing/tactile_encoder.h"
 #include "sim/task/action_filter.h"
 #include "sim/task/env_params.h"
 #include "sim/task/observation_layout.h"
 #include "sim/task/reward.h"
-#include "sim/scene/scene.h"
-#include "sim/sensing/tactile.h"
-#include "sim/sensing/tactile_encoder.h"
 #include "sim/task/virtual_torque.h"
 
 namespace t2m::sim {
@@ -50,7 +50,7 @@ class LidEnv {
   // and optionally a workspace model shared with envs on the same thread.
   LidEnv(const Scene& scene, const EnvParams& params,
          std::shared_ptr<const TactileEncoder> encoder,
-         const std::array<double, kNumHandJoints>& pregrasp,
+         const JointValues& pregrasp,
          std::shared_ptr<mjModel> workspace = nullptr);
 
   // Starts an episode from a seed; deterministic given the seed.
@@ -74,26 +74,21 @@ class LidEnv {
   mjData* mutable_data() { return data_.get(); }
   const Scene& scene() const { return scene_; }
   const EnvParams& params() const { return params_; }
-  const std::array<double, kNumHandJoints>& targets() const {
-    return filter_.targets();
-  }
-  const std::array<double, kNumHandJoints>& pregrasp() const {
-    return pregrasp_;
-  }
+  const JointValues& targets() const { return filter_.targets(); }
+  const JointValues& pregrasp() const { return pregrasp_; }
   double friction_scale() const { return friction_scale_; }
   // The soft-finger coupling, or null when the virtual torque is off.
   const VirtualTorque* virtual_torque() const { return virtual_torque_.get(); }
   double lid_start_angle() const { return lid_start_angle_; }
 
-  static std::array<double, kNumHandJoints> PregraspPose(const Scene& scene,
-                                                         const EnvParams& p);
+  static JointValues PregraspPose(const Scene& scene, const EnvParams& p);
 
  private:
   void WritePrivileged(float* state) const;  // state beyond the observation
   // This env's lid friction and spring reference into the workspace model.
   void ApplyLidParams();
-  void
-  Sense();  // tactile, tip positions, observation noise (kinematics current)
+  // Tactile, tip positions, observation noise (the kinematics are current).
+  void Sense();
   bool PhysicsBroken() const;
   double Gaussian() { return normal_(rng_); }
 
@@ -103,16 +98,16 @@ class LidEnv {
   std::shared_ptr<mjModel> model_;
   DataPtr data_;
   ObservationLayout layout_;
-  std::array<double, kNumHandJoints> pregrasp_{};
+  JointValues pregrasp_{};
 
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
   double friction_scale_ = 1;
   double lid_start_angle_ = 0;  // rad, also the spring's rest angle
   ActionFilter filter_;
-  std::array<double, kNumHandJoints> action_noise_{}, joint_before_{};
-  std::array<double, kNumHandJoints> joint_delta_{}, torque_{}, joint_vel_{};
-  std::array<double, kNumHandJoints> measured_q_{};
+  JointValues action_noise_{}, joint_before_{};
+  JointValues joint_delta_{}, torque_{}, joint_vel_{};
+  JointValues measured_q_{};
   FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};
   TactileReadings tactile_;
   std::array<bool, kNumFingers> was_in_contact_{};

@@ -23,35 +23,43 @@ double BaselineWork(const RewardInputs& in) {
 
 // Indexed by RewardTerm.
 constexpr TermDefinition kTerms[kNumRewardTerms] = {
-    {"cpr", [](const RewardInputs& in) {
+    {"cpr",
+     [](const RewardInputs& in) {
        return ContactPressureReward(in.grasp_quality);
      }},
-    {"crr", [](const RewardInputs& in) {
+    {"crr",
+     [](const RewardInputs& in) {
        return ContactReleaseReward(in.was_in_contact, in.in_contact);
      }},
-    {"rr", [](const RewardInputs& in) {
+    {"rr",
+     [](const RewardInputs& in) {
        return RotationReward(in.grasp_quality, in.lid_delta);
      }},
-    {"angle", [](const RewardInputs& in) {
+    {"angle",
+     [](const RewardInputs& in) {
        return AngleDirectionPenalty(in.lid_axis, in.desired_axis);
      }},
-    {"action", [](const RewardInputs& in) {
+    {"action",
+     [](const RewardInputs& in) {
        return ActionPenalty(in.action, kNumHandJoints);
      }},
-    {"work", [](const RewardInputs& in) {
+    {"work",
+     [](const RewardInputs& in) {
        return WorkPenalty(in.torque, in.joint_delta, kNumHandJoints);
      }},
-    {"gaiting", [](const RewardInputs& in) {
+    {"gaiting",
+     [](const RewardInputs& in) {
        return GaitingReward(in.grasp_quality, in.tip_from_center,
                             in.tip_velocity, in.lid_axis);
      }},
-    {"baseline_twist", [](const RewardInputs& in) {
-       return BaselineTwistReward(in.lid_delta);
-     }},
-    {"baseline_distance", [](const RewardInputs& in) {
+    {"baseline_twist",
+     [](const RewardInputs& in) { return BaselineTwistReward(in.lid_delta); }},
+    {"baseline_distance",
+     [](const RewardInputs& in) {
        return BaselineFingertipDistanceReward(in.tip_distance);
      }},
-    {"baseline_pose", [](const RewardInputs& in) {
+    {"baseline_pose",
+     [](const RewardInputs& in) {
        return BaselinePosePenalty(in.lid_axis, in.desired_axis);
      }},
     {"baseline_work", BaselineWork},

@@ -34,7 +34,7 @@ std::string Slurp(const std::string& path) {
 
 std::string Dir() {
   static const std::string dir = [] {
-    const std::string d =
+    std::string d =
         ::testing::TempDir() + "/t2m_cli_" + std::to_string(::getpid());
     fs::create_directories(d);
     return d;

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <vector>
 
-
 namespace t2m::common {
 namespace {
 

@@ -23,7 +23,7 @@ constexpr double kStartup = 30;
 int Domain(int offset) { return 150 + 10 * (getpid() % 8) + offset; }
 
 std::string Dir() {
-  const std::string dir =
+  std::string dir =
       ::testing::TempDir() + "/t2m_bridge_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   return dir;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "common/math_constants.h"
 #include "model/contact_laws.h"
 #include "model/soft_finger_model.h"
-#include "common/math_constants.h"
 
 namespace t2m::model {
 namespace {

@@ -78,7 +78,7 @@ TEST_F(GaitNlpTest, TrajectoryCsvRoundTripAndMalformedFiles) {
   EXPECT_THROW(ReadTrajectoryCsv(dir + "/bad.csv"), std::runtime_error);
   // Joints far outside their range, time running backwards, a renamed
   // joint column: each is refused with the line that is wrong.
-  auto refused = [&](std::string contents, const std::string& expected) {
+  auto refused = [&](const std::string& contents, const std::string& expected) {
     std::ofstream(dir + "/edited.csv") << contents;
     try {
       ReadTrajectoryCsv(dir + "/edited.csv");

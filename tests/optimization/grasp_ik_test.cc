@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/kinematics/grasp_pose.h"
 #include "common/fingertip.h"
+#include "sim/kinematics/grasp_pose.h"
 
 namespace t2m::optimization {
 namespace {

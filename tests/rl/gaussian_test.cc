@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "rl/actor_critic.h"
 #include "common/math_constants.h"
+#include "rl/actor_critic.h"
 
 namespace t2m::rl {
 namespace {

@@ -54,7 +54,8 @@ TEST(TrainConfig, PpoKeysAndOverrides) {
   EXPECT_EQ(c.ppo.actor_hidden, (std::vector<int>{32, 16}));
   EXPECT_EQ(c.env.scene.lid.shape, sim::LidShape::kSquare);
   EXPECT_DOUBLE_EQ(c.env.scene.lid.radius, 0.035);
-  auto error = [](const std::string& yaml, std::vector<std::string> sets = {}) {
+  auto error = [](const std::string& yaml,
+                  const std::vector<std::string>& sets = {}) {
     try {
       ParseTrainConfig(yaml, sets, "t.yaml");
     } catch (const std::invalid_argument& e) {

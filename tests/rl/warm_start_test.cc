@@ -15,7 +15,7 @@ namespace {
 
 std::string WriteDemos(const std::string& name, int obs, int state, int act,
                        const std::vector<std::vector<double>>& rows) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  std::string path = ::testing::TempDir() + "/" + name;
   std::ofstream out(path);
   out << "episode,step";
   for (int i = 0; i < obs; ++i) out << ",obs_" << i;

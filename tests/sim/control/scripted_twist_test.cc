@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "sim/control/scripted_twist.h"
-#include "sim/task/lid_env.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/task/lid_env.h"
 #include "tests/sim/task/quiet_params.h"
 
 namespace t2m::sim {

@@ -30,8 +30,8 @@ TEST(Evaluator, NeedsAnEncoder) {
   e.agents = 1;
   e.steps = 1;
   EXPECT_THROW(Evaluate(
-                   EnvParams{}, [] { return std::unique_ptr<Controller>(); },
-                   e, nullptr),
+                   EnvParams{}, [] { return std::unique_ptr<Controller>(); }, e,
+                   nullptr),
                std::invalid_argument);
 }
 

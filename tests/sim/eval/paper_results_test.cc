@@ -12,8 +12,8 @@ namespace t2m::sim {
 namespace {
 
 TEST(PaperResults, TheCommittedFileGivesThePapersAverages) {
-  const auto results =
-      ReadPaperResults(std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_results.csv");
+  const auto results = ReadPaperResults(std::string(T2M_SOURCE_DIR) +
+                                        "/benchmarks/paper_results.csv");
   ASSERT_EQ(results.size(), 16u);  // 4 methods x (3 shapes + avg)
   // Each printed average is within 0.01 of the mean of the printed cells
   // (the paper truncates: CRR+RR SR 0.32 for a mean of 0.327).
@@ -25,13 +25,15 @@ TEST(PaperResults, TheCommittedFileGivesThePapersAverages) {
       mean_sr[r.method] += r.sr / 3;
   }
   ASSERT_EQ(avg_sr.size(), 4u);
-  for (const auto& [method, sr] : avg_sr) EXPECT_NEAR(sr, mean_sr[method], 0.01);
+  for (const auto& [method, sr] : avg_sr)
+    EXPECT_NEAR(sr, mean_sr[method], 0.01);
   EXPECT_DOUBLE_EQ(avg_sr["Tac2Motion"], 0.74);
   EXPECT_DOUBLE_EQ(avg_sr["Baseline"], 0.26);
   const std::string table = FormatPaperResults(results);
-  EXPECT_NE(table.find("| Tac2Motion | 0.0108 / 0.0086 / 0.0094 / 0.0096 | "
-                       "2.36 / 5.26 / 3.28 / 3.63 | 0.78 / 0.72 / 0.73 / 0.74 |"),
-            std::string::npos)
+  EXPECT_NE(
+      table.find("| Tac2Motion | 0.0108 / 0.0086 / 0.0094 / 0.0096 | "
+                 "2.36 / 5.26 / 3.28 / 3.63 | 0.78 / 0.72 / 0.73 / 0.74 |"),
+      std::string::npos)
       << table;
 }
 
@@ -53,7 +55,8 @@ TEST(PaperResults, DamagedFilesAreNamedWithTheLine) {
                       "paper.csv");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "paper.csv line 3: 'x' is not a non-negative number");
+    EXPECT_STREQ(e.what(),
+                 "paper.csv line 3: 'x' is not a non-negative number");
   }
   EXPECT_THROW(ParsePaperResults("method,rs\n", "p"), std::invalid_argument);
   EXPECT_THROW(ParsePaperResults(header + "A,cylinder,0.1,2\n", "p"),

@@ -54,7 +54,6 @@ TEST(Tactile, PointBoxDistanceMeasuresToTheSurface) {
   EXPECT_NEAR(PointBoxDistance(on_y, c, rz, half), 0.01, 1e-12);
 }
 
-
 // The pruned nearest-guide search equals the brute-force minimum.
 TEST(Tactile, NearestGuideSearchMatchesBruteForce) {
   const Scene scene(SceneParams{});

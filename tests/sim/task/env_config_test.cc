@@ -15,7 +15,8 @@ namespace t2m::sim {
 namespace {
 
 TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
-  auto error = [](const std::string& yaml, std::vector<std::string> sets = {}) {
+  auto error = [](const std::string& yaml,
+                  const std::vector<std::string>& sets = {}) {
     try {
       ParseEnvConfig(yaml, sets, "test.yaml");
     } catch (const std::invalid_argument& e) {

@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "common/math_constants.h"
+#include "sim/kinematics/grasp_pose.h"
+#include "sim/sensing/tactile_encoder.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
-#include "sim/sensing/tactile_encoder.h"
-#include "sim/kinematics/grasp_pose.h"
 #include "tests/sim/task/quiet_params.h"
-#include "common/math_constants.h"
 
 namespace t2m::sim {
 namespace {
@@ -23,7 +23,8 @@ namespace {
 TEST(LidEnv, ActionSmoothingAndClampingMatchTheFormulas) {
   const EnvParams p = QuietParams();
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", scene.taxels_per_finger()));
+  LidEnv env(scene, p,
+             MakeBuiltinTactileEncoder("pooled", scene.taxels_per_finger()));
   env.Reset(3);
   auto target = env.targets();
   double smoothed[kNumHandJoints] = {};

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "common/math_constants.h"
 #include "sim/task/reward.h"
 #include "sim/task/reward_terms.h"
-#include "common/math_constants.h"
 
 namespace t2m::sim {
 namespace {
@@ -45,7 +45,8 @@ TEST(Rewards, GaitingRewardsTipsMovingInTheOpeningDirection) {
 
 TEST(Rewards, PenaltiesHaveTheRightSigns) {
   EXPECT_NEAR(AngleDirectionPenalty({0, 0, 1}, {0, 0, 1}), 0.0, 1e-12);
-  EXPECT_NEAR(AngleDirectionPenalty({1, 0, 0}, {0, 0, 1}), -common::kPi / 2, 1e-12);
+  EXPECT_NEAR(AngleDirectionPenalty({1, 0, 0}, {0, 0, 1}), -common::kPi / 2,
+              1e-12);
   const double a[3] = {1, -2, 0.5};
   EXPECT_NEAR(ActionPenalty(a, 3), -5.25, 1e-12);
   const double tau[2] = {1.0, -2.0}, dq[2] = {0.1, 0.1};

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "sim/task/env_config.h"
-#include "sim/task/lid_env.h"
-#include "sim/sensing/tactile_encoder.h"
 #include "sim/control/scripted_twist.h"
 #include "sim/kinematics/grasp_pose.h"
+#include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_config.h"
+#include "sim/task/lid_env.h"
 #include "tests/sim/task/quiet_params.h"
 
 namespace t2m::sim {
