@@ -2,19 +2,9 @@
 
 #include "common/fingertip.h"
 #include "optimization/rim_geometry.h"
+#include "sim/kinematics/grasp_residual.h"
 
 namespace t2m::optimization {
-namespace {
-// The joints of a finger (kHandJoints indices), in kinematics column order.
-std::vector<int> JointsOf(int finger) {
-  std::vector<int> joints;
-  for (int j = 0; j < sim::kNumHandJoints; ++j)
-    if (static_cast<int>(sim::kHandJoints[j].finger) == finger)
-      joints.push_back(j);
-  return joints;
-}
-}  // namespace
-
 HoldConstraint::HoldConstraint(const GaitContext& context, int knot, int finger)
     : context_(context),
       knot_(knot),
@@ -30,7 +20,8 @@ void HoldConstraint::Sparsity(std::vector<int>& rows,
       rows.push_back(a);
       columns.push_back(column);
     };
-    for (int j : JointsOf(finger_)) add(l.QIndex(knot_, j));
+    for (int j : sim::FingerJoints(static_cast<sim::Finger>(finger_)))
+      add(l.QIndex(knot_, j));
     add(l.ThetaIndex(knot_));
     if (start_ != knot_) add(l.ThetaIndex(start_));
     if (wraps_) add(l.DeltaIndex());
@@ -92,7 +83,7 @@ SwingConstraint::SwingConstraint(const GaitContext& context, int knot,
 
 void SwingConstraint::Sparsity(std::vector<int>& rows,
                                std::vector<int>& columns) const {
-  for (int j : JointsOf(finger_)) {
+  for (int j : sim::FingerJoints(static_cast<sim::Finger>(finger_))) {
     rows.push_back(0);
     columns.push_back(context_.layout.QIndex(knot_, j));
   }

@@ -1,4 +1,5 @@
 #include "optimization/gait_constraint.h"
+#include "sim/kinematics/grasp_residual.h"
 
 #include <algorithm>
 
@@ -15,8 +16,8 @@ KnotKinematics::KnotKinematics(const sim::Scene& scene, int knots)
       data_(sim::MakeData(scene.model())),
       tip_pos_(knots * sim::kNumFingers * 3),
       tip_jac_(knots * sim::kNumFingers * 3 * kMaxFingerJoints) {
-  for (int j = 0; j < sim::kNumHandJoints; ++j)
-    finger_joints_[static_cast<int>(sim::kHandJoints[j].finger)].push_back(j);
+  for (int f = 0; f < sim::kNumFingers; ++f)
+    finger_joints_[f] = sim::FingerJoints(static_cast<sim::Finger>(f));
 }
 
 void KnotKinematics::Update(const GaitLayout& layout, const double* x) {

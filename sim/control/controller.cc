@@ -1,12 +1,13 @@
 #include "sim/control/controller.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace t2m::sim {
 
 ControlContext ControlContextFor(const EnvParams& env, double rate) {
-  if (rate < 0 || !(rate == rate))
+  if (rate < 0 || std::isnan(rate))
     throw std::invalid_argument("control rate " + std::to_string(rate) +
                                 " Hz must be > 0");
   ControlContext context;

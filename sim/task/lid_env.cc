@@ -37,6 +37,8 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
   if (params_.VirtualTorqueEnabled())
     virtual_torque_ =
         std::make_unique<VirtualTorque>(scene, params_.virtual_torque);
+  needs_guide_distances_ =
+      VariantUses(params_.reward.variant, kTermBaselineDistance);
   tactile_.Resize(scene.taxels_per_finger());
   tactile_embedding_.assign(encoder_->dim(), 0.0);
   layout_ = ObservationLayout::Make(
@@ -194,8 +196,7 @@ StepResult LidEnv::Step(const double* action) {
   in.dt = dt;
   in.tip_from_center = tip_position_;
   in.tip_velocity = tip_velocity_;
-  if (VariantUses(params_.reward.variant, kTermBaselineDistance))
-    PadGuideDistances(scene_, d, in.tip_distance);
+  if (needs_guide_distances_) PadGuideDistances(scene_, d, in.tip_distance);
   ComputeReward(params_.reward, in, result.reward);
   was_in_contact_ = tactile_.in_contact;
 

@@ -114,6 +114,8 @@ class LidEnv {
   std::vector<double> tactile_embedding_;
   EpisodeMetrics metrics_;
   std::unique_ptr<VirtualTorque> virtual_torque_;  // null when disabled
+  // The variant's reward reads the pads' guide distances (the baseline's).
+  bool needs_guide_distances_ = false;
 };
 
 }  // namespace t2m::sim
