@@ -16,6 +16,7 @@ add_executable(tac2motion
   stop_signal.cc
   tactile_command.cc
   train_command.cc
+  training_log.cc
   video_encoder.cc
 )
 target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl

@@ -3,6 +3,7 @@
 // non-zero exit.
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -24,6 +25,12 @@ int Run(int argc, char** argv) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: carry on
   }
+  // Keep freed memory in the process: glibc returns large blocks (every
+  // 2048×256 activation of a PPO update) to the kernel, and touching fresh
+  // pages costs a page fault per 4 KB, a quarter of the update's time here
+  // (README, training throughput).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   t2m::sim::InstallMujocoHandlers();
   CLI::App app{"tac2motion: tactile-guided lid twisting with a Shadow Hand"};
   app.require_subcommand(1);

@@ -14,6 +14,7 @@
 #include "apps/commands.h"
 #include "apps/run_folder.h"
 #include "apps/stop_signal.h"
+#include "apps/training_log.h"
 #include "common/atomic_file.h"
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_encoder_factory.h"
@@ -29,82 +30,8 @@ struct TrainOptions {
   bool resume = false;
   bool force = false;      // replace an existing run
   std::string warm_start;  // demos folder or demos.csv
+  bool keep_policies = false;  // policies/policy_<steps>.pt at checkpoints
 };
-
-std::string CsvHeader(const rl::IterationStats& s) {
-  std::string h =
-      "iteration,env_steps,steps_per_s,mean_reward,episode_return,actor_loss,"
-      "critic_loss,bounds_loss,entropy,kl,lr,t_physics,t_inference,t_update,"
-      "bc_loss";
-  for (const auto& [name, value] : s.env_metrics) h += "," + name;
-  return h + "\n";
-}
-
-std::string CsvRow(const rl::IterationStats& s) {
-  char buffer[512];
-  std::snprintf(
-      buffer, sizeof(buffer),
-      "%ld,%ld,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.4f,%.4f,%.4f,"
-      "%.6g",
-      s.iteration, s.env_steps, s.steps_per_second, s.mean_reward,
-      s.episode_return, s.actor_loss, s.critic_loss, s.bounds_loss, s.entropy,
-      s.kl, s.learning_rate, s.seconds_physics, s.seconds_inference,
-      s.seconds_update, s.bc_loss);
-  std::string row = buffer;
-  for (const auto& [name, value] : s.env_metrics) {
-    std::snprintf(buffer, sizeof(buffer), ",%.6g", value);
-    row += buffer;
-  }
-  return row + "\n";
-}
-
-// Rows of an existing metrics.csv up to `iteration` (for --resume).
-std::string KeepRowsUpTo(const std::string& path, long iteration,
-                         std::string* header) {
-  std::ifstream in(path);
-  std::string line, rows;
-  bool first = true;
-  while (std::getline(in, line)) {
-    if (first) {
-      *header = line + "\n";
-      first = false;
-      continue;
-    }
-    long row_iteration = 0;
-    try {
-      row_iteration = std::stol(line.substr(0, line.find(',')));
-    } catch (const std::exception&) {
-      throw std::runtime_error(path + ": damaged row '" + line.substr(0, 40) +
-                               "' (not an iteration number)");
-    }
-    if (row_iteration <= iteration) rows += line + "\n";
-  }
-  return rows;
-}
-
-// `elapsed` s since this session started at `start_steps` (a resumed run's
-// ETA is from its own rate, not from steps done before).
-void PrintProgress(const rl::IterationStats& s, long start_steps, long total,
-                   double elapsed) {
-  double rs = 0;
-  for (const auto& [name, value] : s.env_metrics)
-    if (name == "rs") rs = value;
-  const double fraction = std::min(1.0, double(s.env_steps) / total);
-  const int width = 24, filled = static_cast<int>(fraction * width);
-  const double done = double(s.env_steps - start_steps);
-  const double eta =
-      done > 0 ? elapsed * std::max(0.0, double(total - s.env_steps)) / done
-               : 0;
-  std::printf(
-      "%s[%s%s] %3.0f%% it %ld | %.2fM/%.2fM steps | %.0f steps/s | ETA "
-      "%02d:%02d | "
-      "return %.1f | RS %.4f%s",
-      isatty(1) ? "\r" : "", std::string(filled, '#').c_str(),
-      std::string(width - filled, '.').c_str(), 100 * fraction, s.iteration,
-      s.env_steps / 1e6, total / 1e6, s.steps_per_second, int(eta) / 60,
-      int(eta) % 60, s.episode_return, rs, isatty(1) ? "" : "\n");
-  std::fflush(stdout);
-}
 
 // About 2.4 MB of MuJoCo and buffers per env (1000 envs use 2.4 GB).
 constexpr double kBytesPerEnv = 2.6e6;
@@ -155,6 +82,7 @@ int RunTrain(const TrainOptions& o) {
       config.ppo.seed, encoder));
   rl::PpoTrainer trainer(env, config.ppo);
   std::string header, rows;
+  double wall_before = 0;  // training wall-clock of earlier sessions
   if (!o.warm_start.empty() && !o.resume) {
     const rl::DemoDataset demos = rl::LoadDemos(
         o.warm_start, env.obs_dim(), env.state_dim(), env.action_dim(),
@@ -170,7 +98,9 @@ int RunTrain(const TrainOptions& o) {
   }
   if (o.resume) {
     trainer.LoadCheckpoint(checkpoint);
-    rows = KeepRowsUpTo(metrics, trainer.iteration(), &header);
+    const KeptRows kept = KeepRowsUpTo(metrics, trainer.iteration());
+    rows = kept.rows;
+    wall_before = kept.last_wall_s;
     std::printf("resumed %s at iteration %ld (%ld steps)\n", checkpoint.c_str(),
                 trainer.iteration(), trainer.env_steps());
     // Rollouts restart at checkpoint_every boundaries; a checkpoint written
@@ -185,20 +115,34 @@ int RunTrain(const TrainOptions& o) {
   const long total = config.ppo.total_steps;
   const long start_steps = trainer.env_steps();
   const auto start = std::chrono::steady_clock::now();
+  SuccessWindow success;
   auto save = [&] {
     trainer.SaveCheckpoint(checkpoint, true);
     trainer.SaveCheckpoint(policy, false);
   };
   while (trainer.env_steps() < total && !interrupted) {
     const rl::IterationStats stats = trainer.Iterate();
-    if (header.empty()) header = CsvHeader(stats);
-    rows += CsvRow(stats);
-    common::WriteFileAtomically(metrics, header + rows);
-    PrintProgress(
-        stats, start_steps, total,
+    const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-            .count());
-    if (stats.iteration % config.ppo.checkpoint_every == 0) save();
+            .count();
+    // This session's header: a superset of an older run's (new columns
+    // come last), so its shorter rows still read by name.
+    if (header.empty()) header = CsvHeader(stats);
+    rows += CsvRow(stats, wall_before + elapsed);
+    common::WriteFileAtomically(metrics, header + rows);
+    success.Add(stats);
+    PrintProgress(stats, success.Rate(), start_steps, total, elapsed);
+    if (stats.iteration % config.ppo.checkpoint_every == 0) {
+      save();
+      if (o.keep_policies) {
+        // For learning curves measured by evaluation (time to solve).
+        std::filesystem::create_directories(run.File("policies"));
+        trainer.SaveCheckpoint(run.File("policies/policy_" +
+                                        std::to_string(stats.env_steps) +
+                                        ".pt"),
+                               false);
+      }
+    }
   }
   save();
   std::printf("\n%s: %ld iterations, %ld steps; wrote %s, %s, %s\n",
@@ -227,6 +171,9 @@ void RegisterTrainCommands(CLI::App& app) {
   train->add_option("--warm-start", o->warm_start,
                     "behaviour-clone gait demos (a `tac2motion gait` folder) "
                     "before PPO; see ppo.warm_start_* and ppo.bc_*");
+  train->add_flag("--keep-policies", o->keep_policies,
+                  "also keep the policy of every checkpoint as "
+                  "<out>/policies/policy_<steps>.pt");
   train->add_flag("--force", o->force,
                   "replace the run already in --out (checkpoint, policy and "
                   "metrics are lost)");

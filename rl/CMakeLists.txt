@@ -6,8 +6,10 @@ add_library(t2m_rl
   learned_tactile_encoder.cc
   policy_controller.cc
   ppo_trainer.cc
+  ppo_update.cc
   ppo_warm_start.cc
   demo_dataset.cc
+  rollout_collector.cc
   running_stats.cc
   tactile_autoencoder.cc
   tactile_encoder_factory.cc

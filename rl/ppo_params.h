@@ -39,6 +39,12 @@ struct PpoParams {
   // keeps runs reproducible.
   int torch_threads = 1;
   unsigned long seed = 1;
+  // Overlapped training: the workers collect rollout k+1 with the policy
+  // from before update k while the learner updates on rollout k (one
+  // iteration of policy lag; the update uses the stored behaviour
+  // log-probabilities). false = collect, then update (synchronous). Both
+  // resume bit for bit from a checkpoint_every boundary.
+  bool overlap = true;
   // Warm start from demonstrations (train --warm-start): behaviour cloning
   // of the actor's mean and regression of the critic on the demos' returns,
   // then optionally a BC term in the PPO loss, weight bc_weight·bc_decay^i

@@ -3,11 +3,17 @@
 // normalization of observations, critic states and values, bounds loss,
 // gradient-norm clipping and an adaptive-KL learning rate.
 //
-// Determinism: the torch RNG is re-seeded from (seed, iteration) every
-// iteration and the envs restart fresh episodes every `checkpoint_every`
-// iterations (and after a checkpoint is loaded), so a run resumed from a
-// boundary checkpoint continues bit-for-bit (with 1 torch thread). The
-// constructor sets torch's intra-op thread count to `params.torch_threads`.
+// Overlap (params.overlap): while the learner updates on rollout k, a worker
+// thread collects rollout k+1 with a copy of the policy and normalizers from
+// before the update (rollout_collector.h). At checkpoint_every boundaries
+// the pipeline drains, so a checkpoint never has a rollout in flight.
+//
+// Determinism: the exploration noise and the minibatch order come from
+// generators seeded from (seed, rollout index), and the envs restart fresh
+// episodes every `checkpoint_every` iterations (and after a checkpoint is
+// loaded), so a run resumed from a boundary checkpoint continues bit for bit
+// in both modes (with 1 torch thread). The constructor sets torch's
+// intra-op thread count to `params.torch_threads`.
 #ifndef T2M_RL_PPO_TRAINER_H_
 #define T2M_RL_PPO_TRAINER_H_
 
@@ -22,6 +28,8 @@
 #include "rl/checkpoint.h"
 #include "rl/demo_dataset.h"
 #include "rl/ppo_params.h"
+#include "rl/rollout.h"
+#include "rl/rollout_collector.h"
 #include "rl/vector_env.h"
 
 namespace t2m::rl {
@@ -33,7 +41,15 @@ struct IterationStats {
   double actor_loss = 0, critic_loss = 0, bounds_loss = 0, entropy = 0;
   double kl = 0, learning_rate = 0;
   double steps_per_second = 0;
+  // Where the time went: collection (physics and inference, in the worker
+  // thread when overlapped), the update and its parts (forward incl. the
+  // losses, backward, gradient clipping + Adam), and the learner's wait
+  // for the collector (0 when synchronous).
   double seconds_physics = 0, seconds_inference = 0, seconds_update = 0;
+  double seconds_forward = 0, seconds_backward = 0, seconds_optimizer = 0;
+  double seconds_wait = 0;
+  long policy_lag = 0;  // updates between behaviour and learner (0 or 1)
+  long rollout_index = 0;  // which rollout this iteration updated on
   double episode_return =
       0;  // mean return of episodes finished so far (recent)
   std::vector<std::pair<std::string, double>> env_metrics;  // averaged
@@ -65,12 +81,17 @@ class PpoTrainer {
   const Normalizers& normalizers() const { return norms_; }
   long iteration() const { return state_.iteration; }
   long env_steps() const { return state_.env_steps; }
+  // The rollout the last iteration updated on (for tests and diagnostics).
+  const Rollout& last_rollout() const { return current_; }
 
  private:
-  void Collect(IterationStats& stats);
-  void Update(IterationStats& stats);
-  torch::Tensor NormalizedRows(const float* rows, int count,
-                               RunningMeanStd& stats, bool update);
+  // The clipped-surrogate update on `rollout` (ppo_update.cc).
+  void Update(const Rollout& rollout, IterationStats& stats);
+  // Takes the rollout's normalizer statistics and finished episodes.
+  void Adopt(const Rollout& rollout, IterationStats& stats);
+  // Seeds per rollout index: exploration noise and minibatch order.
+  uint64_t NoiseSeed(long rollout) const;
+  uint64_t ShuffleSeed(long rollout) const;
 
   VectorEnv& env_;
   PpoParams params_;
@@ -78,11 +99,9 @@ class PpoTrainer {
   std::unique_ptr<torch::optim::Adam> optimizer_;
   Normalizers norms_;
   TrainingState state_;
-  // Rollout storage [T, N, ...].
-  torch::Tensor obs_, states_, actions_, log_probs_, means_, values_, rewards_,
-      next_values_, terminated_, done_;
-  torch::Tensor rollout_log_std_;
-  std::vector<double> episode_return_acc_;
+  RolloutCollector collector_;
+  Rollout current_, pending_;  // pending_: collected ahead (overlap)
+  bool pending_ready_ = false;
   bool needs_reset_ = true;  // fresh episodes on the next iteration
   DemoDataset demos_;        // raw demos for the BC term (empty: none)
 };

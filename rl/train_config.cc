@@ -44,6 +44,7 @@ Bindings MakePpoBindings() {
   b.Member("ppo.threads", &PpoParams::threads);
   b.Member("ppo.torch_threads", &PpoParams::torch_threads);
   b.Member("ppo.seed", &PpoParams::seed);
+  b.Member("ppo.overlap", &PpoParams::overlap);
   b.Member("ppo.warm_start_epochs", &PpoParams::warm_start_epochs);
   b.Member("ppo.warm_start_batch", &PpoParams::warm_start_batch);
   b.Member("ppo.bc_weight", &PpoParams::bc_weight);

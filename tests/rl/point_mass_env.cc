@@ -66,6 +66,7 @@ void PointMassEnv::Observe(int i, float* out) const {
 }
 
 void PointMassEnv::Step(const float* actions) {
+  ++batch_steps_;
   for (int i = 0; i < num_envs(); ++i) {
     mjData* d = data_[i].get();
     for (int a = 0; a < 2; ++a)

@@ -28,6 +28,7 @@ class PointMassEnv : public VectorEnv {
   const uint8_t* terminated() const override { return terminated_.data(); }
   const uint8_t* truncated() const override { return truncated_.data(); }
   double mean_episode_return() const;  // over episodes finished since Reset
+  long batch_steps() const { return batch_steps_; }  // Step calls, ever
 
  private:
   void ResetEnv(int i);
@@ -42,6 +43,7 @@ class PointMassEnv : public VectorEnv {
   std::vector<double> returns_;
   double finished_sum_ = 0;
   int finished_ = 0;
+  long batch_steps_ = 0;
   std::mt19937_64 rng_;
 };
 

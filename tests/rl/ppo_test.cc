@@ -28,21 +28,27 @@ PpoParams SmallParams() {
   return p;
 }
 
+// Both trainers: synchronous, and overlapped (one iteration of policy lag).
 TEST(Ppo, LearnsToReachATarget) {
-  PointMassEnv env(32);
-  PpoTrainer trainer(env, SmallParams());
-  double first = 0, last = 0;
-  for (int i = 0; i < 90; ++i) {  // 90 × 1024 ≈ 92k steps
-    const IterationStats s = trainer.Iterate();
-    if (i == 4) first = s.episode_return;
-    last = s.episode_return;
+  for (bool overlap : {false, true}) {
+    PointMassEnv env(32);
+    PpoParams params = SmallParams();
+    params.overlap = overlap;
+    PpoTrainer trainer(env, params);
+    double first = 0, last = 0;
+    for (int i = 0; i < 90; ++i) {  // 90 × 1024 ≈ 92k steps
+      const IterationStats s = trainer.Iterate();
+      if (i == 4) first = s.episode_return;
+      last = s.episode_return;
+    }
+    // Random actions: about −45 per 100-step episode; reaching and holding
+    // the target gives better than −20.
+    const char* mode = overlap ? "overlapped" : "synchronous";
+    EXPECT_LT(first, -30.0) << mode;
+    EXPECT_GT(last, -20.0) << mode << ", first " << first;
+    std::printf("%s: episode return %.1f after 5 iterations, %.1f after 90\n",
+                mode, first, last);
   }
-  // Random actions: about −45 per 100-step episode; reaching and holding
-  // the target gives better than −20.
-  EXPECT_LT(first, -30.0);
-  EXPECT_GT(last, -20.0) << "first " << first;
-  std::printf("episode return: %.1f after 5 iterations, %.1f after 90\n", first,
-              last);
 }
 
 TEST(TrainConfig, PpoKeysAndOverrides) {
