@@ -11,6 +11,7 @@
 # run is solved at the first policy with evaluation SR >= 0.9. Prints per
 # run: steps and training wall-clock (metrics.csv wall_s) to that policy.
 # Warm runs clone 8 gait episodes on their shape first (BC weight 0.5).
+# T2M_TRAIN_SET=key=value adds one --set to every run (use its own out-dir).
 set -euo pipefail
 runs=${1:-cylinder_scratch_overlap_s1,cylinder_scratch_sync_s1}
 steps=${2:-2000000}
@@ -43,7 +44,7 @@ for run in ${runs//,/ }; do
     echo "$run: training to $steps steps ${extra[*]}"
     "$bin" train --config "$config" --out "$dir" --keep-policies "${extra[@]}" \
       --set ppo.total_steps="$steps" --set ppo.seed="$seed" \
-      --set ppo.overlap="$overlap" > "$dir.log" 2>&1
+      --set ppo.overlap="$overlap" ${T2M_TRAIN_SET:+--set $T2M_TRAIN_SET} > "$dir.log" 2>&1
   fi
   # Evaluate the kept policies in order of steps (cached in solve.csv).
   [ -f "$dir/solve.csv" ] || echo "steps,sr,rs" > "$dir/solve.csv"
@@ -71,3 +72,27 @@ for run in ${runs//,/ }; do
     echo "$run: not solved within $(tail -n 1 "$dir/solve.csv" | cut -d, -f1) steps (SR $(tail -n 1 "$dir/solve.csv" | cut -d, -f2))"
   fi
 done
+
+# Curves of every run in the out-dir for notebooks/training_curves.ipynb:
+# batch RS and training success per iteration, and the evaluated SR of each
+# kept policy, with the run's shape, start, mode and seed.
+{
+  echo "run,shape,start,mode,seed,env_steps,wall_s,rs,episodes_done,episodes_revolved"
+  for m in "$out"/*/metrics.csv; do
+    run=$(basename "$(dirname "$m")")
+    IFS=_ read -r shape start mode seed <<< "$run"
+    awk -F, -v tag="$run,$shape,$start,$mode,${seed#s}" '
+      NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+      { print tag "," $c["env_steps"] "," $c["wall_s"] "," $c["rs"] "," \
+          $c["episodes_done"] "," $c["episodes_revolved"] }' "$m"
+  done
+} > "$out/trainer_curves.csv.tmp" && mv "$out/trainer_curves.csv.tmp" "$out/trainer_curves.csv"
+{
+  echo "run,shape,start,mode,seed,env_steps,eval_sr,eval_rs"
+  for s in "$out"/*/solve.csv; do
+    run=$(basename "$(dirname "$s")")
+    IFS=_ read -r shape start mode seed <<< "$run"
+    tail -n +2 "$s" | sed "s/^/$run,$shape,$start,$mode,${seed#s},/"
+  done
+} > "$out/trainer_evals.csv.tmp" && mv "$out/trainer_evals.csv.tmp" "$out/trainer_evals.csv"
+echo "wrote $out/trainer_curves.csv and $out/trainer_evals.csv"

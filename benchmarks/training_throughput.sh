@@ -1,25 +1,58 @@
 #!/usr/bin/env bash
-# Training throughput on the lid task (not CI): runs PPO with the default
-# config for N iterations and prints medians of steps/s and of the time per
-# iteration spent in physics, inference (incl. normalization, bookkeeping)
-# and the PPO update.
+# Training throughput on the lid task (not CI), all figures from this one
+# run so that they share the machine's state:
+#   1. the batched env alone (random actions, the same config, envs and
+#      worker threads as training), median of 3;
+#   2. PPO training for N iterations, synchronous (ppo.overlap=false) and
+#      overlapped (ppo.overlap=true), medians per iteration after warm-up.
+# Prints training ÷ env steps/s (the issue's target is >= 0.8), the 20M-step
+# projection and where an iteration's time goes.
 # Usage: benchmarks/training_throughput.sh [iterations] [build] [train options...]
 set -euo pipefail
-iterations=${1:-100}
+iterations=${1:-60}
 build=${2:-build}
-shift $(( $# < 2 ? $# : 2 ))  # the rest are train options, e.g. --set ppo.threads=1
-out=$(mktemp -d)
-steps=$((iterations * 4096))
-"$build/apps/tac2motion" train --config configs/tac2motion_cylinder.yaml --out "$out" "$@" \
-  --set ppo.total_steps=$steps --set ppo.checkpoint_every=100000 > /dev/null
+shift $(( $# < 2 ? $# : 2 ))  # the rest are train options, e.g. --set ppo.mini_epochs=2
+bin=$build/apps/tac2motion
+config=configs/tac2motion_cylinder.yaml
+envs=256 threads=2
+for option in "$@"; do  # the env alone must match the trainer's envs/threads
+  case $option in
+    ppo.num_envs=*) envs=${option#*=} ;;
+    ppo.threads=*) threads=${option#*=} ;;
+  esac
+done
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
-col() { tail -n +12 "$out/metrics.csv" | cut -d, -f"$1" | median; }  # skip warm-up
-sps=$(col 3); phys=$(col 12); inf=$(col 13); upd=$(col 14)
-awk -v it="$iterations" -v sps="$sps" -v p="$phys" -v i="$inf" -v u="$upd" 'BEGIN {
-  t = p + i + u
-  printf "iterations %d (4096 steps each), medians after warm-up:\n", it
-  printf "  %.0f policy steps/s including the PPO update\n", sps
-  printf "  per iteration: physics %.3f s (%.0f%%), inference %.3f s (%.0f%%), update %.3f s (%.0f%%)\n", p, 100*p/t, i, 100*i/t, u, 100*u/t
-  printf "  20M steps would take %.0f min\n", 20000000/sps/60
-}'
-rm -rf "$out"
+
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores"
+env_sps=$(for _ in 1 2 3; do
+  "$bin" env rollout --config "$config" --envs "$envs" --threads "$threads" \
+    --steps 100 --controller random | sed -n 's/^ *\([0-9]*\) policy steps\/s.*/\1/p'
+done | median)
+echo "batched env alone: $env_sps policy steps/s ($envs envs, $threads threads, random actions)"
+
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+samples=$(( envs * 16 ))
+for overlap in false true; do
+  run="$out/overlap_$overlap"
+  "$bin" train --config "$config" --out "$run" "$@" --set ppo.overlap=$overlap \
+    --set ppo.total_steps=$(( iterations * samples )) \
+    --set ppo.checkpoint_every=100000 > /dev/null
+  # Columns by name; skip the first 10 iterations (normalizers, allocator).
+  /usr/bin/awk -F, -v mode="$overlap" -v env_sps="$env_sps" '
+    NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
+    NR > 11 { n++; for (k in c) v[k, n] = $c[k] }
+    function med(k,   i, j, t, a) {
+      for (i = 1; i <= n; ++i) a[i] = v[k, i]
+      for (i = 2; i <= n; ++i) for (j = i; j > 1 && a[j-1] > a[j]; --j) { t = a[j]; a[j] = a[j-1]; a[j-1] = t }
+      return n % 2 ? a[(n+1)/2] : (a[n/2] + a[n/2+1]) / 2
+    }
+    END {
+      sps = med("steps_per_s")
+      printf "training, %s: %.0f policy steps/s = %.2f x the env alone; 20M steps in %.0f min\n",
+        mode == "true" ? "overlapped" : "synchronous", sps, sps / env_sps, 20e6 / sps / 60
+      printf "  per iteration: physics %.3f s, inference %.3f s (collection%s), update %.3f s (forward %.3f, backward %.3f, clip+Adam %.3f), learner waiting %.3f s\n",
+        med("t_physics"), med("t_inference"), mode == "true" ? " in the worker thread" : "",
+        med("t_update"), med("t_forward"), med("t_backward"), med("t_optimizer"), med("t_wait")
+    }' "$run/metrics.csv"
+done

@@ -5,6 +5,7 @@ add_library(t2m_rl
   gae.cc
   learned_tactile_encoder.cc
   policy_controller.cc
+  ppo_loss.cc
   ppo_trainer.cc
   ppo_update.cc
   ppo_warm_start.cc

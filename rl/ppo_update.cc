@@ -12,9 +12,11 @@
 
 #include "common/stopwatch.h"
 #include "rl/gae.h"
+#include "rl/ppo_loss.h"
 #include "rl/ppo_trainer.h"
 
 namespace t2m::rl {
+
 void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
   const int n = env_.num_envs(), horizon = params_.horizon, batch = n * horizon;
   torch::Tensor advantages = torch::zeros({horizon, n}),
@@ -27,7 +29,35 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
              static_cast<float>(params_.gamma),
              static_cast<float>(params_.lambda), advantages.data_ptr<float>(),
              returns.data_ptr<float>());
-  torch::Tensor old_values = rollout.values.clone();
+  const auto obs = rollout.obs.reshape({batch, -1}),
+             states = rollout.states.reshape({batch, -1});
+  const auto actions = rollout.actions.reshape({batch, -1});
+  // Decoupled PPO (Hilton et al. 2021) when the rollout is one update old:
+  // the clip is around the proximal policy (the learner at the start of
+  // this update), and the behaviour policy enters as an importance weight
+  // π_prox/π_behaviour on each sample. Clipping around a stale behaviour
+  // policy would pull the learner back towards it (measured: 2x the KL,
+  // slower learning). Without lag the two coincide and nothing is added.
+  const bool lagged = rollout.collected_at_iteration != state_.iteration;
+  torch::Tensor prox_means = rollout.means.reshape({batch, -1}),
+                prox_log_std = rollout.log_std,
+                prox_log_probs = rollout.log_probs.reshape({batch}),
+                is_weight, old_values = rollout.values.clone();
+  if (lagged) {
+    torch::NoGradGuard no_grad;
+    prox_means = model_->Mean(obs);
+    prox_log_std = model_->log_std().detach().clone();
+    prox_log_probs = GaussianLogProb(prox_means, prox_log_std, actions);
+    is_weight =
+        BehaviourWeights(prox_log_probs, rollout.log_probs.reshape({batch}));
+    // The value clip is around the proximal critic too (denormalized with
+    // the value statistics it was trained under).
+    const torch::Tensor v = model_->Value(states).contiguous();
+    float* ov = old_values.data_ptr<float>();
+    const float* pv = v.data_ptr<float>();
+    for (int i = 0; i < batch; ++i)
+      ov[i] = params_.normalize_value ? norms_.value.Denormalize(pv[i]) : pv[i];
+  }
   if (params_.normalize_value) {
     norms_.value.Update(returns.data_ptr<float>(), batch);
     float* rv = returns.data_ptr<float>();
@@ -41,11 +71,6 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
   advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8);
   returns = returns.reshape({batch});
   old_values = old_values.reshape({batch});
-  const auto obs = rollout.obs.reshape({batch, -1}),
-             states = rollout.states.reshape({batch, -1});
-  const auto actions = rollout.actions.reshape({batch, -1}),
-             means = rollout.means.reshape({batch, -1});
-  const auto old_log_probs = rollout.log_probs.reshape({batch});
   const float clip = static_cast<float>(params_.clip);
   const double bc_weight =
       demos_.obs.defined() && params_.bc_weight > 0
@@ -54,15 +79,6 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
   const int bc_batch = demos_.obs.defined()
                            ? std::min(params_.minibatch_size, demos_.size())
                            : 0;
-  // The adaptive learning rate controls the step of this update: its KL is
-  // measured from the policy at the start of the update, which is the
-  // behaviour policy only when there is no lag.
-  torch::Tensor kl_means = means, kl_log_std = rollout.log_std;
-  if (rollout.collected_at_iteration != state_.iteration) {
-    torch::NoGradGuard no_grad;
-    kl_means = model_->Mean(obs);
-    kl_log_std = model_->log_std().detach().clone();
-  }
   at::Generator shuffle =
       at::detail::createCPUGenerator(ShuffleSeed(state_.iteration));
   int updates = 0;
@@ -79,14 +95,9 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
       const auto log_prob =
           GaussianLogProb(mean, log_std, actions.index_select(0, idx));
       const auto adv = advantages.index_select(0, idx);
-      // The ratio is against the behaviour policy that collected the
-      // rollout (one update older than the learner when overlapped).
-      const auto ratio =
-          torch::exp(log_prob - old_log_probs.index_select(0, idx));
-      const auto surrogate =
-          -torch::min(ratio * adv,
-                      torch::clamp(ratio, 1 - clip, 1 + clip) * adv)
-               .mean();
+      const auto surrogate = ClippedSurrogate(
+          log_prob, prox_log_probs.index_select(0, idx), adv, clip,
+          lagged ? is_weight.index_select(0, idx) : torch::Tensor());
       const auto value = model_->Value(states.index_select(0, idx));
       const auto value_old = old_values.index_select(0, idx);
       const auto target = returns.index_select(0, idx);
@@ -133,7 +144,7 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
       optimizer_->step();
       stats.seconds_optimizer += watch.Lap();
       const double kl =
-          GaussianKl(kl_means.index_select(0, idx), kl_log_std,
+          GaussianKl(prox_means.index_select(0, idx), prox_log_std,
                      mean.detach(), log_std.detach())
               .mean()
               .item<double>();
