@@ -16,6 +16,7 @@
 #include "apps/stop_signal.h"
 #include "apps/training_log.h"
 #include "common/atomic_file.h"
+#include "rl/blas_library.h"
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_encoder_factory.h"
 #include "rl/train_config.h"
@@ -81,6 +82,12 @@ int RunTrain(const TrainOptions& o) {
       scene, config.env, config.ppo.num_envs, config.ppo.threads,
       config.ppo.seed, encoder));
   rl::PpoTrainer trainer(env, config.ppo);
+  const std::string blas = rl::BlasLibrary();
+  std::printf("matrix products on %s\n", blas.empty() ? "?" : blas.c_str());
+  if (rl::BlasIsAtlas(blas))
+    std::printf(
+        "warning: libtorch runs on ATLAS, 2x slower than OpenBLAS here: "
+        "run scripts/install-deps.sh (it selects OpenBLAS's libblas.so.3)\n");
   std::string header, rows;
   double wall_before = 0;  // training wall-clock of earlier sessions
   if (!o.warm_start.empty() && !o.resume) {

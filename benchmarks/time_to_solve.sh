@@ -49,8 +49,8 @@ for run in ${runs//,/ }; do
   # Evaluate the kept policies in order of steps (cached in solve.csv).
   [ -f "$dir/solve.csv" ] || echo "steps,sr,rs" > "$dir/solve.csv"
   solved=""
-  for policy in $(ls "$dir"/policies/policy_*.pt | sort -t_ -k2 -n); do
-    at=$(basename "$policy" .pt); at=${at#policy_}
+  for at in $(ls "$dir"/policies | sed -n 's/^policy_\([0-9]*\)\.pt$/\1/p' | sort -n); do
+    policy="$dir/policies/policy_$at.pt"
     line=$(grep "^$at," "$dir/solve.csv" || true)
     if [ -z "$line" ]; then
       "$bin" eval --policy "$policy" --config "$dir/config.yaml" --lid "$shape" \

@@ -1,6 +1,24 @@
 # tac2motion::optimization — grasp IK (Ceres), the finger-gaiting NLP (Ipopt),
 # derivative-free gait tuning (NLopt) and the gait-tracking controller.
+# Debian's Ceres target (and FindBLAS, via its SuiteSparse lookup) name
+# ATLAS's libf77blas and libatlas explicitly; linked ahead of libtorch they
+# took libtorch's sgemm_, and the PPO update ran 2x slower than on OpenBLAS
+# (README, training throughput). Ceres needs only the BLAS/LAPACK interface:
+# libblas.so.3/liblapack.so.3, the alternatives install-deps points at
+# OpenBLAS.
+set(BLA_VENDOR Generic)
 find_package(Ceres REQUIRED)
+foreach(_target Ceres::ceres SuiteSparse::CHOLMOD SuiteSparse::SPQR
+                CXSparse::CXSparse)
+  if(TARGET ${_target})
+    get_target_property(_libs ${_target} INTERFACE_LINK_LIBRARIES)
+    if(_libs)
+      list(FILTER _libs EXCLUDE REGEX "libf77blas|libatlas")
+      set_target_properties(${_target} PROPERTIES INTERFACE_LINK_LIBRARIES
+                                                  "${_libs}")
+    endif()
+  endif()
+endforeach()
 find_package(NLopt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

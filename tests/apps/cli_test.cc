@@ -106,7 +106,11 @@ TEST(Cli, RenderNeverRunsAPathThroughAShell) {
 
 TEST(Cli, TrainNeverReplacesARunSilently) {
   const std::string out = Dir() + "/run_replace";
-  ASSERT_EQ(RunCli(TinyTrain(out)).rc, 0);
+  const Result first = RunCli(TinyTrain(out));
+  ASSERT_EQ(first.rc, 0);
+  // And trains on OpenBLAS: Debian's Ceres target used to put ATLAS first.
+  EXPECT_NE(first.output.find("matrix products on "), std::string::npos);
+  EXPECT_EQ(first.output.find("atlas"), std::string::npos) << first.output;
   const std::string metrics = Slurp(out + "/metrics.csv");
   Result r = RunCli(TinyTrain(out));
   EXPECT_EQ(r.rc, 1);

@@ -1,0 +1,25 @@
+#include "rl/blas_library.h"
+
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <system_error>
+
+namespace t2m::rl {
+
+std::string BlasLibrary() {
+  void* sgemm = dlsym(RTLD_DEFAULT, "sgemm_");
+  Dl_info info;
+  if (sgemm == nullptr || dladdr(sgemm, &info) == 0 || !info.dli_fname)
+    return "";
+  std::error_code error;  // symlinks of the alternatives system, resolved
+  const auto real = std::filesystem::canonical(info.dli_fname, error);
+  return error ? info.dli_fname : real.string();
+}
+
+bool BlasIsAtlas(const std::string& library) {
+  return library.find("atlas") != std::string::npos ||
+         library.find("f77blas") != std::string::npos;
+}
+
+}  // namespace t2m::rl

@@ -1,0 +1,20 @@
+// Which BLAS library libtorch's matrix products run on. The dynamic linker
+// binds libtorch's sgemm_ to the first library that defines it; a program
+// that links ATLAS ahead of libtorch (Debian's Ceres target does) silently
+// runs every PPO update on ATLAS, 2x slower than on OpenBLAS here.
+#ifndef T2M_RL_BLAS_LIBRARY_H_
+#define T2M_RL_BLAS_LIBRARY_H_
+
+#include <string>
+
+namespace t2m::rl {
+
+// The resolved path of the library that provides sgemm_ to this process
+// ("" when none does).
+std::string BlasLibrary();
+// True when that library is ATLAS (its f77blas, atlas or libblas build).
+bool BlasIsAtlas(const std::string& library);
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_BLAS_LIBRARY_H_
