@@ -31,8 +31,11 @@ struct SoftFingerParams {
   HertzParams hertz;
   LuGreParams tangential;
   LuGreParams torsional{1.0e3, 3.0, 1e-4, 1.0, 1.3, 0.1};  // per N·m of load
-  double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-10;  // on z (m or rad)
+  // 1e-4 / 1e-8 take 20.8 CVODE steps per physics step in the lid env
+  // against 40.7 at 1e-6 / 1e-10, with the committed policy's evaluation
+  // unchanged to 4 digits (README, training throughput).
+  double relative_tolerance = 1e-4;
+  double absolute_tolerance = 1e-8;  // on z (m or rad)
   int max_steps = 5000;               // CVODE internal steps per Step()
 };
 
