@@ -29,8 +29,8 @@ struct TrainOptions {
   std::string out;
   std::vector<std::string> overrides;
   bool resume = false;
-  bool force = false;      // replace an existing run
-  std::string warm_start;  // demos folder or demos.csv
+  bool force = false;          // replace an existing run
+  std::string warm_start;      // demos folder or demos.csv
   bool keep_policies = false;  // policies/policy_<steps>.pt at checkpoints
 };
 
@@ -144,10 +144,10 @@ int RunTrain(const TrainOptions& o) {
       if (o.keep_policies) {
         // For learning curves measured by evaluation (time to solve).
         std::filesystem::create_directories(run.File("policies"));
-        trainer.SaveCheckpoint(run.File("policies/policy_" +
-                                        std::to_string(stats.env_steps) +
-                                        ".pt"),
-                               false);
+        trainer.SaveCheckpoint(
+            run.File("policies/policy_" + std::to_string(stats.env_steps) +
+                     ".pt"),
+            false);
       }
     }
   }

@@ -104,8 +104,8 @@ double SuccessWindow::Rate() const {
   return done > 0 ? revolved / done : -1;
 }
 
-void PrintProgress(const rl::IterationStats& s, double success, long start_steps,
-                   long total, double elapsed) {
+void PrintProgress(const rl::IterationStats& s, double success,
+                   long start_steps, long total, double elapsed) {
   const double fraction = std::min(1.0, double(s.env_steps) / total);
   const int width = 24, filled = static_cast<int>(fraction * width);
   const double done = double(s.env_steps - start_steps);

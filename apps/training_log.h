@@ -18,8 +18,8 @@ std::string CsvHeader(const rl::IterationStats& s);
 std::string CsvRow(const rl::IterationStats& s, double wall_seconds);
 
 struct KeptRows {
-  std::string rows;           // data rows up to the checkpoint's iteration
-  double last_wall_s = 0;     // their last wall_s (0: none or older file)
+  std::string rows;        // data rows up to the checkpoint's iteration
+  double last_wall_s = 0;  // their last wall_s (0: none or older file)
 };
 // Rows of an existing metrics.csv up to `iteration` (for --resume); a row
 // that does not start with an iteration number is an error naming the file.
@@ -41,8 +41,8 @@ class SuccessWindow {
 
 // `elapsed` s since this session started at `start_steps` (a resumed run's
 // ETA is from its own rate, not from steps done before).
-void PrintProgress(const rl::IterationStats& s, double success, long start_steps,
-                   long total, double elapsed);
+void PrintProgress(const rl::IterationStats& s, double success,
+                   long start_steps, long total, double elapsed);
 
 }  // namespace t2m::apps
 

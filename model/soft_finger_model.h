@@ -36,7 +36,7 @@ struct SoftFingerParams {
   // unchanged to 4 digits (README, training throughput).
   double relative_tolerance = 1e-4;
   double absolute_tolerance = 1e-8;  // on z (m or rad)
-  int max_steps = 5000;               // CVODE internal steps per Step()
+  int max_steps = 5000;              // CVODE internal steps per Step()
 };
 
 struct FingerContactInput {

@@ -15,9 +15,8 @@ torch::Tensor ClippedSurrogate(const torch::Tensor& log_prob,
                                const torch::Tensor& advantages, double clip,
                                const torch::Tensor& weights) {
   const auto ratio = torch::exp(log_prob - prox_log_prob);
-  auto objective =
-      torch::min(ratio * advantages,
-                 torch::clamp(ratio, 1 - clip, 1 + clip) * advantages);
+  auto objective = torch::min(
+      ratio * advantages, torch::clamp(ratio, 1 - clip, 1 + clip) * advantages);
   if (weights.defined()) objective = objective * weights;
   return -objective.mean();
 }

@@ -13,8 +13,8 @@ namespace t2m::rl {
 namespace {
 
 ActorCriticShape ShapeOf(const VectorEnv& env, const PpoParams& params) {
-  return {env.obs_dim(), env.state_dim(), env.action_dim(),
-          params.actor_hidden, params.critic_hidden};
+  return {env.obs_dim(), env.state_dim(), env.action_dim(), params.actor_hidden,
+          params.critic_hidden};
 }
 
 PpoParams Validated(const PpoParams& params) {
@@ -28,10 +28,10 @@ PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params)
     : env_(env),
       params_(Validated(params)),
       collector_(env, params_, ShapeOf(env, params_)),
-      current_(params_.horizon, env.num_envs(), env.obs_dim(),
-               env.state_dim(), env.action_dim()),
-      pending_(params_.horizon, env.num_envs(), env.obs_dim(),
-               env.state_dim(), env.action_dim()) {
+      current_(params_.horizon, env.num_envs(), env.obs_dim(), env.state_dim(),
+               env.action_dim()),
+      pending_(params_.horizon, env.num_envs(), env.obs_dim(), env.state_dim(),
+               env.action_dim()) {
   torch::set_num_threads(params.torch_threads);
   torch::manual_seed(params.seed);
   model_ = ActorCritic(ShapeOf(env, params_), params.init_log_std);
@@ -59,9 +59,8 @@ void PpoTrainer::Adopt(const Rollout& rollout, IterationStats& stats) {
   norms_.obs = rollout.obs_stats;
   norms_.state = rollout.state_stats;
   for (double r : rollout.finished_returns) {
-    state_.episode_return = state_.have_return
-                                ? 0.95 * state_.episode_return + 0.05 * r
-                                : r;
+    state_.episode_return =
+        state_.have_return ? 0.95 * state_.episode_return + 0.05 * r : r;
     state_.have_return = true;
   }
   stats.env_metrics = rollout.env_metrics;

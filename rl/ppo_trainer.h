@@ -48,7 +48,7 @@ struct IterationStats {
   double seconds_physics = 0, seconds_inference = 0, seconds_update = 0;
   double seconds_forward = 0, seconds_backward = 0, seconds_optimizer = 0;
   double seconds_wait = 0;
-  long policy_lag = 0;  // updates between behaviour and learner (0 or 1)
+  long policy_lag = 0;     // updates between behaviour and learner (0 or 1)
   long rollout_index = 0;  // which rollout this iteration updated on
   double episode_return =
       0;  // mean return of episodes finished so far (recent)

@@ -3,8 +3,8 @@
 // a run's metrics.csv is its own profile.
 #include <torch/torch.h>
 // clang-format off: clip_grad.h needs torch.h before it.
-#include <torch/nn/utils/clip_grad.h>
 #include <ATen/CPUGeneratorImpl.h>
+#include <torch/nn/utils/clip_grad.h>
 // clang-format on
 
 #include <algorithm>
@@ -21,14 +21,12 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
   const int n = env_.num_envs(), horizon = params_.horizon, batch = n * horizon;
   torch::Tensor advantages = torch::zeros({horizon, n}),
                 returns = torch::zeros({horizon, n});
-  ComputeGae(horizon, n, rollout.rewards.data_ptr<float>(),
-             rollout.values.data_ptr<float>(),
-             rollout.next_values.data_ptr<float>(),
-             rollout.terminated.data_ptr<uint8_t>(),
-             rollout.done.data_ptr<uint8_t>(),
-             static_cast<float>(params_.gamma),
-             static_cast<float>(params_.lambda), advantages.data_ptr<float>(),
-             returns.data_ptr<float>());
+  ComputeGae(
+      horizon, n, rollout.rewards.data_ptr<float>(),
+      rollout.values.data_ptr<float>(), rollout.next_values.data_ptr<float>(),
+      rollout.terminated.data_ptr<uint8_t>(), rollout.done.data_ptr<uint8_t>(),
+      static_cast<float>(params_.gamma), static_cast<float>(params_.lambda),
+      advantages.data_ptr<float>(), returns.data_ptr<float>());
   const auto obs = rollout.obs.reshape({batch, -1}),
              states = rollout.states.reshape({batch, -1});
   const auto actions = rollout.actions.reshape({batch, -1});
@@ -41,8 +39,8 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
   const bool lagged = rollout.collected_at_iteration != state_.iteration;
   torch::Tensor prox_means = rollout.means.reshape({batch, -1}),
                 prox_log_std = rollout.log_std,
-                prox_log_probs = rollout.log_probs.reshape({batch}),
-                is_weight, old_values = rollout.values.clone();
+                prox_log_probs = rollout.log_probs.reshape({batch}), is_weight,
+                old_values = rollout.values.clone();
   if (lagged) {
     torch::NoGradGuard no_grad;
     prox_means = model_->Mean(obs);

@@ -23,10 +23,12 @@ WarmStartStats PpoTrainer::WarmStart(const DemoDataset& demos) {
     float* r = returns.data_ptr<float>();
     for (int i = 0; i < n; ++i) r[i] = norms_.value.NormalizeOne(r[i]);
   }
-  const torch::Tensor obs = NormalizedRows(
-      demos.obs.contiguous().data_ptr<float>(), n, norms_.obs, false, params_.obs_clip);
-  const torch::Tensor states = NormalizedRows(
-      demos.states.contiguous().data_ptr<float>(), n, norms_.state, false, params_.obs_clip);
+  const torch::Tensor obs =
+      NormalizedRows(demos.obs.contiguous().data_ptr<float>(), n, norms_.obs,
+                     false, params_.obs_clip);
+  const torch::Tensor states =
+      NormalizedRows(demos.states.contiguous().data_ptr<float>(), n,
+                     norms_.state, false, params_.obs_clip);
   auto evaluate = [&](double* actor, double* critic) {
     torch::NoGradGuard no_grad;
     *actor = torch::mse_loss(model_->Mean(obs), demos.actions).item<double>();

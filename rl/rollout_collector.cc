@@ -141,9 +141,8 @@ void RolloutCollector::Collect(uint64_t noise_seed, long index,
         std::memcpy(&final_states_[j * state_dim],
                     env_.final_state() + truncated_rows_[j] * state_dim,
                     sizeof(float) * state_dim);
-      const torch::Tensor final_state =
-          NormalizedRows(final_states_.data(), k, norms_.state, false,
-                         params_.obs_clip);
+      const torch::Tensor final_state = NormalizedRows(
+          final_states_.data(), k, norms_.state, false, params_.obs_clip);
       std::vector<float> final_value(k);
       Values(final_state, final_value.data());
       for (int j = 0; j < k; ++j) next[truncated_rows_[j]] = final_value[j];
@@ -158,8 +157,8 @@ void RolloutCollector::Collect(uint64_t noise_seed, long index,
     out.seconds_inference += watch.Lap();
   }
   // Bootstrap the last step from the current states.
-  const torch::Tensor state = NormalizedRows(env_.state(), n, norms_.state,
-                                             false, params_.obs_clip);
+  const torch::Tensor state =
+      NormalizedRows(env_.state(), n, norms_.state, false, params_.obs_clip);
   std::vector<float> value(n);
   Values(state, value.data());
   float* last = out.next_values[horizon - 1].data_ptr<float>();

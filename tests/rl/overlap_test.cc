@@ -71,8 +71,8 @@ TEST(Overlap, RatiosAreAgainstThePolicyFromBeforeTheLastUpdate) {
     const int behaviour = i == 0 ? 0 : i - 1;
     EXPECT_EQ(s.policy_lag, i == 0 ? 0 : 1) << "iteration " << i;
     const auto stored = r.log_probs;
-    EXPECT_TRUE(torch::allclose(stored, LogProbsUnder(before[behaviour], r, shape),
-                                1e-5, 1e-5))
+    EXPECT_TRUE(torch::allclose(
+        stored, LogProbsUnder(before[behaviour], r, shape), 1e-5, 1e-5))
         << "iteration " << i << ": stored log-probs are not the behaviour's";
     if (i > 0) {  // and not the learner's at the start of this update
       EXPECT_FALSE(torch::allclose(stored, LogProbsUnder(before[i], r, shape),

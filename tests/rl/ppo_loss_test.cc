@@ -22,9 +22,9 @@ TEST(PpoLoss, MatchesTheClippedSurrogateByHand) {
   const auto w = torch::tensor({2.0f, 1.0f, 0.5f});
   EXPECT_NEAR(ClippedSurrogate(log_prob, prox, adv, 0.2, w).item<double>(),
               -(2.0 * 1.2 - 2.0 + 0.5 * 0.5) / 3, 1e-6);
-  EXPECT_NEAR(
-      ClippedSurrogate(log_prob, prox, adv, 0.2, torch::ones({3})).item<double>(),
-      expected, 1e-6);
+  EXPECT_NEAR(ClippedSurrogate(log_prob, prox, adv, 0.2, torch::ones({3}))
+                  .item<double>(),
+              expected, 1e-6);
 }
 
 TEST(PpoLoss, TheClipStopsTheGradientOnlyInTheAdvantagesDirection) {
