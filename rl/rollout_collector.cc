@@ -56,7 +56,7 @@ void RolloutCollector::ResetEpisodes(uint64_t seed) {
   std::fill(episode_return_.begin(), episode_return_.end(), 0.0);
 }
 
-void RolloutCollector::NormalizeInPlace(torch::Tensor rows,
+void RolloutCollector::NormalizeInPlace(const torch::Tensor& rows,
                                         RunningMeanStd& stats,
                                         bool update) const {
   float* data = rows.data_ptr<float>();

@@ -41,7 +41,7 @@ class RolloutCollector {
 
  private:
   // Normalizes in place rows already copied into `rows` [count, dim].
-  void NormalizeInPlace(torch::Tensor rows, RunningMeanStd& stats,
+  void NormalizeInPlace(const torch::Tensor& rows, RunningMeanStd& stats,
                         bool update) const;
   // Denormalized values of the behaviour critic for normalized states.
   void Values(const torch::Tensor& states, float* out);
