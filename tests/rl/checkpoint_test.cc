@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "flat_parameters.h"
 #include "point_mass_env.h"
 #include "rl/policy_controller.h"
 #include "rl/ppo_trainer.h"
@@ -30,15 +31,6 @@ PpoParams TinyParams() {
   p.threads = 1;
   p.seed = 5;
   return p;
-}
-
-std::vector<float> Parameters(ActorCritic& model) {
-  std::vector<float> out;
-  for (const auto& p : model->parameters()) {
-    const auto c = p.detach().contiguous();
-    out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-  }
-  return out;
 }
 
 std::string Temp(const std::string& name) {
@@ -121,7 +113,7 @@ TEST(Checkpoint, ResumeContinuesBitForBit) {
   c.LoadCheckpoint(path);
   EXPECT_EQ(c.iteration(), 2);
   for (int i = 0; i < 2; ++i) c.Iterate();
-  EXPECT_EQ(Parameters(a.model()), Parameters(c.model()));
+  EXPECT_EQ(FlatParameters(a.model()), FlatParameters(c.model()));
   std::remove(path.c_str());
 }
 

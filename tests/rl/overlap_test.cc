@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "flat_parameters.h"
 #include "point_mass_env.h"
 #include "rl/ppo_trainer.h"
 
@@ -34,15 +35,6 @@ PpoParams OverlapParams(bool overlap) {
 std::vector<torch::Tensor> Snapshot(ActorCritic& model) {
   std::vector<torch::Tensor> out;
   for (const auto& p : model->parameters()) out.push_back(p.detach().clone());
-  return out;
-}
-
-std::vector<float> Flat(ActorCritic& model) {
-  std::vector<float> out;
-  for (const auto& p : model->parameters()) {
-    const auto c = p.detach().contiguous();
-    out.insert(out.end(), c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-  }
   return out;
 }
 
@@ -125,12 +117,12 @@ TEST(Overlap, ResumesBitForBitFromABoundaryAndDiffersFromSync) {
   PpoTrainer c(env_c, OverlapParams(true));
   c.LoadCheckpoint(path);
   for (int i = 0; i < 3; ++i) c.Iterate();
-  EXPECT_EQ(Flat(a.model()), Flat(c.model()));
+  EXPECT_EQ(FlatParameters(a.model()), FlatParameters(c.model()));
   // The lag is real: the synchronous run from the same seed differs.
   PointMassEnv env_s(4);
   PpoTrainer s(env_s, OverlapParams(false));
   for (int i = 0; i < 8; ++i) s.Iterate();
-  EXPECT_NE(Flat(a.model()), Flat(s.model()));
+  EXPECT_NE(FlatParameters(a.model()), FlatParameters(s.model()));
   std::remove(path.c_str());
 }
 
