@@ -21,8 +21,14 @@ int Run(int argc, char** argv) {
   // libtorch's OpenMP threads spin after each op by default and steal the
   // cores from the env workers (3x slower training here). libgomp reads
   // OMP_WAIT_POLICY when it loads, before main, so set it and re-exec once.
-  if (std::getenv("OMP_WAIT_POLICY") == nullptr) {
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  // c10d's glog lines (a socket timeout while connecting) would duplicate
+  // the one-line errors of distributed training: glog reads this at load
+  // time too.
+  const bool set_omp = std::getenv("OMP_WAIT_POLICY") == nullptr;
+  const bool set_glog = std::getenv("GLOG_minloglevel") == nullptr;
+  if (set_omp || set_glog) {
+    if (set_omp) setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    if (set_glog) setenv("GLOG_minloglevel", "3", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: carry on
   }
   // Keep freed memory in the process: glibc returns large blocks (every

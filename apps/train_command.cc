@@ -2,6 +2,9 @@
 // CSV, atomic checkpoints, --resume and a clean Ctrl-C.
 #include <unistd.h>
 
+#include <csignal>
+#include <cstdlib>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,11 +15,14 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/rank_launcher.h"
 #include "apps/run_folder.h"
 #include "apps/stop_signal.h"
 #include "apps/training_log.h"
 #include "common/atomic_file.h"
 #include "rl/blas_library.h"
+#include "rl/distributed/launch_settings.h"
+#include "rl/distributed/process_group.h"
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_encoder_factory.h"
 #include "rl/train_config.h"
@@ -32,6 +38,7 @@ struct TrainOptions {
   bool force = false;          // replace an existing run
   std::string warm_start;      // demos folder or demos.csv
   bool keep_policies = false;  // policies/policy_<steps>.pt at checkpoints
+  int nproc = 1;               // ranks to start on this machine
 };
 
 // About 2.4 MB of MuJoCo and buffers per env (1000 envs use 2.4 GB).
@@ -46,9 +53,35 @@ double AvailableMemoryBytes() {
   return 0;                                      // unknown: no bound
 }
 
-int RunTrain(const TrainOptions& o) {
-  // Parse first: a bad config must not touch the run folder.
+int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group);
+
+// Joins the distributed run the environment describes (if any), trains,
+// and tells the other ranks why when this rank fails.
+int RunTrainAsRank(const TrainOptions& o) {
+  // Parse first: a bad config must not touch the run folder or the network.
+  rl::LoadTrainConfig(o.config, o.overrides);
+  const rl::distributed::LaunchSettings launch =
+      rl::distributed::ReadLaunchSettings();
+  if (!launch.distributed()) return RunTrain(o, nullptr);
+  rl::distributed::ProcessGroup group(launch);
+  if (group.rank() == 0)
+    std::printf("distributed: %d ranks, rendezvous at %s:%d\n",
+                group.world_size(), launch.master_addr.c_str(),
+                launch.master_port);
+  try {
+    const int rc = RunTrain(o, &group);
+    group.Barrier("final barrier");  // nobody leaves while others need it
+    return rc;
+  } catch (const std::exception& e) {
+    group.ReportFailure(e.what());
+    throw std::runtime_error(launch.Describe() + ": " + e.what());
+  }
+}
+
+int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
   const rl::TrainConfig config = rl::LoadTrainConfig(o.config, o.overrides);
+  // Rank 0 alone owns the run folder and writes to the terminal.
+  const bool lead = group == nullptr || group->rank() == 0;
   const double memory = AvailableMemoryBytes();
   if (memory > 0 && config.ppo.num_envs * kBytesPerEnv > 0.8 * memory)
     throw std::runtime_error(
@@ -57,14 +90,15 @@ int RunTrain(const TrainOptions& o) {
         std::to_string(int(config.ppo.num_envs * kBytesPerEnv / 1e9)) +
         " GB, more than this machine has free (" +
         std::to_string(int(memory / 1e9)) + " GB)");
-  const RunFolder run(o.out, o.resume, o.force);
-  const std::string checkpoint = run.File("checkpoint.pt"),
-                    policy = run.File("policy.pt"),
-                    metrics = run.File("metrics.csv"),
-                    saved_config = run.File("config.yaml");
+  std::unique_ptr<RunFolder> run;
+  if (lead) run = std::make_unique<RunFolder>(o.out, o.resume, o.force);
+  auto file = [&](const char* name) { return lead ? run->File(name) : ""; };
+  const std::string checkpoint = file("checkpoint.pt"),
+                    policy = file("policy.pt"), metrics = file("metrics.csv"),
+                    saved_config = file("config.yaml");
   const std::string effective =
       ConfigWithOverrides(config.source_text, o.overrides);
-  if (o.resume && std::filesystem::exists(saved_config)) {
+  if (lead && o.resume && std::filesystem::exists(saved_config)) {
     std::ifstream in(saved_config);
     std::stringstream saved;
     saved << in.rdbuf();
@@ -74,49 +108,62 @@ int RunTrain(const TrainOptions& o) {
                                ") than " + saved_config +
                                "; only the budget may change");
   }
-  common::WriteFileAtomically(saved_config, effective);
+  if (lead) common::WriteFileAtomically(saved_config, effective);
   auto scene = std::make_shared<const sim::Scene>(config.env.scene);
   const auto encoder = rl::MakeTactileEncoder(config.env.tactile.encoder,
                                               scene->taxels_per_finger());
+  // Each rank's envs draw their own randomization (seed offset by rank).
+  const unsigned long env_seed =
+      config.ppo.seed + (group ? 1000003ul * group->rank() : 0ul);
   rl::BatchedLidEnv env(std::make_unique<sim::BatchedEnv>(
-      scene, config.env, config.ppo.num_envs, config.ppo.threads,
-      config.ppo.seed, encoder));
-  rl::PpoTrainer trainer(env, config.ppo);
+      scene, config.env, config.ppo.num_envs, config.ppo.threads, env_seed,
+      encoder));
+  rl::PpoTrainer trainer(env, config.ppo, group);
   const std::string blas = rl::BlasLibrary();
-  std::printf("matrix products on %s\n", blas.empty() ? "?" : blas.c_str());
-  if (rl::BlasIsAtlas(blas))
-    std::printf(
-        "warning: libtorch runs on ATLAS, 2x slower than OpenBLAS here: "
-        "run scripts/install-deps.sh (it selects OpenBLAS's libblas.so.3)\n");
+  if (lead) {
+    std::printf("matrix products on %s\n", blas.empty() ? "?" : blas.c_str());
+    if (rl::BlasIsAtlas(blas))
+      std::printf(
+          "warning: libtorch runs on ATLAS, 2x slower than OpenBLAS here: "
+          "run scripts/install-deps.sh (it selects OpenBLAS's libblas.so.3)\n");
+  }
   std::string header, rows;
   double wall_before = 0;  // training wall-clock of earlier sessions
   if (!o.warm_start.empty() && !o.resume) {
+    // Every rank keeps the demos for the BC term; rank 0's clone is kept.
     const rl::DemoDataset demos = rl::LoadDemos(
         o.warm_start, env.obs_dim(), env.state_dim(), env.action_dim(),
         config.ppo.gamma, config.ppo.reward_scale);
     const rl::WarmStartStats w = trainer.WarmStart(demos);
-    std::printf(
-        "warm start from %s: %d samples in %d episodes, %d BC steps; actor "
-        "MSE to the demo actions %.4f -> %.4f, critic MSE %.3f -> %.3f%s\n",
-        o.warm_start.c_str(), w.samples, w.episodes, w.gradient_steps,
-        w.actor_mse_before, w.actor_mse_after, w.critic_mse_before,
-        w.critic_mse_after,
-        config.ppo.bc_weight > 0 ? " (BC term kept in the PPO loss)" : "");
+    trainer.SyncFromRankZero();
+    if (lead)
+      std::printf(
+          "warm start from %s: %d samples in %d episodes, %d BC steps; actor "
+          "MSE to the demo actions %.4f -> %.4f, critic MSE %.3f -> "
+          "%.3f%s\n",
+          o.warm_start.c_str(), w.samples, w.episodes, w.gradient_steps,
+          w.actor_mse_before, w.actor_mse_after, w.critic_mse_before,
+          w.critic_mse_after,
+          config.ppo.bc_weight > 0 ? " (BC term kept in the PPO loss)" : "");
   }
   if (o.resume) {
-    trainer.LoadCheckpoint(checkpoint);
-    const KeptRows kept = KeepRowsUpTo(metrics, trainer.iteration());
-    rows = kept.rows;
-    wall_before = kept.last_wall_s;
-    std::printf("resumed %s at iteration %ld (%ld steps)\n", checkpoint.c_str(),
-                trainer.iteration(), trainer.env_steps());
-    // Rollouts restart at checkpoint_every boundaries; a checkpoint written
-    // between them (Ctrl-C) resumes validly but not bit-identically.
-    if (trainer.iteration() % config.ppo.checkpoint_every != 0)
-      std::printf(
-          "note: this checkpoint was written between checkpoint_every "
-          "boundaries (an interrupted run): the continuation is valid but "
-          "not bit-identical to an uninterrupted run\n");
+    if (lead) trainer.LoadCheckpoint(checkpoint);
+    trainer.SyncFromRankZero();  // every rank continues from rank 0's file
+    if (lead) {
+      const KeptRows kept = KeepRowsUpTo(metrics, trainer.iteration());
+      rows = kept.rows;
+      wall_before = kept.last_wall_s;
+      std::printf("resumed %s at iteration %ld (%ld steps)\n",
+                  checkpoint.c_str(), trainer.iteration(), trainer.env_steps());
+      // Rollouts restart at checkpoint_every boundaries; a checkpoint
+      // written between them (Ctrl-C) resumes validly but not
+      // bit-identically.
+      if (trainer.iteration() % config.ppo.checkpoint_every != 0)
+        std::printf(
+            "note: this checkpoint was written between checkpoint_every "
+            "boundaries (an interrupted run): the continuation is valid but "
+            "not bit-identical to an uninterrupted run\n");
+    }
   }
   const std::atomic<bool>& interrupted = StopOnSignal();
   const long total = config.ppo.total_steps;
@@ -124,11 +171,16 @@ int RunTrain(const TrainOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   SuccessWindow success;
   auto save = [&] {
+    if (!lead) return;
     trainer.SaveCheckpoint(checkpoint, true);
     trainer.SaveCheckpoint(policy, false);
   };
-  while (trainer.env_steps() < total && !interrupted) {
+  // Every rank stops at the same iteration (a signal may reach one first).
+  bool stop = group ? group->AnyRank(interrupted) : interrupted.load();
+  while (trainer.env_steps() < total && !stop) {
     const rl::IterationStats stats = trainer.Iterate();
+    stop = group ? group->AnyRank(interrupted) : interrupted.load();
+    if (!lead) continue;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
             .count();
@@ -143,21 +195,23 @@ int RunTrain(const TrainOptions& o) {
       save();
       if (o.keep_policies) {
         // For learning curves measured by evaluation (time to solve).
-        std::filesystem::create_directories(run.File("policies"));
+        std::filesystem::create_directories(run->File("policies"));
         trainer.SaveCheckpoint(
-            run.File("policies/policy_" + std::to_string(stats.env_steps) +
-                     ".pt"),
+            run->File("policies/policy_" + std::to_string(stats.env_steps) +
+                      ".pt"),
             false);
       }
     }
   }
   save();
-  std::printf("\n%s: %ld iterations, %ld steps; wrote %s, %s, %s\n",
-              interrupted ? "interrupted" : "done", trainer.iteration(),
-              trainer.env_steps(), checkpoint.c_str(), policy.c_str(),
-              metrics.c_str());
+  if (lead)
+    std::printf("\n%s: %ld iterations, %ld steps; wrote %s, %s, %s\n",
+                stop ? "interrupted" : "done", trainer.iteration(),
+                trainer.env_steps(), checkpoint.c_str(), policy.c_str(),
+                metrics.c_str());
   // A stopped run is not a finished one: 128 + the signal, as a shell does.
-  return interrupted ? 128 + StopSignalNumber() : 0;
+  if (!stop) return 0;
+  return 128 + (StopSignalNumber() != 0 ? StopSignalNumber() : SIGINT);
 }
 
 }  // namespace
@@ -184,8 +238,24 @@ void RegisterTrainCommands(CLI::App& app) {
   train->add_flag("--force", o->force,
                   "replace the run already in --out (checkpoint, policy and "
                   "metrics are lost)");
+  train
+      ->add_option("--nproc", o->nproc,
+                   "start this many ranks on this machine (distributed PPO "
+                   "over c10d Gloo; see README for several machines)")
+      ->check(CLI::Range(1, 256));
   train->callback([o] {
-    const int rc = RunTrain(*o);
+    int rc = 0;
+    if (o->nproc > 1) {
+      if (std::getenv("WORLD_SIZE") != nullptr)
+        throw std::runtime_error(
+            "--nproc with WORLD_SIZE already set: a launcher started this "
+            "process as one rank already; drop --nproc");
+      rl::LoadTrainConfig(o->config, o->overrides);  // one error, not N
+      rc = LaunchRanks(o->nproc, CommandLineWithoutNproc(),
+                       rl::distributed::ReadLaunchSettings().timeout_s);
+    } else {
+      rc = RunTrainAsRank(*o);
+    }
     if (rc != 0) std::exit(rc);  // after every output is written and closed
   });
 }

@@ -35,7 +35,9 @@ std::string CsvHeader(const rl::IterationStats& s) {
       "bc_loss";
   for (const auto& [name, value] : s.env_metrics) h += "," + name;
   // Added 2026-12 at the end, so rows of older runs stay aligned on resume.
-  return h + ",t_forward,t_backward,t_optimizer,t_wait,policy_lag,wall_s\n";
+  return h +
+         ",t_forward,t_backward,t_optimizer,t_wait,policy_lag,wall_s,"
+         "t_allreduce\n";
 }
 
 std::string CsvRow(const rl::IterationStats& s, double wall_seconds) {
@@ -53,9 +55,10 @@ std::string CsvRow(const rl::IterationStats& s, double wall_seconds) {
     std::snprintf(buffer, sizeof(buffer), ",%.6g", value);
     row += buffer;
   }
-  std::snprintf(buffer, sizeof(buffer), ",%.4f,%.4f,%.4f,%.4f,%ld,%.1f\n",
+  std::snprintf(buffer, sizeof(buffer), ",%.4f,%.4f,%.4f,%.4f,%ld,%.1f,%.4f\n",
                 s.seconds_forward, s.seconds_backward, s.seconds_optimizer,
-                s.seconds_wait, s.policy_lag, wall_seconds);
+                s.seconds_wait, s.policy_lag, wall_seconds,
+                s.seconds_allreduce);
   return row + buffer;
 }
 

@@ -11,6 +11,9 @@ add_library(t2m_rl
   ppo_update.cc
   ppo_warm_start.cc
   demo_dataset.cc
+  distributed/launch_settings.cc
+  distributed/process_group.cc
+  distributed/rank_merge.cc
   rollout_collector.cc
   running_stats.cc
   tactile_autoencoder.cc
@@ -23,3 +26,15 @@ target_include_directories(t2m_rl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(t2m_rl PUBLIC tac2motion::sim ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # libtorch's headers trip -Wextra (unused parameters); keep our code strict.
 target_include_directories(t2m_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
+
+# Distributed training uses c10d (TCPStore, ProcessGroupGloo), which Debian's
+# libtorch_cpu exports; its Gloo headers come from libgloo-dev and are only
+# enabled with USE_C10D_GLOO, which TorchConfig.cmake does not define.
+find_path(GLOO_INCLUDE_DIR gloo/algorithm.h)
+if(NOT GLOO_INCLUDE_DIR)
+  message(FATAL_ERROR "gloo/algorithm.h not found: install libgloo-dev "
+                      "(bash scripts/install-deps.sh)")
+endif()
+set_source_files_properties(distributed/process_group.cc PROPERTIES
+  COMPILE_DEFINITIONS USE_C10D_GLOO)
+target_include_directories(t2m_rl SYSTEM PRIVATE ${GLOO_INCLUDE_DIR})

@@ -114,6 +114,11 @@ bool NormalizersFinite(const Normalizers& norms) {
   return std::isfinite(norms.obs_clip);
 }
 
+TrainingState LoadFromArchive(torch::serialize::InputArchive& archive,
+                              const std::string& path, ActorCritic& model,
+                              torch::optim::Adam* optimizer,
+                              Normalizers& norms);
+
 torch::serialize::InputArchive OpenArchive(const std::string& path) {
   torch::serialize::InputArchive archive;
   try {
@@ -134,12 +139,10 @@ bool ParametersFinite(ActorCritic& model) {
   return true;
 }
 
-void SaveCheckpoint(const std::string& path, ActorCritic& model,
-                    torch::optim::Adam* optimizer, const Normalizers& norms,
-                    const TrainingState& state) {
-  if (!ParametersFinite(model) || !NormalizersFinite(norms))
-    throw std::runtime_error("refusing to write '" + path +
-                             "': the model has non-finite weights");
+std::string SerializeCheckpoint(ActorCritic& model,
+                                torch::optim::Adam* optimizer,
+                                const Normalizers& norms,
+                                const TrainingState& state) {
   torch::serialize::OutputArchive archive;
   archive.write("shape", ShapeTensor(model->shape()));
   torch::serialize::OutputArchive model_archive;
@@ -170,8 +173,18 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
   // (a short write ends in std::terminate from its destructor).
   std::ostringstream buffer;
   archive.save_to(buffer);
+  return buffer.str();
+}
+
+void SaveCheckpoint(const std::string& path, ActorCritic& model,
+                    torch::optim::Adam* optimizer, const Normalizers& norms,
+                    const TrainingState& state) {
+  if (!ParametersFinite(model) || !NormalizersFinite(norms))
+    throw std::runtime_error("refusing to write '" + path +
+                             "': the model has non-finite weights");
+  const std::string bytes = SerializeCheckpoint(model, optimizer, norms, state);
   try {
-    common::WriteFileAtomically(path, buffer.str());
+    common::WriteFileAtomically(path, bytes);
   } catch (const std::runtime_error&) {
     throw std::runtime_error("cannot write checkpoint '" + path +
                              "' (disk full or not writable?); the previous "
@@ -191,6 +204,30 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
                              torch::optim::Adam* optimizer,
                              Normalizers& norms) {
   auto archive = OpenArchive(path);
+  return LoadFromArchive(archive, path, model, optimizer, norms);
+}
+
+TrainingState LoadCheckpointBytes(const std::string& bytes,
+                                  const std::string& name, ActorCritic& model,
+                                  torch::optim::Adam* optimizer,
+                                  Normalizers& norms) {
+  torch::serialize::InputArchive archive;
+  try {
+    std::istringstream in(bytes);
+    archive.load_from(in);
+  } catch (const std::exception&) {
+    throw std::runtime_error("cannot read checkpoint '" + name +
+                             "': truncated or corrupt");
+  }
+  return LoadFromArchive(archive, name, model, optimizer, norms);
+}
+
+namespace {
+
+TrainingState LoadFromArchive(torch::serialize::InputArchive& archive,
+                              const std::string& path, ActorCritic& model,
+                              torch::optim::Adam* optimizer,
+                              Normalizers& norms) {
   torch::Tensor shape_tensor;
   if (!archive.try_read("shape", shape_tensor))
     throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
@@ -254,5 +291,7 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
         "' is incomplete or corrupt: " + e.what_without_backtrace());
   }
 }
+
+}  // namespace
 
 }  // namespace t2m::rl

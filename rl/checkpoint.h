@@ -48,6 +48,18 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
 TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
                              torch::optim::Adam* optimizer, Normalizers& norms);
 
+// The checkpoint's bytes in memory (what SaveCheckpoint writes), and the
+// load from them: rank 0 of a distributed run broadcasts its state this way.
+// `name` stands for the file in errors.
+std::string SerializeCheckpoint(ActorCritic& model,
+                                torch::optim::Adam* optimizer,
+                                const Normalizers& norms,
+                                const TrainingState& state);
+TrainingState LoadCheckpointBytes(const std::string& bytes,
+                                  const std::string& name, ActorCritic& model,
+                                  torch::optim::Adam* optimizer,
+                                  Normalizers& norms);
+
 // Reads only the shape stored in a checkpoint (to build the model first).
 ActorCriticShape ReadCheckpointShape(const std::string& path);
 

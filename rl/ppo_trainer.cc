@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/stopwatch.h"
+#include "rl/distributed/rank_merge.h"
 
 namespace t2m::rl {
 namespace {
@@ -24,9 +25,11 @@ PpoParams Validated(const PpoParams& params) {
 
 }  // namespace
 
-PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params)
+PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params,
+                       distributed::ProcessGroup* group)
     : env_(env),
       params_(Validated(params)),
+      group_(group && group->world_size() > 1 ? group : nullptr),
       collector_(env, params_, ShapeOf(env, params_)),
       current_(params_.horizon, env.num_envs(), env.obs_dim(), env.state_dim(),
                env.action_dim()),
@@ -41,14 +44,40 @@ PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params)
   norms_ = {RunningMeanStd(env.obs_dim()), RunningMeanStd(env.state_dim()),
             RunningMeanStd(1), params.obs_clip};
   state_.learning_rate = params.learning_rate;
+  SyncFromRankZero();
 }
 
+// Rank r's streams are offset by r·2^40: distinct for any run length.
 uint64_t PpoTrainer::NoiseSeed(long rollout) const {
-  return params_.seed * 7919ull + static_cast<uint64_t>(rollout);
+  const uint64_t rank = group_ ? static_cast<uint64_t>(group_->rank()) : 0;
+  return params_.seed * 7919ull + static_cast<uint64_t>(rollout) + (rank << 40);
 }
 
 uint64_t PpoTrainer::ShuffleSeed(long rollout) const {
-  return params_.seed * 15485863ull + static_cast<uint64_t>(rollout);
+  const uint64_t rank = group_ ? static_cast<uint64_t>(group_->rank()) : 0;
+  return params_.seed * 15485863ull + static_cast<uint64_t>(rollout) +
+         (rank << 40);
+}
+
+void PpoTrainer::MergeAcrossRanks(const Rollout& rollout,
+                                  IterationStats& stats) {
+  // Every rank started this rollout from the same (merged) statistics.
+  const std::vector<Moments> global = distributed::AllReduceMoments(
+      *group_, {rollout.obs_moments, rollout.state_moments});
+  norms_.obs.Merge(global[0]);
+  norms_.state.Merge(global[1]);
+  // Task metrics: means over ranks, except the episode counts (sums).
+  std::vector<double> values{stats.mean_reward};
+  for (const auto& [name, value] : stats.env_metrics) values.push_back(value);
+  torch::Tensor sums = torch::tensor(values, torch::kFloat64);
+  group_->AllReduceSum(sums, "metrics all-reduce");
+  const double* s = sums.data_ptr<double>();
+  const double ranks = group_->world_size();
+  stats.mean_reward = s[0] / ranks;
+  for (size_t m = 0; m < stats.env_metrics.size(); ++m) {
+    auto& [name, value] = stats.env_metrics[m];
+    value = name.rfind("episodes_", 0) == 0 ? s[m + 1] : s[m + 1] / ranks;
+  }
 }
 
 void PpoTrainer::Adopt(const Rollout& rollout, IterationStats& stats) {
@@ -56,8 +85,10 @@ void PpoTrainer::Adopt(const Rollout& rollout, IterationStats& stats) {
     throw std::logic_error("PPO would update on rollout " +
                            std::to_string(rollout.index) + " at iteration " +
                            std::to_string(state_.iteration));
-  norms_.obs = rollout.obs_stats;
-  norms_.state = rollout.state_stats;
+  if (!group_) {
+    norms_.obs = rollout.obs_stats;
+    norms_.state = rollout.state_stats;
+  }
   for (double r : rollout.finished_returns) {
     state_.episode_return =
         state_.have_return ? 0.95 * state_.episode_return + 0.05 * r : r;
@@ -69,6 +100,7 @@ void PpoTrainer::Adopt(const Rollout& rollout, IterationStats& stats) {
   stats.seconds_inference = rollout.seconds_inference;
   stats.policy_lag = state_.iteration - rollout.collected_at_iteration;
   stats.rollout_index = rollout.index;
+  if (group_) MergeAcrossRanks(rollout, stats);
 }
 
 IterationStats PpoTrainer::Iterate() {
@@ -80,7 +112,8 @@ IterationStats PpoTrainer::Iterate() {
   if (needs_reset_ || k % params_.checkpoint_every == 0) {
     needs_reset_ = false;
     pending_ready_ = false;
-    collector_.ResetEpisodes(params_.seed * 1000003ull + k);
+    const uint64_t rank = group_ ? static_cast<uint64_t>(group_->rank()) : 0;
+    collector_.ResetEpisodes(params_.seed * 1000003ull + k + (rank << 40));
   }
   if (pending_ready_) {
     std::swap(current_, pending_);
@@ -90,7 +123,8 @@ IterationStats PpoTrainer::Iterate() {
     collector_.Collect(NoiseSeed(k), k, k, current_);
   }
   Adopt(current_, stats);
-  const long steps = static_cast<long>(env_.num_envs()) * params_.horizon;
+  const long steps = static_cast<long>(env_.num_envs()) * params_.horizon *
+                     (group_ ? group_->world_size() : 1);
   const bool prefetch = params_.overlap &&
                         (k + 1) % params_.checkpoint_every != 0 &&
                         state_.env_steps + steps < params_.total_steps;
@@ -122,6 +156,7 @@ IterationStats PpoTrainer::Iterate() {
   stats.env_steps = state_.env_steps;
   stats.episode_return = state_.episode_return;
   stats.steps_per_second = steps / iteration_watch.Seconds();
+  if (group_) stats.seconds_allreduce = group_->TakeCollectiveSeconds();
   return stats;
 }
 
@@ -132,6 +167,23 @@ void PpoTrainer::SaveCheckpoint(const std::string& path, bool with_optimizer) {
 
 void PpoTrainer::LoadCheckpoint(const std::string& path) {
   state_ = rl::LoadCheckpoint(path, model_, optimizer_.get(), norms_);
+  AfterLoad();
+}
+
+void PpoTrainer::SyncFromRankZero() {
+  if (!group_) return;
+  const std::string mine =
+      group_->rank() == 0
+          ? SerializeCheckpoint(model_, optimizer_.get(), norms_, state_)
+          : std::string();
+  const std::string bytes = distributed::BroadcastBytes(*group_, mine);
+  if (group_->rank() == 0) return;
+  state_ = LoadCheckpointBytes(bytes, "rank 0's training state", model_,
+                               optimizer_.get(), norms_);
+  AfterLoad();
+}
+
+void PpoTrainer::AfterLoad() {
   norms_.obs_clip = params_.obs_clip;  // the running config's clip applies
   needs_reset_ = true;
   pending_ready_ = false;

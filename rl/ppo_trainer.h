@@ -14,6 +14,14 @@
 // loaded), so a run resumed from a boundary checkpoint continues bit for bit
 // in both modes (with 1 torch thread). The constructor sets torch's
 // intra-op thread count to `params.torch_threads`.
+//
+// Distributed (a ProcessGroup of several ranks, decentralized as DD-PPO):
+// every rank runs its own envs with its own seed streams; each minibatch
+// step averages the gradients (and the loss and KL, so every rank adapts
+// the learning rate alike) in one all-reduce; advantages and all three
+// normalizers are merged over every rank's samples; env_steps and the
+// budget count every rank's steps. The parameters stay bit identical on
+// every rank; SyncFromRankZero makes the ranks start from rank 0's state.
 #ifndef T2M_RL_PPO_TRAINER_H_
 #define T2M_RL_PPO_TRAINER_H_
 
@@ -27,6 +35,7 @@
 #include "rl/actor_critic.h"
 #include "rl/checkpoint.h"
 #include "rl/demo_dataset.h"
+#include "rl/distributed/process_group.h"
 #include "rl/ppo_params.h"
 #include "rl/rollout.h"
 #include "rl/rollout_collector.h"
@@ -48,6 +57,7 @@ struct IterationStats {
   double seconds_physics = 0, seconds_inference = 0, seconds_update = 0;
   double seconds_forward = 0, seconds_backward = 0, seconds_optimizer = 0;
   double seconds_wait = 0;
+  double seconds_allreduce = 0;  // in collectives, incl. waiting for ranks
   long policy_lag = 0;     // updates between behaviour and learner (0 or 1)
   long rollout_index = 0;  // which rollout this iteration updated on
   double episode_return =
@@ -64,7 +74,9 @@ struct WarmStartStats {
 
 class PpoTrainer {
  public:
-  PpoTrainer(VectorEnv& env, const PpoParams& params);
+  // `group`: the ranks of a distributed run (outlives the trainer), or null.
+  PpoTrainer(VectorEnv& env, const PpoParams& params,
+             distributed::ProcessGroup* group = nullptr);
 
   IterationStats Iterate();
 
@@ -76,6 +88,10 @@ class PpoTrainer {
 
   void SaveCheckpoint(const std::string& path, bool with_optimizer = true);
   void LoadCheckpoint(const std::string& path);
+  // Every rank takes rank 0's parameters, optimizer state, normalizers and
+  // progress (after rank 0 loaded a checkpoint or warm-started). A no-op
+  // without a group.
+  void SyncFromRankZero();
 
   ActorCritic& model() { return model_; }
   const Normalizers& normalizers() const { return norms_; }
@@ -89,12 +105,21 @@ class PpoTrainer {
   void Update(const Rollout& rollout, IterationStats& stats);
   // Takes the rollout's normalizer statistics and finished episodes.
   void Adopt(const Rollout& rollout, IterationStats& stats);
-  // Seeds per rollout index: exploration noise and minibatch order.
+  // Merges the rollout's normalizer moments and task metrics over ranks.
+  void MergeAcrossRanks(const Rollout& rollout, IterationStats& stats);
+  // After a load: the running config's clip and learning rate, fresh
+  // episodes, no rollout in flight.
+  void AfterLoad();
+  // Advantages normalized to mean 0, std 1 (over every rank's samples).
+  torch::Tensor NormalizedAdvantages(const torch::Tensor& advantages);
+  // Seeds per rollout index (and rank): exploration noise and minibatch
+  // order.
   uint64_t NoiseSeed(long rollout) const;
   uint64_t ShuffleSeed(long rollout) const;
 
   VectorEnv& env_;
   PpoParams params_;
+  distributed::ProcessGroup* group_;  // null: one process
   ActorCritic model_{nullptr};
   std::unique_ptr<torch::optim::Adam> optimizer_;
   Normalizers norms_;

@@ -11,11 +11,35 @@
 #include <cmath>
 
 #include "common/stopwatch.h"
+#include "rl/distributed/rank_merge.h"
 #include "rl/gae.h"
 #include "rl/ppo_loss.h"
 #include "rl/ppo_trainer.h"
 
 namespace t2m::rl {
+namespace {
+
+void RequireFiniteLoss(double loss, long iteration) {
+  if (!std::isfinite(loss))
+    throw std::runtime_error(
+        "training diverged at iteration " + std::to_string(iteration) +
+        ": the PPO loss is " + std::to_string(loss) +
+        " (check the reward weights and ppo.* settings); nothing of this "
+        "iteration was saved");
+}
+
+}  // namespace
+
+torch::Tensor PpoTrainer::NormalizedAdvantages(const torch::Tensor& a) {
+  if (!group_) return (a - a.mean()) / (a.std() + 1e-8);
+  // Over every rank's samples (std unbiased, as torch's).
+  const Moments local = Moments::Of(a.contiguous().data_ptr<float>(),
+                                    static_cast<int>(a.numel()), 1);
+  const Moments global = distributed::AllReduceMoments(*group_, {local})[0];
+  const double std = std::sqrt(global.var[0] * global.count /
+                               std::max(global.count - 1, 1.0));
+  return (a - global.mean[0]) / (std + 1e-8);
+}
 
 void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
   const int n = env_.num_envs(), horizon = params_.horizon, batch = n * horizon;
@@ -57,7 +81,11 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
       ov[i] = params_.normalize_value ? norms_.value.Denormalize(pv[i]) : pv[i];
   }
   if (params_.normalize_value) {
-    norms_.value.Update(returns.data_ptr<float>(), batch);
+    if (group_)
+      norms_.value.Merge(distributed::AllReduceMoments(
+          *group_, {Moments::Of(returns.data_ptr<float>(), batch, 1)})[0]);
+    else
+      norms_.value.Update(returns.data_ptr<float>(), batch);
     float* rv = returns.data_ptr<float>();
     float* ov = old_values.data_ptr<float>();
     for (int i = 0; i < batch; ++i) {
@@ -66,7 +94,7 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
     }
   }
   advantages = advantages.reshape({batch});
-  advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8);
+  advantages = NormalizedAdvantages(advantages);
   returns = returns.reshape({batch});
   old_values = old_values.reshape({batch});
   const float clip = static_cast<float>(params_.clip);
@@ -124,28 +152,29 @@ void PpoTrainer::Update(const Rollout& rollout, IterationStats& stats) {
         stats.bc_loss += bc.item<double>();
       }
       const double loss_value = loss.item<double>();
-      if (!std::isfinite(loss_value))
-        throw std::runtime_error(
-            "training diverged at iteration " +
-            std::to_string(state_.iteration + 1) + ": the PPO loss is " +
-            std::to_string(loss_value) +
-            " (check the reward weights and ppo.* settings); nothing of this "
-            "iteration was saved");
+      // Distributed: checked after the average, so every rank stops alike.
+      if (!group_) RequireFiniteLoss(loss_value, state_.iteration + 1);
+      double kl = GaussianKl(prox_means.index_select(0, idx), prox_log_std,
+                             mean.detach(), log_std.detach())
+                      .mean()
+                      .item<double>();
       stats.seconds_forward += watch.Lap();
 
       optimizer_->zero_grad();
       loss.backward();
       stats.seconds_backward += watch.Lap();
+      if (group_) {
+        std::vector<double> scalars{loss_value, kl};
+        distributed::AverageGradients(*group_, model_->parameters(), scalars);
+        RequireFiniteLoss(scalars[0], state_.iteration + 1);
+        kl = scalars[1];
+        watch.Lap();  // counted in seconds_allreduce
+      }
 
       torch::nn::utils::clip_grad_norm_(model_->parameters(),
                                         params_.grad_norm);
       optimizer_->step();
       stats.seconds_optimizer += watch.Lap();
-      const double kl =
-          GaussianKl(prox_means.index_select(0, idx), prox_log_std,
-                     mean.detach(), log_std.detach())
-              .mean()
-              .item<double>();
       if (params_.adaptive_lr) {
         if (kl > 2.0 * params_.kl_threshold)
           lr = std::max(lr / 1.5, 1e-6);

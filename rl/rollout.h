@@ -32,6 +32,9 @@ struct Rollout {
   // become the trainer's when the rollout is used; the value normalizer is
   // the learner's alone).
   RunningMeanStd obs_stats, state_stats;
+  // The moments of this rollout's own observations and states (what a
+  // distributed run merges across ranks, rl/distributed/rank_merge.h).
+  Moments obs_moments, state_moments;
   // Returns of the episodes that finished during the collection, in order.
   std::vector<double> finished_returns;
   // Per-step task metrics (summed over steps, "episodes_*" counts) and the

@@ -58,10 +58,14 @@ void RolloutCollector::ResetEpisodes(uint64_t seed) {
 
 void RolloutCollector::NormalizeInPlace(const torch::Tensor& rows,
                                         RunningMeanStd& stats,
-                                        bool update) const {
+                                        Moments* batch) const {
   float* data = rows.data_ptr<float>();
   const int count = static_cast<int>(rows.size(0));
-  if (update) stats.Update(data, count);
+  if (batch) {
+    const Moments added = Moments::Of(data, count, stats.dim());
+    stats.Merge(added);
+    batch->Add(added);
+  }
   stats.Normalize(data, count, static_cast<float>(params_.obs_clip));
 }
 
@@ -84,6 +88,7 @@ void RolloutCollector::Collect(uint64_t noise_seed, long index,
   out.env_metrics.clear();
   out.seconds_physics = out.seconds_inference = 0;
   out.index = index;
+  out.obs_moments = out.state_moments = Moments();
   out.collected_at_iteration = behaviour_iteration;
   const torch::Tensor sigma = torch::exp(out.log_std);
   double reward_sum = 0;
@@ -94,8 +99,8 @@ void RolloutCollector::Collect(uint64_t noise_seed, long index,
     std::memcpy(obs.data_ptr<float>(), env_.obs(), sizeof(float) * n * obs_dim);
     std::memcpy(state.data_ptr<float>(), env_.state(),
                 sizeof(float) * n * state_dim);
-    NormalizeInPlace(obs, norms_.obs, true);
-    NormalizeInPlace(state, norms_.state, true);
+    NormalizeInPlace(obs, norms_.obs, &out.obs_moments);
+    NormalizeInPlace(state, norms_.state, &out.state_moments);
     torch::Tensor mean = out.means[t], action = out.actions[t];
     mean.copy_(behaviour_->Mean(obs));
     action.copy_(mean + sigma * torch::randn(mean.sizes(), noise));

@@ -41,8 +41,9 @@ class RolloutCollector {
 
  private:
   // Normalizes in place rows already copied into `rows` [count, dim].
+  // With `batch`, the rows are added to `stats` and to `batch`.
   void NormalizeInPlace(const torch::Tensor& rows, RunningMeanStd& stats,
-                        bool update) const;
+                        Moments* batch) const;
   // Denormalized values of the behaviour critic for normalized states.
   void Values(const torch::Tensor& states, float* out);
 

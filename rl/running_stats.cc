@@ -3,25 +3,67 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace t2m::rl {
 
 RunningMeanStd::RunningMeanStd(int dim, double epsilon)
     : mean_(dim, 0.0), var_(dim, 1.0), count_(epsilon), epsilon_(epsilon) {}
 
-void RunningMeanStd::Update(const float* rows, int count) {
-  if (count <= 0) return;
-  const int d = dim();
-  for (int j = 0; j < d; ++j) {
-    double m = 0;
-    for (int i = 0; i < count; ++i) m += rows[i * d + j];
-    m /= count;
+Moments Moments::Of(const float* rows, int count, int dim) {
+  Moments m{static_cast<double>(std::max(count, 0)),
+            std::vector<double>(dim, 0.0), std::vector<double>(dim, 0.0)};
+  if (count <= 0) return m;
+  for (int j = 0; j < dim; ++j) {
+    double mean = 0;
+    for (int i = 0; i < count; ++i) mean += rows[i * dim + j];
+    mean /= count;
     double v = 0;
     for (int i = 0; i < count; ++i) {
-      const double e = rows[i * d + j] - m;
+      const double e = rows[i * dim + j] - mean;
       v += e * e;
     }
-    v /= count;
+    m.mean[j] = mean;
+    m.var[j] = v / count;
+  }
+  return m;
+}
+
+void Moments::Add(const Moments& other) {
+  if (other.count <= 0) return;
+  if (count <= 0) {
+    *this = other;
+    return;
+  }
+  if (other.mean.size() != mean.size())
+    throw std::invalid_argument("moments of different sizes: " +
+                                std::to_string(mean.size()) + " and " +
+                                std::to_string(other.mean.size()));
+  const double total = count + other.count;
+  for (size_t j = 0; j < mean.size(); ++j) {
+    const double delta = other.mean[j] - mean[j];
+    const double m2 = var[j] * count + other.var[j] * other.count +
+                      delta * delta * count * other.count / total;
+    mean[j] += delta * other.count / total;
+    var[j] = m2 / total;
+  }
+  count = total;
+}
+
+void RunningMeanStd::Update(const float* rows, int count) {
+  if (count <= 0) return;
+  Merge(Moments::Of(rows, count, dim()));
+}
+
+void RunningMeanStd::Merge(const Moments& batch) {
+  if (batch.count <= 0) return;
+  if (static_cast<int>(batch.mean.size()) != dim())
+    throw std::invalid_argument("normalizer size mismatch: expected " +
+                                std::to_string(dim()) + ", got " +
+                                std::to_string(batch.mean.size()));
+  const double count = batch.count;
+  for (int j = 0; j < dim(); ++j) {
+    const double m = batch.mean[j], v = batch.var[j];
     const double total = count_ + count;
     const double delta = m - mean_[j];
     const double m2 =

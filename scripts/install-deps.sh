@@ -13,6 +13,7 @@ packages=(
   libnlopt-cxx-dev                            # optimization/: derivative-free tuning
   libceres-dev                                # optimization/: grasp IK least squares
   libtorch-dev libopenblas0-pthread           # rl/: PPO (OpenBLAS is 3-4x faster than ATLAS)
+  libgloo-dev                                 # rl/distributed/: headers of libtorch's c10d Gloo
     libfastrtps-dev fastddsgen                  # hw/: DDS bridge
     openssl                                     # hw/: test PKI for DDS Security
   jupyter-nbconvert python3-ipykernel python3-nbformat  # notebooks/ (make notebooks)

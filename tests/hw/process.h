@@ -21,8 +21,16 @@ namespace t2m::testing {
 
 class Process {
  public:
-  // args[0] is the program; stdout and stderr go to `log`.
-  Process(const std::vector<std::string>& args, const std::string& log) {
+  // args[0] is the program; stdout and stderr go to `log`; `env` entries
+  // ("NAME=value") are added to this process's environment.
+  Process(const std::vector<std::string>& args, const std::string& log,
+          const std::vector<std::string>& env = {}) {
+    // Ours first: getenv takes the first entry of a name.
+    std::vector<std::string> env_strings = env;
+    for (char** e = environ; *e != nullptr; ++e) env_strings.push_back(*e);
+    std::vector<char*> envp;
+    for (auto& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -32,7 +40,7 @@ class Process {
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, 1, 2);
     const int rc =
-        posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+        posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw std::runtime_error("cannot start " + args[0]);
   }

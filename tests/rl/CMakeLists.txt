@@ -5,6 +5,7 @@ t2m_add_test(rl_test
   point_mass_env.cc
   ppo_test.cc
   checkpoint_test.cc
+  distributed_test.cc
   overlap_test.cc
   ppo_loss_test.cc
   tactile_autoencoder_test.cc
