@@ -5,3 +5,11 @@ add_dependencies(apps_cli_test tac2motion)
 target_compile_definitions(apps_cli_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(apps_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Distributed training end to end: ranks as processes on 127.0.0.1.
+t2m_add_test(apps_distributed_train_test distributed_train_test.cc
+  LIBS tac2motion::rl)
+add_dependencies(apps_distributed_train_test tac2motion)
+target_compile_definitions(apps_distributed_train_test PRIVATE
+  T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(apps_distributed_train_test PRIVATE ${PROJECT_SOURCE_DIR})

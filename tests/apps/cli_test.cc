@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "tests/apps/cli_helpers.h"
 #include "tests/hw/process.h"
 
 namespace t2m {
@@ -19,69 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::Process;
-
-struct Result {
-  int rc = -1;
-  std::string output;
-};
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Dir() {
-  static const std::string dir = [] {
-    std::string d =
-        ::testing::TempDir() + "/t2m_cli_" + std::to_string(::getpid());
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
-}
-
-Result RunCli(std::vector<std::string> args, double timeout = 120) {
-  args.insert(args.begin(), T2M_BINARY);
-  const std::string log = Dir() + "/last.log";
-  Process p(args, log);
-  Result r;
-  r.rc = p.Wait(timeout);
-  r.output = Slurp(log);
-  return r;
-}
-
-int Lines(const std::string& text) {
-  int n = 0;
-  for (char c : text) n += c == '\n';
-  return n + (!text.empty() && text.back() != '\n');
-}
-
-// A training run small enough for a test: 4 envs, tiny networks.
-std::vector<std::string> TinyTrain(const std::string& out, long steps = 64) {
-  return {"train",
-          "--config",
-          std::string(T2M_SOURCE_DIR) + "/configs/tac2motion_cylinder.yaml",
-          "--out",
-          out,
-          "--set",
-          "tactile.encoder=pooled",
-          "--set",
-          "ppo.num_envs=4",
-          "--set",
-          "ppo.horizon=8",
-          "--set",
-          "ppo.minibatch_size=16",
-          "--set",
-          "ppo.actor_hidden=[16]",
-          "--set",
-          "ppo.critic_hidden=[16]",
-          "--set",
-          "ppo.checkpoint_every=2",
-          "--set",
-          "ppo.total_steps=" + std::to_string(steps)};
-}
 
 TEST(Cli, RenderNeverRunsAPathThroughAShell) {
   const std::string marker = Dir() + "/PWNED";
