@@ -5,3 +5,7 @@ target_link_libraries(gait_benchmark PRIVATE tac2motion::optimization benchmark:
 # Lid clearance probe (README, "Why no method turns the square").
 add_executable(lid_clearance lid_clearance.cc)
 target_link_libraries(lid_clearance PRIVATE tac2motion::sim)
+# Distributed PPO: the gradient all-reduce over Gloo (README, issue 17).
+add_executable(allreduce_benchmark allreduce_benchmark.cc)
+target_link_libraries(allreduce_benchmark PRIVATE tac2motion::rl benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(allreduce_benchmark PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
