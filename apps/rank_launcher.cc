@@ -25,15 +25,15 @@ namespace {
 // The environment of rank `rank`: ours without the launch variables, plus
 // the ones for this run.
 std::vector<std::string> RankEnvironment(int rank, int nproc, int port) {
-  static const char* kLaunch[] = {"MASTER_ADDR=", "MASTER_PORT=",
-                                  "WORLD_SIZE=",  "RANK=",
-                                  "LOCAL_RANK=",  "SLURM_PROCID=",
-                                  "SLURM_NTASKS=", "SLURM_LOCALID="};
+  static const char* kLaunch[] = {
+      "MASTER_ADDR=", "MASTER_PORT=",  "WORLD_SIZE=",   "RANK=",
+      "LOCAL_RANK=",  "SLURM_PROCID=", "SLURM_NTASKS=", "SLURM_LOCALID="};
   std::vector<std::string> env;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry = *e;
     bool launch = false;
-    for (const char* prefix : kLaunch) launch = launch || entry.rfind(prefix, 0) == 0;
+    for (const char* prefix : kLaunch)
+      launch = launch || entry.rfind(prefix, 0) == 0;
     if (!launch) env.push_back(entry);
   }
   env.push_back("MASTER_ADDR=127.0.0.1");
@@ -92,7 +92,8 @@ int LaunchRanks(int nproc, const std::vector<std::string>& args,
   std::vector<pid_t> pids;
   pid_t group = 0;
   for (int rank = 0; rank < nproc; ++rank) {
-    std::vector<std::string> argv = args, env = RankEnvironment(rank, nproc, port);
+    std::vector<std::string> argv = args,
+                             env = RankEnvironment(rank, nproc, port);
     auto argv_p = Pointers(argv), env_p = Pointers(env);
     // One process group for the ranks: a terminal's Ctrl-C reaches the
     // launcher alone, which forwards it once.

@@ -115,9 +115,9 @@ int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
   // Each rank's envs draw their own randomization (seed offset by rank).
   const unsigned long env_seed =
       config.ppo.seed + (group ? 1000003ul * group->rank() : 0ul);
-  rl::BatchedLidEnv env(std::make_unique<sim::BatchedEnv>(
-      scene, config.env, config.ppo.num_envs, config.ppo.threads, env_seed,
-      encoder));
+  rl::BatchedLidEnv env(
+      std::make_unique<sim::BatchedEnv>(scene, config.env, config.ppo.num_envs,
+                                        config.ppo.threads, env_seed, encoder));
   rl::PpoTrainer trainer(env, config.ppo, group);
   const std::string blas = rl::BlasLibrary();
   if (lead) {

@@ -36,8 +36,8 @@ torch::Tensor PpoTrainer::NormalizedAdvantages(const torch::Tensor& a) {
   const Moments local = Moments::Of(a.contiguous().data_ptr<float>(),
                                     static_cast<int>(a.numel()), 1);
   const Moments global = distributed::AllReduceMoments(*group_, {local})[0];
-  const double std = std::sqrt(global.var[0] * global.count /
-                               std::max(global.count - 1, 1.0));
+  const double std =
+      std::sqrt(global.var[0] * global.count / std::max(global.count - 1, 1.0));
   return (a - global.mean[0]) / (std + 1e-8);
 }
 

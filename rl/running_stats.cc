@@ -36,9 +36,9 @@ void Moments::Add(const Moments& other) {
     return;
   }
   if (other.mean.size() != mean.size())
-    throw std::invalid_argument("moments of different sizes: " +
-                                std::to_string(mean.size()) + " and " +
-                                std::to_string(other.mean.size()));
+    throw std::invalid_argument(
+        "moments of different sizes: " + std::to_string(mean.size()) + " and " +
+        std::to_string(other.mean.size()));
   const double total = count + other.count;
   for (size_t j = 0; j < mean.size(); ++j) {
     const double delta = other.mean[j] - mean[j];

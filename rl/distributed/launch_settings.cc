@@ -69,7 +69,8 @@ LaunchSettings ReadLaunchSettings(
   if (const char* v = First(get, {"LOCAL_RANK", "SLURM_LOCALID"}, name)) {
     const long local = ParseInteger(name, v);
     if (local < 0 || local >= s.world_size)
-      throw std::invalid_argument(name + "=" + v + " is out of range: expected 0-" +
+      throw std::invalid_argument(name + "=" + v +
+                                  " is out of range: expected 0-" +
                                   std::to_string(s.world_size - 1));
     s.local_rank = static_cast<int>(local);
   } else {

@@ -64,8 +64,7 @@ bool IsLoopback(const std::string& address) {
 
 ProcessGroup::ProcessGroup(const LaunchSettings& s)
     : settings_(s), handles_(std::make_unique<Handles>()) {
-  const std::string where =
-      s.master_addr + ":" + std::to_string(s.master_port);
+  const std::string where = s.master_addr + ":" + std::to_string(s.master_port);
   const std::string me = s.Describe();
   try {
     handles_->store = Connect(s, s.rank == 0);
@@ -109,14 +108,12 @@ ProcessGroup::ProcessGroup(const LaunchSettings& s)
   try {
     if (!s.socket_interface.empty())
       options->devices.push_back(
-          c10d::ProcessGroupGloo::createDeviceForInterface(
-              s.socket_interface));
+          c10d::ProcessGroupGloo::createDeviceForInterface(s.socket_interface));
     else if (IsLoopback(s.master_addr))
       options->devices.push_back(
           c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1"));
     else
-      options->devices.push_back(
-          c10d::ProcessGroupGloo::createDefaultDevice());
+      options->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
   } catch (const std::exception& e) {
     throw std::runtime_error(me + ": no network device for Gloo (" +
                              FirstLine(e) + "); set GLOO_SOCKET_IFNAME");
@@ -124,8 +121,8 @@ ProcessGroup::ProcessGroup(const LaunchSettings& s)
   options->threads = 1;  // one collective at a time: the learner's
   try {
     handles_->group = c10::make_intrusive<c10d::ProcessGroupGloo>(
-        c10::make_intrusive<c10d::PrefixStore>("gloo", handles_->store),
-        s.rank, s.world_size, options);
+        c10::make_intrusive<c10d::PrefixStore>("gloo", handles_->store), s.rank,
+        s.world_size, options);
     handles_->beats = Connect(s, false);
   } catch (const std::exception& e) {
     throw std::runtime_error(me + ": Gloo could not connect the ranks (" +
@@ -182,9 +179,10 @@ std::string ProcessGroup::DiagnoseFailure(const char* what,
       if (ReadString(store, Key("beat", others[i])) == before[i])
         stale += (stale.empty() ? "" : ", ") + std::to_string(others[i]);
     if (!stale.empty())
-      return "rank " + stale + " stopped responding (no heartbeat for 2.5 s): " +
-             failed;
-    return failed + "; every other rank's heartbeat still beats: one is "
+      return "rank " + stale +
+             " stopped responding (no heartbeat for 2.5 s): " + failed;
+    return failed +
+           "; every other rank's heartbeat still beats: one is "
            "alive but stuck, or the network dropped";
   } catch (const std::exception&) {
     return "rank 0 is gone (its rendezvous store at " + settings_.master_addr +

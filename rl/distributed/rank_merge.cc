@@ -11,8 +11,8 @@ std::vector<Moments> AllReduceMoments(ProcessGroup& group,
   size_t columns = 0;
   for (const Moments& m : local) columns += m.mean.size();
   // Pass 1: [count, count·mean...] per entry.
-  torch::Tensor sums =
-      torch::zeros({static_cast<long>(local.size() + columns)}, torch::kFloat64);
+  torch::Tensor sums = torch::zeros({static_cast<long>(local.size() + columns)},
+                                    torch::kFloat64);
   double* s = sums.data_ptr<double>();
   for (const Moments& m : local) {
     *s++ = m.count;
@@ -27,12 +27,15 @@ std::vector<Moments> AllReduceMoments(ProcessGroup& group,
       global[i].mean.push_back(global[i].count > 0 ? *s / global[i].count : 0);
   }
   // Pass 2: count·(var + (mean − global mean)²), summed: the global M2.
-  torch::Tensor spread = torch::zeros({static_cast<long>(columns)}, torch::kFloat64);
+  torch::Tensor spread =
+      torch::zeros({static_cast<long>(columns)}, torch::kFloat64);
   double* p = spread.data_ptr<double>();
   for (size_t i = 0; i < local.size(); ++i)
     for (size_t j = 0; j < local[i].mean.size(); ++j) {
-      const double d = local[i].count > 0 ? local[i].mean[j] - global[i].mean[j] : 0;
-      *p++ = local[i].count > 0 ? local[i].count * (local[i].var[j] + d * d) : 0;
+      const double d =
+          local[i].count > 0 ? local[i].mean[j] - global[i].mean[j] : 0;
+      *p++ =
+          local[i].count > 0 ? local[i].count * (local[i].var[j] + d * d) : 0;
     }
   group.AllReduceSum(spread, "normalizer merge");
   p = spread.data_ptr<double>();
@@ -52,7 +55,8 @@ void AverageGradients(ProcessGroup& group,
   for (const auto& p : parameters) {
     const torch::Tensor g = p.grad();
     if (g.defined())
-      std::memcpy(f, g.contiguous().data_ptr<float>(), sizeof(float) * p.numel());
+      std::memcpy(f, g.contiguous().data_ptr<float>(),
+                  sizeof(float) * p.numel());
     else
       std::fill(f, f + p.numel(), 0.0f);
     f += p.numel();

@@ -16,7 +16,6 @@
 
 namespace t2m {
 
-
 struct Result {
   int rc = -1;
   std::string output;
@@ -58,7 +57,8 @@ inline int Lines(const std::string& text) {
 }
 
 // A training run small enough for a test: 4 envs, tiny networks.
-inline std::vector<std::string> TinyTrain(const std::string& out, long steps = 64) {
+inline std::vector<std::string> TinyTrain(const std::string& out,
+                                          long steps = 64) {
   return {"train",
           "--config",
           std::string(T2M_SOURCE_DIR) + "/configs/tac2motion_cylinder.yaml",

@@ -75,12 +75,14 @@ TEST(DistributedTrain, AKilledRankEndsTheOtherWithAnErrorNamingIt) {
   // Until rank 0 has written a checkpoint (every 2 iterations).
   for (int i = 0; i < 1200 && LastSteps(out + "/metrics.csv") < 320; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_GE(LastSteps(out + "/metrics.csv"), 320) << Slurp(Dir() + "/kill_rank0.log");
+  ASSERT_GE(LastSteps(out + "/metrics.csv"), 320)
+      << Slurp(Dir() + "/kill_rank0.log");
   one.Kill(SIGKILL);
   const auto killed = std::chrono::steady_clock::now();
   const int rc = zero.Wait(60);
   const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed).count();
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - killed)
+          .count();
   const std::string log = Slurp(Dir() + "/kill_rank0.log");
   EXPECT_EQ(rc, 1) << log;
   EXPECT_LT(seconds, 30.0);  // within the timeout (20 s) and the diagnosis
@@ -96,7 +98,8 @@ TEST(DistributedTrain, AKilledRankEndsTheOtherWithAnErrorNamingIt) {
 
 TEST(DistributedTrain, BadRendezvousSettingsAreOneLineEach) {
   const std::string out = Dir() + "/dist_bad";
-  const std::string free_port = std::to_string(rl::distributed::FreeLoopbackPort());
+  const std::string free_port =
+      std::to_string(rl::distributed::FreeLoopbackPort());
   struct Case {
     std::vector<std::string> env;
     std::string expected;

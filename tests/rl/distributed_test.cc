@@ -73,21 +73,29 @@ TEST(LaunchSettings, NoVariablesIsOneProcess) {
 }
 
 TEST(LaunchSettings, ReadsTorchrunAndSlurmConventions) {
-  LaunchSettings s = Read({{"MASTER_ADDR", "10.0.0.5"}, {"MASTER_PORT", "1234"},
-                           {"WORLD_SIZE", "4"}, {"RANK", "3"}, {"LOCAL_RANK", "1"}});
+  LaunchSettings s = Read({{"MASTER_ADDR", "10.0.0.5"},
+                           {"MASTER_PORT", "1234"},
+                           {"WORLD_SIZE", "4"},
+                           {"RANK", "3"},
+                           {"LOCAL_RANK", "1"}});
   EXPECT_EQ(s.master_addr, "10.0.0.5");
   EXPECT_EQ(s.master_port, 1234);
   EXPECT_EQ(s.world_size, 4);
   EXPECT_EQ(s.rank, 3);
   EXPECT_EQ(s.local_rank, 1);
-  s = Read({{"MASTER_ADDR", "node1"}, {"SLURM_NTASKS", "8"},
-            {"SLURM_PROCID", "5"}, {"SLURM_LOCALID", "1"}});
+  s = Read({{"MASTER_ADDR", "node1"},
+            {"SLURM_NTASKS", "8"},
+            {"SLURM_PROCID", "5"},
+            {"SLURM_LOCALID", "1"}});
   EXPECT_EQ(s.world_size, 8);
   EXPECT_EQ(s.rank, 5);
   EXPECT_EQ(s.local_rank, 1);
   // torchrun's variables win over SLURM's.
-  s = Read({{"MASTER_ADDR", "a"}, {"WORLD_SIZE", "2"}, {"RANK", "1"},
-            {"SLURM_NTASKS", "8"}, {"SLURM_PROCID", "5"}});
+  s = Read({{"MASTER_ADDR", "a"},
+            {"WORLD_SIZE", "2"},
+            {"RANK", "1"},
+            {"SLURM_NTASKS", "8"},
+            {"SLURM_PROCID", "5"}});
   EXPECT_EQ(s.world_size, 2);
   EXPECT_EQ(s.rank, 1);
 }
@@ -98,20 +106,26 @@ TEST(LaunchSettings, BadValuesAreOneLineNamingTheVariable) {
     for (const auto& [k, v] : base) extra.emplace(k, v);
     return ErrorOf([&] { Read(extra); });
   };
-  EXPECT_NE(with({{"RANK", "2"}}).find("RANK=2 is out of range for WORLD_SIZE=2"),
-            std::string::npos);
+  EXPECT_NE(
+      with({{"RANK", "2"}}).find("RANK=2 is out of range for WORLD_SIZE=2"),
+      std::string::npos);
   EXPECT_NE(with({{"RANK", "-1"}}).find("RANK=-1"), std::string::npos);
   EXPECT_NE(with({{"RANK", "one"}}).find("RANK='one' is not an integer"),
             std::string::npos);
   EXPECT_NE(with({}).find("RANK is not set"), std::string::npos);
-  EXPECT_NE(with({{"RANK", "0"}, {"MASTER_PORT", "70000"}}).find("MASTER_PORT=70000"),
+  EXPECT_NE(
+      with({{"RANK", "0"}, {"MASTER_PORT", "70000"}}).find("MASTER_PORT=70000"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf([] {
+              Read({{"WORLD_SIZE", "0"}});
+            }).find("WORLD_SIZE=0"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { Read({{"WORLD_SIZE", "0"}}); }).find("WORLD_SIZE=0"),
+  EXPECT_NE(ErrorOf([] {
+              Read({{"WORLD_SIZE", "2"}, {"RANK", "1"}});
+            }).find("MASTER_ADDR is not set"),
             std::string::npos);
-  EXPECT_NE(ErrorOf([] { Read({{"WORLD_SIZE", "2"}, {"RANK", "1"}}); })
-                .find("MASTER_ADDR is not set"),
-            std::string::npos);
-  EXPECT_NE(with({{"RANK", "0"}, {"T2M_DIST_TIMEOUT", "-3"}}).find("T2M_DIST_TIMEOUT"),
+  EXPECT_NE(with({{"RANK", "0"}, {"T2M_DIST_TIMEOUT", "-3"}})
+                .find("T2M_DIST_TIMEOUT"),
             std::string::npos);
 }
 
@@ -125,9 +139,11 @@ TEST(Rendezvous, AWorldSizeMismatchIsNamedOnBothSides) {
   });
   const std::string e0 = zero.get(), e1 = one.get();
   EXPECT_NE(e0.find("WORLD_SIZE mismatch: rank 1 has WORLD_SIZE=3"),
-            std::string::npos) << e0;
+            std::string::npos)
+      << e0;
   EXPECT_NE(e1.find("WORLD_SIZE mismatch: rank 0 has WORLD_SIZE=2"),
-            std::string::npos) << e1;
+            std::string::npos)
+      << e1;
 }
 
 TEST(Rendezvous, AMissingRankAndAnUnreachableStoreAreNamedWithinTheTimeout) {
@@ -139,9 +155,12 @@ TEST(Rendezvous, AMissingRankAndAnUnreachableStoreAreNamedWithinTheTimeout) {
   const std::string nobody =
       ErrorOf([] { ProcessGroup g(Rank(1, 2, FreeLoopbackPort(), 1)); });
   EXPECT_NE(nobody.find("cannot reach rank 0's store at 127.0.0.1:"),
-            std::string::npos) << nobody;
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
-                .count(), 10.0);
+            std::string::npos)
+      << nobody;
+  EXPECT_LT(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count(),
+      10.0);
 }
 
 TEST(Rendezvous, ARankTakenTwiceIsRefused) {
@@ -152,7 +171,8 @@ TEST(Rendezvous, ARankTakenTwiceIsRefused) {
       return ErrorOf([&] { ProcessGroup g(Rank(r, 2, port, 3)); });
     }));
   int taken = 0;
-  for (auto& f : ranks) taken += f.get().find("RANK=1 is already taken") != std::string::npos;
+  for (auto& f : ranks)
+    taken += f.get().find("RANK=1 is already taken") != std::string::npos;
   EXPECT_EQ(taken, 1);
 }
 
@@ -161,7 +181,8 @@ std::vector<float> RowsOf(int rank, int count, int dim) {
   std::vector<float> rows(count * dim);
   for (int i = 0; i < count; ++i)
     for (int j = 0; j < dim; ++j)
-      rows[i * dim + j] = float(std::sin(0.37 * i + j + 5 * rank) * (1 + rank) + 3 * rank);
+      rows[i * dim + j] =
+          float(std::sin(0.37 * i + j + 5 * rank) * (1 + rank) + 3 * rank);
   return rows;
 }
 
@@ -172,12 +193,14 @@ TEST(RankMerge, MergedMomentsEqualOneProcessHoldingEveryRow) {
     const auto rows = RowsOf(g.rank(), counts[g.rank()], dim);
     RunningMeanStd stats(dim);
     stats.Update(RowsOf(9, 5, dim).data(), 5);  // the shared history
-    stats.Merge(AllReduceMoments(g, {Moments::Of(rows.data(), counts[g.rank()], dim)})[0]);
+    stats.Merge(AllReduceMoments(
+        g, {Moments::Of(rows.data(), counts[g.rank()], dim)})[0]);
     return stats;
   });
   RunningMeanStd one(dim);
   one.Update(RowsOf(9, 5, dim).data(), 5);
-  for (int r = 0; r < 2; ++r) one.Update(RowsOf(r, counts[r], dim).data(), counts[r]);
+  for (int r = 0; r < 2; ++r)
+    one.Update(RowsOf(r, counts[r], dim).data(), counts[r]);
   for (const RunningMeanStd& m : merged) {
     EXPECT_DOUBLE_EQ(m.count(), one.count());
     for (int j = 0; j < dim; ++j) {
@@ -306,8 +329,10 @@ TEST(DistributedPpo, AFailedRankIsNamedByTheOthers) {
   }  // rank 1 leaves: its connections close
   const std::string error = survivor.get();
   EXPECT_NE(error.find("rank 1 failed: training diverged at iteration 7"),
-            std::string::npos) << error;
-  EXPECT_NE(error.find("second all-reduce failed on rank 0/2"), std::string::npos)
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find("second all-reduce failed on rank 0/2"),
+            std::string::npos)
       << error;
 }
 
