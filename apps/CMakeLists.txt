@@ -16,6 +16,7 @@ add_executable(tac2motion
   stop_signal.cc
   tactile_command.cc
   train_command.cc
+  policy_command.cc
   rank_launcher.cc
   training_log.cc
   video_encoder.cc

@@ -24,6 +24,8 @@ void RegisterHwCommands(CLI::App& app);
 void RegisterCompareCommands(CLI::App& app);
 // render (video)
 void RegisterRenderCommands(CLI::App& app);
+// policy info | convert
+void RegisterPolicyCommands(CLI::App& app);
 
 }  // namespace t2m::apps
 

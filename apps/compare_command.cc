@@ -155,8 +155,13 @@ void RunCompare(const CompareOptions& o) {
     names.push_back(m.name);
     results.emplace_back();
     for (const std::string& shape : shapes) {
-      const sim::EnvParams env = sim::LoadEnvConfigForLid(
-          m.config.empty() ? o.config : m.config, o.overrides, shape);
+      // A policy runs in its own training config unless @config names one;
+      // the model-based methods in --config.
+      const std::string config =
+          !m.config.empty() ? m.config
+                            : (m.choice.policy.empty() ? o.config : "");
+      const sim::EnvParams env =
+          EnvParamsFor(m.choice, config, o.overrides, shape);
       const double rate = 1.0 / env.PolicyDt();
       const auto encoder = rl::MakeTactileEncoder(env.tactile.encoder,
                                                   env.scene.taxels_per_finger);

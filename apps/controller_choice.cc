@@ -11,9 +11,12 @@
 #include "optimization/gait_nlp.h"
 #include "optimization/trajectory_io.h"
 #include "rl/policy_controller.h"
+#include "rl/policy_file.h"
 #include "rl/tactile_encoder_factory.h"
 #include "sim/control/scripted_twist.h"
+#include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
+#include "sim/task/policy_interface.h"
 
 namespace t2m::apps {
 namespace {
@@ -50,6 +53,45 @@ void AddControllerOptions(CLI::App& command, ControllerChoice& choice) {
   command.add_option("--trajectory", choice.trajectory,
                      "gait trajectory.csv for --controller gait (default: "
                      "solve the gait NLP)");
+}
+
+sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
+                            const std::string& config,
+                            std::vector<std::string> overrides,
+                            const std::string& lid_shape) {
+  if (!lid_shape.empty()) overrides.push_back("lid.shape=" + lid_shape);
+  auto from_file = [&] {
+    return config.empty() ? sim::ParseEnvConfig("", overrides)
+                          : sim::LoadEnvConfig(config, overrides);
+  };
+  if (choice.policy.empty()) return from_file();
+  const rl::PolicyMetadata metadata =
+      rl::ReadPolicyFile(choice.policy).metadata;
+  if (metadata.empty()) {
+    if (!config.empty()) return from_file();
+    throw std::invalid_argument(
+        "policy '" + choice.policy +
+        "' carries no training config (written before policies described "
+        "themselves): give --config <its config.yaml>, or embed it once with "
+        "`tac2motion policy convert " +
+        choice.policy + " --config <its config.yaml>`");
+  }
+  const std::string source = choice.policy + " (its training config)";
+  const sim::EnvParams trained =
+      sim::ParseEnvConfig(metadata.env_config, {}, source);
+  sim::EnvParams env = config.empty() ? sim::ParseEnvConfig(metadata.env_config,
+                                                            overrides, source)
+                                      : from_file();
+  const std::string difference = sim::FirstInterfaceDifference(trained, env);
+  if (!difference.empty())
+    throw std::invalid_argument(
+        (config.empty() ? std::string("--set") : "--config " + config) +
+        " contradicts what policy '" + choice.policy +
+        "' was trained with: " + difference);
+  // The encoder the policy was trained with, wherever this runs from.
+  if (!metadata.encoder_bytes.empty())
+    env.tactile.encoder = rl::EmbeddedEncoderName(choice.policy);
+  return env;
 }
 
 std::string ControllerLabel(const ControllerChoice& choice) {

@@ -31,6 +31,18 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
                                              double control_rate,
                                              uint64_t seed = 1);
 
+// The env a command runs `choice` in. A self-describing policy runs in its
+// own training config (its embedded tactile encoder included); a `config`
+// given as well must agree with it on the policy's interface
+// (sim/task/policy_interface.h; one line naming the first differing key).
+// Otherwise `config` (or the defaults when empty). Then `overrides`, then
+// lid.shape = `lid_shape` unless it is empty. Throws for an old policy
+// file without `config`, saying how to convert it.
+sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
+                            const std::string& config,
+                            std::vector<std::string> overrides,
+                            const std::string& lid_shape);
+
 // A short label for tables ("scripted", "gait", the policy path).
 std::string ControllerLabel(const ControllerChoice& choice);
 

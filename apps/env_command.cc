@@ -27,9 +27,8 @@ struct RolloutOptions {
 };
 
 void RunRollout(const RolloutOptions& o) {
-  const sim::EnvParams params = o.config.empty()
-                                    ? sim::ParseEnvConfig("", o.overrides)
-                                    : sim::LoadEnvConfig(o.config, o.overrides);
+  const sim::EnvParams params =
+      EnvParamsFor(o.choice, o.config, o.overrides, "");
   auto scene = std::make_shared<const sim::Scene>(params.scene);
   sim::BatchedEnv batch(scene, params, o.envs, o.threads, o.seed,
                         rl::MakeTactileEncoder(params.tactile.encoder,

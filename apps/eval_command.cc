@@ -38,7 +38,7 @@ void RunEval(const EvalOptions& o) {
   std::vector<sim::EvalResult> results;
   for (const std::string& shape : shapes) {
     const sim::EnvParams params =
-        sim::LoadEnvConfigForLid(o.config, o.overrides, shape);
+        EnvParamsFor(o.choice, o.config, o.overrides, shape);
     const double rate = 1.0 / params.PolicyDt();
     const sim::ControllerFactory factory =
         MakeControllerFactory(o.choice, params, rate);
@@ -69,7 +69,8 @@ void RegisterEvalCommands(CLI::App& app) {
   CLI::App* eval = app.add_subcommand(
       "eval", "RS / RT / SR of a controller (paper's table)");
   AddControllerOptions(*eval, o->choice);
-  eval->add_option("--config", o->config, "env config (randomization etc.)");
+  eval->add_option("--config", o->config,
+                   "env config (default: a policy's own training config)");
   eval->add_option("--set", o->overrides, "env override key=value");
   eval->add_option("--lid", o->lids, "comma-separated shapes");
   eval->add_option("--agents", o->eval.agents, "agents per shape")

@@ -90,7 +90,10 @@ void RunDeployCmd(const DeployCmdOptions& o) {
   if (o.rate > 0) bridge.deploy.rate = o.rate;
   if (o.state_timeout > 0) bridge.deploy.state_timeout = o.state_timeout;
   if (!o.hand.empty()) bridge.hand.kind = hw::ParseHandKind(o.hand);
-  const sim::EnvParams env = o.bridge.Env();
+  // A self-describing policy brings its own env config (scene, tactile,
+  // control); --config is then only checked against it.
+  const sim::EnvParams env =
+      EnvParamsFor(o.choice, o.bridge.config, o.bridge.overrides, o.bridge.lid);
   const auto encoder =
       rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
   const auto controller =

@@ -49,6 +49,7 @@ int Run(int argc, char** argv) {
   t2m::apps::RegisterHwCommands(app);
   t2m::apps::RegisterCompareCommands(app);
   t2m::apps::RegisterRenderCommands(app);
+  t2m::apps::RegisterPolicyCommands(app);
   // An unknown command is named (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -30,7 +30,7 @@ struct RenderOptions {
 void RunRender(const RenderOptions& o) {
   CheckWritableFile(o.out);  // before the scene and the controller load
   const sim::EnvParams env =
-      sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
+      EnvParamsFor(o.choice, o.config, o.overrides, o.lid);
   const double rate = 1.0 / env.PolicyDt();
   auto controller = MakeControllerFactory(o.choice, env, rate)();
   const sim::Scene scene(env.scene);

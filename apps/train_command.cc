@@ -119,6 +119,8 @@ int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
       std::make_unique<sim::BatchedEnv>(scene, config.env, config.ppo.num_envs,
                                         config.ppo.threads, env_seed, encoder));
   rl::PpoTrainer trainer(env, config.ppo, group);
+  // The policy files describe themselves: no --config to run them.
+  trainer.set_policy_metadata(rl::MakePolicyMetadata(effective));
   const std::string blas = rl::BlasLibrary();
   if (lead) {
     std::printf("matrix products on %s\n", blas.empty() ? "?" : blas.c_str());

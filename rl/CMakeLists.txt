@@ -6,6 +6,7 @@ add_library(t2m_rl
   gae.cc
   learned_tactile_encoder.cc
   policy_controller.cc
+  policy_file.cc
   ppo_loss.cc
   ppo_trainer.cc
   ppo_update.cc
@@ -26,6 +27,17 @@ target_include_directories(t2m_rl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(t2m_rl PUBLIC tac2motion::sim ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # libtorch's headers trip -Wextra (unused parameters); keep our code strict.
 target_include_directories(t2m_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
+
+# The version a policy file records (the commit checked out at configure).
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE T2M_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set(T2M_TOOLKIT_VERSION "${PROJECT_VERSION}")
+if(T2M_GIT_COMMIT)
+  string(APPEND T2M_TOOLKIT_VERSION "+g${T2M_GIT_COMMIT}")
+endif()
+set_source_files_properties(policy_file.cc PROPERTIES
+  COMPILE_DEFINITIONS T2M_TOOLKIT_VERSION="${T2M_TOOLKIT_VERSION}")
 
 # Distributed training uses c10d (TCPStore, ProcessGroupGloo), which Debian's
 # libtorch_cpu exports; its Gloo headers come from libgloo-dev and are only

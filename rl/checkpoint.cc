@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -142,7 +143,8 @@ bool ParametersFinite(ActorCritic& model) {
 std::string SerializeCheckpoint(ActorCritic& model,
                                 torch::optim::Adam* optimizer,
                                 const Normalizers& norms,
-                                const TrainingState& state) {
+                                const TrainingState& state,
+                                const PolicyMetadata* metadata) {
   torch::serialize::OutputArchive archive;
   archive.write("shape", ShapeTensor(model->shape()));
   torch::serialize::OutputArchive model_archive;
@@ -169,6 +171,18 @@ std::string SerializeCheckpoint(ActorCritic& model,
                      state.episode_return, state.have_return ? 1.0 : 0.0},
                     torch::kFloat64));
   archive.write("digest", torch::tensor({Digest(model, norms)}, torch::kInt64));
+  if (metadata && !metadata->empty()) {
+    archive.write("t2m_env_config", c10::IValue(metadata->env_config));
+    archive.write("t2m_version", c10::IValue(metadata->toolkit_version));
+    if (!metadata->encoder_bytes.empty()) {
+      torch::Tensor bytes =
+          torch::empty({static_cast<int64_t>(metadata->encoder_bytes.size())},
+                       torch::kUInt8);
+      std::memcpy(bytes.data_ptr<uint8_t>(), metadata->encoder_bytes.data(),
+                  metadata->encoder_bytes.size());
+      archive.write("t2m_tactile_encoder", bytes);
+    }
+  }
   // Serialized in memory first: libtorch's file writer cannot fail cleanly
   // (a short write ends in std::terminate from its destructor).
   std::ostringstream buffer;
@@ -178,11 +192,13 @@ std::string SerializeCheckpoint(ActorCritic& model,
 
 void SaveCheckpoint(const std::string& path, ActorCritic& model,
                     torch::optim::Adam* optimizer, const Normalizers& norms,
-                    const TrainingState& state) {
+                    const TrainingState& state,
+                    const PolicyMetadata* metadata) {
   if (!ParametersFinite(model) || !NormalizersFinite(norms))
     throw std::runtime_error("refusing to write '" + path +
                              "': the model has non-finite weights");
-  const std::string bytes = SerializeCheckpoint(model, optimizer, norms, state);
+  const std::string bytes =
+      SerializeCheckpoint(model, optimizer, norms, state, metadata);
   try {
     common::WriteFileAtomically(path, bytes);
   } catch (const std::runtime_error&) {
@@ -190,6 +206,24 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
                              "' (disk full or not writable?); the previous "
                              "one is kept");
   }
+}
+
+PolicyMetadata ReadPolicyMetadata(const std::string& path) {
+  auto archive = OpenArchive(path);
+  PolicyMetadata m;
+  c10::IValue value;
+  if (archive.try_read("t2m_env_config", value) && value.isString())
+    m.env_config = value.toStringRef();
+  if (archive.try_read("t2m_version", value) && value.isString())
+    m.toolkit_version = value.toStringRef();
+  torch::Tensor bytes;
+  if (archive.try_read("t2m_tactile_encoder", bytes)) {
+    bytes = bytes.contiguous();
+    m.encoder_bytes.assign(
+        reinterpret_cast<const char*>(bytes.data_ptr<uint8_t>()),
+        static_cast<size_t>(bytes.numel()));
+  }
+  return m;
 }
 
 ActorCriticShape ReadCheckpointShape(const std::string& path) {

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "rl/actor_critic.h"
+#include "rl/policy_file.h"
 #include "rl/running_stats.h"
 
 namespace t2m::rl {
@@ -32,6 +33,9 @@ struct Normalizers {
   double obs_clip = 10.0;
 };
 
+// Reads only the metadata (empty for files written before it existed).
+PolicyMetadata ReadPolicyMetadata(const std::string& path);
+
 // True when every weight of `model` is finite.
 bool ParametersFinite(ActorCritic& model);
 
@@ -40,7 +44,8 @@ bool ParametersFinite(ActorCritic& model);
 // e.g. on a full disk. A digest of the weights and normalizers is stored.
 void SaveCheckpoint(const std::string& path, ActorCritic& model,
                     torch::optim::Adam* optimizer, const Normalizers& norms,
-                    const TrainingState& state);
+                    const TrainingState& state,
+                    const PolicyMetadata* metadata = nullptr);
 
 // Throws std::runtime_error naming the file and what is wrong ("corrupt"
 // when the stored digest does not match or a weight is not finite). `model`
@@ -54,7 +59,8 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
 std::string SerializeCheckpoint(ActorCritic& model,
                                 torch::optim::Adam* optimizer,
                                 const Normalizers& norms,
-                                const TrainingState& state);
+                                const TrainingState& state,
+                                const PolicyMetadata* metadata = nullptr);
 TrainingState LoadCheckpointBytes(const std::string& bytes,
                                   const std::string& name, ActorCritic& model,
                                   torch::optim::Adam* optimizer,

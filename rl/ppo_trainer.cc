@@ -162,7 +162,7 @@ IterationStats PpoTrainer::Iterate() {
 
 void PpoTrainer::SaveCheckpoint(const std::string& path, bool with_optimizer) {
   rl::SaveCheckpoint(path, model_, with_optimizer ? optimizer_.get() : nullptr,
-                     norms_, state_);
+                     norms_, state_, &metadata_);
 }
 
 void PpoTrainer::LoadCheckpoint(const std::string& path) {

@@ -86,6 +86,10 @@ class PpoTrainer {
   // decaying BC term when params.bc_weight > 0. ppo_warm_start.cc.
   WarmStartStats WarmStart(const DemoDataset& demos);
 
+  // Every file saved from now on carries `metadata` (rl/policy_file.h).
+  void set_policy_metadata(PolicyMetadata metadata) {
+    metadata_ = std::move(metadata);
+  }
   void SaveCheckpoint(const std::string& path, bool with_optimizer = true);
   void LoadCheckpoint(const std::string& path);
   // Every rank takes rank 0's parameters, optimizer state, normalizers and
@@ -129,6 +133,7 @@ class PpoTrainer {
   bool pending_ready_ = false;
   bool needs_reset_ = true;  // fresh episodes on the next iteration
   DemoDataset demos_;        // raw demos for the BC term (empty: none)
+  PolicyMetadata metadata_;  // embedded in every saved file
 };
 
 }  // namespace t2m::rl

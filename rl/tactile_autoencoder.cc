@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "rl/learned_tactile_encoder.h"
@@ -136,14 +137,10 @@ void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,
   }
 }
 
-TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
-  torch::serialize::InputArchive archive;
-  try {
-    archive.load_from(path);
-  } catch (const c10::Error&) {
-    throw std::runtime_error("cannot read tactile encoder '" + path +
-                             "': missing, truncated or corrupt");
-  }
+namespace {
+
+TactileAutoencoder FromArchive(torch::serialize::InputArchive& archive,
+                               const std::string& path, int k) {
   torch::Tensor meta;
   if (!archive.try_read("meta", meta) || meta.numel() != 5 ||
       meta[0].item<int64_t>() != kMagic)
@@ -167,6 +164,33 @@ TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
   }
   model->eval();
   return model;
+}
+
+}  // namespace
+
+TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const c10::Error&) {
+    throw std::runtime_error("cannot read tactile encoder '" + path +
+                             "': missing, truncated or corrupt");
+  }
+  return FromArchive(archive, path, k);
+}
+
+TactileAutoencoder LoadTactileAutoencoderFromBytes(const std::string& bytes,
+                                                   const std::string& name,
+                                                   int k) {
+  torch::serialize::InputArchive archive;
+  try {
+    std::istringstream in(bytes);
+    archive.load_from(in);
+  } catch (const c10::Error&) {
+    throw std::runtime_error("cannot read tactile encoder '" + name +
+                             "': truncated or corrupt");
+  }
+  return FromArchive(archive, name, k);
 }
 
 }  // namespace t2m::rl

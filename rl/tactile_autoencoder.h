@@ -72,6 +72,11 @@ void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,
 // Throws with the file name if missing, corrupt, or made for another k.
 TactileAutoencoder LoadTactileAutoencoder(const std::string& path,
                                           int taxels_per_finger);
+// The same from a file's bytes (an encoder embedded in a policy); `name`
+// stands for the file in errors.
+TactileAutoencoder LoadTactileAutoencoderFromBytes(const std::string& bytes,
+                                                   const std::string& name,
+                                                   int taxels_per_finger);
 
 }  // namespace t2m::rl
 

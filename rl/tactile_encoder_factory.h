@@ -12,7 +12,9 @@
 namespace t2m::rl {
 
 // "pooled" | "identity" (built into sim/) | a path to a pretrained
-// autoencoder (*.pt), frozen. Throws naming the value or the file.
+// autoencoder (*.pt), frozen | "<policy.pt>#tactile_encoder", the encoder
+// embedded in a self-describing policy (rl/policy_file.h). Throws naming
+// the value or the file.
 std::shared_ptr<const sim::TactileEncoder> MakeTactileEncoder(
     const std::string& name, int taxels_per_finger);
 

@@ -41,6 +41,7 @@ add_library(t2m_sim_task
   task/env_params.cc
   task/lid_env.cc
   task/observation_layout.cc
+  task/policy_interface.cc
   task/reward.cc
   task/reward_terms.cc
   task/virtual_torque.cc

@@ -61,7 +61,15 @@ void EnvParams::Validate() const {
   const bool is_file =
       tactile.encoder.size() > 3 &&
       tactile.encoder.compare(tactile.encoder.size() - 3, 3, ".pt") == 0;
-  if (tactile.encoder != "pooled" && tactile.encoder != "identity" && !is_file)
+  // "<policy.pt>#tactile_encoder": the encoder a policy file embeds
+  // (rl/policy_file.h).
+  const std::string embedded = ".pt#tactile_encoder";
+  const bool is_embedded =
+      tactile.encoder.size() > embedded.size() &&
+      tactile.encoder.compare(tactile.encoder.size() - embedded.size(),
+                              embedded.size(), embedded) == 0;
+  if (tactile.encoder != "pooled" && tactile.encoder != "identity" &&
+      !is_file && !is_embedded)
     throw std::invalid_argument("tactile.encoder '" + tactile.encoder +
                                 "' is unknown: expected pooled, identity or a "
                                 "pretrained encoder file (*.pt)");

@@ -13,3 +13,10 @@ add_dependencies(apps_distributed_train_test tac2motion)
 target_compile_definitions(apps_distributed_train_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(apps_distributed_train_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# Self-describing policy files from the command line.
+t2m_add_test(apps_policy_cli_test policy_cli_test.cc LIBS tac2motion::rl)
+add_dependencies(apps_policy_cli_test tac2motion)
+target_compile_definitions(apps_policy_cli_test PRIVATE
+  T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(apps_policy_cli_test PRIVATE ${PROJECT_SOURCE_DIR})

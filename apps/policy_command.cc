@@ -1,0 +1,112 @@
+// `tac2motion policy info FILE` prints what a policy file holds (network,
+// progress, normalizers, the training config it carries, its interface);
+// `policy convert FILE --config C` embeds the config of an older policy
+// file, so that it runs without --config from then on.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "apps/commands.h"
+#include "apps/run_folder.h"
+#include "common/atomic_file.h"
+#include "rl/policy_file.h"
+#include "sim/task/env_config.h"
+#include "sim/task/policy_interface.h"
+
+namespace t2m::apps {
+namespace {
+
+std::string Sizes(const std::vector<int>& v) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i)
+    s += (i ? "," : "") + std::to_string(v[i]);
+  return s + "]";
+}
+
+void RunInfo(const std::string& path) {
+  const rl::PolicyFileInfo info = rl::ReadPolicyFile(path);
+  std::printf("%s\n", path.c_str());
+  std::printf("  network     actor %d -> %s -> %d, critic %d -> %s -> 1\n",
+              info.obs_dim, Sizes(info.actor_hidden).c_str(), info.action_dim,
+              info.state_dim, Sizes(info.critic_hidden).c_str());
+  std::printf("  trained     %ld iterations, %ld env steps\n", info.iteration,
+              info.env_steps);
+  std::printf("  normalizers %.0f samples, observation clip ±%g\n",
+              info.normalizer_samples, info.obs_clip);
+  if (!info.self_describing()) {
+    std::printf(
+        "  config      none (written before policies described themselves): "
+        "run it with --config, or `tac2motion policy convert %s --config "
+        "<its config.yaml>`\n",
+        path.c_str());
+    return;
+  }
+  const rl::PolicyMetadata& m = info.metadata;
+  std::printf("  written by  tac2motion %s\n", m.toolkit_version.c_str());
+  const sim::EnvParams env =
+      sim::ParseEnvConfig(m.env_config, {}, path + " (its training config)");
+  std::printf("  task        %s lid, radius %.0f mm, reward %s\n",
+              sim::LidShapeName(env.scene.lid.shape).c_str(),
+              1e3 * env.scene.lid.radius,
+              sim::RewardVariantName(env.reward.variant).c_str());
+  std::printf("  tactile     %s%s\n", env.tactile.encoder.c_str(),
+              m.encoder_bytes.empty()
+                  ? " (built in)"
+                  : (" (embedded, " + std::to_string(m.encoder_bytes.size()) +
+                     " bytes)")
+                        .c_str());
+  std::printf("  interface  ");
+  for (const auto& [key, value] : sim::PolicyInterface(env))
+    std::printf(" %s=%s", key.c_str(), value.c_str());
+  std::printf("\n  config (%zu bytes, as trained):\n", m.env_config.size());
+  std::istringstream lines(m.env_config);
+  for (std::string line; std::getline(lines, line);)
+    std::printf("    %s\n", line.c_str());
+}
+
+void RunConvert(const std::string& in, const std::string& config,
+                const std::vector<std::string>& overrides, std::string out) {
+  sim::RequireConfigFile(config);
+  std::ifstream file(config);
+  std::stringstream text;
+  text << file.rdbuf();
+  sim::ParseEnvConfig(text.str(), overrides, config);  // a bad one: its error
+  if (out.empty()) out = in;
+  rl::EmbedPolicyConfig(in, ConfigWithOverrides(text.str(), overrides), out);
+  std::printf("wrote %s: %s's config embedded; it runs without --config\n",
+              out.c_str(), config.c_str());
+}
+
+}  // namespace
+
+void RegisterPolicyCommands(CLI::App& app) {
+  CLI::App* policy =
+      app.add_subcommand("policy", "inspect or convert a policy file");
+  policy->require_subcommand(1);
+  auto info_path = std::make_shared<std::string>();
+  CLI::App* info = policy->add_subcommand("info", "what a policy file holds");
+  info->add_option("file", *info_path, "policy.pt or checkpoint.pt")
+      ->required()
+      ->check(CLI::ExistingFile);
+  info->callback([info_path] { RunInfo(*info_path); });
+  struct ConvertOptions {
+    std::string in, config, out;
+    std::vector<std::string> overrides;
+  };
+  auto c = std::make_shared<ConvertOptions>();
+  CLI::App* convert = policy->add_subcommand(
+      "convert", "embed the training config in an older policy file");
+  convert->add_option("file", c->in, "policy.pt")
+      ->required()
+      ->check(CLI::ExistingFile);
+  convert->add_option("--config", c->config, "the config it was trained with")
+      ->required();
+  convert->add_option("--set", c->overrides,
+                      "an override it was trained with, key=value");
+  convert->add_option("--out", c->out, "output (default: in place)");
+  convert->callback(
+      [c] { RunConvert(c->in, c->config, c->overrides, c->out); });
+}
+
+}  // namespace t2m::apps

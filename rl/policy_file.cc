@@ -1,0 +1,92 @@
+#include "rl/policy_file.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "rl/checkpoint.h"
+#include "rl/tactile_encoder_factory.h"
+#include "sim/task/env_config.h"
+#include "sim/task/observation_layout.h"
+
+namespace t2m::rl {
+namespace {
+
+struct LoadedPolicy {
+  ActorCritic model{nullptr};
+  Normalizers norms;
+  TrainingState state;
+};
+
+LoadedPolicy Load(const std::string& path) {
+  const ActorCriticShape shape = ReadCheckpointShape(path);
+  LoadedPolicy p;
+  p.model = ActorCritic(shape, 0.0);
+  p.norms = {RunningMeanStd(shape.obs_dim), RunningMeanStd(shape.state_dim),
+             RunningMeanStd(1), 10.0};
+  p.state = LoadCheckpoint(path, p.model, nullptr, p.norms);
+  return p;
+}
+
+}  // namespace
+
+std::string ToolkitVersion() { return T2M_TOOLKIT_VERSION; }
+
+PolicyMetadata MakePolicyMetadata(const std::string& config_yaml) {
+  const sim::EnvParams env =
+      sim::ParseEnvConfig(config_yaml, {}, "the policy's config");
+  PolicyMetadata m;
+  m.env_config = config_yaml;
+  m.toolkit_version = ToolkitVersion();
+  const std::string& encoder = env.tactile.encoder;
+  if (encoder.size() > 3 &&
+      encoder.compare(encoder.size() - 3, 3, ".pt") == 0) {
+    std::ifstream in(encoder, std::ios::binary);
+    std::stringstream bytes;
+    bytes << in.rdbuf();
+    if (!in || bytes.str().empty())
+      throw std::runtime_error("cannot read tactile encoder '" + encoder +
+                               "' to embed it in the policy");
+    m.encoder_bytes = bytes.str();
+  }
+  return m;
+}
+
+PolicyFileInfo ReadPolicyFile(const std::string& path) {
+  LoadedPolicy p = Load(path);
+  PolicyFileInfo info;
+  const ActorCriticShape& s = p.model->shape();
+  info.obs_dim = s.obs_dim;
+  info.state_dim = s.state_dim;
+  info.action_dim = s.action_dim;
+  info.actor_hidden = s.actor_hidden;
+  info.critic_hidden = s.critic_hidden;
+  info.iteration = p.state.iteration;
+  info.env_steps = p.state.env_steps;
+  info.obs_clip = p.norms.obs_clip;
+  info.normalizer_samples = p.norms.obs.count();
+  info.metadata = ReadPolicyMetadata(path);
+  return info;
+}
+
+void EmbedPolicyConfig(const std::string& in, const std::string& config_yaml,
+                       const std::string& out) {
+  LoadedPolicy p = Load(in);
+  const PolicyMetadata metadata = MakePolicyMetadata(config_yaml);
+  // The config must describe this policy's observation.
+  const sim::EnvParams env = sim::ParseEnvConfig(config_yaml, {}, "--config");
+  const int k = env.scene.taxels_per_finger;
+  const int obs_dim = sim::ObservationLayout::Make(
+                          MakeTactileEncoder(env.tactile.encoder, k)->dim(), k,
+                          env.scene.lid.num_guides)
+                          .obs_dim;
+  if (obs_dim != p.model->shape().obs_dim)
+    throw std::runtime_error("policy '" + in + "' expects observations of " +
+                             std::to_string(p.model->shape().obs_dim) +
+                             " values, the config gives " +
+                             std::to_string(obs_dim) +
+                             ": it is not the config it was trained with");
+  SaveCheckpoint(out, p.model, nullptr, p.norms, p.state, &metadata);
+}
+
+}  // namespace t2m::rl

@@ -1,0 +1,57 @@
+// A policy file that knows what it is: besides the weights and normalizers,
+// policy.pt carries the run's effective config (observation layout, control,
+// tactile encoder, reward, lid), the tactile encoder file itself, and the
+// toolkit version. Declared without libtorch for the apps (`policy info`,
+// and the env a --policy runs in, apps/controller_choice.cc).
+#ifndef T2M_RL_POLICY_FILE_H_
+#define T2M_RL_POLICY_FILE_H_
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace t2m::rl {
+
+// What SaveCheckpoint embeds (empty for files written before it existed).
+struct PolicyMetadata {
+  std::string env_config;       // the run's config.yaml text
+  std::string encoder_bytes;    // the tactile encoder file; "" = built in
+  std::string toolkit_version;  // ToolkitVersion() of the writer
+  bool empty() const { return env_config.empty(); }
+};
+
+// tactile.encoder names the encoder embedded in policy P as P + this.
+inline constexpr char kEmbeddedEncoderSuffix[] = "#tactile_encoder";
+inline std::string EmbeddedEncoderName(const std::string& policy_path) {
+  return policy_path + kEmbeddedEncoderSuffix;
+}
+
+// "0.1.0+g<commit>" (the commit checked out when the build was configured).
+std::string ToolkitVersion();
+
+// The metadata of a run trained with `config_yaml`: its encoder's bytes are
+// read when tactile.encoder names a file. Throws naming an unreadable one.
+PolicyMetadata MakePolicyMetadata(const std::string& config_yaml);
+
+struct PolicyFileInfo {
+  int obs_dim = 0, state_dim = 0, action_dim = 0;
+  std::vector<int> actor_hidden, critic_hidden;
+  long iteration = 0, env_steps = 0;
+  double obs_clip = 0, normalizer_samples = 0;
+  PolicyMetadata metadata;
+  bool self_describing() const { return !metadata.empty(); }
+};
+
+// Throws std::runtime_error naming the file when it is not a readable
+// tac2motion policy or checkpoint.
+PolicyFileInfo ReadPolicyFile(const std::string& path);
+
+// Writes `out` (atomically; may be `in`): the policy of `in` (weights,
+// normalizers, progress; no optimizer) with the metadata of `config_yaml`,
+// after checking that the config's observation size is the policy's.
+void EmbedPolicyConfig(const std::string& in, const std::string& config_yaml,
+                       const std::string& out);
+
+}  // namespace t2m::rl
+
+#endif  // T2M_RL_POLICY_FILE_H_

@@ -1,0 +1,95 @@
+// Self-describing policies from the command line: a trained policy runs in
+// eval without --config, on another lid with --set lid.shape; a setting
+// that contradicts its training is one line naming the key; `policy info`
+// says what the file holds; an older file without a config is one line
+// saying how to convert it, and `policy convert` makes it self-describing.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "rl/actor_critic.h"
+#include "rl/checkpoint.h"
+#include "tests/apps/cli_helpers.h"
+
+namespace t2m {
+namespace {
+
+std::vector<std::string> Eval(const std::string& policy,
+                              std::vector<std::string> extra = {}) {
+  std::vector<std::string> args = {"eval",  "--policy", policy,
+                                   "--lid", "cylinder", "--agents",
+                                   "2",     "--steps",  "20"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+TEST(PolicyCli, APolicyRunsWithoutItsConfigAndRefusesAContradictingOne) {
+  const std::string out = Dir() + "/policy_self";
+  ASSERT_EQ(RunCli(TinyTrain(out)).rc, 0);
+  const std::string policy = out + "/policy.pt";
+  Result r = RunCli(Eval(policy));
+  EXPECT_EQ(r.rc, 0) << r.output;
+  r = RunCli(Eval(policy, {"--set", "lid.shape=square"}));
+  EXPECT_EQ(r.rc, 0) << r.output;
+  r = RunCli(Eval(policy, {"--set", "control.action_scale=0.2"}));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("control.action_scale: 0.1 in training, 0.2 now"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+  // The repository's config trains on the learned encoder, this run on
+  // the pooled one.
+  r = RunCli(
+      Eval(policy, {"--config", std::string(T2M_SOURCE_DIR) +
+                                    "/configs/tac2motion_cylinder.yaml"}));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("tactile.encoder: pooled in training"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+  r = RunCli({"policy", "info", policy});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  for (const char* expected :
+       {"actor 84 -> [16] -> 22", "written by  tac2motion 0.",
+        "reward tac2motion", "tactile     pooled (built in)",
+        "control.action_scale=0.1", "encoder: pooled"})
+    EXPECT_NE(r.output.find(expected), std::string::npos)
+        << expected << " in " << r.output;
+}
+
+TEST(PolicyCli, AnOlderPolicyFileSaysHowToConvertIt) {
+  // A policy file as written before policies carried their config.
+  const std::string out = Dir() + "/policy_old";
+  ASSERT_EQ(RunCli(TinyTrain(out)).rc, 0);
+  const std::string old_file = Dir() + "/old_policy.pt";
+  {
+    const rl::ActorCriticShape shape =
+        rl::ReadCheckpointShape(out + "/policy.pt");
+    rl::ActorCritic model(shape, 0.0);
+    rl::Normalizers norms{rl::RunningMeanStd(shape.obs_dim),
+                          rl::RunningMeanStd(shape.state_dim),
+                          rl::RunningMeanStd(1), 10.0};
+    const rl::TrainingState state =
+        rl::LoadCheckpoint(out + "/policy.pt", model, nullptr, norms);
+    rl::SaveCheckpoint(old_file, model, nullptr, norms, state);
+  }
+  Result r = RunCli(Eval(old_file));
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("carries no training config"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("tac2motion policy convert " + old_file),
+            std::string::npos);
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+  // Still runs with its config, and converts.
+  r = RunCli(Eval(old_file, {"--config", out + "/config.yaml"}));
+  EXPECT_EQ(r.rc, 0) << r.output;
+  r = RunCli({"policy", "convert", old_file, "--config", out + "/config.yaml"});
+  EXPECT_EQ(r.rc, 0) << r.output;
+  r = RunCli(Eval(old_file));
+  EXPECT_EQ(r.rc, 0) << r.output;
+}
+
+}  // namespace
+}  // namespace t2m
