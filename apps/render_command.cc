@@ -1,7 +1,9 @@
 // `tac2motion render`: a rollout of any controller, rendered offscreen
 // (MuJoCo on headless EGL) and encoded with ffmpeg, so that a user can watch
 // what a controller does. ffmpeg runs without a shell (video_encoder.h).
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 
@@ -20,6 +22,7 @@ namespace {
 
 struct RenderOptions {
   ControllerChoice choice;
+  std::vector<std::string> compare;  // two controller specs side by side
   std::string config, lid = "cylinder", out = "rollout.mp4";
   std::vector<std::string> overrides;
   int steps = 300;  // policy steps (5 s at 60 Hz)
@@ -27,41 +30,127 @@ struct RenderOptions {
   sim::RenderParams render;
 };
 
+// "gait", "scripted", "zero", "random" or a policy file.
+ControllerChoice ChoiceFromSpec(const std::string& spec,
+                                const std::string& trajectory) {
+  ControllerChoice c;
+  if (spec == "gait") c.trajectory = trajectory;
+  const bool policy =
+      spec.size() > 3 && spec.compare(spec.size() - 3, 3, ".pt") == 0;
+  (policy ? c.policy : c.controller) = spec;
+  return c;
+}
+
+// One rollout being rendered: its env, controller and camera.
+class RenderedRollout {
+ public:
+  RenderedRollout(const ControllerChoice& choice, const RenderOptions& o)
+      : label_(ControllerLabel(choice)),
+        env_params_(EnvParamsFor(choice, o.config, o.overrides, o.lid)),
+        scene_(env_params_.scene),
+        env_(scene_, env_params_,
+             rl::MakeTactileEncoder(env_params_.tactile.encoder,
+                                    env_params_.scene.taxels_per_finger)),
+        controller_(MakeControllerFactory(choice, env_params_,
+                                          1.0 / env_params_.PolicyDt())()),
+        renderer_(env_.model(), o.render),
+        obs_(env_.layout().obs_dim) {
+    env_.Reset(o.seed);  // the same episode for every rollout
+    controller_->Reset(sim::ControlContextFor(env_params_));
+  }
+
+  double rate() const { return 1.0 / env_params_.PolicyDt(); }
+  double rotation() const { return rotation_; }
+  bool ended() const { return ended_; }
+  const std::string& label() const { return label_; }
+  int width() const { return renderer_.width(); }
+  int height() const { return renderer_.height(); }
+
+  // One policy step; an ended episode holds its last state.
+  void Step() {
+    if (ended_) return;
+    env_.ObservationDouble(obs_.data());
+    controller_->Act(env_.layout(), obs_.data(), action_.data());
+    const sim::StepResult r = env_.Step(action_.data());
+    rotation_ += r.lid_delta;
+    ++steps_;
+    ended_ = r.terminated || r.truncated;
+  }
+
+  const std::vector<unsigned char>& Frame(int total_steps) {
+    sim::FrameOverlay overlay;
+    overlay.site_ids = scene_.index().taxel_site;
+    overlay.heat = env_.tactile().penetration;
+    char values[160];
+    std::snprintf(values, sizeof(values), "%s\n%.2f rad (%.2f rev)\n%d / %d%s",
+                  label_.c_str(), rotation_, rotation_ / (2 * M_PI), steps_,
+                  total_steps, ended_ ? " (ended)" : "");
+    overlay.labels = "controller\nlid rotation\nstep";
+    overlay.values = values;
+    return renderer_.Render(env_.data(), overlay);
+  }
+
+ private:
+  std::string label_;
+  sim::EnvParams env_params_;
+  sim::Scene scene_;
+  sim::LidEnv env_;
+  std::unique_ptr<sim::Controller> controller_;
+  sim::OffscreenRenderer renderer_;
+  std::vector<double> obs_;
+  sim::JointValues action_{};
+  double rotation_ = 0;
+  int steps_ = 0;
+  bool ended_ = false;
+};
+
 void RunRender(const RenderOptions& o) {
   CheckWritableFile(o.out);  // before the scene and the controller load
-  const sim::EnvParams env =
-      EnvParamsFor(o.choice, o.config, o.overrides, o.lid);
-  const double rate = 1.0 / env.PolicyDt();
-  auto controller = MakeControllerFactory(o.choice, env, rate)();
-  const sim::Scene scene(env.scene);
-  sim::LidEnv lid_env(
-      scene, env,
-      rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger));
-  sim::OffscreenRenderer renderer(lid_env.model(), o.render);
+  std::vector<std::unique_ptr<RenderedRollout>> rollouts;
+  if (!o.compare.empty()) {
+    if (!o.choice.policy.empty() || !o.choice.controller.empty())
+      throw std::invalid_argument(
+          "--compare names both controllers: drop --policy/--controller");
+    for (const std::string& spec : o.compare)
+      rollouts.push_back(std::make_unique<RenderedRollout>(
+          ChoiceFromSpec(spec, o.choice.trajectory), o));
+  } else {
+    rollouts.push_back(std::make_unique<RenderedRollout>(o.choice, o));
+  }
+  const double rate = rollouts[0]->rate();
+  for (const auto& r : rollouts)
+    if (std::abs(r->rate() - rate) > 1e-9)
+      throw std::invalid_argument(
+          "--compare: the two controllers run at different control rates");
   const int every = std::max(1, static_cast<int>(std::lround(rate / 30)));
-  VideoEncoder video(o.out, renderer.width(), renderer.height(), rate / every);
-  lid_env.Reset(o.seed);
-  controller->Reset(sim::ControlContextFor(env));
-  std::vector<double> obs(lid_env.layout().obs_dim);
-  sim::JointValues action{};
+  const int w = rollouts[0]->width(), h = rollouts[0]->height();
+  const int n = static_cast<int>(rollouts.size());
+  VideoEncoder video(o.out, w * n, h, rate / every);
+  std::vector<unsigned char> frame(3 * static_cast<size_t>(w) * n * h);
   int frames = 0;
-  double rotation = 0;
-  for (int t = 0; t < o.steps; ++t) {
-    if (t % every == 0) {
-      video.Write(renderer.Render(lid_env.data()));
+  for (int t = 0; t <= o.steps; ++t) {
+    if (t % every == 0 || t == o.steps) {
+      // Side by side: row y of rollout i at columns [i·w, (i+1)·w).
+      for (int i = 0; i < n; ++i) {
+        const std::vector<unsigned char>& part = rollouts[i]->Frame(o.steps);
+        for (int y = 0; y < h; ++y)
+          std::memcpy(&frame[3 * (static_cast<size_t>(y) * w * n + i * w)],
+                      &part[3 * static_cast<size_t>(y) * w], 3 * w);
+      }
+      video.Write(frame);
       ++frames;
     }
-    lid_env.ObservationDouble(obs.data());
-    controller->Act(lid_env.layout(), obs.data(), action.data());
-    const sim::StepResult r = lid_env.Step(action.data());
-    rotation += r.lid_delta;
-    if (r.terminated || r.truncated) break;
+    if (n == 1 && rollouts[0]->ended()) break;  // nothing more to show
+    if (t < o.steps)
+      for (auto& r : rollouts) r->Step();
   }
   video.Finish();
-  std::printf(
-      "rendered %d frames (%dx%d, %.0f fps), lid rotation %.2f rad; wrote %s\n",
-      frames, renderer.width(), renderer.height(), rate / every, rotation,
-      o.out.c_str());
+  std::printf("rendered %d frames (%dx%d, %.0f fps, seed %llu)", frames, w * n,
+              h, rate / every, static_cast<unsigned long long>(o.seed));
+  for (const auto& r : rollouts)
+    std::printf("; %s: lid rotation %.2f rad", r->label().c_str(),
+                r->rotation());
+  std::printf("; wrote %s\n", o.out.c_str());
 }
 
 }  // namespace
@@ -71,7 +160,12 @@ void RegisterRenderCommands(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "render", "video of a rollout (offscreen MuJoCo + ffmpeg)");
   AddControllerOptions(*cmd, o->choice);
-  cmd->add_option("--config", o->config, "env config");
+  cmd->add_option("--compare", o->compare,
+                  "two controllers side by side on the same seed: gait, "
+                  "scripted, zero, random or a policy .pt")
+      ->expected(2);
+  cmd->add_option("--config", o->config,
+                  "env config (default: a policy's own training config)");
   cmd->add_option("--set", o->overrides, "env override key=value");
   cmd->add_option("--lid", o->lid, "cylinder | square | hexagon")
       ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));

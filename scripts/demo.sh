@@ -52,8 +52,9 @@ wait "$hand" || true
 echo "hand: $(cat "$out/hwsim_summary.txt")"
 
 echo "== 6. video and notebooks"
-"$bin" render --policy models/tac2motion_cylinder.pt --config "$config" \
-  --steps 300 --out "$out/rollout.mp4" || echo "(render skipped: no EGL/ffmpeg)"
+"$bin" render --compare gait models/tac2motion_cylinder.pt \
+  --trajectory "$out/gait/trajectory.csv" --steps 300 --out "$out/side_by_side.mp4" \
+  || echo "(render skipped: no EGL/ffmpeg)"
 make --no-print-directory notebooks NOTEBOOK_DATA="$(cd "$out" && pwd)" NOTEBOOK_OUT="$(cd "$out" && pwd)/notebooks" > "$out/notebooks.log" 2>&1 \
   && echo "notebooks executed on $out" || echo "(notebooks failed: see $out/notebooks.log)"
 
@@ -67,6 +68,6 @@ demo outputs in $out/:
   compare.md, compare.csv        RS / RT / SR table beside the paper's; curves.csv
   deploy.txt, deploy_cycles.csv  the DDS run (lid rotation over DDS), per-cycle log
   hwsim_summary.txt, rtt.csv     the hand's safety counters and loop jitter; round trips
-  rollout.mp4                    a rendered rollout of the committed policy
+  side_by_side.mp4               the gait (left) and the committed policy (right), same seed
   notebooks/                     executed notebooks and figures
 EOF2

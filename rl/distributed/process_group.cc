@@ -93,16 +93,23 @@ ProcessGroup::ProcessGroup(const LaunchSettings& s)
     try {
       store.wait({Key("world", r)}, timeout);
     } catch (const std::exception&) {
-      throw std::runtime_error(
-          me + ": rank " + std::to_string(r) + " did not join within " +
-          std::to_string(int(s.timeout_s)) + " s (is it started, with " +
-          "MASTER_ADDR:MASTER_PORT = " + where + "?)");
+      std::string error = me + ": rank ";
+      error += std::to_string(r);
+      error += " did not join within ";
+      error += std::to_string(int(s.timeout_s));
+      error += " s (is it started, with MASTER_ADDR:MASTER_PORT = ";
+      error += where;
+      throw std::runtime_error(error + "?)");
     }
     const std::string theirs = ReadString(store, Key("world", r));
-    if (theirs != std::to_string(s.world_size))
-      throw std::runtime_error(me + ": WORLD_SIZE mismatch: rank " +
-                               std::to_string(r) + " has WORLD_SIZE=" + theirs +
-                               ", this rank " + std::to_string(s.world_size));
+    if (theirs != std::to_string(s.world_size)) {
+      std::string error = me + ": WORLD_SIZE mismatch: rank ";
+      error += std::to_string(r);
+      error += " has WORLD_SIZE=";
+      error += theirs;
+      error += ", this rank ";
+      throw std::runtime_error(error + std::to_string(s.world_size));
+    }
   }
   auto options = c10d::ProcessGroupGloo::Options::create(timeout);
   try {

@@ -53,7 +53,7 @@ void AverageGradients(ProcessGroup& group,
   torch::Tensor flat = torch::empty({size}, torch::kFloat32);
   float* f = flat.data_ptr<float>();
   for (const auto& p : parameters) {
-    const torch::Tensor g = p.grad();
+    const torch::Tensor& g = p.grad();
     if (g.defined())
       std::memcpy(f, g.contiguous().data_ptr<float>(),
                   sizeof(float) * p.numel());

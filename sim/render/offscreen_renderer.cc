@@ -3,6 +3,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -62,6 +64,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model,
   mjv_defaultScene(&scene_);
   mjv_defaultCamera(&camera_);
   mjv_defaultOption(&option_);
+  option_.sitegroup[4] = params.taxels ? 1 : 0;  // the taxels
   mjr_defaultContext(&gl_);
   mjv_makeScene(model, &scene_, 2000);
   mjr_makeContext(model, &gl_, mjFONTSCALE_100);
@@ -85,12 +88,75 @@ OffscreenRenderer::~OffscreenRenderer() {
   eglTerminate(display);
 }
 
+void OffscreenRenderer::AddFloorAndLights() {
+  if (params_.floor && scene_.ngeom < scene_.maxgeom) {
+    const mjtNum size[3] = {0.6, 0.6, 0.05}, pos[3] = {0, 0, 0};
+    const mjtNum mat[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const float rgba[4] = {0.42f, 0.44f, 0.47f, 1};
+    mjvGeom* floor = scene_.geoms + scene_.ngeom++;
+    mjv_initGeom(floor, mjGEOM_PLANE, size, pos, mat, rgba);
+    floor->category = mjCAT_DECOR;
+  }
+  if (!params_.lights) return;
+  // A key light above and in front of the hand (casting shadows on the
+  // floor) and a weaker fill from the other side.
+  const float key[3] = {0.35f, -0.45f, 0.9f}, fill[3] = {-0.5f, 0.4f, 0.5f};
+  const float* positions[2] = {key, fill};
+  const float strength[2] = {0.7f, 0.3f};
+  for (int i = 0; i < 2 && scene_.nlight < mjMAXLIGHT; ++i) {
+    mjvLight& light = scene_.lights[scene_.nlight++];
+    light = mjvLight{};
+    const float* p = positions[i];
+    const float norm = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (int j = 0; j < 3; ++j) {
+      light.pos[j] = p[j];
+      light.dir[j] = -p[j] / norm;
+      light.diffuse[j] = strength[i];
+      light.specular[j] = 0.3f * strength[i];
+      light.ambient[j] = 0.1f * strength[i];
+    }
+    light.attenuation[0] = 1;
+    light.cutoff = 60;
+    light.exponent = 2;
+    light.directional = 1;
+    light.castshadow = i == 0;
+  }
+}
+
+void OffscreenRenderer::ColourTaxels(const FrameOverlay& overlay) {
+  if (overlay.site_ids.empty()) return;
+  heat_.assign(model_->nsite, -1.0f);
+  for (size_t i = 0; i < overlay.site_ids.size() && i < overlay.heat.size();
+       ++i)
+    if (overlay.site_ids[i] >= 0 && overlay.site_ids[i] < model_->nsite)
+      heat_[overlay.site_ids[i]] =
+          static_cast<float>(std::clamp(overlay.heat[i], 0.0, 1.0));
+  for (int g = 0; g < scene_.ngeom; ++g) {
+    mjvGeom& geom = scene_.geoms[g];
+    if (geom.objtype != mjOBJ_SITE || heat_[geom.objid] < 0) continue;
+    const float h = heat_[geom.objid];
+    geom.rgba[0] = 0.15f + 0.85f * h;  // blue → red with contact
+    geom.rgba[1] = 0.35f * (1 - h);
+    geom.rgba[2] = 0.9f * (1 - h);
+    geom.rgba[3] = 1;
+    for (float& size : geom.size) size *= 1.8f;  // 1.2 mm dots: hard to see
+  }
+}
+
 const std::vector<unsigned char>& OffscreenRenderer::Render(
-    const mjData* data) {
+    const mjData* data, const FrameOverlay& overlay) {
+  // Several renderers may share a thread (render --compare).
+  eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE,
+                 EGL_NO_SURFACE, static_cast<EGLContext>(context_));
   mjv_updateScene(model_, const_cast<mjData*>(data), &option_, nullptr,
                   &camera_, mjCAT_ALL, &scene_);
+  AddFloorAndLights();
+  ColourTaxels(overlay);
   const mjrRect viewport = {0, 0, params_.width, params_.height};
   mjr_render(viewport, &scene_, &gl_);
+  if (!overlay.labels.empty())
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.labels.c_str(),
+                overlay.values.c_str(), &gl_);
   mjr_readPixels(flipped_.data(), nullptr, viewport, &gl_);
   const size_t row = 3 * params_.width;  // OpenGL's rows run bottom-up
   for (int y = 0; y < params_.height; ++y)

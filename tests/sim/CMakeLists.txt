@@ -26,3 +26,9 @@ t2m_add_test(sim_render_test render/render_test.cc LIBS t2m_sim_render t2m_sim_s
 add_test(NAME render_command
   COMMAND $<TARGET_FILE:tac2motion> render --controller scripted --steps 30
           --width 160 --height 120 --out ${CMAKE_CURRENT_BINARY_DIR}/render_test.mp4)
+# Two controllers side by side on the same seed: a frame twice as wide.
+add_test(NAME render_compare_command
+  COMMAND $<TARGET_FILE:tac2motion> render --compare scripted zero --steps 10
+          --width 80 --height 60 --out ${CMAKE_CURRENT_BINARY_DIR}/render_compare.mp4)
+set_tests_properties(render_compare_command PROPERTIES
+  PASS_REGULAR_EXPRESSION "frames \\(160x60, .*scripted: lid rotation .*zero: lid rotation")

@@ -14,6 +14,7 @@ TEST(OffscreenRenderer, DrawsTheSceneHeadless) {
   RenderParams params;
   params.width = 160;
   params.height = 120;
+  params.floor = false;  // the floor has its own test below
   OffscreenRenderer renderer(scene.model(), params);
   const std::vector<unsigned char>& frame = renderer.Render(data.get());
   ASSERT_EQ(frame.size(), 160u * 120u * 3u);
@@ -32,6 +33,64 @@ TEST(OffscreenRenderer, DrawsTheSceneHeadless) {
   params.azimuth += 90;
   OffscreenRenderer turned(scene.model(), params);
   EXPECT_NE(turned.Render(data.get()), first);
+}
+
+// Mean luma of the rows [y0, y1) and columns [x0, x1) of an RGB frame.
+double MeanLuma(const std::vector<unsigned char>& f, int width, int x0, int x1,
+                int y0, int y1) {
+  double sum = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const size_t i = 3 * (static_cast<size_t>(y) * width + x);
+      sum += (f[i] + f[i + 1] + f[i + 2]) / 3.0;
+    }
+  return sum / ((x1 - x0) * (y1 - y0));
+}
+
+TEST(OffscreenRenderer, TheFloorLightsTheLowerPicture) {
+  const Scene scene(SceneParams{});
+  DataPtr data = MakeData(scene.model());
+  scene.Reset(scene.model(), data.get());
+  RenderParams params;
+  params.width = 160;
+  params.height = 120;
+  params.floor = params.lights = false;
+  OffscreenRenderer dark(scene.model(), params);
+  const double without = MeanLuma(dark.Render(data.get()), 160, 0, 40, 90, 120);
+  params.floor = params.lights = true;
+  OffscreenRenderer lit(scene.model(), params);
+  const double with = MeanLuma(lit.Render(data.get()), 160, 0, 40, 90, 120);
+  // The bottom-left corner is background without the floor, floor with it.
+  EXPECT_LT(without, 10);
+  EXPECT_GT(with, 60);
+}
+
+TEST(OffscreenRenderer, DrawsTheOverlayText) {
+  const Scene scene(SceneParams{});
+  DataPtr data = MakeData(scene.model());
+  scene.Reset(scene.model(), data.get());
+  RenderParams params;
+  params.width = 320;
+  params.height = 240;
+  OffscreenRenderer renderer(scene.model(), params);
+  const std::vector<unsigned char> plain = renderer.Render(data.get());
+  FrameOverlay overlay;
+  overlay.labels = "lid rotation\nstep";
+  overlay.values = "1.23 rad\n10 / 300";
+  const std::vector<unsigned char> text = renderer.Render(data.get(), overlay);
+  // The text is light on the dark sky in the top-left corner, and only there.
+  EXPECT_GT(MeanLuma(text, 320, 0, 160, 0, 40),
+            MeanLuma(plain, 320, 0, 160, 0, 40) + 5);
+  EXPECT_NEAR(MeanLuma(text, 320, 0, 320, 120, 240),
+              MeanLuma(plain, 320, 0, 320, 120, 240), 0.5);
+  // Taxels coloured by contact change the picture where they are drawn.
+  FrameOverlay hot;
+  hot.site_ids = scene.index().taxel_site;
+  hot.heat.assign(hot.site_ids.size(), 1.0);
+  FrameOverlay cold = hot;
+  cold.heat.assign(cold.site_ids.size(), 0.0);
+  const std::vector<unsigned char> hot_frame = renderer.Render(data.get(), hot);
+  EXPECT_NE(hot_frame, renderer.Render(data.get(), cold));
 }
 
 }  // namespace
