@@ -15,20 +15,14 @@
 #include "point_mass_env.h"
 #include "rl/policy_controller.h"
 #include "rl/ppo_trainer.h"
+#include "tiny_ppo.h"
 
 namespace t2m::rl {
 namespace {
 
 PpoParams TinyParams() {
-  PpoParams p;
-  p.actor_hidden = {16};
-  p.critic_hidden = {16};
-  p.num_envs = 4;
-  p.horizon = 8;
-  p.minibatch_size = 16;
-  p.mini_epochs = 2;
+  PpoParams p = TinyPpoParams();
   p.checkpoint_every = 2;
-  p.threads = 1;
   p.seed = 5;
   return p;
 }

@@ -19,6 +19,7 @@
 #include "rl/distributed/process_group.h"
 #include "rl/distributed/rank_merge.h"
 #include "rl/ppo_trainer.h"
+#include "tiny_ppo.h"
 
 namespace t2m::rl::distributed {
 namespace {
@@ -166,9 +167,11 @@ TEST(Rendezvous, AMissingRankAndAnUnreachableStoreAreNamedWithinTheTimeout) {
 TEST(Rendezvous, ARankTakenTwiceIsRefused) {
   const int port = FreeLoopbackPort();
   std::vector<std::future<std::string>> ranks;
+  // World size 3 with no rank 2: rank 0 keeps its store up (waiting for
+  // rank 2) until both rank-1 processes have tried to join.
   for (int r : {0, 1, 1})
     ranks.push_back(std::async(std::launch::async, [=] {
-      return ErrorOf([&] { ProcessGroup g(Rank(r, 2, port, 3)); });
+      return ErrorOf([&] { ProcessGroup g(Rank(r, 3, port, 3)); });
     }));
   int taken = 0;
   for (auto& f : ranks)
@@ -249,15 +252,8 @@ TEST(RankMerge, AveragedGradientsEqualTheGradientOfTheWholeMinibatch) {
 }
 
 PpoParams TinyPpo() {
-  PpoParams p;
-  p.actor_hidden = {16};
-  p.critic_hidden = {16};
-  p.num_envs = 4;
-  p.horizon = 8;
-  p.minibatch_size = 16;
-  p.mini_epochs = 2;
+  PpoParams p = TinyPpoParams();
   p.checkpoint_every = 3;
-  p.threads = 1;
   p.seed = 5;
   p.learning_rate = 3e-3;
   return p;

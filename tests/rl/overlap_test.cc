@@ -12,20 +12,14 @@
 #include "flat_parameters.h"
 #include "point_mass_env.h"
 #include "rl/ppo_trainer.h"
+#include "tiny_ppo.h"
 
 namespace t2m::rl {
 namespace {
 
 PpoParams OverlapParams(bool overlap) {
-  PpoParams p;
-  p.actor_hidden = {16};
-  p.critic_hidden = {16};
-  p.num_envs = 4;
-  p.horizon = 8;
-  p.minibatch_size = 16;
-  p.mini_epochs = 2;
+  PpoParams p = TinyPpoParams();
   p.checkpoint_every = 5;
-  p.threads = 1;
   p.seed = 11;
   p.learning_rate = 3e-3;
   p.overlap = overlap;

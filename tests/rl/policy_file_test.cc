@@ -13,23 +13,13 @@
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_autoencoder.h"
 #include "rl/tactile_encoder_factory.h"
+#include "tiny_ppo.h"
 
 namespace t2m::rl {
 namespace {
 
 std::string Temp(const std::string& name) {
   return ::testing::TempDir() + "/policy_file_" + name;
-}
-
-PpoParams Tiny() {
-  PpoParams p;
-  p.actor_hidden = {16};
-  p.critic_hidden = {16};
-  p.num_envs = 4;
-  p.horizon = 8;
-  p.minibatch_size = 16;
-  p.threads = 1;
-  return p;
 }
 
 std::string Slurp(const std::string& path) {
@@ -47,7 +37,7 @@ TEST(PolicyFile, TheTrainersFilesCarryTheConfigAndTheEncoder) {
       "lid:\n  shape: hexagon\ntactile:\n  encoder: " + encoder +
       "\nppo:\n  num_envs: 4\n";
   PointMassEnv env(4);
-  PpoTrainer trainer(env, Tiny());
+  PpoTrainer trainer(env, TinyPpoParams());
   trainer.Iterate();
   trainer.set_policy_metadata(MakePolicyMetadata(config));
   const std::string policy = Temp("policy.pt");
@@ -70,7 +60,7 @@ TEST(PolicyFile, TheTrainersFilesCarryTheConfigAndTheEncoder) {
 
 TEST(PolicyFile, OlderFilesAreNotSelfDescribingAndConvertChecksTheObservation) {
   PointMassEnv env(4);
-  PpoTrainer trainer(env, Tiny());
+  PpoTrainer trainer(env, TinyPpoParams());
   const std::string old_file = Temp("old.pt");
   trainer.SaveCheckpoint(old_file, false);  // no metadata set
   EXPECT_FALSE(ReadPolicyFile(old_file).self_describing());

@@ -7,16 +7,25 @@
 namespace t2m::sim {
 namespace {
 
+// The default scene after Scene::Reset, to render.
+struct SceneAtRest {
+  SceneAtRest() : scene(SceneParams{}), data(MakeData(scene.model())) {
+    scene.Reset(scene.model(), data.get());
+  }
+  Scene scene;
+  DataPtr data;
+};
+
 TEST(OffscreenRenderer, DrawsTheSceneHeadless) {
-  const Scene scene(SceneParams{});
-  DataPtr data = MakeData(scene.model());
-  scene.Reset(scene.model(), data.get());
+  const SceneAtRest rest;
+  const Scene& scene = rest.scene;
+  const mjData* const raw = rest.data.get();
   RenderParams params;
   params.width = 160;
   params.height = 120;
   params.floor = false;  // the floor has its own test below
   OffscreenRenderer renderer(scene.model(), params);
-  const std::vector<unsigned char>& frame = renderer.Render(data.get());
+  const std::vector<unsigned char>& frame = renderer.Render(raw);
   ASSERT_EQ(frame.size(), 160u * 120u * 3u);
   // The hand and bottle are lit geometry on a black background: some pixels
   // bright, most dark, and the image is not uniform.
@@ -32,7 +41,7 @@ TEST(OffscreenRenderer, DrawsTheSceneHeadless) {
   const std::vector<unsigned char> first = frame;
   params.azimuth += 90;
   OffscreenRenderer turned(scene.model(), params);
-  EXPECT_NE(turned.Render(data.get()), first);
+  EXPECT_NE(turned.Render(raw), first);
 }
 
 // Mean luma of the rows [y0, y1) and columns [x0, x1) of an RGB frame.
@@ -48,36 +57,36 @@ double MeanLuma(const std::vector<unsigned char>& f, int width, int x0, int x1,
 }
 
 TEST(OffscreenRenderer, TheFloorLightsTheLowerPicture) {
-  const Scene scene(SceneParams{});
-  DataPtr data = MakeData(scene.model());
-  scene.Reset(scene.model(), data.get());
+  const SceneAtRest rest;
+  const Scene& scene = rest.scene;
+  const mjData* const raw = rest.data.get();
   RenderParams params;
   params.width = 160;
   params.height = 120;
   params.floor = params.lights = false;
   OffscreenRenderer dark(scene.model(), params);
-  const double without = MeanLuma(dark.Render(data.get()), 160, 0, 40, 90, 120);
+  const double without = MeanLuma(dark.Render(raw), 160, 0, 40, 90, 120);
   params.floor = params.lights = true;
   OffscreenRenderer lit(scene.model(), params);
-  const double with = MeanLuma(lit.Render(data.get()), 160, 0, 40, 90, 120);
+  const double with = MeanLuma(lit.Render(raw), 160, 0, 40, 90, 120);
   // The bottom-left corner is background without the floor, floor with it.
   EXPECT_LT(without, 10);
   EXPECT_GT(with, 60);
 }
 
 TEST(OffscreenRenderer, DrawsTheOverlayText) {
-  const Scene scene(SceneParams{});
-  DataPtr data = MakeData(scene.model());
-  scene.Reset(scene.model(), data.get());
+  const SceneAtRest rest;
+  const Scene& scene = rest.scene;
+  const mjData* const raw = rest.data.get();
   RenderParams params;
   params.width = 320;
   params.height = 240;
   OffscreenRenderer renderer(scene.model(), params);
-  const std::vector<unsigned char> plain = renderer.Render(data.get());
+  const std::vector<unsigned char> plain = renderer.Render(raw);
   FrameOverlay overlay;
   overlay.labels = "lid rotation\nstep";
   overlay.values = "1.23 rad\n10 / 300";
-  const std::vector<unsigned char> text = renderer.Render(data.get(), overlay);
+  const std::vector<unsigned char> text = renderer.Render(raw, overlay);
   // The text is light on the dark sky in the top-left corner, and only there.
   EXPECT_GT(MeanLuma(text, 320, 0, 160, 0, 40),
             MeanLuma(plain, 320, 0, 160, 0, 40) + 5);
@@ -89,8 +98,8 @@ TEST(OffscreenRenderer, DrawsTheOverlayText) {
   hot.heat.assign(hot.site_ids.size(), 1.0);
   FrameOverlay cold = hot;
   cold.heat.assign(cold.site_ids.size(), 0.0);
-  const std::vector<unsigned char> hot_frame = renderer.Render(data.get(), hot);
-  EXPECT_NE(hot_frame, renderer.Render(data.get(), cold));
+  const std::vector<unsigned char> hot_frame = renderer.Render(raw, hot);
+  EXPECT_NE(hot_frame, renderer.Render(raw, cold));
 }
 
 }  // namespace
