@@ -1,6 +1,7 @@
 # The `tac2motion` command-line program: one file per command family, each
 # parsing its options and calling the libraries.
 add_executable(tac2motion
+  bridge_options.cc
   cli_checks.h
   compare_command.cc
   controller_choice.cc
@@ -18,10 +19,14 @@ add_executable(tac2motion
   train_command.cc
   policy_command.cc
   rank_launcher.cc
+  ros_command.cc
   training_log.cc
   video_encoder.cc
 )
 target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl
   tac2motion::optimization tac2motion::hw CLI11::CLI11)
 # Where `compare` finds benchmarks/paper_results.csv when run from elsewhere.
+if(TARGET t2m_hw_ros)
+  target_link_libraries(tac2motion PRIVATE t2m_hw_ros)
+endif()
 target_compile_definitions(tac2motion PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -24,6 +24,8 @@ void RegisterHwCommands(CLI::App& app);
 void RegisterCompareCommands(CLI::App& app);
 // render (video)
 void RegisterRenderCommands(CLI::App& app);
+// ros-adapter (the real hand's ROS 1 driver behind the DDS bridge)
+void RegisterRosCommands(CLI::App& app);
 // policy info | convert
 void RegisterPolicyCommands(CLI::App& app);
 

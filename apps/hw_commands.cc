@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "apps/bridge_options.h"
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
@@ -23,37 +24,6 @@
 
 namespace t2m::apps {
 namespace {
-
-// Options every bridge command shares.
-struct BridgeOptions {
-  std::string bridge;  // YAML; empty = defaults
-  int domain = -1;     // overrides dds.domain_id when >= 0
-  std::string lid = "cylinder";
-  std::string config;
-  std::vector<std::string> overrides;
-
-  hw::BridgeConfig Bridge() const {
-    hw::BridgeConfig c =
-        bridge.empty() ? hw::BridgeConfig{} : hw::LoadBridgeConfig(bridge);
-    if (domain >= 0) c.dds.domain_id = domain;
-    hw::ValidateBridgeConfig(c);
-    return c;
-  }
-  sim::EnvParams Env() const {
-    return sim::LoadEnvConfigForLid(config, overrides, lid);
-  }
-};
-
-void AddBridgeOptions(CLI::App& cmd, BridgeOptions& o, bool env = true) {
-  cmd.add_option("--bridge", o.bridge, "bridge config YAML (configs/bridge/)");
-  cmd.add_option("--domain", o.domain, "DDS domain id (overrides the config)")
-      ->check(CLI::Range(0, 232));
-  if (!env) return;
-  cmd.add_option("--lid", o.lid, "cylinder | square | hexagon")
-      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
-  cmd.add_option("--config", o.config, "env config (scene, tactile, control)");
-  cmd.add_option("--set", o.overrides, "env override key=value");
-}
 
 struct HwsimOptions {
   BridgeOptions bridge;
@@ -82,6 +52,7 @@ struct DeployCmdOptions {
   double rate = 0;           // overrides deploy.rate when > 0
   double state_timeout = 0;  // overrides deploy.state_timeout when > 0
   std::string hand;          // overrides hand.kind
+  std::string tactile;       // overrides deploy.tactile
 };
 
 void RunDeployCmd(const DeployCmdOptions& o) {
@@ -90,6 +61,8 @@ void RunDeployCmd(const DeployCmdOptions& o) {
   if (o.rate > 0) bridge.deploy.rate = o.rate;
   if (o.state_timeout > 0) bridge.deploy.state_timeout = o.state_timeout;
   if (!o.hand.empty()) bridge.hand.kind = hw::ParseHandKind(o.hand);
+  if (!o.tactile.empty())
+    bridge.deploy.tactile = hw::ParseTactileSource(o.tactile);
   // A self-describing policy brings its own env config (scene, tactile,
   // control); --config is then only checked against it.
   const sim::EnvParams env =
@@ -231,6 +204,11 @@ void RegisterHwCommands(CLI::App& app) {
       ->check(CLI::Range(0.1, 3600.0));
   deploy->add_option("--hand", d->hand, "sim | real (command joint naming)")
       ->check(CLI::IsMember({"sim", "real"}));
+  deploy
+      ->add_option("--tactile", d->tactile,
+                   "hand (its taxel topic) | kinematic (from joint positions "
+                   "and the lid's model; default deploy.tactile)")
+      ->check(CLI::IsMember({"hand", "kinematic"}));
   deploy->callback([d] { RunDeployCmd(*d); });
 
   auto p = std::make_shared<PingOptions>();

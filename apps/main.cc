@@ -47,6 +47,7 @@ int Run(int argc, char** argv) {
   t2m::apps::RegisterTactileCommands(app);
   t2m::apps::RegisterGaitCommands(app);
   t2m::apps::RegisterHwCommands(app);
+  t2m::apps::RegisterRosCommands(app);
   t2m::apps::RegisterCompareCommands(app);
   t2m::apps::RegisterRenderCommands(app);
   t2m::apps::RegisterPolicyCommands(app);

@@ -27,12 +27,27 @@ add_library(t2m_hw
   bridge_config.cc
   dds_participant.cc
   deploy_node.cc
+  hand_endpoint.cc
   hand_safety.cc
   joint_map.cc
   loop_timer.cc
   qos.cc
+  ros/driver_naming.cc
   sim_hand_node.cc
 )
 add_library(tac2motion::hw ALIAS t2m_hw)
 target_include_directories(t2m_hw PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(t2m_hw PUBLIC t2m_hw_msgs tac2motion::sim)
+
+# The ROS 1 adapter (ros/) builds only where Debian's roscpp is installed;
+# Debian ships no roscppConfig.cmake, so it is found with pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ROS1 IMPORTED_TARGET GLOBAL roscpp sensor_msgs trajectory_msgs)
+if(ROS1_FOUND)
+  add_library(t2m_hw_ros ros/ros_adapter_node.cc)
+  target_link_libraries(t2m_hw_ros PUBLIC t2m_hw PkgConfig::ROS1)
+  target_compile_definitions(t2m_hw_ros PUBLIC T2M_HAVE_ROS=1)
+else()
+  message(STATUS "ROS 1 (roscpp) not found: `tac2motion ros-adapter` is not "
+                 "built (scripts/install-deps.sh installs it)")
+endif()

@@ -78,10 +78,42 @@ Bindings MakeBindings() {
   b.Field<double>("deploy.state_timeout", [](BridgeConfig& c) -> double& {
     return c.deploy.state_timeout;
   });
+  b.Bind("deploy.tactile", [](BridgeConfig& c, const YAML::Node& n) {
+    c.deploy.tactile = ParseTactileSource(n.as<std::string>());
+  });
+  using Text = std::string;
+  b.Field<Text>("ros.master_uri",
+                [](BridgeConfig& c) -> Text& { return c.ros.master_uri; });
+  b.Field<Text>("ros.node_name",
+                [](BridgeConfig& c) -> Text& { return c.ros.node_name; });
+  b.Field<Text>("ros.joint_states_topic", [](BridgeConfig& c) -> Text& {
+    return c.ros.joint_states_topic;
+  });
+  b.Field<Text>("ros.controller",
+                [](BridgeConfig& c) -> Text& { return c.ros.controller; });
+  b.Field<Text>("ros.joint_prefix",
+                [](BridgeConfig& c) -> Text& { return c.ros.joint_prefix; });
+  b.Field<double>("ros.time_from_start", [](BridgeConfig& c) -> double& {
+    return c.ros.time_from_start;
+  });
+  b.Field<double>("ros.state_timeout", [](BridgeConfig& c) -> double& {
+    return c.ros.state_timeout;
+  });
   return b;
 }
 
 }  // namespace
+
+TactileSource ParseTactileSource(const std::string& name) {
+  if (name == "hand") return TactileSource::kHand;
+  if (name == "kinematic") return TactileSource::kKinematic;
+  throw std::invalid_argument("deploy.tactile '" + name +
+                              "': expected hand or kinematic");
+}
+
+const char* TactileSourceName(TactileSource source) {
+  return source == TactileSource::kHand ? "hand" : "kinematic";
+}
 
 void ValidateBridgeConfig(const BridgeConfig& c) {
   Require(c.dds.domain_id >= 0 && c.dds.domain_id <= 232, "dds.domain_id",
@@ -99,6 +131,15 @@ void ValidateBridgeConfig(const BridgeConfig& c) {
           "> 0 rad");
   Require(c.deploy.rate >= 1 && c.deploy.rate <= 1000, "deploy.rate",
           c.deploy.rate, "[1, 1000] Hz");
+  Require(c.ros.time_from_start > 0 && c.ros.time_from_start <= 1,
+          "ros.time_from_start", c.ros.time_from_start, "(0, 1] s");
+  Require(c.ros.state_timeout > 0, "ros.state_timeout", c.ros.state_timeout,
+          "> 0 s");
+  if (c.ros.node_name.empty() || c.ros.joint_states_topic.empty() ||
+      c.ros.controller.empty())
+    throw std::invalid_argument(
+        "bridge config: ros.node_name, ros.joint_states_topic and "
+        "ros.controller must not be empty");
   const SecurityParams& s = c.dds.security;
   if (s.enabled) {
     for (const std::string* file :

@@ -35,15 +35,38 @@ struct HandNodeParams {
   SafetyParams safety;
 };
 
+// Where the deploy node's taxel signals come from. The simulated hand
+// publishes the taxels the policy was trained on; a real hand has other
+// sensors, so `kinematic` computes the same taxel-to-lid distances from the
+// measured joint positions and the lid's model, held at its start angle.
+enum class TactileSource { kHand, kKinematic };
+TactileSource ParseTactileSource(const std::string& name);  // hand|kinematic
+const char* TactileSourceName(TactileSource source);
+
 struct DeployParams {
   double rate = 10;          // Hz, the paper's real-robot control rate
   double state_timeout = 5;  // s to wait for the first hand state
+  TactileSource tactile = TactileSource::kHand;
+};
+
+// `tac2motion ros-adapter`: the DDS hand side in front of Shadow's ROS 1
+// driver (sr_robot on Noetic). The driver names joints <prefix>FFJ1 ...
+// and takes trajectory_msgs/JointTrajectory on /<controller>/command.
+struct RosParams {
+  std::string master_uri;  // "" = $ROS_MASTER_URI (roscore's default port)
+  std::string node_name = "t2m_ros_adapter";
+  std::string joint_states_topic = "/joint_states";
+  std::string controller = "rh_trajectory_controller";
+  std::string joint_prefix = "rh_";  // the driver's; the bridge's is rh_
+  double time_from_start = 0.05;     // s for the driver to reach each target
+  double state_timeout = 0.25;  // s without /joint_states → fault and hold
 };
 
 struct BridgeConfig {
   DdsParams dds;
   HandNodeParams hand;
   DeployParams deploy;
+  RosParams ros;
 };
 
 // Keys as in the struct (dds.domain_id, dds.security.governance, ...);

@@ -11,6 +11,7 @@
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "sim/scene/scene.h"
+#include "sim/sensing/kinematic_tactile.h"
 #include "sim/sensing/tactile.h"
 #include "sim/task/action_filter.h"
 #include "sim/task/observation_layout.h"
@@ -106,15 +107,21 @@ DeploySummary RunDeploy(
                config.dds.domain_id);
   msg::JointState state;
   msg::TactileState tactile_msg;
-  if (!states.WaitForData(config.deploy.state_timeout) ||
-      !tactiles.WaitForData(config.deploy.state_timeout))
+  const bool hand_tactile = config.deploy.tactile == TactileSource::kHand;
+  const std::string timeout = std::to_string(config.deploy.state_timeout);
+  if (!states.WaitForData(config.deploy.state_timeout))
     throw std::runtime_error(
-        "deploy: no joint state and tactile from a hand on domain " +
-        std::to_string(config.dds.domain_id) + " within " +
-        std::to_string(config.deploy.state_timeout) +
-        " s (is `tac2motion hwsim` running with the same bridge config?)");
+        "deploy: no joint state from a hand on domain " +
+        std::to_string(config.dds.domain_id) + " within " + timeout +
+        " s (is `tac2motion hwsim` or `ros-adapter` running with the same "
+        "bridge config?)");
+  if (hand_tactile && !tactiles.WaitForData(config.deploy.state_timeout))
+    throw std::runtime_error(
+        "deploy: the hand sends joint states but no tactile within " + timeout +
+        " s; a hand without the simulated taxels (the real Shadow Hand "
+        "through ros-adapter) needs --tactile kinematic");
   states.TakeLatest(&state);
-  tactiles.TakeLatest(&tactile_msg);
+  if (hand_tactile) tactiles.TakeLatest(&tactile_msg);
 
   sim::JointValues q{}, qd{};
   ReadJointState(state, &q, &qd);
@@ -123,6 +130,12 @@ DeploySummary RunDeploy(
   controller.Reset(sim::ControlContextFor(env, config.deploy.rate));
   sim::TactileReadings readings;
   readings.Resize(k);
+  // Without the hand's taxels: the model's, lid held at its start angle.
+  sim::KinematicTactile kinematic(scene, env.tactile.epsilon);
+  if (!hand_tactile)
+    spdlog::info(
+        "deploy: taxel signals from the joint positions and the lid's model "
+        "(lid assumed at its start angle)");
   std::vector<double> embedding(encoder->dim()), obs(layout.obs_dim);
   sim::JointValues action{};
   const std::vector<std::string> names = CommandJointNames(config.hand.kind);
@@ -147,7 +160,9 @@ DeploySummary RunDeploy(
   while (!stop && (max_cycles < 0 || timer.ticks() < max_cycles)) {
     timer.Wait();
     if (states.TakeLatest(&state)) ReadJointState(state, &q, &qd);
-    if (tactiles.TakeLatest(&tactile_msg))
+    if (!hand_tactile)
+      kinematic.Estimate(q, 0.0, readings);
+    else if (tactiles.TakeLatest(&tactile_msg))
       ReadTactile(tactile_msg, env.tactile.epsilon, &readings);
     if (state.header().seq() == last_state_seq) ++summary.stale_state_cycles;
     last_state_seq = state.header().seq();

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "hw/dds_participant.h"
+#include "hw/hand_endpoint.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "sim/sensing/tactile.h"
@@ -16,31 +17,6 @@ namespace {
 
 using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
 using CommandReader = Reader<msg::JointCommand, msg::JointCommandPubSubType>;
-
-constexpr double kStatusRate = 10;  // Hz
-
-void FillHeader(msg::Stamp& header, uint64_t seq) {
-  header.stamp_ns(NowNs());
-  header.seq(seq);
-}
-
-msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq) {
-  msg::HandStatus s;
-  FillHeader(s.header(), seq);
-  s.mode(ToMessage(safety.mode()));
-  const SafetyCounters& c = safety.counters();
-  s.accepted(c.accepted);
-  s.rejected_malformed(c.rejected_malformed);
-  s.rejected_non_finite(c.rejected_non_finite);
-  s.rejected_stale(c.rejected_stale);
-  s.rejected_out_of_order(c.rejected_out_of_order);
-  s.rejected_estopped(c.rejected_estopped);
-  s.clamped(c.clamped);
-  s.rejected_out_of_range(c.rejected_out_of_range);
-  s.rate_limited(c.rate_limited);
-  s.watchdog_trips(c.watchdog_trips);
-  return s;
-}
 
 // The latency benchmark's responder: every command is answered at once.
 SimHandSummary RunEcho(DdsParticipant& participant, const BridgeConfig& config,
@@ -104,18 +80,11 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   if (options.echo) return RunEcho(participant, config, options, stop);
 
   const double rate = config.hand.rate;
-  StateWriter state_writer(participant, kJointStateTopic, TopicKind::kStream,
-                           rate);
+  HandEndpoint hand(participant, config, "hwsim");
   Writer<msg::TactileState, msg::TactileStatePubSubType> tactile_writer(
       participant, kTactileTopic, TopicKind::kStream, rate);
   Writer<msg::LidState, msg::LidStatePubSubType> lid_writer(
       participant, kLidTopic, TopicKind::kStream, rate);
-  Writer<msg::HandStatus, msg::HandStatusPubSubType> status_writer(
-      participant, kStatusTopic, TopicKind::kLatched, kStatusRate);
-  CommandReader commands(participant, kJointCommandTopic, TopicKind::kCommand,
-                         config.deploy.rate);
-  Reader<msg::EStop, msg::EStopPubSubType> estops(
-      participant, kEStopTopic, TopicKind::kLatched, kStatusRate);
 
   // The scene, started in the env's pre-grasp with the lid at rest.
   const sim::Scene scene(env.scene);
@@ -135,7 +104,6 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   reset_physics();
   const int substeps = std::max(
       1, static_cast<int>(std::lround(1.0 / (rate * m->opt.timestep))));
-  const std::vector<std::string>& state_names = StateJointNames();
 
   sim::JointValues measured{}, smoothed = pregrasp;
   auto measure = [&] {
@@ -143,49 +111,24 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       measured[j] = data->qpos[index.joint_qpos[j]];
   };
   measure();
-  HandSafety safety(config.hand.safety);
-  safety.Reset(measured);
+  hand.Reset(measured);
   sim::TactileReadings tactile;
   tactile.Resize(scene.taxels_per_finger());
 
-  msg::JointState state;
-  for (const std::string& n : state_names) state.name().emplace_back(n);
-  state.position().assign(state_names.size(), 0.0);
-  state.velocity().assign(state_names.size(), 0.0);
-  state.effort().assign(state_names.size(), 0.0);
-  state.target().assign(state_names.size(), 0.0);
+  HandReading reading;
   msg::TactileState tactile_msg;
   tactile_msg.fingers().resize(sim::kNumFingers);
   msg::LidState lid_msg;
 
   SimHandSummary summary;
   const double lid_start = scene.LidAngle(data.get());
-  uint64_t seq = 0, status_seq = 0;
-  HandMode last_mode = safety.mode();
-  msg::HandStatus first_status = StatusMessage(safety, ++status_seq);
-  status_writer.Write(first_status);
-  const int status_every = std::max(1, static_cast<int>(rate / kStatusRate));
-  int rejected_logged = 0;
   LoopTimer timer(rate);
   const int64_t max_ticks =
       options.duration > 0 ? static_cast<int64_t>(options.duration * rate) : -1;
   while (!stop && (max_ticks < 0 || timer.ticks() < max_ticks)) {
     timer.Wait();
-    const uint64_t now = NowNs();
-    for (const msg::EStop& e : estops.Drain()) {
-      safety.HandleEStop(e.engaged());
-      spdlog::warn("hwsim: e-stop {} ({})", e.engaged() ? "engaged" : "reset",
-                   e.reason().to_string());
-    }
-    for (const msg::JointCommand& c : commands.Drain()) {
-      std::string why;
-      if (!safety.HandleCommand(ToCommandInput(c), now, measured, &why) &&
-          rejected_logged++ < 20)
-        spdlog::warn("hwsim: rejected command seq {}: {}", c.header().seq(),
-                     why);
-    }
-    const sim::JointValues& applied = safety.Tick(now);
-    const bool running = safety.mode() == HandMode::kRunning;
+    const sim::JointValues& applied = hand.Update(measured);
+    const bool running = hand.safety().mode() == HandMode::kRunning;
     // Running smooths the controller's steps; idle, holding and e-stopped
     // keep the joints' current targets exactly (no force step).
     if (running)
@@ -205,21 +148,20 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       reset_physics();
       measure();
       smoothed = pregrasp;
-      safety.Fault(measured);  // a real hand would fault, too
+      hand.safety().Fault(measured);  // a real hand would fault, too
     }
     measure();
     mj_kinematics(m, data.get());
     sim::ComputeTactile(scene, m, data.get(), env.tactile.epsilon, tactile);
 
-    FillHeader(state.header(), ++seq);
-    state.last_command_seq(safety.last_applied_seq());
+    reading.position = measured;
+    reading.target = smoothed;
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
-      state.position()[j] = measured[j];
-      state.velocity()[j] = data->qvel[index.joint_dof[j]];
-      state.effort()[j] = data->actuator_force[index.actuator[j]];
-      state.target()[j] = smoothed[j];
+      reading.velocity[j] = data->qvel[index.joint_dof[j]];
+      reading.effort[j] = data->actuator_force[index.actuator[j]];
     }
-    state_writer.Write(state);
+    hand.Publish(reading);
+    const uint64_t seq = hand.state_seq();  // tactile and lid share it
     FillHeader(tactile_msg.header(), seq);
     const int k = scene.taxels_per_finger();
     for (int f = 0; f < sim::kNumFingers; ++f) {
@@ -234,19 +176,11 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     lid_msg.angle(scene.LidAngle(data.get()));
     lid_msg.velocity(scene.LidVelocity(data.get()));
     lid_writer.Write(lid_msg);
-    if (safety.mode() != last_mode || timer.ticks() % status_every == 0) {
-      if (safety.mode() != last_mode)
-        spdlog::info("hwsim: {} -> {}", HandModeName(last_mode),
-                     HandModeName(safety.mode()));
-      last_mode = safety.mode();
-      msg::HandStatus status = StatusMessage(safety, ++status_seq);
-      status_writer.Write(status);
-    }
     timer.EndCycle();
   }
   summary.loop = timer.Stats();
-  summary.counters = safety.counters();
-  summary.final_mode = safety.mode();
+  summary.counters = hand.safety().counters();
+  summary.final_mode = hand.safety().mode();
   summary.lid_rotation = scene.LidAngle(data.get()) - lid_start;
   return summary;
 }

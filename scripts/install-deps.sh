@@ -16,6 +16,8 @@ packages=(
   libgloo-dev                                 # rl/distributed/: headers of libtorch's c10d Gloo
     libfastrtps-dev fastddsgen                  # hw/: DDS bridge
     openssl                                     # hw/: test PKI for DDS Security
+  libroscpp-dev libsensor-msgs-dev libtrajectory-msgs-dev  # hw/ros/: ros-adapter (ROS 1)
+    ros-core python3-sensor-msgs python3-trajectory-msgs  # tests/hw: roscore, rostopic echo
   jupyter-nbconvert python3-ipykernel python3-nbformat  # notebooks/ (make notebooks)
     python3-matplotlib python3-pandas           # notebooks/: plots and tables
   libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg  # render: headless EGL + video

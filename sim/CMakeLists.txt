@@ -29,6 +29,7 @@ add_library(t2m_sim_kinematics
 target_link_libraries(t2m_sim_kinematics PUBLIC t2m_sim_scene)
 
 add_library(t2m_sim_sensing
+  sensing/kinematic_tactile.cc
   sensing/tactile.cc
   sensing/tactile_encoder.cc
 )

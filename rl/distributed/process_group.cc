@@ -102,7 +102,16 @@ ProcessGroup::ProcessGroup(const LaunchSettings& s)
       throw std::runtime_error(error + "?)");
     }
     const std::string theirs = ReadString(store, Key("world", r));
+    if (s.rank != 0) store.add(Key("read_world", s.rank), 1);
     if (theirs != std::to_string(s.world_size)) {
+      // Rank 0 hosts the store: it waits (briefly) until the other rank has
+      // read WORLD_SIZE, so that both can name the mismatch.
+      if (s.rank == 0) {
+        try {
+          store.wait({Key("read_world", r)}, std::chrono::seconds(2));
+        } catch (const std::exception&) {  // it names what it can
+        }
+      }
       std::string error = me + ": WORLD_SIZE mismatch: rank ";
       error += std::to_string(r);
       error += " has WORLD_SIZE=";

@@ -116,6 +116,10 @@ TEST(BridgeConfig, ShippedConfigsLoad) {
   EXPECT_DOUBLE_EQ(loopback.deploy.rate, 10);
   EXPECT_EQ(LoadBridgeConfig(dir + "real_hand.yaml").hand.kind,
             HandKind::kReal);
+  const BridgeConfig ros = LoadBridgeConfig(dir + "shadow_ros.yaml");
+  EXPECT_EQ(ros.hand.kind, HandKind::kReal);
+  EXPECT_EQ(ros.deploy.tactile, TactileSource::kKinematic);
+  EXPECT_EQ(ros.ros.controller, "rh_trajectory_controller");
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/scene/scene.h"
+#include "sim/sensing/kinematic_tactile.h"
 #include "sim/sensing/tactile.h"
 
 namespace t2m::sim {
@@ -83,6 +84,47 @@ TEST(Tactile, NearestGuideSearchMatchesBruteForce) {
       ASSERT_EQ(r.distance[t], best) << trial << " " << t;
     }
   }
+}
+
+// The deploy node's estimate for a hand without the simulated taxels: from
+// joint positions alone it must give what the sensors give on that state,
+// and it must depend on the lid angle it assumes (square faces move).
+TEST(KinematicTactile, MatchesTheSensorsOnTheSameStateAndFollowsTheLid) {
+  SceneParams params;
+  params.lid.shape = LidShape::kSquare;
+  const Scene scene(params);
+  const mjModel* m = scene.model();
+  DataPtr d = MakeData(m);
+  const int k = scene.taxels_per_finger();
+  TactileReadings sensed, estimated, turned;
+  sensed.Resize(k);
+  estimated.Resize(k);
+  turned.Resize(k);
+  KinematicTactile kinematic(scene, 0.005);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  double largest_change = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    scene.Reset(m, d.get());
+    JointValues q{};
+    for (int i = 0; i < kNumHandJoints; ++i) {
+      q[i] = kHandJoints[i].lower +
+             u(rng) * (kHandJoints[i].upper - kHandJoints[i].lower);
+      d->qpos[scene.index().joint_qpos[i]] = q[i];
+    }
+    const double lid = 0.3 * u(rng);
+    d->qpos[scene.index().lid_qpos] = lid;
+    mj_kinematics(m, d.get());
+    ComputeTactile(scene, m, d.get(), 0.005, sensed);
+    kinematic.Estimate(q, lid, estimated);
+    for (size_t t = 0; t < sensed.distance.size(); ++t)
+      ASSERT_EQ(estimated.distance[t], sensed.distance[t]) << trial << " " << t;
+    kinematic.Estimate(q, lid + 0.4, turned);
+    for (size_t t = 0; t < sensed.distance.size(); ++t)
+      largest_change = std::max(
+          largest_change, std::abs(turned.distance[t] - sensed.distance[t]));
+  }
+  EXPECT_GT(largest_change, 1e-3) << "the assumed lid angle is ignored";
 }
 
 }  // namespace

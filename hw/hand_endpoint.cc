@@ -1,0 +1,110 @@
+#include "hw/hand_endpoint.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+
+namespace t2m::hw {
+namespace {
+
+constexpr double kStatusRate = 10;     // Hz
+constexpr int kRejectionsLogged = 20;  // then only counted
+
+msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq) {
+  msg::HandStatus s;
+  FillHeader(s.header(), seq);
+  s.mode(ToMessage(safety.mode()));
+  const SafetyCounters& c = safety.counters();
+  s.accepted(c.accepted);
+  s.rejected_malformed(c.rejected_malformed);
+  s.rejected_non_finite(c.rejected_non_finite);
+  s.rejected_stale(c.rejected_stale);
+  s.rejected_out_of_order(c.rejected_out_of_order);
+  s.rejected_estopped(c.rejected_estopped);
+  s.clamped(c.clamped);
+  s.rejected_out_of_range(c.rejected_out_of_range);
+  s.rate_limited(c.rate_limited);
+  s.watchdog_trips(c.watchdog_trips);
+  return s;
+}
+
+}  // namespace
+
+void FillHeader(msg::Stamp& header, uint64_t seq) {
+  header.stamp_ns(NowNs());
+  header.seq(seq);
+}
+
+HandEndpoint::HandEndpoint(DdsParticipant& participant,
+                           const BridgeConfig& config, std::string node)
+    : node_(std::move(node)),
+      state_writer_(participant, kJointStateTopic, TopicKind::kStream,
+                    config.hand.rate),
+      status_writer_(participant, kStatusTopic, TopicKind::kLatched,
+                     kStatusRate),
+      commands_(participant, kJointCommandTopic, TopicKind::kCommand,
+                config.deploy.rate),
+      estops_(participant, kEStopTopic, TopicKind::kLatched, kStatusRate),
+      safety_(config.hand.safety),
+      status_every_(
+          std::max(1, static_cast<int>(config.hand.rate / kStatusRate))) {
+  const std::vector<std::string>& names = StateJointNames();
+  for (const std::string& n : names) state_.name().emplace_back(n);
+  state_.position().assign(names.size(), 0.0);
+  state_.velocity().assign(names.size(), 0.0);
+  state_.effort().assign(names.size(), 0.0);
+  state_.target().assign(names.size(), 0.0);
+}
+
+void HandEndpoint::Reset(const sim::JointValues& measured) {
+  safety_.Reset(measured);
+  last_mode_ = safety_.mode();
+  PublishStatus();
+}
+
+const sim::JointValues& HandEndpoint::Update(const sim::JointValues& measured) {
+  const uint64_t now = NowNs();
+  for (const msg::EStop& e : estops_.Drain()) {
+    safety_.HandleEStop(e.engaged());
+    spdlog::warn("{}: e-stop {} ({})", node_, e.engaged() ? "engaged" : "reset",
+                 e.reason().to_string());
+  }
+  for (const msg::JointCommand& c : commands_.Drain()) {
+    std::string why;
+    if (!safety_.HandleCommand(ToCommandInput(c), now, measured, &why) &&
+        rejected_logged_++ < kRejectionsLogged)
+      spdlog::warn("{}: rejected command seq {}: {}", node_, c.header().seq(),
+                   why);
+  }
+  return safety_.Tick(now);
+}
+
+void HandEndpoint::Publish(const HandReading& r) {
+  FillHeader(state_.header(), ++state_seq_);
+  state_.last_command_seq(safety_.last_applied_seq());
+  for (int j = 0; j < sim::kNumHandJoints; ++j) {
+    state_.position()[j] = r.position[j];
+    state_.velocity()[j] = r.velocity[j];
+    state_.effort()[j] = r.effort[j];
+    state_.target()[j] = r.target[j];
+  }
+  for (int w = 0; w < 2; ++w)
+    state_.position()[sim::kNumHandJoints + w] = r.wrist_position[w];
+  state_writer_.Write(state_);
+  ++ticks_;
+  if (safety_.mode() != last_mode_) {
+    spdlog::info("{}: {} -> {}", node_, HandModeName(last_mode_),
+                 HandModeName(safety_.mode()));
+    last_mode_ = safety_.mode();
+    PublishStatus();
+  } else if (ticks_ % status_every_ == 0) {
+    PublishStatus();
+  }
+}
+
+void HandEndpoint::PublishStatus() {
+  msg::HandStatus status = StatusMessage(safety_, ++status_seq_);
+  status_writer_.Write(status);
+}
+
+}  // namespace t2m::hw

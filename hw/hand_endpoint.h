@@ -1,0 +1,67 @@
+// The DDS side that every hand node shares (hwsim, ros-adapter): joint
+// commands and e-stops go through HandSafety; joint state and hand status
+// go out in the bridge's protocol. The node owns what is behind it (MuJoCo
+// physics, or Shadow's ROS 1 driver) and calls Update once per hand tick.
+#ifndef T2M_HW_HAND_ENDPOINT_H_
+#define T2M_HW_HAND_ENDPOINT_H_
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "hw/bridge_config.h"
+#include "hw/dds_participant.h"
+#include "hw/hand_safety.h"
+#include "hw/messages.h"
+
+namespace t2m::hw {
+
+// One joint state as the hand measures it, in policy order (22 finger
+// joints) plus the wrist (rh_WRJ1, rh_WRJ2), which the policy never moves.
+struct HandReading {
+  sim::JointValues position{}, velocity{}, effort{}, target{};
+  std::array<double, 2> wrist_position{};
+};
+
+class HandEndpoint {
+ public:
+  // `node` names the node in log lines ("hwsim: rejected command ...").
+  HandEndpoint(DdsParticipant& participant, const BridgeConfig& config,
+               std::string node);
+
+  // Idle, holding `measured`; publishes the first status.
+  void Reset(const sim::JointValues& measured);
+  // Drains e-stops and commands (checked against `measured`), then ticks
+  // the safety: returns the joint targets to apply now.
+  const sim::JointValues& Update(const sim::JointValues& measured);
+  // Publishes the joint state of this tick, then the status at 10 Hz and on
+  // every mode change (logged).
+  void Publish(const HandReading& reading);
+
+  HandSafety& safety() { return safety_; }
+  const HandSafety& safety() const { return safety_; }
+  uint64_t state_seq() const { return state_seq_; }
+
+ private:
+  void PublishStatus();
+
+  std::string node_;
+  Writer<msg::JointState, msg::JointStatePubSubType> state_writer_;
+  Writer<msg::HandStatus, msg::HandStatusPubSubType> status_writer_;
+  Reader<msg::JointCommand, msg::JointCommandPubSubType> commands_;
+  Reader<msg::EStop, msg::EStopPubSubType> estops_;
+  HandSafety safety_;
+  msg::JointState state_;
+  HandMode last_mode_ = HandMode::kIdle;
+  uint64_t state_seq_ = 0, status_seq_ = 0;
+  int64_t ticks_ = 0;
+  int status_every_ = 1;  // ticks between periodic statuses
+  int rejected_logged_ = 0;
+};
+
+// The header every message carries: now (system clock) and a sequence number.
+void FillHeader(msg::Stamp& header, uint64_t seq);
+
+}  // namespace t2m::hw
+
+#endif  // T2M_HW_HAND_ENDPOINT_H_

@@ -1,0 +1,210 @@
+#include "hw/ros/ros_adapter_node.h"
+
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <spdlog/spdlog.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+
+#include "hw/dds_participant.h"
+#include "hw/hand_endpoint.h"
+#include "hw/ros/driver_naming.h"
+
+namespace t2m::hw {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kLoggedBadStates = 20;  // then only counted
+
+double SecondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// The driver's newest joint state. The callback runs inside ros::spinOnce on
+// the adapter's own thread (no lock); it never throws into roscpp.
+class DriverListener {
+ public:
+  DriverListener(std::string topic, std::string prefix)
+      : topic_(std::move(topic)), prefix_(std::move(prefix)) {}
+
+  void OnJointState(const sensor_msgs::JointState::ConstPtr& m) noexcept {
+    try {
+      ++received_;
+      ros_bridge::DriverJoints joints;
+      std::string error;
+      bool ok =
+          ros_bridge::ReadDriverJoints(m->name, m->position, m->velocity,
+                                       m->effort, prefix_, &joints, &error);
+      for (int j = 0; ok && j < sim::kNumHandJoints; ++j)
+        if (!std::isfinite(joints.position[j])) {
+          ok = false;
+          error =
+              std::string("non-finite position of ") + sim::kHandJoints[j].name;
+        }
+      if (!ok) {
+        if (bad_++ < kLoggedBadStates)
+          spdlog::warn("ros-adapter: unusable {} message: {}", topic_, error);
+        return;
+      }
+      latest_ = joints;
+      last_ = Clock::now();
+      has_state_ = true;
+    } catch (...) {
+      ++bad_;  // e.g. out of memory while logging: drop this message
+    }
+  }
+
+  bool has_state() const { return has_state_; }
+  const ros_bridge::DriverJoints& latest() const { return latest_; }
+  double age() const { return SecondsSince(last_); }
+  int64_t received() const { return received_; }
+  int64_t bad() const { return bad_; }
+
+ private:
+  std::string topic_, prefix_;
+  ros_bridge::DriverJoints latest_;
+  Clock::time_point last_;
+  bool has_state_ = false;
+  int64_t received_ = 0, bad_ = 0;
+};
+
+// ros::init once per process; ros::shutdown unregisters the node from the
+// master on every way out.
+struct RosNode {
+  RosNode(const RosParams& p) {
+    ros::M_string remappings;
+    if (!p.master_uri.empty()) remappings["__master"] = p.master_uri;
+    ros::init(remappings, p.node_name, ros::init_options::NoSigintHandler);
+  }
+  ~RosNode() { ros::shutdown(); }
+  RosNode(const RosNode&) = delete;
+  RosNode& operator=(const RosNode&) = delete;
+};
+
+void WaitFor(const std::function<bool()>& ready, double timeout,
+             const std::atomic<bool>& stop, const std::string& what) {
+  const auto begin = Clock::now();
+  while (!ready()) {
+    if (stop) throw std::runtime_error("ros-adapter: interrupted");
+    if (SecondsSince(begin) > timeout)
+      throw std::runtime_error("ros-adapter: " + what);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+std::string RosAdapterSummary::Describe() const {
+  char text[512];
+  std::snprintf(
+      text, sizeof(text),
+      "%s; driver states %lld (%lld unusable), trajectories sent "
+      "%lld, driver silences %d; commands accepted %llu, rejected "
+      "%llu, watchdog trips %llu; final mode %s",
+      loop.Describe("ticks").c_str(), static_cast<long long>(driver_states),
+      static_cast<long long>(bad_driver_states),
+      static_cast<long long>(trajectories_sent), driver_silences,
+      (unsigned long long)counters.accepted,
+      (unsigned long long)counters.rejected(),
+      (unsigned long long)counters.watchdog_trips, HandModeName(final_mode));
+  return text;
+}
+
+RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
+                                const RosAdapterOptions& options,
+                                const std::atomic<bool>& stop) {
+  ValidateBridgeConfig(config);
+  const RosParams& rp = config.ros;
+  RosNode node(rp);
+  const std::string timeout = std::to_string(options.driver_timeout) + " s";
+  WaitFor([] { return ros::master::check(); }, options.driver_timeout, stop,
+          "no ROS master at " + ros::master::getURI() + " within " + timeout +
+              " (is roscore or the driver's launch running? set "
+              "ros.master_uri or ROS_MASTER_URI)");
+
+  ros::NodeHandle nh;
+  DriverListener listener(rp.joint_states_topic, rp.joint_prefix);
+  ros::Subscriber states =
+      nh.subscribe(rp.joint_states_topic, 10, &DriverListener::OnJointState,
+                   &listener, ros::TransportHints().tcpNoDelay());
+  const std::string command_topic = "/" + rp.controller + "/command";
+  ros::Publisher commands =
+      nh.advertise<trajectory_msgs::JointTrajectory>(command_topic, 10);
+  spdlog::info("ros-adapter: master {}, driver states on {}, commands on {}",
+               ros::master::getURI(), rp.joint_states_topic, command_topic);
+  WaitFor(
+      [&] {
+        ros::spinOnce();
+        return listener.has_state();
+      },
+      options.driver_timeout, stop,
+      "no usable " + rp.joint_states_topic + " from the driver within " +
+          timeout + " (is Shadow's driver running? joint prefix '" +
+          rp.joint_prefix + "', see ros.joint_states_topic)");
+
+  DdsParticipant participant(config.dds, "t2m_ros_adapter");
+  HandEndpoint hand(participant, config, "ros-adapter");
+  hand.Reset(listener.latest().position);
+
+  // The real hand's command naming: 14 joints and the coupled J0 targets.
+  trajectory_msgs::JointTrajectory trajectory;
+  for (const std::string& n : CommandJointNames(HandKind::kReal))
+    trajectory.joint_names.push_back(
+        ros_bridge::ToDriverName(n, rp.joint_prefix));
+  trajectory.points.resize(1);
+  trajectory.points[0].time_from_start = ros::Duration(rp.time_from_start);
+
+  RosAdapterSummary summary;
+  HandReading reading;
+  LoopTimer timer(config.hand.rate);
+  const double rate = config.hand.rate;
+  const int64_t max_ticks =
+      options.duration > 0 ? static_cast<int64_t>(options.duration * rate) : -1;
+  while (!stop && (max_ticks < 0 || timer.ticks() < max_ticks)) {
+    timer.Wait();
+    ros::spinOnce();
+    if (!ros::ok())
+      throw std::runtime_error(
+          "ros-adapter: ROS shut the node down (another "
+          "node named " +
+          rp.node_name + "?)");
+    const ros_bridge::DriverJoints& driver = listener.latest();
+    if (listener.age() > rp.state_timeout &&
+        hand.safety().mode() != HandMode::kEStopped) {
+      ++summary.driver_silences;
+      spdlog::error(
+          "ros-adapter: no {} for {:.2f} s: e-stopped, holding the last "
+          "measured position (reset with `tac2motion estop --reset`)",
+          rp.joint_states_topic, listener.age());
+      hand.safety().Fault(driver.position);
+    }
+    const sim::JointValues& applied = hand.Update(driver.position);
+    // Every tick, also when holding: the driver's controller then keeps the
+    // held target instead of finishing the last running one.
+    trajectory.header.stamp = ros::Time(0);  // start now
+    trajectory.points[0].positions = TargetsToCommand(HandKind::kReal, applied);
+    commands.publish(trajectory);
+    ++summary.trajectories_sent;
+
+    reading.position = driver.position;
+    reading.velocity = driver.velocity;
+    reading.effort = driver.effort;
+    reading.target = applied;
+    reading.wrist_position = driver.wrist_position;
+    hand.Publish(reading);
+    timer.EndCycle();
+  }
+  summary.loop = timer.Stats();
+  summary.counters = hand.safety().counters();
+  summary.final_mode = hand.safety().mode();
+  summary.driver_states = listener.received();
+  summary.bad_driver_states = listener.bad();
+  return summary;
+}
+
+}  // namespace t2m::hw

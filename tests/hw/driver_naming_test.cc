@@ -1,0 +1,104 @@
+// The ROS adapter's ROS-free parts: the driver's joint naming and the
+// bridge config's ros/deploy keys.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "hw/bridge_config.h"
+#include "hw/joint_map.h"
+#include "hw/ros/driver_naming.h"
+
+namespace t2m::hw::ros_bridge {
+namespace {
+
+// The 24 joints as Shadow's driver lists them: alphabetically, with the
+// configured prefix.
+void DriverState(const std::string& prefix, std::vector<std::string>* names,
+                 std::vector<double>* q) {
+  std::vector<std::string> bridge = StateJointNames();
+  std::sort(bridge.begin(), bridge.end());
+  for (const std::string& n : bridge) {
+    names->push_back(ToDriverName(n, prefix));
+    q->push_back(0.01 * static_cast<double>(names->size()));
+  }
+}
+
+TEST(DriverNaming, PrefixesRoundTrip) {
+  EXPECT_EQ(ToDriverName("rh_FFJ1", "lh_"), "lh_FFJ1");
+  EXPECT_EQ(FromDriverName("lh_FFJ1", "lh_"), "rh_FFJ1");
+  EXPECT_EQ(FromDriverName("rh_FFJ1", "lh_"), "");
+  EXPECT_EQ(ToDriverName("rh_FFJ0", "rh_"), "rh_FFJ0");
+}
+
+TEST(DriverNaming, ReadsTheDriverStateByNameWithWristAndExtraJ0) {
+  std::vector<std::string> names;
+  std::vector<double> q;
+  DriverState("lh_", &names, &q);
+  names.push_back("lh_FFJ0");  // some driver setups publish the sum too
+  q.push_back(99);
+  DriverJoints out;
+  std::string error;
+  ASSERT_TRUE(ReadDriverJoints(names, q, {}, {}, "lh_", &out, &error)) << error;
+  for (size_t i = 0; i + 1 < names.size(); ++i) {
+    const std::string bridge = FromDriverName(names[i], "lh_");
+    const int j = FingerJointIndex(bridge);
+    if (j >= 0) {
+      EXPECT_DOUBLE_EQ(out.position[j], q[i]) << bridge;
+    } else if (bridge == "rh_WRJ1") {
+      EXPECT_DOUBLE_EQ(out.wrist_position[0], q[i]);
+    } else {
+      EXPECT_EQ(bridge, "rh_WRJ2");
+      EXPECT_DOUBLE_EQ(out.wrist_position[1], q[i]);
+    }
+  }
+  EXPECT_DOUBLE_EQ(out.velocity[0], 0);  // empty velocity → zeros
+}
+
+TEST(DriverNaming, MissingJointsAndSizeMismatchesAreNamed) {
+  std::vector<std::string> names;
+  std::vector<double> q;
+  DriverState("rh_", &names, &q);
+  DriverJoints out;
+  std::string error;
+  EXPECT_FALSE(ReadDriverJoints(names, q, {1.0}, {}, "rh_", &out, &error));
+  EXPECT_NE(error.find("1 velocities"), std::string::npos) << error;
+  const auto it = std::find(names.begin(), names.end(), "rh_MFJ3");
+  q.erase(q.begin() + (it - names.begin()));
+  names.erase(it);
+  EXPECT_FALSE(ReadDriverJoints(names, q, {}, {}, "rh_", &out, &error));
+  EXPECT_NE(error.find("missing joint rh_MFJ3"), std::string::npos) << error;
+  EXPECT_FALSE(ReadDriverJoints(names, q, {}, {}, "lh_", &out, &error))
+      << "a wrong prefix must not read as a hand";
+}
+
+TEST(BridgeConfig, RosAndTactileKeys) {
+  const BridgeConfig c = ParseBridgeConfig(
+      "deploy: {tactile: kinematic}\n"
+      "ros: {master_uri: 'http://robot:11311', controller: lh_trajectory_"
+      "controller, joint_prefix: lh_, time_from_start: 0.1}");
+  EXPECT_EQ(c.deploy.tactile, TactileSource::kKinematic);
+  EXPECT_EQ(c.ros.master_uri, "http://robot:11311");
+  EXPECT_EQ(c.ros.controller, "lh_trajectory_controller");
+  EXPECT_EQ(c.ros.joint_prefix, "lh_");
+  EXPECT_DOUBLE_EQ(c.ros.time_from_start, 0.1);
+  EXPECT_EQ(ParseBridgeConfig("").deploy.tactile, TactileSource::kHand);
+  auto message = [](const std::string& yaml) {
+    try {
+      ParseBridgeConfig(yaml);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("deploy: {tactile: biotac}").find("hand or kinematic"),
+            std::string::npos);
+  EXPECT_NE(message("ros: {time_from_start: 0}").find("ros.time_from_start"),
+            std::string::npos);
+  EXPECT_NE(message("ros: {controller: ''}").find("must not be empty"),
+            std::string::npos);
+  EXPECT_NE(message("ros: {topic: x}").find("unknown key 'ros.topic'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace t2m::hw::ros_bridge
