@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "hw/dds_participant.h"
 #include "hw/hand_endpoint.h"
@@ -53,6 +54,7 @@ class DriverListener {
       }
       latest_ = joints;
       last_ = Clock::now();
+      stamp_ = m->header.stamp.toSec();
       has_state_ = true;
     } catch (...) {
       ++bad_;  // e.g. out of memory while logging: drop this message
@@ -62,6 +64,11 @@ class DriverListener {
   bool has_state() const { return has_state_; }
   const ros_bridge::DriverJoints& latest() const { return latest_; }
   double age() const { return SecondsSince(last_); }
+  // s since the driver measured the state in use (its stamp; same clock on
+  // one machine, NTP across two), or since it arrived when unstamped.
+  double measured_age() const {
+    return stamp_ > 0 ? ros::Time::now().toSec() - stamp_ : age();
+  }
   int64_t received() const { return received_; }
   int64_t bad() const { return bad_; }
 
@@ -69,6 +76,7 @@ class DriverListener {
   std::string topic_, prefix_;
   ros_bridge::DriverJoints latest_;
   Clock::time_point last_;
+  double stamp_ = 0;  // s, ROS time
   bool has_state_ = false;
   int64_t received_ = 0, bad_ = 0;
 };
@@ -104,11 +112,13 @@ std::string RosAdapterSummary::Describe() const {
   std::snprintf(
       text, sizeof(text),
       "%s; driver states %lld (%lld unusable), trajectories sent "
-      "%lld, driver silences %d; commands accepted %llu, rejected "
+      "%lld, driver silences %d, driver state age p50 %.1f ms p99 %.1f ms; "
+      "commands accepted %llu, rejected "
       "%llu, watchdog trips %llu; final mode %s",
       loop.Describe("ticks").c_str(), static_cast<long long>(driver_states),
       static_cast<long long>(bad_driver_states),
       static_cast<long long>(trajectories_sent), driver_silences,
+      1e3 * driver_age_p50, 1e3 * driver_age_p99,
       (unsigned long long)counters.accepted,
       (unsigned long long)counters.rejected(),
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode));
@@ -161,6 +171,7 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
 
   RosAdapterSummary summary;
   HandReading reading;
+  std::vector<double> driver_ages;
   LoopTimer timer(config.hand.rate);
   const double rate = config.hand.rate;
   const int64_t max_ticks =
@@ -174,6 +185,7 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
           "node named " +
           rp.node_name + "?)");
     const ros_bridge::DriverJoints& driver = listener.latest();
+    driver_ages.push_back(listener.measured_age());
     if (listener.age() > rp.state_timeout &&
         hand.safety().mode() != HandMode::kEStopped) {
       ++summary.driver_silences;
@@ -202,6 +214,8 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
   summary.loop = timer.Stats();
   summary.counters = hand.safety().counters();
   summary.final_mode = hand.safety().mode();
+  summary.driver_age_p50 = Percentile(driver_ages, 50);
+  summary.driver_age_p99 = Percentile(driver_ages, 99);
   summary.driver_states = listener.received();
   summary.bad_driver_states = listener.bad();
   return summary;

@@ -30,6 +30,8 @@ struct RosAdapterSummary {
   int64_t bad_driver_states = 0;  // of them unreadable (logged, not used)
   int64_t trajectories_sent = 0;
   int driver_silences = 0;  // times /joint_states stopped → fault, hold
+  // s since the driver measured the state in use, per tick (its stamp)
+  double driver_age_p50 = 0, driver_age_p99 = 0;
   std::string Describe() const;
 };
 
