@@ -9,6 +9,7 @@
 
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
+#include "optimization/mpc_controller.h"
 #include "optimization/trajectory_io.h"
 #include "rl/policy_controller.h"
 #include "rl/policy_file.h"
@@ -43,13 +44,45 @@ class RandomController : public sim::Controller {
   std::mt19937_64 rng_;
 };
 
+// The MPC: one cold solve here (the open-loop gait and its primal-dual
+// solution), shared by every controller as its first warm start. A
+// --trajectory gives the NLP parameters and schedule (e.g. a tuned gait).
+sim::ControllerFactory MakeMpcFactory(
+    const ControllerChoice& choice,
+    const std::shared_ptr<const sim::Scene>& scene,
+    const sim::JointValues& pregrasp) {
+  optimization::GaitNlpParams nlp;
+  nlp.knots = 20;  // the re-solve budget is set at K = 20
+  optimization::GaitSchedule schedule = optimization::DefaultGait();
+  if (!choice.trajectory.empty()) {
+    const auto given = optimization::ReadTrajectoryCsv(choice.trajectory);
+    nlp = given.params;
+    schedule = given.gait;
+  }
+  optimization::GaitSolver solver(*scene, schedule, nlp);
+  const auto solved = solver.Solve();
+  std::printf("  %s: MPC's first gait NLP %s, %d iterations, %.2f s\n",
+              sim::LidShapeName(scene->params().lid.shape).c_str(),
+              solved.solver_message.c_str(), solved.iterations, solved.seconds);
+  if (!solved.ok())
+    throw std::runtime_error("gait NLP failed (" + solved.solver_message + ")");
+  optimization::MpcParams params;
+  params.wait_for_plans = !choice.real_time;
+  return [scene, gait = solved.trajectory, warm = solver.last_solution(),
+          pregrasp, params] {
+    return std::make_unique<optimization::MpcController>(scene, gait, warm,
+                                                         pregrasp, params);
+  };
+}
+
 }  // namespace
 
 void AddControllerOptions(CLI::App& command, ControllerChoice& choice) {
   command.add_option("--policy", choice.policy,
                      "trained policy (runs/<name>/policy.pt)");
   command.add_option("--controller", choice.controller,
-                     "scripted | gait | zero | random (instead of --policy)");
+                     "scripted | gait | mpc | zero | random (instead of "
+                     "--policy)");
   command.add_option("--trajectory", choice.trajectory,
                      "gait trajectory.csv for --controller gait (default: "
                      "solve the gait NLP)");
@@ -123,9 +156,10 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
       return std::make_unique<RandomController>(seed * 7919 + (*made)++);
     };
   }
-  if (c != "scripted" && c != "gait")
-    throw std::invalid_argument("--controller '" + c +
-                                "': expected scripted, gait, zero or random");
+  if (c != "scripted" && c != "gait" && c != "mpc")
+    throw std::invalid_argument(
+        "--controller '" + c +
+        "': expected scripted, gait, mpc, zero or random");
   auto scene = std::make_shared<const sim::Scene>(env.scene);
   const auto pregrasp = sim::LidEnv::PregraspPose(*scene, env);
   if (c == "scripted") {
@@ -133,6 +167,7 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
       return std::make_unique<sim::ScriptedTwistController>(*scene, pregrasp);
     };
   }
+  if (c == "mpc") return MakeMpcFactory(choice, scene, pregrasp);
   optimization::GaitTrajectory gait;
   if (!choice.trajectory.empty()) {
     gait = optimization::ReadTrajectoryCsv(choice.trajectory);

@@ -1,5 +1,5 @@
 // Which controller a command runs (--policy, or --controller scripted |
-// gait | zero | random with an optional --trajectory), built for one env
+// gait | mpc | zero | random with an optional --trajectory), built for one env
 // config and control rate. Shared by `eval`, `env rollout`, `render`,
 // `compare` and `deploy`.
 #ifndef T2M_APPS_CONTROLLER_CHOICE_H_
@@ -17,6 +17,8 @@ struct ControllerChoice {
   std::string policy;      // a trained policy (.pt)
   std::string controller;  // scripted | gait | zero | random
   std::string trajectory;  // gait: a trajectory.csv instead of solving
+  // Act() runs against a clock (deploy): the MPC never waits for a plan.
+  bool real_time = false;
 };
 
 void AddControllerOptions(CLI::App& command, ControllerChoice& choice);

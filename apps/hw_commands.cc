@@ -69,8 +69,10 @@ void RunDeployCmd(const DeployCmdOptions& o) {
       EnvParamsFor(o.choice, o.bridge.config, o.bridge.overrides, o.bridge.lid);
   const auto encoder =
       rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
+  ControllerChoice choice = o.choice;
+  choice.real_time = true;  // the MPC must not wait for Ipopt here
   const auto controller =
-      MakeControllerFactory(o.choice, env, bridge.deploy.rate)();
+      MakeControllerFactory(choice, env, bridge.deploy.rate)();
   const hw::DeploySummary s = hw::RunDeploy(bridge, env, encoder, *controller,
                                             o.deploy, StopOnSignal());
   std::printf("deploy (%s at %.0f Hz): %s\n", ControllerLabel(o.choice).c_str(),

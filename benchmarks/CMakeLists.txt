@@ -9,3 +9,6 @@ target_link_libraries(lid_clearance PRIVATE tac2motion::sim)
 add_executable(allreduce_benchmark allreduce_benchmark.cc)
 target_link_libraries(allreduce_benchmark PRIVATE tac2motion::rl benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(allreduce_benchmark PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The MPC's warm-started gait re-solves (README, issue 16).
+add_executable(mpc_resolve mpc_resolve.cc)
+target_link_libraries(mpc_resolve PRIVATE tac2motion::optimization)

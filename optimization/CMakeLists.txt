@@ -35,6 +35,9 @@ add_library(t2m_optimization
   rate_constraints.cc
   gait_tuner.cc
   grasp_ik.cc
+  lid_angle_estimator.cc
+  mpc_controller.cc
+  plan_worker.cc
   rim_geometry.cc
   trajectory_io.cc
 )

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <mutex>
+#include <stdexcept>
 #include <vector>
 
 #include "optimization/gait_problem.h"
@@ -20,9 +22,12 @@ using Ipopt::Number;
 // Ipopt's view of a GaitProblem. Every callback catches everything: an
 // exception must not unwind through Ipopt's frames, so it becomes a failed
 // evaluation (Ipopt then stops with an evaluation error).
+using PrimalDual = GaitWarmStart;
+
 class GaitTnlp : public Ipopt::TNLP {
  public:
-  GaitTnlp(GaitProblem& problem, std::vector<double> start)
+  // `start.x` is the starting point; with multipliers it is a warm start.
+  GaitTnlp(GaitProblem& problem, PrimalDual start)
       : problem_(problem), start_(std::move(start)) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
@@ -38,9 +43,19 @@ class GaitTnlp : public Ipopt::TNLP {
                        Number* gu) override {
     return Guard([&] { problem_.Bounds(xl, xu, gl, gu); });
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*,
-                          Number*, Index, bool, Number*) override {
-    if (init_x) std::copy(start_.begin(), start_.begin() + n, x);
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z,
+                          Number* z_lower, Number* z_upper, Index m,
+                          bool init_lambda, Number* lambda) override {
+    if (init_x) std::copy(start_.x.begin(), start_.x.begin() + n, x);
+    if (init_z) {
+      if (static_cast<Index>(start_.z_lower.size()) != n) return false;
+      std::copy(start_.z_lower.begin(), start_.z_lower.end(), z_lower);
+      std::copy(start_.z_upper.begin(), start_.z_upper.end(), z_upper);
+    }
+    if (init_lambda) {
+      if (static_cast<Index>(start_.lambda.size()) != m) return false;
+      std::copy(start_.lambda.begin(), start_.lambda.end(), lambda);
+    }
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -65,18 +80,22 @@ class GaitTnlp : public Ipopt::TNLP {
     });
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x,
-                         const Number*, const Number*, Index m, const Number* g,
-                         const Number*, Number objective,
-                         const Ipopt::IpoptData*,
+                         const Number* z_lower, const Number* z_upper, Index m,
+                         const Number* g, const Number* lambda,
+                         Number objective, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     status_ = status;
-    x_.assign(x, x + n);
+    solution_.x.assign(x, x + n);
+    solution_.z_lower.assign(z_lower, z_lower + n);
+    solution_.z_upper.assign(z_upper, z_upper + n);
+    solution_.lambda.assign(lambda, lambda + m);
     g_.assign(g, g + m);
     objective_ = objective;
   }
 
   Ipopt::SolverReturn status() const { return status_; }
-  const std::vector<double>& x() const { return x_; }
+  const PrimalDual& solution() const { return solution_; }
+  const std::vector<double>& x() const { return solution_.x; }
   const std::vector<double>& g() const { return g_; }
   double objective() const { return objective_; }
   const std::string& error() const { return error_; }
@@ -96,7 +115,8 @@ class GaitTnlp : public Ipopt::TNLP {
   }
 
   GaitProblem& problem_;
-  std::vector<double> start_, x_, g_;
+  PrimalDual start_, solution_;
+  std::vector<double> g_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
   double objective_ = 0;
   std::string error_;
@@ -170,40 +190,103 @@ const char* SolveStatusName(SolveStatus status) {
   return "failed";
 }
 
-GaitSolveResult SolveGait(const sim::Scene& scene, const GaitSchedule& gait,
-                          const GaitNlpParams& params) {
-  GaitProblem problem(scene, gait, params);
-  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, problem.InitialGuess());
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetNumericValue("tol", params.tolerance);
-  app->Options()->SetNumericValue("constr_viol_tol",
-                                  params.constraint_tolerance);
-  app->Options()->SetIntegerValue("max_iter", params.max_iterations);
-  app->Options()->SetNumericValue("max_cpu_time", params.max_seconds);
-  app->Options()->SetIntegerValue("print_level", params.print_level);
-  app->Options()->SetStringValue("sb", "yes");  // no banner
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
-  // Measured on this problem: a short history with the scalar2 initial
-  // Hessian halves the iterations of Ipopt's default L-BFGS settings.
-  app->Options()->SetStringValue("limited_memory_initialization", "scalar2");
-  app->Options()->SetIntegerValue("limited_memory_max_history", 4);
+struct GaitSolver::Impl {
+  Impl(const sim::Scene& scene, const GaitSchedule& gait,
+       const GaitNlpParams& p)
+      : problem(scene, gait, p), params(p), app(IpoptApplicationFactory()) {
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetStringValue("hessian_approximation", "limited-memory");
+    o.SetNumericValue("tol", p.tolerance);
+    o.SetNumericValue("constr_viol_tol", p.constraint_tolerance);
+    o.SetIntegerValue("max_iter", p.max_iterations);
+    o.SetNumericValue("max_cpu_time", p.max_seconds);
+    o.SetIntegerValue("print_level", p.print_level);
+    o.SetStringValue("sb", "yes");  // no banner
+    o.SetStringValue("mu_strategy", "adaptive");
+    // Measured on this problem: a short history with the scalar2 initial
+    // Hessian halves the iterations of Ipopt's default L-BFGS settings.
+    o.SetStringValue("limited_memory_initialization", "scalar2");
+    o.SetIntegerValue("limited_memory_max_history", 4);
+    initialized = app->Initialize() == Ipopt::Solve_Succeeded;
+  }
+
+  void SetWarm(bool on) {
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetStringValue("warm_start_init_point", on ? "yes" : "no");
+    if (!on) return;
+    // Start close to the previous barrier problem, not Ipopt's default
+    // mu = 0.1 that would push the iterate back into the interior.
+    o.SetNumericValue("mu_init", 1e-5);
+    o.SetNumericValue("warm_start_bound_push", 1e-6);
+    o.SetNumericValue("warm_start_bound_frac", 1e-6);
+    o.SetNumericValue("warm_start_slack_bound_push", 1e-6);
+    o.SetNumericValue("warm_start_slack_bound_frac", 1e-6);
+    o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+  }
+
+  GaitProblem problem;
+  GaitNlpParams params;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool initialized = false;
+  PrimalDual last;  // the previous solution (empty: none)
+};
+
+GaitSolver::GaitSolver(const sim::Scene& scene, const GaitSchedule& gait,
+                       const GaitNlpParams& params)
+    : impl_(std::make_unique<Impl>(scene, gait, params)) {}
+
+GaitSolver::~GaitSolver() = default;
+
+bool GaitSolver::warm() const { return !impl_->last.x.empty(); }
+
+void GaitSolver::ForgetSolution() { impl_->last = {}; }
+
+const GaitWarmStart& GaitSolver::last_solution() const { return impl_->last; }
+
+void GaitSolver::WarmStartFrom(const GaitWarmStart& start) {
+  if (!start.empty() &&
+      static_cast<int>(start.x.size()) != impl_->problem.num_variables())
+    throw std::invalid_argument(
+        "gait solver: warm start of another problem size");
+  impl_->last = start;
+}
+
+GaitSolveResult GaitSolver::Solve(const GaitStart& start) {
+  GaitProblem& problem = impl_->problem;
   GaitSolveResult result;
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
+  if (!impl_->initialized) {
     result.solver_message = "Ipopt failed to initialize";
     return result;
   }
-  const auto begin = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
-          .count();
+  problem.SetStart(start.lid_angle, start.has_hand ? &start.hand : nullptr,
+                   start.hand_weight);
+  PrimalDual begin;
+  const bool warm_start = warm();
+  if (warm_start) {
+    begin = impl_->last;  // the same cycle, its lid angles moved to now
+    const double shift = start.lid_angle - impl_->last.lid_angle;
+    for (int k = 0; k < problem.layout().knots; ++k)
+      begin.x[problem.ThetaIndex(k)] += shift;
+  } else {
+    begin.x = problem.InitialGuess();
+  }
+  impl_->SetWarm(warm_start);
+  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, std::move(begin));
+  // Debian's sequential MUMPS keeps global state: two solves at once in one
+  // process crash it ("PB allocation in DMUMPS_LOAD_INIT"). One at a time.
+  static std::mutex mumps;
+  std::lock_guard<std::mutex> one_at_a_time(mumps);
+  const auto clock_start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = impl_->app->OptimizeTNLP(nlp);
+  result.seconds = std::chrono::duration<double>(
+                       std::chrono::steady_clock::now() - clock_start)
+                       .count();
   result.status = MapStatus(status);
   result.solver_message = IpoptStatusName(status);
   if (!nlp->error().empty())
     result.solver_message += " (evaluation error: " + nlp->error() + ")";
-  if (Ipopt::IsValid(app->Statistics()))
-    result.iterations = app->Statistics()->IterationCount();
+  if (Ipopt::IsValid(impl_->app->Statistics()))
+    result.iterations = impl_->app->Statistics()->IterationCount();
   if (nlp->x().empty()) return result;
   result.objective = nlp->objective();
   result.trajectory = problem.ToTrajectory(nlp->x().data());
@@ -213,9 +296,22 @@ GaitSolveResult SolveGait(const sim::Scene& scene, const GaitSchedule& gait,
   for (size_t r = 0; r < gl.size(); ++r)
     result.max_violation = std::max(
         {result.max_violation, gl[r] - nlp->g()[r], nlp->g()[r] - gu[r]});
-  spdlog::debug("gait NLP: {} after {} iterations, {:.3f} s",
-                result.solver_message, result.iterations, result.seconds);
+  // Only a converged point is worth starting from; a failure goes cold.
+  if (result.ok()) {
+    impl_->last = nlp->solution();
+    impl_->last.lid_angle = start.lid_angle;
+  } else {
+    impl_->last = {};
+  }
+  spdlog::debug("gait NLP: {} after {} iterations, {:.3f} s ({})",
+                result.solver_message, result.iterations, result.seconds,
+                warm_start ? "warm" : "cold");
   return result;
+}
+
+GaitSolveResult SolveGait(const sim::Scene& scene, const GaitSchedule& gait,
+                          const GaitNlpParams& params) {
+  return GaitSolver(scene, gait, params).Solve();
 }
 
 }  // namespace t2m::optimization

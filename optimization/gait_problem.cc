@@ -59,6 +59,13 @@ void GaitProblem::AddBlock(std::unique_ptr<GaitConstraint> constraint) {
   blocks_.push_back(std::move(block));
 }
 
+void GaitProblem::SetStart(double lid_angle, const sim::JointValues* hand,
+                           double hand_weight) {
+  start_angle_ = lid_angle;
+  hand_weight_ = hand ? hand_weight : 0;
+  if (hand) start_hand_ = *hand;
+}
+
 void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
   const int knots = context_.layout.knots;
   for (int k = 0; k < knots; ++k) {
@@ -66,8 +73,9 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
       xl[QIndex(k, j)] = sim::kHandJoints[j].lower;
       xu[QIndex(k, j)] = sim::kHandJoints[j].upper;
     }
-    xl[ThetaIndex(k)] = k == 0 ? 0.0 : -params_.max_rotation;
-    xu[ThetaIndex(k)] = k == 0 ? 0.0 : 2 * params_.max_rotation;
+    xl[ThetaIndex(k)] = start_angle_ + (k == 0 ? 0.0 : -params_.max_rotation);
+    xu[ThetaIndex(k)] =
+        start_angle_ + (k == 0 ? 0.0 : 2 * params_.max_rotation);
   }
   xl[DeltaIndex()] = 0;  // turn in the opening direction only
   xu[DeltaIndex()] = params_.max_rotation;
@@ -77,6 +85,10 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
 
 double GaitProblem::Objective(const double* x) const {
   double f = -params_.rotation_weight * x[DeltaIndex()];
+  for (int j = 0; j < kJoints; ++j) {
+    const double d = x[QIndex(0, j)] - start_hand_[j];
+    f += hand_weight_ * d * d;
+  }
   for (int k = 0; k < context_.layout.knots; ++k) {
     const int next = (k + 1) % context_.layout.knots,
               prev = (k + context_.layout.knots - 1) % context_.layout.knots;
@@ -93,6 +105,8 @@ double GaitProblem::Objective(const double* x) const {
 void GaitProblem::ObjectiveGradient(const double* x, double* grad) const {
   std::fill(grad, grad + num_variables(), 0.0);
   grad[DeltaIndex()] = -params_.rotation_weight;
+  for (int j = 0; j < kJoints; ++j)
+    grad[QIndex(0, j)] += 2 * hand_weight_ * (x[QIndex(0, j)] - start_hand_[j]);
   const double ws = params_.smoothness_weight, we = params_.effort_weight;
   for (int k = 0; k < context_.layout.knots; ++k) {
     const int next = (k + 1) % context_.layout.knots,
@@ -123,7 +137,8 @@ void GaitProblem::JacobianValues(const double* x, double* values) {
 std::vector<double> GaitProblem::InitialGuess() const {
   std::vector<double> x(num_variables(), 0.0);
   for (int k = 0; k < context_.layout.knots; ++k)
-    x[ThetaIndex(k)] = params_.initial_rotation * k / context_.layout.knots;
+    x[ThetaIndex(k)] =
+        start_angle_ + params_.initial_rotation * k / context_.layout.knots;
   x[DeltaIndex()] = params_.initial_rotation;
   const sim::SceneParams& sp = scene_.params();
   const sim::LidProfile hover_profile(sp.lid.shape,
@@ -170,7 +185,7 @@ GaitTrajectory GaitProblem::ToTrajectory(const double* x) const {
     sim::JointValues q;
     for (int j = 0; j < kJoints; ++j) q[j] = x[QIndex(k, j)];
     t.q.push_back(q);
-    t.lid_angle.push_back(x[ThetaIndex(k)]);
+    t.lid_angle.push_back(x[ThetaIndex(k)] - start_angle_);
   }
   t.rotation = x[DeltaIndex()];
   return t;

@@ -39,6 +39,14 @@ class GaitProblem {
   int ThetaIndex(int knot) const { return context_.layout.ThetaIndex(knot); }
   int DeltaIndex() const { return context_.layout.DeltaIndex(); }
 
+  // Where the cycle starts (the MPC's measured state): the lid at
+  // `lid_angle` (rad; the holds land on the faces as they are then) and, with
+  // `hand`, knot 0 pulled toward it by hand_weight·|q_0 − hand|² (rad²).
+  // Default: lid at 0, no pull (the open-loop gait).
+  void SetStart(double lid_angle, const sim::JointValues* hand,
+                double hand_weight);
+  double start_angle() const { return start_angle_; }
+
   void Bounds(double* x_lower, double* x_upper, double* g_lower,
               double* g_upper) const;
   // A near-feasible start: the lid ramped by initial_rotation, holding
@@ -72,6 +80,8 @@ class GaitProblem {
   KnotKinematics kinematics_;
   std::vector<Block> blocks_;
   int num_rows_ = 0;
+  double start_angle_ = 0, hand_weight_ = 0;
+  sim::JointValues start_hand_{};
   std::vector<int> jac_rows_, jac_cols_;
 };
 

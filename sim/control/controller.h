@@ -21,11 +21,22 @@ struct ControlContext {
 // deployment) when given.
 ControlContext ControlContextFor(const EnvParams& env, double rate = 0);
 
+// What a controller may measure beyond the actor observation: the lid's
+// angle, which a simulation knows (and hwsim publishes) but the real hand
+// does not. Policies and the open-loop gait ignore it; the MPC replans from
+// it, or estimates it when it is unknown.
+struct ControlFeedback {
+  bool lid_angle_known = false;
+  double lid_angle = 0;  // rad, counter-clockwise (opening) positive
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
   // Called at the start of every episode.
   virtual void Reset(const ControlContext& /*context*/) {}
+  // Called before every Act with what is measured besides the observation.
+  virtual void Observe(const ControlFeedback& /*feedback*/) {}
   // obs: the raw actor observation (layout as given); writes 22 actions in
   // [-1, 1].
   virtual void Act(const ObservationLayout& layout, const double* obs,

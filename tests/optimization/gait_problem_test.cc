@@ -1,7 +1,9 @@
 // The NLP's exact sparse Jacobian and objective gradient against central
 // finite differences of its own constraint and objective functions, on every
-// lid (the square's corners make the rim geometry piecewise).
+// lid (the square's corners make the rim geometry piecewise), from a start
+// as the MPC sets it (lid turned, knot 0 pulled toward a measured hand).
 #include "optimization/gait_problem.h"
+#include "sim/kinematics/grasp_pose.h"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +22,7 @@ TEST_P(GaitProblemTest, JacobianMatchesFiniteDifferences) {
   GaitNlpParams params;
   params.knots = 12;
   GaitProblem problem(scene, DefaultGait(), params);
+  problem.SetStart(0.4, nullptr, 0);  // the MPC's: faces where the lid is now
   std::vector<double> x = problem.InitialGuess();
   // Off the guess so that every term (θ_k, θ_start, Δ) is non-trivial.
   std::mt19937 rng(3);
@@ -57,6 +60,8 @@ TEST_P(GaitProblemTest, ObjectiveGradientMatchesFiniteDifferences) {
   GaitNlpParams params;
   params.knots = 12;
   GaitProblem problem(scene, DefaultGait(), params);
+  sim::JointValues hand = RestPose(scene);  // the MPC's pull toward q
+  problem.SetStart(0.4, &hand, 10);
   std::vector<double> x = problem.InitialGuess();
   std::vector<double> grad(x.size());
   problem.ObjectiveGradient(x.data(), grad.data());

@@ -1,0 +1,161 @@
+#include "optimization/mpc_controller.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "optimization/gait_controller.h"
+
+namespace t2m::optimization {
+namespace {
+constexpr int kLoggedProblems = 5;  // per controller, then only counted
+}  // namespace
+
+MpcController::MpcController(std::shared_ptr<const sim::Scene> scene,
+                             GaitTrajectory open_loop, GaitWarmStart warm,
+                             const sim::JointValues& pregrasp,
+                             const MpcParams& params)
+    : scene_(std::move(scene)),
+      open_loop_(std::move(open_loop)),
+      warm_(std::move(warm)),
+      pregrasp_(pregrasp),
+      params_(params),
+      estimator_(*scene_) {
+  if (open_loop_.knots() < 2)
+    throw std::invalid_argument("mpc: open-loop gait has < 2 knots");
+  if (!(params_.time_scale == 0 || params_.time_scale >= 1))
+    throw std::invalid_argument("mpc: time_scale must be 0 or >= 1");
+  if (!(params_.hand_weight >= 0))
+    throw std::invalid_argument("mpc: hand_weight must be >= 0");
+}
+
+void MpcController::Reset(const sim::ControlContext& context) {
+  if (!(context.ema > 0 && context.ema <= 1))
+    throw std::invalid_argument("mpc: ema must be in (0, 1]");
+  context_ = context;
+  time_scale_ = params_.time_scale > 0 ? params_.time_scale
+                                       : TimeScaleFor(open_loop_, context);
+  // A fresh worker per episode: its warm starts then do not depend on which
+  // episodes ran before (evaluation is reproducible).
+  worker_.reset();
+  worker_ = std::make_unique<PlanWorker>(scene_, open_loop_.gait,
+                                         open_loop_.params, warm_);
+  plan_ = open_loop_;
+  step_ = 0;
+  in_cycles_ = false;
+  cycle_start_ = params_.approach_time;
+  pending_ = -1;
+  feedback_ = {};
+  lid_ = lid_at_last_cycle_ = 0;
+  smoothed_.fill(0);
+}
+
+void MpcController::Observe(const sim::ControlFeedback& feedback) {
+  feedback_ = feedback;
+}
+
+sim::JointValues MpcController::TargetAt(double elapsed) const {
+  const double period = plan_.params.period * time_scale_;
+  const double u = std::clamp(elapsed / period, 0.0, 1.0) * plan_.knots();
+  const int k = std::min(static_cast<int>(u), plan_.knots() - 1);
+  const int next = (k + 1) % plan_.knots();
+  const double s = u - k;
+  sim::JointValues out;
+  for (int i = 0; i < sim::kNumHandJoints; ++i)
+    out[i] = plan_.q[k][i] + s * (plan_.q[next][i] - plan_.q[k][i]);
+  return out;
+}
+
+void MpcController::OnCycleStart(const sim::JointValues& q) {
+  if (pending_ >= 0) {
+    std::optional<PlanResult> result =
+        worker_->Take(pending_, params_.wait_for_plans);
+    if (!result) {
+      // Too late for this cycle: its holds were placed for now. Drop it.
+      if (stats_.late++ < kLoggedProblems)
+        spdlog::warn(
+            "mpc: plan not ready at the cycle boundary; repeating "
+            "the current plan");
+    } else {
+      stats_.solve_seconds.push_back(result->solve.seconds);
+      if (result->solve.ok()) {
+        plan_ = std::move(result->solve.trajectory);
+        ++stats_.used;
+      } else if (stats_.failed++ < kLoggedProblems) {
+        spdlog::warn("mpc: re-solve failed ({}); repeating the current plan",
+                     result->solve.solver_message);
+      }
+    }
+    pending_ = -1;
+  }
+  // The next cycle starts where the lid will be after this one: it turned
+  // by about as much as in the last cycle (half the plan's before the first).
+  const double progress = lid_ - lid_at_last_cycle_;
+  const bool first = stats_.requested == 0 || lid_at_last_cycle_ == lid_;
+  lid_at_last_cycle_ = lid_;
+  GaitStart start;
+  start.lid_angle =
+      lid_ + (first ? 0.5 * plan_.rotation : std::max(0.0, progress));
+  start.has_hand = true;
+  start.hand = q;
+  start.hand_weight = params_.hand_weight;
+  pending_ = worker_->Request(start);
+  ++stats_.requested;
+}
+
+void MpcController::Act(const sim::ObservationLayout& layout, const double* obs,
+                        double* action) {
+  sim::JointValues q;
+  std::copy(obs + layout.joint_position.offset,
+            obs + layout.joint_position.offset + sim::kNumHandJoints,
+            q.begin());
+  if (step_ == 0) estimator_.Reset(feedback_.lid_angle, q);
+  const double t = (step_ + 1) * context_.policy_dt;
+  ++step_;
+
+  // The lid: measured, or followed through the pads the plan holds it with.
+  std::array<bool, sim::kNumFingers> holding{};
+  if (in_cycles_) {
+    const double period = plan_.params.period * time_scale_;
+    const double phase = std::clamp((t - cycle_start_) / period, 0.0, 1.0);
+    const int k =
+        std::min(static_cast<int>(phase * plan_.knots()), plan_.knots() - 1);
+    for (int f = 0; f < sim::kNumFingers; ++f)
+      holding[f] = plan_.schedule.contact[k][f];
+  }
+  const double estimate = estimator_.Update(q, holding);
+  lid_ = feedback_.lid_angle_known ? feedback_.lid_angle : estimate;
+
+  if (!in_cycles_ && t >= params_.approach_time) {
+    in_cycles_ = true;
+    cycle_start_ = params_.approach_time;
+    OnCycleStart(q);
+  }
+  const double period = plan_.params.period * time_scale_;
+  while (in_cycles_ && t - cycle_start_ >= period) {
+    cycle_start_ += period;
+    OnCycleStart(q);
+  }
+  sim::JointValues target;
+  if (!in_cycles_) {
+    const double s = t / params_.approach_time;
+    for (int i = 0; i < sim::kNumHandJoints; ++i)
+      target[i] = pregrasp_[i] + s * (plan_.q[0][i] - pregrasp_[i]);
+  } else {
+    target = TargetAt(t - cycle_start_);
+  }
+  const double* previous = obs + layout.previous_target.offset;
+  const double eta = context_.ema;
+  for (int i = 0; i < sim::kNumHandJoints; ++i) {
+    // As GaitController: invert the env's EMA of the action.
+    const double d = (target[i] - previous[i]) / context_.action_scale;
+    const double a =
+        std::clamp((d - (1 - eta) * smoothed_[i]) / eta, -1.0, 1.0);
+    smoothed_[i] = eta * a + (1 - eta) * smoothed_[i];
+    action[i] = a;
+  }
+}
+
+}  // namespace t2m::optimization
