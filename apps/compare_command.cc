@@ -52,6 +52,7 @@ struct CompareOptions {
 // The default line-up; trained policies that are not there are skipped.
 std::vector<std::string> DefaultMethods() {
   return {"Gait (model-based)=gait",
+          "MPC (model-based, closed loop)=mpc",
           "Baseline=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml",
           "CPR+RR=models/cpr_rr_cylinder.pt",
           "CRR+RR=models/crr_rr_cylinder.pt",
@@ -65,8 +66,8 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
       throw std::invalid_argument("--method '" + spec +
-                                  "': expected name=policy.pt, name=gait "
-                                  "or name=policy.pt@config.yaml");
+                                  "': expected name=policy.pt, name=gait, "
+                                  "name=mpc or name=policy.pt@config.yaml");
     Method m;
     m.name = spec.substr(0, eq);
     std::string what = spec.substr(eq + 1);
@@ -76,7 +77,7 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
       m.config = what.substr(at + 1);
       what = what.substr(0, at);
     }
-    if (what == "gait" || what == "scripted") {
+    if (what == "gait" || what == "mpc" || what == "scripted") {
       m.choice.controller = what;
     } else if (!fs::exists(what)) {
       std::printf(
@@ -200,8 +201,8 @@ void RegisterCompareCommands(CLI::App& app) {
   cmd->add_option("--lid", o->lids, "comma-separated shapes");
   cmd->add_option(
       "--method", o->methods,
-      "name=policy.pt[@config.yaml] or name=gait (repeatable; "
-      "@config evaluates that method in its own env; default: gait, "
+      "name=policy.pt[@config.yaml], name=gait or name=mpc (repeatable; "
+      "@config evaluates that method in its own env; default: gait, mpc, "
       "baseline, CPR+RR, CRR+RR, Tac2Motion, warm-started from "
       "models/)");
   cmd->add_option("--config", o->config, "env config for every method");

@@ -51,8 +51,7 @@ sim::ControllerFactory MakeMpcFactory(
     const ControllerChoice& choice,
     const std::shared_ptr<const sim::Scene>& scene,
     const sim::JointValues& pregrasp) {
-  optimization::GaitNlpParams nlp;
-  nlp.knots = 20;  // the re-solve budget is set at K = 20
+  optimization::GaitNlpParams nlp;  // as the open-loop gait's (K = 24)
   optimization::GaitSchedule schedule = optimization::DefaultGait();
   if (!choice.trajectory.empty()) {
     const auto given = optimization::ReadTrajectoryCsv(choice.trajectory);

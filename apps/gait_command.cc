@@ -15,6 +15,7 @@
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
 #include "optimization/gait_tuner.h"
+#include "optimization/mpc_controller.h"
 #include "optimization/trajectory_io.h"
 #include "rl/tactile_encoder_factory.h"
 #include "sim/eval/demo_recorder.h"
@@ -33,6 +34,8 @@ struct GaitOptions {
   optimization::GaitNlpParams nlp;
   int tune_evaluations = 0;  // 0 = no NLopt tuning
   std::string tune_algorithm = "bobyqa";
+  std::string controller = "gait";  // gait (open loop) | mpc (replanning)
+  std::string hessian = "exact";    // exact | lbfgs
   sim::DemoParams demo;
 };
 
@@ -47,10 +50,12 @@ void RunGait(const GaitOptions& o) {
   const sim::Scene scene(env.scene);
 
   optimization::GaitNlpParams nlp = o.nlp;
+  nlp.exact_hessian = o.hessian == "exact";
   if (o.tune_evaluations > 0) {
     optimization::GaitTuningParams tuning;
     tuning.max_evaluations = o.tune_evaluations;
     tuning.algorithm = o.tune_algorithm;
+    tuning.closed_loop = o.controller == "mpc";
     const auto tuned = optimization::TuneGait(env, gait, nlp, tuning);
     std::printf(
         "tuning (%s, %zu evaluations, stopped: %s): best %.3f rad/s "
@@ -60,8 +65,9 @@ void RunGait(const GaitOptions& o) {
         1e3 * tuned.best.squeeze);
     nlp = tuned.best;
   }
-  const optimization::GaitSolveResult solved =
-      optimization::SolveGait(scene, gait, nlp);
+  auto scene_ptr = std::make_shared<const sim::Scene>(env.scene);
+  optimization::GaitSolver solver(*scene_ptr, gait, nlp);
+  const optimization::GaitSolveResult solved = solver.Solve();
   std::printf(
       "gait NLP (%s, K = %d): %s after %d iterations in %.2f s, "
       "rotation %.3f rad per %.2f s cycle\n",
@@ -83,18 +89,32 @@ void RunGait(const GaitOptions& o) {
 
   const auto encoder =
       rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
-  optimization::GaitController controller(solved.trajectory,
-                                          sim::LidEnv::PregraspPose(scene, env),
-                                          optimization::AtOptimizedSpeed());
+  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  std::unique_ptr<sim::Controller> controller;
+  if (o.controller == "mpc") {
+    optimization::MpcParams mpc;
+    mpc.time_scale = 1;  // as the open-loop demos: the optimized speed
+    controller = std::make_unique<optimization::MpcController>(
+        scene_ptr, solved.trajectory, solver.last_solution(), pregrasp, mpc);
+  } else {
+    controller = std::make_unique<optimization::GaitController>(
+        solved.trajectory, pregrasp, optimization::AtOptimizedSpeed());
+  }
   const sim::DemoSummary demos =
-      sim::RecordDemos(env, controller, o.demo, encoder);
+      sim::RecordDemos(env, *controller, o.demo, encoder);
   common::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
   common::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
   const double seconds = o.demo.steps * env.PolicyDt();
+  if (const auto* mpc =
+          dynamic_cast<const optimization::MpcController*>(controller.get()))
+    std::printf("mpc: %lld re-solves used, %lld failed, %lld late\n",
+                static_cast<long long>(mpc->stats().used),
+                static_cast<long long>(mpc->stats().failed),
+                static_cast<long long>(mpc->stats().late));
   std::printf(
-      "tracked in the env: %d episodes, mean lid rotation %.2f rad in "
+      "tracked in the env (%s): %d episodes, mean lid rotation %.2f rad in "
       "%.1f s (%.3f rad/s), mean return %.1f\n",
-      o.demo.episodes, demos.mean_rotation, seconds,
+      o.controller.c_str(), o.demo.episodes, demos.mean_rotation, seconds,
       demos.mean_rotation / seconds, demos.mean_return);
   std::printf(
       "wrote %s\nwrote %s/demos.csv (%d rows)\nwrote %s/lid_angle.csv\n",
@@ -120,6 +140,10 @@ void RegisterGaitCommands(CLI::App& app) {
   cmd->add_option("--squeeze", o->nlp.squeeze,
                   "holding squeeze depth (m, < 0)");
   cmd->add_option("--max-joint-velocity", o->nlp.max_joint_velocity, "rad/s");
+  cmd->add_option("--hessian", o->hessian,
+                  "exact (Newton steps, default) | lbfgs (Ipopt's "
+                  "limited-memory approximation)")
+      ->check(CLI::IsMember({"exact", "lbfgs"}));
   cmd->add_option("--ipopt-print-level", o->nlp.print_level, "0-12")
       ->check(CLI::Range(0, 12));
   cmd->add_option("--tune", o->tune_evaluations,
@@ -127,6 +151,10 @@ void RegisterGaitCommands(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--tune-algorithm", o->tune_algorithm, "bobyqa | cobyla")
       ->check(CLI::IsMember({"bobyqa", "cobyla"}));
+  cmd->add_option("--controller", o->controller,
+                  "gait (the optimized cycle, open loop) | mpc (replanned "
+                  "every cycle from the lid's angle); tracks, tunes, records")
+      ->check(CLI::IsMember({"gait", "mpc"}));
   cmd->add_option("--episodes", o->demo.episodes, "demo episodes")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--steps", o->demo.steps, "policy steps per demo episode")

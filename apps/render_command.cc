@@ -70,6 +70,7 @@ class RenderedRollout {
   void Step() {
     if (ended_) return;
     env_.ObservationDouble(obs_.data());
+    controller_->Observe(sim::SimulatedFeedback(env_.scene(), env_.data()));
     controller_->Act(env_.layout(), obs_.data(), action_.data());
     const sim::StepResult r = env_.Step(action_.data());
     rotation_ += r.lid_delta;

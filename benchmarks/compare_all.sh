@@ -23,6 +23,7 @@ done
 "$bin" compare --config configs/tac2motion_cylinder.yaml --lid cylinder,square,hexagon \
   --agents 100 --out "$out" \
   --method "Gait (model-based)=gait" \
+  --method "MPC (closed loop)=mpc" \
   --method "Baseline=$out/baseline/policy.pt" \
   --method "CPR+RR=$out/cpr_rr/policy.pt" \
   --method "CRR+RR=$out/crr_rr/policy.pt" \

@@ -57,6 +57,9 @@ int main(int argc, char** argv) {
         plan = r.trajectory;
       } else {
         ++failed;
+        std::printf(
+            "  %s re-solve %d at lid %.3f rad: %s after %d iterations\n", shape,
+            c, angle, r.solver_message.c_str(), r.iterations);
       }
     }
     std::printf(

@@ -29,6 +29,7 @@ add_library(t2m_optimization
   gait_nlp.cc
   gait_params.cc
   gait_problem.cc
+  gait_problem_hessian.cc
   gait_schedule.cc
   gait_constraint.cc
   contact_constraints.cc

@@ -4,6 +4,7 @@
 //     c = p(q_k) − R(θ_k)·P(φ_f − θ_start) = 0, and at the hold height.
 //   SwingConstraint (1 row): the capsule centre clears the lid by at least
 //     r_tip + the swing clearance.
+// Both give their exact second derivatives for Ipopt's exact Hessian.
 #ifndef T2M_OPTIMIZATION_CONTACT_CONSTRAINTS_H_
 #define T2M_OPTIMIZATION_CONTACT_CONSTRAINTS_H_
 
@@ -24,6 +25,10 @@ class HoldConstraint : public GaitConstraint {
               double* g) const override;
   void JacobianValues(const double* x, const KnotKinematics& kinematics,
                       double* values) const override;
+  // [finger joints at the knot, θ_k, θ_start (if another knot), Δ (wraps)]
+  std::vector<int> HessianVariables() const override;
+  void AddHessian(const double* x, const KnotKinematics& kinematics,
+                  const double* lambda, double* dense) const override;
 
  private:
   const GaitContext& context_;
@@ -43,6 +48,10 @@ class SwingConstraint : public GaitConstraint {
               double* g) const override;
   void JacobianValues(const double* x, const KnotKinematics& kinematics,
                       double* values) const override;
+  // [finger joints at the knot, θ_k]
+  std::vector<int> HessianVariables() const override;
+  void AddHessian(const double* x, const KnotKinematics& kinematics,
+                  const double* lambda, double* dense) const override;
 
  private:
   const GaitContext& context_;

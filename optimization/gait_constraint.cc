@@ -2,6 +2,7 @@
 #include "sim/kinematics/grasp_residual.h"
 
 #include <algorithm>
+#include <array>
 
 namespace t2m::optimization {
 
@@ -11,11 +12,43 @@ double GaitContext::HoldStartAngle(const double* x, int k, int f) const {
          (schedule->hold_wraps[k][f] ? x[layout.DeltaIndex()] : 0);
 }
 
+namespace {
+
+// Second derivatives of a point p on a chain of hinges: with a_i the axis
+// and o_i the anchor of joint i, ∂p/∂q_j = a_j × (p − o_j), and for i an
+// ancestor of j (or i = j), ∂²p/∂q_i∂q_j = a_i × (a_j × (p − o_j)): joint i
+// turns a_j, o_j and p alike. MuJoCo numbers joints in tree order, so on
+// one finger the lower id is the ancestor.
+void TipHessianAt(const mjModel* m, const mjData* d,
+                  const sim::SceneIndex& index, const std::vector<int>& joints,
+                  const double* p, double* hess) {
+  constexpr int kJ = KnotKinematics::kMaxFingerJoints;
+  const int n = static_cast<int>(joints.size());
+  std::fill(hess, hess + KnotKinematics::kHessianSize, 0.0);
+  std::array<int, kJ> id{};
+  for (int c = 0; c < n; ++c) id[c] = m->dof_jntid[index.joint_dof[joints[c]]];
+  for (int c1 = 0; c1 < n; ++c1)
+    for (int c2 = 0; c2 < n; ++c2) {
+      const int outer = id[c1] <= id[c2] ? id[c1] : id[c2];
+      const int inner = id[c1] <= id[c2] ? id[c2] : id[c1];
+      const double* a_outer = d->xaxis + 3 * outer;
+      const double* a_inner = d->xaxis + 3 * inner;
+      double w[3], v[3], h[3];
+      mju_sub3(w, p, d->xanchor + 3 * inner);
+      mju_cross(v, a_inner, w);
+      mju_cross(h, a_outer, v);
+      for (int a = 0; a < 3; ++a) hess[(a * kJ + c1) * kJ + c2] = h[a];
+    }
+}
+
+}  // namespace
+
 KnotKinematics::KnotKinematics(const sim::Scene& scene, int knots)
     : scene_(scene),
       data_(sim::MakeData(scene.model())),
       tip_pos_(knots * sim::kNumFingers * 3),
-      tip_jac_(knots * sim::kNumFingers * 3 * kMaxFingerJoints) {
+      tip_jac_(knots * sim::kNumFingers * 3 * kMaxFingerJoints),
+      tip_hess_(knots * sim::kNumFingers * kHessianSize) {
   for (int f = 0; f < sim::kNumFingers; ++f)
     finger_joints_[f] = sim::FingerJoints(static_cast<sim::Finger>(f));
 }
@@ -43,6 +76,9 @@ void KnotKinematics::Update(const GaitLayout& layout, const double* x) {
         for (size_t c = 0; c < finger_joints_[f].size(); ++c)
           jac[a * kMaxFingerJoints + c] =
               jacp[a * m->nv + index.joint_dof[finger_joints_[f][c]]];
+      TipHessianAt(m, data_.get(), index, finger_joints_[f],
+                   data_->site_xpos + 3 * site,
+                   &tip_hess_[(k * sim::kNumFingers + f) * kHessianSize]);
     }
   }
 }

@@ -52,7 +52,12 @@ class KnotKinematics {
   const double* TipJacobian(int knot, int finger) const {
     return &tip_jac_[(knot * sim::kNumFingers + finger) * 3 * kMaxFingerJoints];
   }
+  // Row-major [3][kMaxFingerJoints][kMaxFingerJoints]: ∂²p_a/∂q_i∂q_j.
+  const double* TipHessian(int knot, int finger) const {
+    return &tip_hess_[(knot * sim::kNumFingers + finger) * kHessianSize];
+  }
   static constexpr int kMaxFingerJoints = 5;
+  static constexpr int kHessianSize = 3 * kMaxFingerJoints * kMaxFingerJoints;
   const std::vector<int>& FingerJoints(int finger) const {
     return finger_joints_[finger];
   }
@@ -61,7 +66,7 @@ class KnotKinematics {
   const sim::Scene& scene_;
   sim::DataPtr data_;
   std::array<std::vector<int>, sim::kNumFingers> finger_joints_;
-  std::vector<double> cached_x_, tip_pos_, tip_jac_;
+  std::vector<double> cached_x_, tip_pos_, tip_jac_, tip_hess_;
 };
 
 class GaitConstraint {
@@ -77,6 +82,13 @@ class GaitConstraint {
                       double* g) const = 0;
   virtual void JacobianValues(const double* x, const KnotKinematics& kinematics,
                               double* values) const = 0;
+  // The variables this block's second derivatives couple (the default: none,
+  // a linear block), and Σ_r λ_r ∇²g_r over them as a dense row-major
+  // n×n matrix (n = HessianVariables().size()), added into `dense`.
+  virtual std::vector<int> HessianVariables() const { return {}; }
+  virtual void AddHessian(const double* /*x*/,
+                          const KnotKinematics& /*kinematics*/,
+                          const double* /*lambda*/, double* /*dense*/) const {}
 };
 
 }  // namespace t2m::optimization

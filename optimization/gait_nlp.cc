@@ -27,15 +27,15 @@ using PrimalDual = GaitWarmStart;
 class GaitTnlp : public Ipopt::TNLP {
  public:
   // `start.x` is the starting point; with multipliers it is a warm start.
-  GaitTnlp(GaitProblem& problem, PrimalDual start)
-      : problem_(problem), start_(std::move(start)) {}
+  GaitTnlp(GaitProblem& problem, PrimalDual start, bool exact_hessian)
+      : problem_(problem), start_(std::move(start)), exact_(exact_hessian) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
     n = problem_.num_variables();
     m = problem_.num_constraints();
     nnz_jac = problem_.num_jacobian_nonzeros();
-    nnz_h = 0;  // limited-memory Hessian
+    nnz_h = exact_ ? static_cast<Index>(problem_.HessianRows().size()) : 0;
     style = C_STYLE;
     return true;
   }
@@ -79,6 +79,20 @@ class GaitTnlp : public Ipopt::TNLP {
       for (Index e = 0; e < nele; ++e) rows[e] = r[e], cols[e] = c[e];
     });
   }
+  bool eval_h(Index, const Number* x, bool, Number sigma, Index,
+              const Number* lambda, bool, Index nele, Index* rows, Index* cols,
+              Number* values) override {
+    if (!exact_) return false;
+    return Guard([&] {
+      if (values) {
+        problem_.HessianValues(x, sigma, lambda, values);
+        return;
+      }
+      const auto& r = problem_.HessianRows();
+      const auto& c = problem_.HessianColumns();
+      for (Index e = 0; e < nele; ++e) rows[e] = r[e], cols[e] = c[e];
+    });
+  }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x,
                          const Number* z_lower, const Number* z_upper, Index m,
                          const Number* g, const Number* lambda,
@@ -116,6 +130,7 @@ class GaitTnlp : public Ipopt::TNLP {
 
   GaitProblem& problem_;
   PrimalDual start_, solution_;
+  bool exact_ = false;
   std::vector<double> g_;
   Ipopt::SolverReturn status_ = Ipopt::INTERNAL_ERROR;
   double objective_ = 0;
@@ -190,12 +205,15 @@ const char* SolveStatusName(SolveStatus status) {
   return "failed";
 }
 
+constexpr int kWarmIterations = 40;  // measured: converged re-solves take ≤ 25
+
 struct GaitSolver::Impl {
   Impl(const sim::Scene& scene, const GaitSchedule& gait,
        const GaitNlpParams& p)
       : problem(scene, gait, p), params(p), app(IpoptApplicationFactory()) {
     Ipopt::OptionsList& o = *app->Options();
-    o.SetStringValue("hessian_approximation", "limited-memory");
+    o.SetStringValue("hessian_approximation",
+                     p.exact_hessian ? "exact" : "limited-memory");
     o.SetNumericValue("tol", p.tolerance);
     o.SetNumericValue("constr_viol_tol", p.constraint_tolerance);
     o.SetIntegerValue("max_iter", p.max_iterations);
@@ -213,6 +231,11 @@ struct GaitSolver::Impl {
   void SetWarm(bool on) {
     Ipopt::OptionsList& o = *app->Options();
     o.SetStringValue("warm_start_init_point", on ? "yes" : "no");
+    // A re-solve that has not converged by then is not going to in time: it
+    // fails fast and the MPC keeps its plan (cold solves get the full budget).
+    o.SetIntegerValue("max_iter",
+                      on ? std::min(params.max_iterations, kWarmIterations)
+                         : params.max_iterations);
     if (!on) return;
     // Start close to the previous barrier problem, not Ipopt's default
     // mu = 0.1 that would push the iterate back into the interior.
@@ -271,7 +294,8 @@ GaitSolveResult GaitSolver::Solve(const GaitStart& start) {
     begin.x = problem.InitialGuess();
   }
   impl_->SetWarm(warm_start);
-  Ipopt::SmartPtr<GaitTnlp> nlp = new GaitTnlp(problem, std::move(begin));
+  Ipopt::SmartPtr<GaitTnlp> nlp =
+      new GaitTnlp(problem, std::move(begin), impl_->params.exact_hessian);
   // Debian's sequential MUMPS keeps global state: two solves at once in one
   // process crash it ("PB allocation in DMUMPS_LOAD_INIT"). One at a time.
   static std::mutex mumps;

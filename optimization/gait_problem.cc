@@ -42,6 +42,7 @@ GaitProblem::GaitProblem(const sim::Scene& scene, const GaitSchedule& gait,
     AddBlock(std::make_unique<JointRateConstraint>(context_, k));
     AddBlock(std::make_unique<LidRateConstraint>(context_, k));
   }
+  BuildHessianStructure();
 }
 
 void GaitProblem::AddBlock(std::unique_ptr<GaitConstraint> constraint) {

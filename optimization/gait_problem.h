@@ -63,6 +63,15 @@ class GaitProblem {
 
   GaitTrajectory ToTrajectory(const double* x) const;
 
+  // The exact Hessian of the Lagrangian σ·∇²f + Σ_r λ_r ∇²g_r (objective
+  // constant, rate rows linear, contact rows from the fingertips' second
+  // derivatives and the rim's curvature): fixed lower-triangle sparsity
+  // (row ≥ column), values in the same order (gait_problem_hessian.cc).
+  const std::vector<int>& HessianRows() const { return hess_rows_; }
+  const std::vector<int>& HessianColumns() const { return hess_cols_; }
+  void HessianValues(const double* x, double sigma, const double* lambda,
+                     double* values);
+
  private:
   static constexpr int kJoints = GaitLayout::kJoints;
   // One constraint block and where its rows and Jacobian entries start.
@@ -71,6 +80,7 @@ class GaitProblem {
     int first_row = 0, first_nonzero = 0;
   };
   void AddBlock(std::unique_ptr<GaitConstraint> constraint);
+  void BuildHessianStructure();
 
   const sim::Scene& scene_;
   GaitNlpParams params_;
@@ -83,6 +93,12 @@ class GaitProblem {
   double start_angle_ = 0, hand_weight_ = 0;
   sim::JointValues start_hand_{};
   std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> hess_rows_, hess_cols_;
+  // The objective's constant Hessian as (entry, value); per block, the entry
+  // of each local (i, j) of its dense Hessian, −1 above the diagonal.
+  std::vector<std::pair<int, double>> objective_hessian_;
+  std::vector<std::vector<int>> block_hessian_entries_;
+  std::array<int, kJoints> hand_hessian_entries_{};  // the pull's diagonal
 };
 
 }  // namespace t2m::optimization

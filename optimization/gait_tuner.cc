@@ -8,6 +8,7 @@
 
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
+#include "optimization/mpc_controller.h"
 #include "sim/eval/evaluator.h"
 #include "sim/sensing/tactile_encoder.h"
 #include "sim/task/lid_env.h"
@@ -19,7 +20,7 @@ constexpr int kDims = 4;  // period, squeeze, thumb offset, finger offset
 
 struct TuningContext {
   const sim::EnvParams* env;
-  const sim::Scene* scene;
+  std::shared_ptr<const sim::Scene> scene;
   const GaitSchedule* gait;
   GaitNlpParams base;
   GaitTuningParams tuning;
@@ -47,11 +48,25 @@ double Objective(unsigned, const double* u, double*, void* data) {
     trial.squeeze = p.squeeze;
     trial.thumb_offset = p.thumb_angle_offset;
     trial.finger_offset = p.finger_angle_offset;
-    const GaitSolveResult solved = SolveGait(*c.scene, *c.gait, p);
+    GaitSolver solver(*c.scene, *c.gait, p);
+    const GaitSolveResult solved = solver.Solve();
     trial.solved = solved.ok();
-    if (trial.solved)
+    if (trial.solved && c.tuning.closed_loop) {
+      const sim::JointValues pregrasp =
+          sim::LidEnv::PregraspPose(*c.scene, *c.env);
+      auto scene = c.scene;
+      const GaitWarmStart warm = solver.last_solution();
+      const GaitTrajectory& plan = solved.trajectory;
+      trial.speed = TrackedLidSpeed(
+          *c.env,
+          [&] {
+            return std::make_unique<MpcController>(scene, plan, warm, pregrasp);
+          },
+          c.tuning.agents, c.tuning.steps, c.tuning.seed);
+    } else if (trial.solved) {
       trial.speed = TrackedLidSpeed(*c.env, solved.trajectory, c.tuning.agents,
                                     c.tuning.steps, c.tuning.seed);
+    }
     if (trial.speed > c.result->best_speed || c.result->trials.empty()) {
       c.result->best_speed = trial.speed;
       c.result->best = p;
@@ -75,25 +90,32 @@ double Normalized(double v, double lo, double hi) {
 
 }  // namespace
 
-double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
-                       int agents, int steps, uint64_t seed) {
-  const sim::Scene scene(env.scene);
-  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
+double TrackedLidSpeed(const sim::EnvParams& env,
+                       const sim::ControllerFactory& factory, int agents,
+                       int steps, uint64_t seed) {
   sim::EvalParams eval;
   eval.agents = agents;
   eval.steps = steps;
   eval.seed = seed;
   eval.threads = 1;
-  const sim::EvalResult r = sim::Evaluate(
+  const sim::EvalResult r =
+      sim::Evaluate(env, factory, eval,
+                    sim::MakeBuiltinTactileEncoder(
+                        env.tactile.encoder, env.scene.taxels_per_finger));
+  return r.rs.mean / env.PolicyDt();
+}
+
+double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
+                       int agents, int steps, uint64_t seed) {
+  const sim::Scene scene(env.scene);
+  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  return TrackedLidSpeed(
       env,
       [&] {
         return std::make_unique<GaitController>(gait, pregrasp,
                                                 AtOptimizedSpeed());
       },
-      eval,
-      sim::MakeBuiltinTactileEncoder(env.tactile.encoder,
-                                     env.scene.taxels_per_finger));
-  return r.rs.mean / env.PolicyDt();
+      agents, steps, seed);
 }
 
 TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,
@@ -104,10 +126,10 @@ TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,
                                 "': expected bobyqa or cobyla");
   if (tuning.max_evaluations < 1)
     throw std::invalid_argument("gait tuning: max_evaluations must be >= 1");
-  const sim::Scene scene(env.scene);
+  auto scene = std::make_shared<const sim::Scene>(env.scene);
   TuningResult result;
   result.best = start;
-  TuningContext context{&env, &scene, &gait, start, tuning, &result};
+  TuningContext context{&env, scene, &gait, start, tuning, &result};
   nlopt_opt opt = nlopt_create(
       tuning.algorithm == "bobyqa" ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, kDims);
   if (!opt) throw std::runtime_error("gait tuning: nlopt_create failed");

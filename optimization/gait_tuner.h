@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "optimization/gait_params.h"
+#include "sim/eval/evaluator.h"
 #include "sim/task/env_params.h"
 
 namespace t2m::optimization {
@@ -22,6 +23,9 @@ struct GaitTuningParams {
   double min_period = 0.45, max_period = 1.2;         // s
   double min_squeeze = -0.007, max_squeeze = -0.002;  // m
   double min_offset = -0.35, max_offset = 0.05;       // rad, thumb and fingers
+  // Score each candidate by the MPC tracking it (replanning from the lid's
+  // angle every cycle) instead of the open-loop gait.
+  bool closed_loop = false;
 };
 
 struct TuningTrial {
@@ -45,6 +49,10 @@ TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,
 // Mean lid speed (rad/s) of the gait tracked in `agents` rollouts.
 double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
                        int agents, int steps, uint64_t seed);
+// The same for any controller (e.g. the MPC).
+double TrackedLidSpeed(const sim::EnvParams& env,
+                       const sim::ControllerFactory& factory, int agents,
+                       int steps, uint64_t seed);
 
 }  // namespace t2m::optimization
 

@@ -19,8 +19,11 @@ namespace t2m::optimization {
 
 struct MpcParams {
   double approach_time = 0.3;  // s from the pre-grasp to the first knot
-  double time_scale = 0;    // as GaitControllerParams: 0 = fit the control rate
-  double hand_weight = 10;  // per rad² pulling the plan's first knot to q
+  double time_scale = 0;  // as GaitControllerParams: 0 = fit the control rate
+  // per rad² pulling the plan's first knot to the measured q. Small: the
+  // measured hand lags its targets, and a plan pulled onto the lag squeezes
+  // less (10 cost the cylinder 9% of its RS, 0.1 nothing measurable).
+  double hand_weight = 0.1;
   // true (simulation: eval, compare, gait demos): at a boundary, wait for the
   // plan requested one cycle earlier, so results do not depend on how fast
   // the machine solves. false (deploy, real time): never wait; a plan not

@@ -20,6 +20,7 @@ RimContact RimContactAt(const sim::LidProfile& profile, double psi,
     // Circle: p = (r + offset)·u(ψ).
     const double rho = profile.radius() + offset;
     out.dpoint = {rho * u_perp[0], rho * u_perp[1]};
+    out.ddpoint = {-rho * u[0], -rho * u[1]};
     return out;
   }
   // Polygon side with normal angle α: p = ρ(ψ)·u(ψ), ρ = r / cos(ψ − α), so
@@ -29,6 +30,8 @@ RimContact RimContactAt(const sim::LidProfile& profile, double psi,
   const double rho = std::hypot(rim.position[0], rim.position[1]);
   const double t = std::tan(psi - alpha);
   out.dpoint = {rho * (t * u[0] + u_perp[0]), rho * (t * u[1] + u_perp[1])};
+  // ρ' = ρ·t, t' = 1 + t², u' = u⊥, u⊥' = −u: d²p/dψ² = 2ρt·(t·u + u⊥).
+  out.ddpoint = {2 * t * out.dpoint[0], 2 * t * out.dpoint[1]};
   return out;
 }
 
@@ -60,6 +63,15 @@ double SupportDistance(const sim::LidProfile& profile, const Vec2& p,
   }
   if (gradient) *gradient = best_normal;
   return best;
+}
+
+std::array<double, 4> SupportDistanceHessian(const sim::LidProfile& profile,
+                                             const Vec2& p) {
+  if (profile.num_sides() != 0) return {0, 0, 0, 0};
+  const double norm = std::max(1e-12, std::hypot(p[0], p[1]));
+  const double ux = p[0] / norm, uy = p[1] / norm;
+  return {(1 - ux * ux) / norm, -ux * uy / norm, -ux * uy / norm,
+          (1 - uy * uy) / norm};
 }
 
 }  // namespace t2m::optimization

@@ -15,8 +15,9 @@ using Vec2 = std::array<double, 2>;
 using Vec3 = std::array<double, 3>;
 
 struct RimContact {
-  Vec2 point;   // m, lid frame: rim point moved `offset` along its normal
-  Vec2 dpoint;  // d point / d polar angle (m/rad)
+  Vec2 point;    // m, lid frame: rim point moved `offset` along its normal
+  Vec2 dpoint;   // d point / d polar angle (m/rad)
+  Vec2 ddpoint;  // second derivative (m/rad²)
 };
 
 // The rim point at lid-frame polar angle `psi`, moved out along the rim's
@@ -34,6 +35,10 @@ Vec2 RotateDerivative(double angle, const Vec2& v);  // d/dangle Rotate
 // written when not null.
 double SupportDistance(const sim::LidProfile& profile, const Vec2& p,
                        Vec2* gradient = nullptr);
+// Its Hessian (row-major 2×2): (I − ûûᵀ)/|p| for the circle, 0 for a
+// polygon (linear on each side).
+std::array<double, 4> SupportDistanceHessian(const sim::LidProfile& profile,
+                                             const Vec2& p);
 
 }  // namespace t2m::optimization
 

@@ -30,6 +30,7 @@ echo "== 3. PPO warm-started from the gait demos, 40k steps"
 echo "== 4. compare (10 agents per shape, 10 s each)"
 "$bin" compare --config "$config" --lid cylinder,square,hexagon --agents 10 --out "$out" \
   --method "Gait (model-based)=gait" \
+  --method "MPC (closed loop)=mpc" \
   --method "Baseline=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml" \
   --method "Tac2Motion=models/tac2motion_cylinder.pt" \
   --method "Tac2Motion warm start (40k demo steps)=$out/warm/policy.pt" | tail -n 8

@@ -17,4 +17,11 @@ ControlContext ControlContextFor(const EnvParams& env, double rate) {
   return context;
 }
 
+ControlFeedback SimulatedFeedback(const Scene& scene, const mjData* data) {
+  ControlFeedback feedback;
+  feedback.lid_angle_known = true;
+  feedback.lid_angle = scene.LidAngle(data);
+  return feedback;
+}
+
 }  // namespace t2m::sim

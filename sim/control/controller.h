@@ -4,6 +4,7 @@
 #ifndef T2M_SIM_CONTROL_CONTROLLER_H_
 #define T2M_SIM_CONTROL_CONTROLLER_H_
 
+#include "sim/scene/scene.h"
 #include "sim/task/env_params.h"
 #include "sim/task/observation_layout.h"
 
@@ -29,6 +30,9 @@ struct ControlFeedback {
   bool lid_angle_known = false;
   double lid_angle = 0;  // rad, counter-clockwise (opening) positive
 };
+
+// What a simulation measures: the lid's angle from its hinge.
+ControlFeedback SimulatedFeedback(const Scene& scene, const mjData* data);
 
 class Controller {
  public:

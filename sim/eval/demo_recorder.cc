@@ -34,6 +34,7 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
     for (int t = 0; t < demo.steps; ++t) {
       env.ObservationDouble(obs.data());
       env.WriteObservationAndState(obs_f.data(), state.data());
+      controller.Observe(SimulatedFeedback(env.scene(), env.data()));
       controller.Act(layout, obs.data(), action.data());
       const StepResult r = env.Step(action.data());
       rotation += r.lid_delta;

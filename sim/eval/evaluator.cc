@@ -35,10 +35,7 @@ EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
       trace.rotation.clear();
       for (int t = 0; t < eval.steps; ++t) {
         env.ObservationDouble(obs.data());
-        ControlFeedback feedback;
-        feedback.lid_angle_known = true;
-        feedback.lid_angle = scene.LidAngle(env.data());
-        controller->Observe(feedback);
+        controller->Observe(SimulatedFeedback(scene, env.data()));
         controller->Act(env.layout(), obs.data(), action);
         const StepResult s = env.Step(action);
         if (s.physics_reset) break;  // the episode ended without a result

@@ -76,6 +76,62 @@ TEST_P(GaitProblemTest, ObjectiveGradientMatchesFiniteDifferences) {
   }
 }
 
+// ∇²(σf + λᵀg) against central differences of its gradient σ∇f + Jᵀλ
+// (the analytic Jacobian, itself checked above).
+TEST_P(GaitProblemTest, HessianOfTheLagrangianMatchesFiniteDifferences) {
+  sim::SceneParams sp;
+  sp.lid.shape = sim::ParseLidShape(GetParam());
+  const sim::Scene scene(sp);
+  GaitNlpParams params;
+  params.knots = 12;
+  GaitProblem problem(scene, DefaultGait(), params);
+  sim::JointValues hand = RestPose(scene);
+  problem.SetStart(0.4, &hand, 10);
+  std::vector<double> x = problem.InitialGuess();
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> noise(-0.02, 0.02);
+  for (double& v : x) v += noise(rng);
+  const int n = problem.num_variables(), m = problem.num_constraints();
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<double> lambda(m);
+  for (double& l : lambda) l = normal(rng);
+  const double sigma = 0.7;
+  auto gradient = [&](const std::vector<double>& at) {
+    std::vector<double> g(n), values(problem.num_jacobian_nonzeros());
+    problem.ObjectiveGradient(at.data(), g.data());
+    for (double& v : g) v *= sigma;
+    problem.JacobianValues(at.data(), values.data());
+    for (size_t e = 0; e < values.size(); ++e)
+      g[problem.JacobianColumns()[e]] +=
+          lambda[problem.JacobianRows()[e]] * values[e];
+    return g;
+  };
+  std::vector<double> values(problem.HessianRows().size());
+  problem.HessianValues(x.data(), sigma, lambda.data(), values.data());
+  std::vector<double> dense(static_cast<size_t>(n) * n, 0.0);
+  for (size_t e = 0; e < values.size(); ++e) {
+    const int r = problem.HessianRows()[e], c = problem.HessianColumns()[e];
+    ASSERT_GE(r, c) << "not the lower triangle";
+    dense[r * n + c] += values[e];
+    if (r != c) dense[c * n + r] += values[e];
+  }
+  const double h = 1e-6;
+  double worst = 0;
+  for (int c = 0; c < n; ++c) {
+    std::vector<double> xp = x, xm = x;
+    xp[c] += h;
+    xm[c] -= h;
+    const std::vector<double> gp = gradient(xp), gm = gradient(xm);
+    for (int r = 0; r < n; ++r) {
+      const double fd = (gp[r] - gm[r]) / (2 * h);
+      worst = std::max(worst, std::abs(fd - dense[r * n + c]));
+      ASSERT_NEAR(dense[r * n + c], fd, 1e-4 * (1 + std::abs(fd)))
+          << "row " << r << " column " << c;
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+}
+
 INSTANTIATE_TEST_SUITE_P(Shapes, GaitProblemTest,
                          ::testing::Values("cylinder", "square", "hexagon"));
 
