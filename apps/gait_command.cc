@@ -105,12 +105,8 @@ void RunGait(const GaitOptions& o) {
   common::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
   common::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
   const double seconds = o.demo.steps * env.PolicyDt();
-  if (const auto* mpc =
-          dynamic_cast<const optimization::MpcController*>(controller.get()))
-    std::printf("mpc: %lld re-solves used, %lld failed, %lld late\n",
-                static_cast<long long>(mpc->stats().used),
-                static_cast<long long>(mpc->stats().failed),
-                static_cast<long long>(mpc->stats().late));
+  if (const std::string said = controller->Summary(); !said.empty())
+    std::printf("%s\n", said.c_str());
   std::printf(
       "tracked in the env (%s): %d episodes, mean lid rotation %.2f rad in "
       "%.1f s (%.3f rad/s), mean return %.1f\n",

@@ -77,6 +77,8 @@ void RunDeployCmd(const DeployCmdOptions& o) {
                                             o.deploy, StopOnSignal());
   std::printf("deploy (%s at %.0f Hz): %s\n", ControllerLabel(o.choice).c_str(),
               bridge.deploy.rate, s.Describe().c_str());
+  if (const std::string said = controller->Summary(); !said.empty())
+    std::printf("%s\n", said.c_str());
   if (!o.deploy.log_path.empty())
     std::printf("wrote %s\n", o.deploy.log_path.c_str());
 }

@@ -1,5 +1,7 @@
 #include "optimization/contact_constraints.h"
 
+#include <algorithm>
+
 #include "common/fingertip.h"
 #include "optimization/rim_geometry.h"
 #include "sim/kinematics/grasp_residual.h"
@@ -36,8 +38,7 @@ void HoldConstraint::Values(const double* x, const KnotKinematics& kinematics,
                             double* g) const {
   const double* p = kinematics.TipPosition(knot_, finger_);
   const double offset = common::kFingertipRadius + context_.params->squeeze;
-  const double psi = context_.contact_angles[finger_] -
-                     context_.HoldStartAngle(x, knot_, finger_);
+  const double psi = context_.HoldPsi(x, knot_, finger_);
   const Vec2 target =
       Rotate(x[context_.layout.ThetaIndex(knot_)],
              RimContactAt(*context_.profile, psi, offset).point);
@@ -53,14 +54,12 @@ void HoldConstraint::JacobianValues(const double* x,
   const int joints = static_cast<int>(kinematics.FingerJoints(finger_).size());
   const double offset = common::kFingertipRadius + context_.params->squeeze;
   const double theta = x[context_.layout.ThetaIndex(knot_)];
-  const RimContact rim =
-      RimContactAt(*context_.profile,
-                   context_.contact_angles[finger_] -
-                       context_.HoldStartAngle(x, knot_, finger_),
-                   offset);
-  // c = p − R(θ_k)·P(φ − α_s): ∂c/∂θ_k = −R'P, ∂c/∂α_s = +R·P'.
+  const RimContact rim = RimContactAt(
+      *context_.profile, context_.HoldPsi(x, knot_, finger_), offset);
+  // c = p − R(θ_k)·P(φ − α_s): ∂c/∂θ_k = −R'P, ∂c/∂α_s = +R·P' (0 pinned).
+  const bool pinned = context_.IsPinned(knot_, finger_);
   const Vec2 d_theta = RotateDerivative(theta, rim.point);
-  const Vec2 d_start = Rotate(theta, rim.dpoint);
+  const Vec2 d_start = pinned ? Vec2{0, 0} : Rotate(theta, rim.dpoint);
   int e = 0;
   for (int a = 0; a < 3; ++a) {
     for (int c = 0; c < joints; ++c)
@@ -104,11 +103,8 @@ void HoldConstraint::AddHessian(const double* x,
   // T_θθ = −R·P, T_θα = −R'·P', T_αα = R·P''.
   const double offset = common::kFingertipRadius + context_.params->squeeze;
   const double theta = x[context_.layout.ThetaIndex(knot_)];
-  const RimContact rim =
-      RimContactAt(*context_.profile,
-                   context_.contact_angles[finger_] -
-                       context_.HoldStartAngle(x, knot_, finger_),
-                   offset);
+  const RimContact rim = RimContactAt(
+      *context_.profile, context_.HoldPsi(x, knot_, finger_), offset);
   const Vec2 t_tt = Rotate(theta, rim.point),
              t_ta = RotateDerivative(theta, rim.dpoint),
              t_aa = Rotate(theta, rim.ddpoint);
@@ -121,6 +117,8 @@ void HoldConstraint::AddHessian(const double* x,
     d_alpha[joints + 1] = 1;
   }
   if (wraps_) d_alpha[n - 1] = -1;
+  if (context_.IsPinned(knot_, finger_))
+    std::fill(d_alpha.begin(), d_alpha.end(), 0.0);  // α is a constant
   for (int a = 0; a < 2; ++a) {
     // Second derivatives of −T_a in (θ, α).
     const double h_tt = t_tt[a], h_ta = t_ta[a], h_aa = -t_aa[a];

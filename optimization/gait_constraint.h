@@ -37,6 +37,22 @@ struct GaitContext {
   // The lid angle a hold at (knot, finger) was taken at: θ of the knot the
   // hold began, one cycle back (−Δ) when the hold wraps around.
   double HoldStartAngle(const double* x, int knot, int finger) const;
+  // A hold that began before this cycle at a known lid-frame polar angle
+  // (the MPC: where the previous plan put the pad). Periodicity would
+  // otherwise assume the lid looks the same after turning by Δ, which only
+  // the circle does: on a square the wrapped holds would jump along a face.
+  std::array<bool, sim::kNumFingers> pinned{};
+  std::array<double, sim::kNumFingers> pinned_psi{};  // rad, lid frame
+  bool IsPinned(int knot, int finger) const {
+    return pinned[finger] && schedule->hold_wraps[knot][finger];
+  }
+  // The lid-frame polar angle of the rim point a hold keeps: pinned, or
+  // φ_f − HoldStartAngle.
+  double HoldPsi(const double* x, int knot, int finger) const {
+    return IsPinned(knot, finger)
+               ? pinned_psi[finger]
+               : contact_angles[finger] - HoldStartAngle(x, knot, finger);
+  }
 };
 
 // Capsule-centre position and its Jacobian over the finger's joints, for

@@ -282,7 +282,7 @@ GaitSolveResult GaitSolver::Solve(const GaitStart& start) {
     return result;
   }
   problem.SetStart(start.lid_angle, start.has_hand ? &start.hand : nullptr,
-                   start.hand_weight);
+                   start.hand_weight, start.has_held ? &start.held : nullptr);
   PrimalDual begin;
   const bool warm_start = warm();
   if (warm_start) {

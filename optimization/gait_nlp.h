@@ -47,6 +47,9 @@ struct GaitStart {
   bool has_hand = false;
   sim::JointValues hand{};  // rad, measured joint positions
   double hand_weight = 10;  // per rad² of |q_0 − hand|² in the objective
+  // Holds continuing into the cycle keep these rim points (polygons).
+  bool has_held = false;
+  HeldContacts held;
 };
 
 // A converged primal-dual point and the lid angle its cycle started at:

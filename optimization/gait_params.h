@@ -57,6 +57,13 @@ void ValidateGaitParams(const GaitNlpParams& params);
 double RequiredClearance(const KnotSchedule& schedule,
                          const GaitNlpParams& params, int knot, int finger);
 
+// Holds that began before a cycle (the MPC's), by finger: the lid-frame
+// polar angle (rad) of the rim point each keeps.
+struct HeldContacts {
+  std::array<bool, sim::kNumFingers> held{};
+  std::array<double, sim::kNumFingers> psi{};
+};
+
 // One optimized cycle: knot k at time k·period/K; the cycle repeats with
 // the hand pose periodic and the lid advanced by `rotation`.
 struct GaitTrajectory {

@@ -61,7 +61,9 @@ void GaitProblem::AddBlock(std::unique_ptr<GaitConstraint> constraint) {
 }
 
 void GaitProblem::SetStart(double lid_angle, const sim::JointValues* hand,
-                           double hand_weight) {
+                           double hand_weight, const HeldContacts* held) {
+  context_.pinned = held ? held->held : std::array<bool, sim::kNumFingers>{};
+  if (held) context_.pinned_psi = held->psi;
   start_angle_ = lid_angle;
   hand_weight_ = hand ? hand_weight : 0;
   if (hand) start_hand_ = *hand;
@@ -156,8 +158,7 @@ std::vector<double> GaitProblem::InitialGuess() const {
     for (int f = 0; f < sim::kNumFingers; ++f) {
       Vec2 xy;
       if (schedule_.contact[k][f]) {
-        const double psi = context_.contact_angles[f] -
-                           context_.HoldStartAngle(x.data(), k, f);
+        const double psi = context_.HoldPsi(x.data(), k, f);
         xy = Rotate(theta, RimContactAt(scene_.profile(), psi, offset).point);
       } else {
         const sim::RimPoint p =

@@ -43,8 +43,9 @@ class GaitProblem {
   // `lid_angle` (rad; the holds land on the faces as they are then) and, with
   // `hand`, knot 0 pulled toward it by hand_weight·|q_0 − hand|² (rad²).
   // Default: lid at 0, no pull (the open-loop gait).
+  // With `held`, the holds that began before the cycle keep those rim points.
   void SetStart(double lid_angle, const sim::JointValues* hand,
-                double hand_weight);
+                double hand_weight, const HeldContacts* held = nullptr);
   double start_angle() const { return start_angle_; }
 
   void Bounds(double* x_lower, double* x_upper, double* g_lower,

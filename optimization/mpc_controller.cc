@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "optimization/gait_controller.h"
@@ -47,6 +48,7 @@ void MpcController::Reset(const sim::ControlContext& context) {
   in_cycles_ = false;
   cycle_start_ = params_.approach_time;
   pending_ = -1;
+  pending_angle_ = plan_angle_ = 0;
   feedback_ = {};
   lid_ = lid_at_last_cycle_ = 0;
   smoothed_.fill(0);
@@ -82,6 +84,7 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
       stats_.solve_seconds.push_back(result->solve.seconds);
       if (result->solve.ok()) {
         plan_ = std::move(result->solve.trajectory);
+        plan_angle_ = pending_angle_;
         ++stats_.used;
       } else if (stats_.failed++ < kLoggedProblems) {
         spdlog::warn("mpc: re-solve failed ({}); repeating the current plan",
@@ -101,8 +104,37 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
   start.has_hand = true;
   start.hand = q;
   start.hand_weight = params_.hand_weight;
+  // Holds that run on into the next cycle began in this plan: they keep the
+  // rim point this plan put them on (lid frame), not a periodic copy.
+  start.has_held = params_.pin_held_contacts;
+  for (int f = 0; f < sim::kNumFingers; ++f) {
+    start.held.held[f] = plan_.schedule.hold_wraps[0][f];
+    const int s = plan_.schedule.hold_start[0][f];
+    if (start.held.held[f])
+      start.held.psi[f] =
+          plan_.contact_angles[f] - (plan_angle_ + plan_.lid_angle[s]);
+  }
+  pending_angle_ = start.lid_angle;
   pending_ = worker_->Request(start);
   ++stats_.requested;
+}
+
+std::string MpcController::Summary() const {
+  std::vector<double> t = stats_.solve_seconds;
+  std::sort(t.begin(), t.end());
+  auto at = [&](double p) {
+    return t.empty() ? 0.0 : t[static_cast<size_t>(p * (t.size() - 1))];
+  };
+  char text[256];
+  std::snprintf(text, sizeof(text),
+                "mpc: %lld re-solves used, %lld failed, %lld late; re-solve "
+                "p50 %.1f ms, p95 %.1f ms; lid %s %.3f rad",
+                static_cast<long long>(stats_.used),
+                static_cast<long long>(stats_.failed),
+                static_cast<long long>(stats_.late), 1e3 * at(0.5),
+                1e3 * at(0.95),
+                feedback_.lid_angle_known ? "measured" : "estimated", lid_);
+  return text;
 }
 
 void MpcController::Act(const sim::ObservationLayout& layout, const double* obs,

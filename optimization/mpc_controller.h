@@ -29,6 +29,11 @@ struct MpcParams {
   // the machine solves. false (deploy, real time): never wait; a plan not
   // ready in time is counted late and the current plan repeats.
   bool wait_for_plans = true;
+  // Keep the rim points of holds that run on into the next plan (polygons:
+  // no periodic copy). Off: with the cycle's periodic closure q_K = q_0 it
+  // makes most re-solves infeasible (README, MPC); it needs a non-periodic
+  // horizon.
+  bool pin_held_contacts = false;
 };
 
 struct MpcStats {
@@ -49,6 +54,9 @@ class MpcController : public sim::Controller {
   void Act(const sim::ObservationLayout& layout, const double* obs,
            double* action) override;
 
+  // "N re-solves used, F failed, L late, re-solve p50 … ms p95 … ms, lid
+  // measured|estimated X rad"
+  std::string Summary() const override;
   const MpcStats& stats() const { return stats_; }
   const GaitTrajectory& plan() const { return plan_; }
   double lid_estimate() const { return lid_; }
@@ -70,7 +78,9 @@ class MpcController : public sim::Controller {
   int step_ = 0;
   double cycle_start_ = 0;  // s, when the current cycle began
   bool in_cycles_ = false;
-  int64_t pending_ = -1;  // request id of the next cycle's plan
+  int64_t pending_ = -1;      // request id of the next cycle's plan
+  double pending_angle_ = 0;  // rad, the lid angle that plan starts at
+  double plan_angle_ = 0;     // rad, the lid angle the current plan started at
   sim::ControlFeedback feedback_;
   double lid_ = 0, lid_at_last_cycle_ = 0;  // rad, measured or estimated
   sim::JointValues smoothed_{};

@@ -4,6 +4,8 @@
 #ifndef T2M_SIM_CONTROL_CONTROLLER_H_
 #define T2M_SIM_CONTROL_CONTROLLER_H_
 
+#include <string>
+
 #include "sim/scene/scene.h"
 #include "sim/task/env_params.h"
 #include "sim/task/observation_layout.h"
@@ -45,6 +47,9 @@ class Controller {
   // [-1, 1].
   virtual void Act(const ObservationLayout& layout, const double* obs,
                    double* action) = 0;
+  // What the controller has to say about its run so far (e.g. the MPC's
+  // re-solves); empty for most.
+  virtual std::string Summary() const { return {}; }
 };
 
 }  // namespace t2m::sim

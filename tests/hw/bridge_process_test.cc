@@ -82,6 +82,9 @@ TEST(Bridge, DeployTurnsTheLidOverDdsWithTheTrainedPolicyAndTheGait) {
         std::string(T2M_SOURCE_DIR) + "/configs/tac2motion_cylinder.yaml"},
        0.5},
       {{"--controller", "gait"}, 0.2},
+      // Real time, no lid angle from the controller's view: it replans from
+      // its fingertip estimate and never waits for Ipopt.
+      {{"--controller", "mpc"}, 0.2},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.controller[1]);
@@ -100,6 +103,12 @@ TEST(Bridge, DeployTurnsTheLidOverDdsWithTheTrainedPolicyAndTheGait) {
         << "deploy failed, see " << Dir() << "/deploy.log";
     const double rotation = client.LidAngle() - before;
     EXPECT_GT(rotation, c.min_rotation) << "counter-clockwise is opening";
+    if (c.controller[1] == "mpc") {
+      std::ifstream log(Dir() + "/deploy.log");
+      const std::string text((std::istreambuf_iterator<char>(log)), {});
+      EXPECT_NE(text.find("0 late"), std::string::npos) << text;
+      EXPECT_NE(text.find("lid estimated"), std::string::npos) << text;
+    }
   }
 }
 
@@ -179,9 +188,14 @@ TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
   EXPECT_LT(took, 0.25 + 0.35);
   EXPECT_GT(took, 0.2) << "held before the watchdog timeout";
   // Holding: the set points stay exactly where they were; the joints only
-  // yield a little to the lid's spring.
+  // yield a little to the lid's spring. Measured from 0.5 s after the hold:
+  // a joint caught mid-stroke first converges onto its frozen set point
+  // (THJ5 up to 0.22 rad, depending on where the kill caught the gait).
   ASSERT_TRUE(client.State(&state));
-  const sim::JointValues held = SetPoints(state), position = Positions(state);
+  const sim::JointValues held = SetPoints(state);
+  Sleep(0.5);
+  ASSERT_TRUE(client.State(&state));
+  const sim::JointValues position = Positions(state);
   Sleep(1.0);
   ASSERT_TRUE(client.State(&state));
   EXPECT_EQ(MaxDifference(SetPoints(state), held), 0.0);

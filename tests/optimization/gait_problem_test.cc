@@ -22,7 +22,11 @@ TEST_P(GaitProblemTest, JacobianMatchesFiniteDifferences) {
   GaitNlpParams params;
   params.knots = 12;
   GaitProblem problem(scene, DefaultGait(), params);
-  problem.SetStart(0.4, nullptr, 0);  // the MPC's: faces where the lid is now
+  // The MPC's start: faces where the lid is now, two holds kept from before.
+  HeldContacts held;
+  held.held = {true, false, true, false, false};
+  held.psi = {0.3, 0, 2.0, 0, 0};
+  problem.SetStart(0.4, nullptr, 0, &held);
   std::vector<double> x = problem.InitialGuess();
   // Off the guess so that every term (θ_k, θ_start, Δ) is non-trivial.
   std::mt19937 rng(3);
@@ -86,7 +90,10 @@ TEST_P(GaitProblemTest, HessianOfTheLagrangianMatchesFiniteDifferences) {
   params.knots = 12;
   GaitProblem problem(scene, DefaultGait(), params);
   sim::JointValues hand = RestPose(scene);
-  problem.SetStart(0.4, &hand, 10);
+  HeldContacts held;
+  held.held = {false, true, false, true, true};
+  held.psi = {0, 1.2, 0, 2.4, -2.0};
+  problem.SetStart(0.4, &hand, 10, &held);
   std::vector<double> x = problem.InitialGuess();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> noise(-0.02, 0.02);

@@ -167,6 +167,8 @@ TEST_F(MpcTest, ClosedLoopTurnsTheLidAndIsReproducible) {
   EXPECT_GE(probe.stats().used, 1);
   EXPECT_EQ(probe.stats().late, 0);  // simulation waits for its plans
   EXPECT_EQ(probe.stats().failed, 0);
+  EXPECT_NE(probe.Summary().find("re-solves used"), std::string::npos);
+  EXPECT_NE(probe.Summary().find("lid measured"), std::string::npos);
 }
 
 }  // namespace
