@@ -44,7 +44,8 @@ GaitCheck CheckGait(const sim::Scene& scene, const GaitTrajectory& gait) {
     tips.push_back(TipCenters(scene, data.get(), q));
   // Lid-frame position of a pad at knot k; `next_cycle` adds the rotation.
   auto lid_frame = [&](int k, int f, bool next_cycle) {
-    const double a = gait.lid_angle[k] + (next_cycle ? gait.rotation : 0);
+    const double a = gait.start_lid_angle + gait.lid_angle[k] +
+                     (next_cycle ? gait.rotation : 0);
     const double c = std::cos(a), s = std::sin(a);
     const Vec3& p = tips[k][f];
     return Vec2{c * p[0] + s * p[1], -s * p[0] + c * p[1]};

@@ -74,6 +74,7 @@ struct GaitTrajectory {
   KnotSchedule schedule;
   std::vector<sim::JointValues> q;  // [k], rad
   std::vector<double> lid_angle;    // [k], rad (lid_angle[0] = 0)
+  double start_lid_angle = 0;       // rad, the lid at knot 0 (the MPC's start)
   double rotation = 0;              // rad per cycle
   std::array<double, sim::kNumFingers> contact_angles{};  // rad, world rays
 

@@ -190,6 +190,7 @@ GaitTrajectory GaitProblem::ToTrajectory(const double* x) const {
     t.lid_angle.push_back(x[ThetaIndex(k)] - start_angle_);
   }
   t.rotation = x[DeltaIndex()];
+  t.start_lid_angle = start_angle_;
   return t;
 }
 

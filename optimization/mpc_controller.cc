@@ -48,7 +48,6 @@ void MpcController::Reset(const sim::ControlContext& context) {
   in_cycles_ = false;
   cycle_start_ = params_.approach_time;
   pending_ = -1;
-  pending_angle_ = plan_angle_ = 0;
   feedback_ = {};
   lid_ = lid_at_last_cycle_ = 0;
   smoothed_.fill(0);
@@ -84,7 +83,6 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
       stats_.solve_seconds.push_back(result->solve.seconds);
       if (result->solve.ok()) {
         plan_ = std::move(result->solve.trajectory);
-        plan_angle_ = pending_angle_;
         ++stats_.used;
       } else if (stats_.failed++ < kLoggedProblems) {
         spdlog::warn("mpc: re-solve failed ({}); repeating the current plan",
@@ -111,10 +109,9 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
     start.held.held[f] = plan_.schedule.hold_wraps[0][f];
     const int s = plan_.schedule.hold_start[0][f];
     if (start.held.held[f])
-      start.held.psi[f] =
-          plan_.contact_angles[f] - (plan_angle_ + plan_.lid_angle[s]);
+      start.held.psi[f] = plan_.contact_angles[f] -
+                          (plan_.start_lid_angle + plan_.lid_angle[s]);
   }
-  pending_angle_ = start.lid_angle;
   pending_ = worker_->Request(start);
   ++stats_.requested;
 }

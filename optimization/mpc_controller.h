@@ -78,9 +78,7 @@ class MpcController : public sim::Controller {
   int step_ = 0;
   double cycle_start_ = 0;  // s, when the current cycle began
   bool in_cycles_ = false;
-  int64_t pending_ = -1;      // request id of the next cycle's plan
-  double pending_angle_ = 0;  // rad, the lid angle that plan starts at
-  double plan_angle_ = 0;     // rad, the lid angle the current plan started at
+  int64_t pending_ = -1;  // request id of the next cycle's plan
   sim::ControlFeedback feedback_;
   double lid_ = 0, lid_at_last_cycle_ = 0;  // rad, measured or estimated
   sim::JointValues smoothed_{};

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "optimization/gait_check.h"
 #include "optimization/gait_controller.h"
 #include "optimization/lid_angle_estimator.h"
 #include "optimization/mpc_controller.h"
@@ -64,6 +65,69 @@ TEST_F(MpcTest, AWarmReSolveFromTheMeasuredStartIsCheaperAndLandsThere) {
             std::abs(cold_->trajectory.q[0][1] - start.hand[1]));
   EXPECT_THROW(solver.WarmStartFrom(GaitWarmStart{{1.0}, {}, {}, {}, 0}),
                std::invalid_argument);
+}
+
+// On the polygons the faces move with the lid: a plan from a perturbed lid
+// angle holds every pad on a face there (the independent check in that
+// lid's frame), where the lid-0 plan would press into or miss the faces.
+TEST(MpcReplan, APerturbedLidAngleKeepsEveryHoldOnAFace) {
+  for (const char* shape : {"square", "hexagon"}) {
+    SCOPED_TRACE(shape);
+    sim::SceneParams sp;
+    sp.lid.shape = sim::ParseLidShape(shape);
+    const sim::Scene scene(sp);
+    GaitNlpParams params;
+    params.knots = 20;
+    GaitSolver solver(scene, DefaultGait(), params);
+    const GaitSolveResult cold = solver.Solve();
+    ASSERT_TRUE(cold.ok()) << cold.solver_message;
+    GaitStart start;
+    start.lid_angle = 0.37;  // rad: a face is far from where it was
+    const GaitSolveResult warm = solver.Solve(start);
+    ASSERT_TRUE(warm.ok()) << warm.solver_message;
+    EXPECT_DOUBLE_EQ(warm.trajectory.start_lid_angle, 0.37);
+    const GaitCheck replanned = CheckGait(scene, warm.trajectory);
+    EXPECT_LT(replanned.hold_depth_error, 1e-4) << replanned.Describe();
+    EXPECT_GE(replanned.min_holding, 3);
+    GaitTrajectory stale = cold.trajectory;  // the old plan, lid moved
+    stale.start_lid_angle = 0.37;
+    EXPECT_GT(CheckGait(scene, stale).hold_depth_error, 2e-3)
+        << "the faces did not move: the check would not see a stale plan";
+  }
+}
+
+// Real time: a plan that is not ready at the boundary is dropped and the
+// current plan repeats (here Act runs far faster than Ipopt solves).
+TEST_F(MpcTest, ALateSolveKeepsThePreviousPlan) {
+  const sim::EnvParams env = sim::ParseEnvConfig("", {});
+  const std::shared_ptr<const sim::TactileEncoder> encoder =
+      sim::MakeBuiltinTactileEncoder("pooled", env.scene.taxels_per_finger);
+  const auto pregrasp = sim::LidEnv::PregraspPose(*scene_, env);
+  MpcParams params;
+  params.wait_for_plans = false;
+  MpcController mpc(scene_, cold_->trajectory, solver_->last_solution(),
+                    pregrasp, params);
+  mpc.Reset(sim::ControlContextFor(env));
+  sim::LidEnv lid_env(*scene_, env, encoder, pregrasp);
+  lid_env.Reset(1);
+  std::vector<double> obs(lid_env.layout().obs_dim);
+  lid_env.ObservationDouble(obs.data());
+  double action[sim::kNumHandJoints];
+  for (int t = 0; t < 200; ++t) {  // ~5 cycles in microseconds
+    sim::ControlFeedback feedback;
+    feedback.lid_angle_known = true;
+    feedback.lid_angle = 0.5;  // a new start for every plan it asks for
+    mpc.Observe(feedback);
+    mpc.Act(lid_env.layout(), obs.data(), action);
+  }
+  const MpcStats& s = mpc.stats();
+  EXPECT_GE(s.late, 1);
+  // Every request but the newest was used in time, failed or dropped late.
+  EXPECT_EQ(s.used + s.failed + s.late, s.requested - 1);
+  if (s.used == 0) {  // (a machine stalled for a whole solve may use one)
+    EXPECT_DOUBLE_EQ(mpc.plan().start_lid_angle, 0.0) << "a late plan was used";
+  }
+  for (double a : action) EXPECT_TRUE(std::isfinite(a));
 }
 
 TEST_F(MpcTest, TheWorkerAnswersTheNewestRequestAndDropsReplacedOnes) {
