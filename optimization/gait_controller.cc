@@ -48,32 +48,41 @@ sim::JointValues GaitController::TargetAt(double t) const {
       out[i] = pregrasp_[i] + s * (gait_.q[0][i] - pregrasp_[i]);
     return out;
   }
-  const double knots = gait_.knots();
   const double period = gait_.params.period * time_scale_;
-  double phase = std::fmod((t - params_.approach_time) / period, 1.0);
-  const double u = phase * knots;
-  const int k = std::min(static_cast<int>(u), gait_.knots() - 1);
-  const int next = (k + 1) % gait_.knots();
+  return GaitTargetAt(gait_,
+                      std::fmod((t - params_.approach_time) / period, 1.0));
+}
+
+sim::JointValues GaitTargetAt(const GaitTrajectory& gait, double phase) {
+  const double u = std::clamp(phase, 0.0, 1.0) * gait.knots();
+  const int k = std::min(static_cast<int>(u), gait.knots() - 1);
+  const int next = (k + 1) % gait.knots();
   const double s = u - k;
+  sim::JointValues out;
   for (int i = 0; i < sim::kNumHandJoints; ++i)
-    out[i] = gait_.q[k][i] + s * (gait_.q[next][i] - gait_.q[k][i]);
+    out[i] = gait.q[k][i] + s * (gait.q[next][i] - gait.q[k][i]);
   return out;
+}
+
+void ActionToward(const sim::ControlContext& context,
+                  const sim::JointValues& target, const double* previous,
+                  sim::JointValues& smoothed, double* action) {
+  const double eta = context.ema;
+  for (int i = 0; i < sim::kNumHandJoints; ++i) {
+    // Wanted filtered action d; the env applies ā = η·a + (1−η)·ā_prev.
+    const double d = (target[i] - previous[i]) / context.action_scale;
+    const double a = std::clamp((d - (1 - eta) * smoothed[i]) / eta, -1.0, 1.0);
+    smoothed[i] = eta * a + (1 - eta) * smoothed[i];
+    action[i] = a;
+  }
 }
 
 void GaitController::Act(const sim::ObservationLayout& layout,
                          const double* obs, double* action) {
   const sim::JointValues target = TargetAt((step_ + 1) * context_.policy_dt);
   ++step_;
-  const double* previous = obs + layout.previous_target.offset;
-  const double eta = context_.ema;
-  for (int i = 0; i < sim::kNumHandJoints; ++i) {
-    // Wanted filtered action d; the env applies ā = η·a + (1−η)·ā_prev.
-    const double d = (target[i] - previous[i]) / context_.action_scale;
-    const double a =
-        std::clamp((d - (1 - eta) * smoothed_[i]) / eta, -1.0, 1.0);
-    smoothed_[i] = eta * a + (1 - eta) * smoothed_[i];
-    action[i] = a;
-  }
+  ActionToward(context_, target, obs + layout.previous_target.offset, smoothed_,
+               action);
 }
 
 }  // namespace t2m::optimization

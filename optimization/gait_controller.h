@@ -34,6 +34,16 @@ inline GaitControllerParams AtOptimizedSpeed() {
 double TimeScaleFor(const GaitTrajectory& gait,
                     const sim::ControlContext& context);
 
+// Joint targets at `phase` ∈ [0, 1) of the cycle, between knots (linear).
+sim::JointValues GaitTargetAt(const GaitTrajectory& gait, double phase);
+
+// The action that makes the env's filtered target (ā = η·a + (1−η)·ā_prev,
+// clipped to [−1, 1]) move from `previous` toward `target`; `smoothed` is
+// the controller's copy of ā, updated.
+void ActionToward(const sim::ControlContext& context,
+                  const sim::JointValues& target, const double* previous,
+                  sim::JointValues& smoothed, double* action);
+
 class GaitController : public sim::Controller {
  public:
   GaitController(GaitTrajectory gait, const sim::JointValues& pregrasp,

@@ -58,15 +58,7 @@ void MpcController::Observe(const sim::ControlFeedback& feedback) {
 }
 
 sim::JointValues MpcController::TargetAt(double elapsed) const {
-  const double period = plan_.params.period * time_scale_;
-  const double u = std::clamp(elapsed / period, 0.0, 1.0) * plan_.knots();
-  const int k = std::min(static_cast<int>(u), plan_.knots() - 1);
-  const int next = (k + 1) % plan_.knots();
-  const double s = u - k;
-  sim::JointValues out;
-  for (int i = 0; i < sim::kNumHandJoints; ++i)
-    out[i] = plan_.q[k][i] + s * (plan_.q[next][i] - plan_.q[k][i]);
-  return out;
+  return GaitTargetAt(plan_, elapsed / (plan_.params.period * time_scale_));
 }
 
 void MpcController::OnCycleStart(const sim::JointValues& q) {
@@ -175,16 +167,8 @@ void MpcController::Act(const sim::ObservationLayout& layout, const double* obs,
   } else {
     target = TargetAt(t - cycle_start_);
   }
-  const double* previous = obs + layout.previous_target.offset;
-  const double eta = context_.ema;
-  for (int i = 0; i < sim::kNumHandJoints; ++i) {
-    // As GaitController: invert the env's EMA of the action.
-    const double d = (target[i] - previous[i]) / context_.action_scale;
-    const double a =
-        std::clamp((d - (1 - eta) * smoothed_[i]) / eta, -1.0, 1.0);
-    smoothed_[i] = eta * a + (1 - eta) * smoothed_[i];
-    action[i] = a;
-  }
+  ActionToward(context_, target, obs + layout.previous_target.offset, smoothed_,
+               action);
 }
 
 }  // namespace t2m::optimization

@@ -1,10 +1,9 @@
-// The ROS adapter's ROS-free parts: the driver's joint naming and the
-// bridge config's ros/deploy keys.
+// The ROS adapter's ROS-free part: the driver's joint naming (its config
+// keys are tested with the others in joint_map_test.cc).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "hw/bridge_config.h"
 #include "hw/joint_map.h"
 #include "hw/ros/driver_naming.h"
 
@@ -69,35 +68,6 @@ TEST(DriverNaming, MissingJointsAndSizeMismatchesAreNamed) {
   EXPECT_NE(error.find("missing joint rh_MFJ3"), std::string::npos) << error;
   EXPECT_FALSE(ReadDriverJoints(names, q, {}, {}, "lh_", &out, &error))
       << "a wrong prefix must not read as a hand";
-}
-
-TEST(BridgeConfig, RosAndTactileKeys) {
-  const BridgeConfig c = ParseBridgeConfig(
-      "deploy: {tactile: kinematic}\n"
-      "ros: {master_uri: 'http://robot:11311', controller: lh_trajectory_"
-      "controller, joint_prefix: lh_, time_from_start: 0.1}");
-  EXPECT_EQ(c.deploy.tactile, TactileSource::kKinematic);
-  EXPECT_EQ(c.ros.master_uri, "http://robot:11311");
-  EXPECT_EQ(c.ros.controller, "lh_trajectory_controller");
-  EXPECT_EQ(c.ros.joint_prefix, "lh_");
-  EXPECT_DOUBLE_EQ(c.ros.time_from_start, 0.1);
-  EXPECT_EQ(ParseBridgeConfig("").deploy.tactile, TactileSource::kHand);
-  auto message = [](const std::string& yaml) {
-    try {
-      ParseBridgeConfig(yaml);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message("deploy: {tactile: biotac}").find("hand or kinematic"),
-            std::string::npos);
-  EXPECT_NE(message("ros: {time_from_start: 0}").find("ros.time_from_start"),
-            std::string::npos);
-  EXPECT_NE(message("ros: {controller: ''}").find("must not be empty"),
-            std::string::npos);
-  EXPECT_NE(message("ros: {topic: x}").find("unknown key 'ros.topic'"),
-            std::string::npos);
 }
 
 }  // namespace

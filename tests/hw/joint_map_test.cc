@@ -65,6 +65,16 @@ TEST(JointMap, MissingAndDuplicateJointsAreErrors) {
   EXPECT_NE(error.find("duplicate joint"), std::string::npos) << error;
 }
 
+// The one-line error a bridge config gives ("no error" if it parses).
+std::string ParseError(const std::string& yaml) {
+  try {
+    ParseBridgeConfig(yaml);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(BridgeConfig, ParsesAndRejectsBadKeysAndValues) {
   const BridgeConfig c = ParseBridgeConfig(
       "dds: {domain_id: 7}\nhand: {kind: real, rate: 100}\ndeploy: {rate: 20}");
@@ -72,22 +82,37 @@ TEST(BridgeConfig, ParsesAndRejectsBadKeysAndValues) {
   EXPECT_EQ(c.hand.kind, HandKind::kReal);
   EXPECT_DOUBLE_EQ(c.deploy.rate, 20);
   EXPECT_TRUE(c.dds.loopback_only);
-  auto message = [](const std::string& yaml) {
-    try {
-      ParseBridgeConfig(yaml);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message("dds: {domian_id: 3}").find("unknown key 'dds.domian_id'"),
+  EXPECT_NE(
+      ParseError("dds: {domian_id: 3}").find("unknown key 'dds.domian_id'"),
+      std::string::npos);
+  EXPECT_NE(ParseError("dds: {domain_id: 999}").find("dds.domain_id"),
             std::string::npos);
-  EXPECT_NE(message("dds: {domain_id: 999}").find("dds.domain_id"),
+  EXPECT_NE(ParseError("hand: {rate: fast}").find("bad value for 'hand.rate'"),
             std::string::npos);
-  EXPECT_NE(message("hand: {rate: fast}").find("bad value for 'hand.rate'"),
+  EXPECT_NE(
+      ParseError("dds: {security: {enabled: true, identity_ca: /nope.pem}}")
+          .find("does not exist"),
+      std::string::npos);
+}
+
+TEST(BridgeConfig, RosAndTactileKeys) {
+  const BridgeConfig c = ParseBridgeConfig(
+      "deploy: {tactile: kinematic}\n"
+      "ros: {master_uri: 'http://robot:11311', controller: lh_trajectory_"
+      "controller, joint_prefix: lh_, time_from_start: 0.1}");
+  EXPECT_EQ(c.deploy.tactile, TactileSource::kKinematic);
+  EXPECT_EQ(c.ros.master_uri, "http://robot:11311");
+  EXPECT_EQ(c.ros.controller, "lh_trajectory_controller");
+  EXPECT_EQ(c.ros.joint_prefix, "lh_");
+  EXPECT_DOUBLE_EQ(c.ros.time_from_start, 0.1);
+  EXPECT_EQ(ParseBridgeConfig("").deploy.tactile, TactileSource::kHand);
+  EXPECT_NE(ParseError("deploy: {tactile: biotac}").find("hand or kinematic"),
             std::string::npos);
-  EXPECT_NE(message("dds: {security: {enabled: true, identity_ca: /nope.pem}}")
-                .find("does not exist"),
+  EXPECT_NE(ParseError("ros: {time_from_start: 0}").find("ros.time_from_start"),
+            std::string::npos);
+  EXPECT_NE(ParseError("ros: {controller: ''}").find("must not be empty"),
+            std::string::npos);
+  EXPECT_NE(ParseError("ros: {topic: x}").find("unknown key 'ros.topic'"),
             std::string::npos);
 }
 

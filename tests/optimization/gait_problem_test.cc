@@ -8,30 +8,45 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <random>
 
 namespace t2m::optimization {
 namespace {
 
-class GaitProblemTest : public ::testing::TestWithParam<const char*> {};
+// A K = 12 problem on the shape under test, and a point off its guess so
+// that every term (θ_k, θ_start, Δ) is non-trivial.
+class GaitProblemTest : public ::testing::TestWithParam<const char*> {
+ protected:
+  GaitProblemTest() : scene_(Params(GetParam())) {
+    GaitNlpParams params;
+    params.knots = 12;
+    problem_ = std::make_unique<GaitProblem>(scene_, DefaultGait(), params);
+  }
+  static sim::SceneParams Params(const char* shape) {
+    sim::SceneParams sp;
+    sp.lid.shape = sim::ParseLidShape(shape);
+    return sp;
+  }
+  std::vector<double> PerturbedGuess(unsigned seed) const {
+    std::vector<double> x = problem_->InitialGuess();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> noise(-0.02, 0.02);
+    for (double& v : x) v += noise(rng);
+    return x;
+  }
+  const sim::Scene scene_;
+  std::unique_ptr<GaitProblem> problem_;
+};
 
 TEST_P(GaitProblemTest, JacobianMatchesFiniteDifferences) {
-  sim::SceneParams sp;
-  sp.lid.shape = sim::ParseLidShape(GetParam());
-  const sim::Scene scene(sp);
-  GaitNlpParams params;
-  params.knots = 12;
-  GaitProblem problem(scene, DefaultGait(), params);
+  GaitProblem& problem = *problem_;
   // The MPC's start: faces where the lid is now, two holds kept from before.
   HeldContacts held;
   held.held = {true, false, true, false, false};
   held.psi = {0.3, 0, 2.0, 0, 0};
   problem.SetStart(0.4, nullptr, 0, &held);
-  std::vector<double> x = problem.InitialGuess();
-  // Off the guess so that every term (θ_k, θ_start, Δ) is non-trivial.
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> noise(-0.02, 0.02);
-  for (double& v : x) v += noise(rng);
+  const std::vector<double> x = PerturbedGuess(3);
   const int n = problem.num_variables(), m = problem.num_constraints();
   std::vector<double> values(problem.num_jacobian_nonzeros());
   problem.JacobianValues(x.data(), values.data());
@@ -58,13 +73,8 @@ TEST_P(GaitProblemTest, JacobianMatchesFiniteDifferences) {
 }
 
 TEST_P(GaitProblemTest, ObjectiveGradientMatchesFiniteDifferences) {
-  sim::SceneParams sp;
-  sp.lid.shape = sim::ParseLidShape(GetParam());
-  const sim::Scene scene(sp);
-  GaitNlpParams params;
-  params.knots = 12;
-  GaitProblem problem(scene, DefaultGait(), params);
-  sim::JointValues hand = RestPose(scene);  // the MPC's pull toward q
+  GaitProblem& problem = *problem_;
+  sim::JointValues hand = RestPose(scene_);  // the MPC's pull toward q
   problem.SetStart(0.4, &hand, 10);
   std::vector<double> x = problem.InitialGuess();
   std::vector<double> grad(x.size());
@@ -83,21 +93,14 @@ TEST_P(GaitProblemTest, ObjectiveGradientMatchesFiniteDifferences) {
 // ∇²(σf + λᵀg) against central differences of its gradient σ∇f + Jᵀλ
 // (the analytic Jacobian, itself checked above).
 TEST_P(GaitProblemTest, HessianOfTheLagrangianMatchesFiniteDifferences) {
-  sim::SceneParams sp;
-  sp.lid.shape = sim::ParseLidShape(GetParam());
-  const sim::Scene scene(sp);
-  GaitNlpParams params;
-  params.knots = 12;
-  GaitProblem problem(scene, DefaultGait(), params);
-  sim::JointValues hand = RestPose(scene);
+  GaitProblem& problem = *problem_;
+  sim::JointValues hand = RestPose(scene_);
   HeldContacts held;
   held.held = {false, true, false, true, true};
   held.psi = {0, 1.2, 0, 2.4, -2.0};
   problem.SetStart(0.4, &hand, 10, &held);
-  std::vector<double> x = problem.InitialGuess();
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> noise(-0.02, 0.02);
-  for (double& v : x) v += noise(rng);
+  const std::vector<double> x = PerturbedGuess(5);
+  std::mt19937 rng(6);
   const int n = problem.num_variables(), m = problem.num_constraints();
   std::normal_distribution<double> normal(0, 1);
   std::vector<double> lambda(m);
