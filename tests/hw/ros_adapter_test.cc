@@ -82,7 +82,6 @@ class RosAdapterTest : public ::testing::Test {
     std::filesystem::create_directories(dir_);
     env_ = {"ROS_MASTER_URI=http://127.0.0.1:" + port, "ROS_IP=127.0.0.1",
             "ROS_HOME=" + dir_, "ROS_LOG_DIR=" + dir_};
-    domain_ = 100 + (getpid() % 40);
     master_ = std::make_unique<Process>(
         std::vector<std::string>{roscore_, "-p", port}, dir_ + "/roscore.log",
         env_);
@@ -93,7 +92,9 @@ class RosAdapterTest : public ::testing::Test {
     args.insert(args.end(), params.begin(), params.end());
     driver_ = std::make_unique<Process>(args, dir_ + "/driver.log", env_);
   }
-  void StartAdapter() {
+  // `test` (0, 1, ...) keeps tests that run at once on their own domains.
+  void StartAdapter(int test) {
+    domain_ = 100 + 2 * (getpid() % 20) + test;
     adapter_ = std::make_unique<Process>(
         std::vector<std::string>{T2M_BINARY, "ros-adapter", "--domain",
                                  std::to_string(domain_), "--driver-timeout",
@@ -124,7 +125,7 @@ class RosAdapterTest : public ::testing::Test {
 
 TEST_F(RosAdapterTest, DeployDrivesTheFakeDriverAndTheSafetyHoldsIt) {
   StartDriver();
-  StartAdapter();
+  StartAdapter(0);
   Client client(domain_);
   msg::JointState state;
   ASSERT_TRUE(client.State(&state, kStartup))
@@ -194,7 +195,7 @@ TEST_F(RosAdapterTest, DeployDrivesTheFakeDriverAndTheSafetyHoldsIt) {
 
 TEST_F(RosAdapterTest, ASilentDriverEStopsTheHand) {
   StartDriver({"_silence_after:=3"});
-  StartAdapter();
+  StartAdapter(1);
   Client client(domain_);
   msg::JointState state;
   ASSERT_TRUE(client.State(&state, kStartup))
