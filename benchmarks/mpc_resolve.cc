@@ -6,6 +6,7 @@
 // re-solve is warm-started from the previous solution (GaitSolver).
 // Usage: mpc_resolve [cycles=30] [knots=20]
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -18,14 +19,15 @@ namespace {
 double Percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
-  const size_t i = static_cast<size_t>(p / 100 * (v.size() - 1) + 0.5);
+  const auto i = static_cast<size_t>(std::lround(p / 100 * (v.size() - 1)));
   return v[std::min(i, v.size() - 1)];
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace t2m;
+  namespace optimization = t2m::optimization;
+  namespace sim = t2m::sim;
   const int cycles = argc > 1 ? std::atoi(argv[1]) : 30;
   const int knots = argc > 2 ? std::atoi(argv[2]) : 20;
   for (const char* shape : {"cylinder", "square", "hexagon"}) {

@@ -55,7 +55,7 @@ double Objective(unsigned, const double* u, double*, void* data) {
       const sim::JointValues pregrasp =
           sim::LidEnv::PregraspPose(*c.scene, *c.env);
       auto scene = c.scene;
-      const GaitWarmStart warm = solver.last_solution();
+      const GaitWarmStart& warm = solver.last_solution();
       const GaitTrajectory& plan = solved.trajectory;
       trial.speed = TrackedLidSpeed(
           *c.env,

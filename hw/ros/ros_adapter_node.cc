@@ -84,7 +84,7 @@ class DriverListener {
 // ros::init once per process; ros::shutdown unregisters the node from the
 // master on every way out.
 struct RosNode {
-  RosNode(const RosParams& p) {
+  explicit RosNode(const RosParams& p) {
     ros::M_string remappings;
     if (!p.master_uri.empty()) remappings["__master"] = p.master_uri;
     ros::init(remappings, p.node_name, ros::init_options::NoSigintHandler);
