@@ -25,6 +25,22 @@ std::vector<std::string> Eval(const std::string& policy,
   return args;
 }
 
+// The committed square policy (PPO warm-started from MPC demos, README):
+// the first controller here that turns the square, kept turning it.
+TEST(PolicyCli, TheCommittedSquarePolicyTurnsTheSquare) {
+  const Result r = RunCli({"eval", "--policy",
+                           std::string(T2M_SOURCE_DIR) +
+                               "/models/tac2motion_mpc_warm_square.pt",
+                           "--lid", "square", "--agents", "4", "--steps",
+                           "300"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const size_t row = r.output.find("| " + std::string(T2M_SOURCE_DIR));
+  ASSERT_NE(row, std::string::npos) << r.output;
+  const size_t cell = r.output.find('|', row + 1) + 1;
+  const double rs = std::stod(r.output.substr(cell));
+  EXPECT_GT(rs, 0.02) << r.output;  // rad/step; the open-loop gait: 0.0001
+}
+
 TEST(PolicyCli, APolicyRunsWithoutItsConfigAndRefusesAContradictingOne) {
   const std::string out = Dir() + "/policy_self";
   ASSERT_EQ(RunCli(TinyTrain(out)).rc, 0);
