@@ -15,7 +15,12 @@ driver=$build/tests/hw/fake_shadow_driver
 [ -x "$driver" ] || { echo "no $driver: build with ROS 1 installed" >&2; exit 1; }
 out=$(mktemp -d)
 pids=()
-cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; rm -rf "$out"; }
+# SIGINT: roscore then stops its rosmaster and rosout too.
+cleanup() {
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+  rm -rf "$out"
+}
 trap cleanup EXIT
 port=$(( 20000 + RANDOM % 20000 ))
 export ROS_MASTER_URI=http://127.0.0.1:$port ROS_IP=127.0.0.1 ROS_HOME=$out ROS_LOG_DIR=$out

@@ -205,7 +205,7 @@ const char* SolveStatusName(SolveStatus status) {
   return "failed";
 }
 
-constexpr int kWarmIterations = 40;  // measured: converged re-solves take ≤ 25
+constexpr int kWarmIterations = 30;  // measured: converged re-solves take ≤ 25
 
 struct GaitSolver::Impl {
   Impl(const sim::Scene& scene, const GaitSchedule& gait,

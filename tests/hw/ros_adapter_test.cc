@@ -90,6 +90,17 @@ class RosAdapterTest : public ::testing::Test {
         env_);
   }
 
+  // roscore starts rosmaster and rosout as its children: a SIGINT makes it
+  // stop them (a SIGKILL would leave them running).
+  void TearDown() override {
+    adapter_.reset();
+    driver_.reset();
+    if (master_) {
+      master_->Kill(SIGINT);
+      master_->Wait(15);
+    }
+  }
+
   void StartDriver(const std::vector<std::string>& params = {}) {
     std::vector<std::string> args = {T2M_FAKE_DRIVER};
     args.insert(args.end(), params.begin(), params.end());
