@@ -50,6 +50,7 @@ void MpcController::Reset(const sim::ControlContext& context) {
   pending_ = -1;
   feedback_ = {};
   lid_ = lid_at_last_cycle_ = 0;
+  cycles_ = 0;
   smoothed_.fill(0);
 }
 
@@ -86,7 +87,7 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
   // The next cycle starts where the lid will be after this one: it turned
   // by about as much as in the last cycle (half the plan's before the first).
   const double progress = lid_ - lid_at_last_cycle_;
-  const bool first = stats_.requested == 0 || lid_at_last_cycle_ == lid_;
+  const bool first = cycles_++ == 0;  // this episode's first boundary
   lid_at_last_cycle_ = lid_;
   GaitStart start;
   start.lid_angle =

@@ -78,6 +78,7 @@ class MpcController : public sim::Controller {
   int step_ = 0;
   double cycle_start_ = 0;  // s, when the current cycle began
   bool in_cycles_ = false;
+  int cycles_ = 0;  // boundaries passed in this episode (stats_ spans all)
   int64_t pending_ = -1;  // request id of the next cycle's plan
   sim::ControlFeedback feedback_;
   double lid_ = 0, lid_at_last_cycle_ = 0;  // rad, measured or estimated
