@@ -28,11 +28,10 @@ std::vector<std::string> Eval(const std::string& policy,
 // The committed square policy (PPO warm-started from MPC demos, README):
 // the first controller here that turns the square, kept turning it.
 TEST(PolicyCli, TheCommittedSquarePolicyTurnsTheSquare) {
-  const Result r = RunCli({"eval", "--policy",
-                           std::string(T2M_SOURCE_DIR) +
-                               "/models/tac2motion_mpc_warm_square.pt",
-                           "--lid", "square", "--agents", "4", "--steps",
-                           "300"});
+  const Result r = RunCli(
+      {"eval", "--policy",
+       std::string(T2M_SOURCE_DIR) + "/models/tac2motion_mpc_warm_square.pt",
+       "--lid", "square", "--agents", "4", "--steps", "300"});
   ASSERT_EQ(r.rc, 0) << r.output;
   const size_t row = r.output.find("| " + std::string(T2M_SOURCE_DIR));
   ASSERT_NE(row, std::string::npos) << r.output;
