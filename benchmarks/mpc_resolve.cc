@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "optimization/gait_nlp.h"
+#include "optimization/mpc_controller.h"
 
 namespace {
 
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
       angle += slip(rng) * plan.rotation;
       start.lid_angle = angle;
       start.has_hand = true;
+      start.hand_weight = optimization::MpcParams{}.hand_weight;  // the MPC's
       start.hand = plan.q.front();
       for (double& q : start.hand) q += noise(rng);
       const optimization::GaitSolveResult r = solver.Solve(start);

@@ -139,7 +139,7 @@ void MpcController::Act(const sim::ObservationLayout& layout, const double* obs,
 
   // The lid: measured, or followed through the pads the plan holds it with.
   std::array<bool, sim::kNumFingers> holding{};
-  if (in_cycles_) {
+  if (in_cycles_ && !feedback_.lid_angle_known) {
     const double period = plan_.params.period * time_scale_;
     const double phase = std::clamp((t - cycle_start_) / period, 0.0, 1.0);
     const int k =
@@ -147,8 +147,9 @@ void MpcController::Act(const sim::ObservationLayout& layout, const double* obs,
     for (int f = 0; f < sim::kNumFingers; ++f)
       holding[f] = plan_.schedule.contact[k][f];
   }
-  const double estimate = estimator_.Update(q, holding);
-  lid_ = feedback_.lid_angle_known ? feedback_.lid_angle : estimate;
+  // Forward kinematics only where it is needed (not in simulation).
+  lid_ = feedback_.lid_angle_known ? feedback_.lid_angle
+                                   : estimator_.Update(q, holding);
 
   if (!in_cycles_ && t >= params_.approach_time) {
     in_cycles_ = true;
