@@ -26,6 +26,7 @@
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_encoder_factory.h"
 #include "rl/train_config.h"
+#include "sim/task/lid_variants.h"
 
 namespace t2m::apps {
 namespace {
@@ -83,11 +84,13 @@ int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
   // Rank 0 alone owns the run folder and writes to the terminal.
   const bool lead = group == nullptr || group->rank() == 0;
   const double memory = AvailableMemoryBytes();
-  if (memory > 0 && config.ppo.num_envs * kBytesPerEnv > 0.8 * memory)
+  // An env per lid variant in every slot when the lid varies.
+  const double needed = config.ppo.num_envs * kBytesPerEnv *
+                        sim::LidVariants(config.env).size();
+  if (memory > 0 && needed > 0.8 * memory)
     throw std::runtime_error(
         "ppo.num_envs = " + std::to_string(config.ppo.num_envs) +
-        " needs about " +
-        std::to_string(int(config.ppo.num_envs * kBytesPerEnv / 1e9)) +
+        " needs about " + std::to_string(int(needed / 1e9)) +
         " GB, more than this machine has free (" +
         std::to_string(int(memory / 1e9)) + " GB)");
   std::unique_ptr<RunFolder> run;
@@ -232,8 +235,9 @@ void RegisterTrainCommands(CLI::App& app) {
                     "override key=value, e.g. ppo.num_envs=128");
   train->add_flag("--resume", o->resume, "continue from <out>/checkpoint.pt");
   train->add_option("--warm-start", o->warm_start,
-                    "behaviour-clone gait demos (a `tac2motion gait` folder) "
-                    "before PPO; see ppo.warm_start_* and ppo.bc_*");
+                    "behaviour-clone gait demos (a `tac2motion gait` folder, "
+                    "or several separated by commas) before PPO; see "
+                    "ppo.warm_start_* and ppo.bc_*");
   train->add_flag("--keep-policies", o->keep_policies,
                   "also keep the policy of every checkpoint as "
                   "<out>/policies/policy_<steps>.pt");

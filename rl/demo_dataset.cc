@@ -17,10 +17,8 @@ int CountPrefix(const std::vector<std::string>& columns,
   return n;
 }
 
-}  // namespace
-
-DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
-                      int action_dim, double gamma, double reward_scale) {
+DemoDataset LoadDemoFile(const std::string& where, int obs_dim, int state_dim,
+                         int action_dim, double gamma, double reward_scale) {
   std::string path = where;
   if (std::filesystem::is_directory(path)) path += "/demos.csv";
   std::ifstream in(path);
@@ -119,6 +117,35 @@ DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
   d.actions = tensor(actions, n, n_act).clamp(-1, 1);
   d.returns = torch::from_blob(returns.data(), {n}, torch::kFloat32).clone();
   return d;
+}
+
+}  // namespace
+
+DemoDataset LoadDemos(const std::string& where, int obs_dim, int state_dim,
+                      int action_dim, double gamma, double reward_scale) {
+  std::vector<DemoDataset> parts;
+  std::stringstream list(where);
+  for (std::string path; std::getline(list, path, ',');)
+    if (!path.empty())
+      parts.push_back(LoadDemoFile(path, obs_dim, state_dim, action_dim, gamma,
+                                   reward_scale));
+  if (parts.empty()) throw std::runtime_error("demos: no path given");
+  if (parts.size() == 1) return parts.front();
+  // Returns were discounted within each file's episodes, so files append.
+  DemoDataset all;
+  std::vector<torch::Tensor> obs, states, actions, returns;
+  for (const DemoDataset& d : parts) {
+    obs.push_back(d.obs);
+    states.push_back(d.states);
+    actions.push_back(d.actions);
+    returns.push_back(d.returns);
+    all.episodes += d.episodes;
+  }
+  all.obs = torch::cat(obs);
+  all.states = torch::cat(states);
+  all.actions = torch::cat(actions);
+  all.returns = torch::cat(returns);
+  return all;
 }
 
 }  // namespace t2m::rl

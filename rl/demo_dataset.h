@@ -19,7 +19,8 @@ struct DemoDataset {
   int size() const { return static_cast<int>(obs.size(0)); }
 };
 
-// `path` is a demos.csv or a folder holding one. Throws std::runtime_error
+// `path` is a demos.csv or a folder holding one, or several of them
+// separated by commas (e.g. one per lid shape; their episodes append). Throws std::runtime_error
 // naming the file and line when malformed, and when its sizes differ from
 // what the env expects (e.g. demos recorded with another tactile encoder).
 DemoDataset LoadDemos(const std::string& path, int obs_dim, int state_dim,

@@ -41,6 +41,7 @@ add_library(t2m_sim_task
   task/env_config.cc
   task/env_params.cc
   task/lid_env.cc
+  task/lid_variants.cc
   task/observation_layout.cc
   task/policy_interface.cc
   task/reward.cc

@@ -11,21 +11,43 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
                        const EnvParams& params, int num_envs, int num_threads,
                        uint64_t seed,
                        const std::shared_ptr<const TactileEncoder>& encoder)
-    : scene_(std::move(scene)), seed_(seed), pool_(num_threads) {
+    : variants_(LidVariants(params)), seed_(seed), pool_(num_threads) {
   if (num_envs < 1)
     throw std::invalid_argument("num_envs = " + std::to_string(num_envs) +
                                 " must be >= 1");
   if (!encoder)
     throw std::invalid_argument("BatchedEnv needs a tactile encoder");
-  const auto pregrasp = LidEnv::PregraspPose(*scene_, params);
-  // One workspace model per chunk of envs (one per thread), not per env.
-  std::vector<std::shared_ptr<mjModel>> workspaces;
-  for (int c = 0; c < pool_.size(); ++c)
-    workspaces.push_back(CopyModel(scene_->model()));
-  for (int i = 0; i < num_envs; ++i)
-    envs_.push_back(
-        std::make_unique<LidEnv>(*scene_, params, encoder, pregrasp,
-                                 workspaces[pool_.ChunkOf(num_envs, i)]));
+  const int num_variants = static_cast<int>(variants_.size());
+  std::vector<EnvParams> variant_params;
+  for (const LidVariant& v : variants_) {
+    variant_params.push_back(WithLid(params, v));
+    variant_params.back().Validate();
+    scenes_.push_back(params.randomization.LidVaries()
+                          ? std::make_shared<const Scene>(
+                                variant_params.back().scene)
+                          : scene);
+  }
+  slots_.resize(num_envs);
+  for (int v = 0; v < num_variants; ++v) {
+    const auto pregrasp = LidEnv::PregraspPose(*scenes_[v], variant_params[v]);
+    // One workspace model per chunk of envs (one per thread), not per env.
+    std::vector<std::shared_ptr<mjModel>> workspaces;
+    for (int c = 0; c < pool_.size(); ++c)
+      workspaces.push_back(CopyModel(scenes_[v]->model()));
+    for (int i = 0; i < num_envs; ++i)
+      slots_[i].push_back(std::make_unique<LidEnv>(
+          *scenes_[v], variant_params[v], encoder, pregrasp,
+          workspaces[pool_.ChunkOf(num_envs, i)]));
+    const ObservationLayout& l = slots_[0][v]->layout();
+    if (l.obs_dim != slots_[0][0]->layout().obs_dim ||
+        l.state_dim != slots_[0][0]->layout().state_dim)
+      throw std::invalid_argument(
+          "lid " + variants_[v].Name() + " gives another observation size (" +
+          std::to_string(l.obs_dim) + "/" + std::to_string(l.state_dim) +
+          ") than " + variants_[0].Name());
+  }
+  active_.assign(num_envs, 0);
+  for (int i = 0; i < num_envs; ++i) envs_.push_back(slots_[i][0].get());
   episode_count_.assign(num_envs, 0);
   finished_.assign(num_envs, {});
   physics_reset_.assign(num_envs, 0);
@@ -52,6 +74,15 @@ uint64_t BatchedEnv::NextEpisodeSeed(int env) {
   return z ^ (z >> 31);
 }
 
+void BatchedEnv::ResetEnv(int i) {
+  const uint64_t seed = NextEpisodeSeed(i);
+  if (variants_.size() > 1) {
+    active_[i] = DrawLidVariant(seed, static_cast<int>(variants_.size()));
+    envs_[i] = slots_[i][active_[i]].get();
+  }
+  envs_[i]->Reset(seed);
+}
+
 void BatchedEnv::Reset(uint64_t seed) {
   seed_ = seed;
   std::fill(episode_count_.begin(), episode_count_.end(), 0);
@@ -61,7 +92,7 @@ void BatchedEnv::Reset(uint64_t seed) {
 void BatchedEnv::Reset() {
   const ObservationLayout& l = layout();
   for (int i = 0; i < size(); ++i) {
-    envs_[i]->Reset(NextEpisodeSeed(i));
+    ResetEnv(i);
     envs_[i]->WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
                                        &buffers_.state[i * l.state_dim]);
   }
@@ -87,9 +118,9 @@ void BatchedEnv::StepRange(const float* actions, int begin, int end) {
       env.WriteObservationAndState(&buffers_.final_obs[i * l.obs_dim],
                                    &buffers_.final_state[i * l.state_dim]);
       finished_[i] = env.metrics();
-      if (!r.physics_reset) env.Reset(NextEpisodeSeed(i));
+      if (!r.physics_reset) ResetEnv(i);
     }
-    env.WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
+    envs_[i]->WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
                                  &buffers_.state[i * l.state_dim]);
   }
 }

@@ -2,6 +2,8 @@
 // and workspace per env, auto-reset, contiguous row-major batch buffers.
 // A done env's final observation/state (before the reset) is kept for the
 // trainer's timeout bootstrap. No allocation in Step() after construction.
+// When the config varies the lid (lid_variants.h), every env slot holds one
+// env per lid variant and each episode activates the one its seed draws.
 #ifndef T2M_SIM_TASK_BATCHED_ENV_H_
 #define T2M_SIM_TASK_BATCHED_ENV_H_
 
@@ -11,6 +13,7 @@
 
 #include "common/thread_pool.h"
 #include "sim/task/lid_env.h"
+#include "sim/task/lid_variants.h"
 
 namespace t2m::sim {
 
@@ -44,6 +47,9 @@ class BatchedEnv {
 
   int size() const { return static_cast<int>(envs_.size()); }
   const ObservationLayout& layout() const { return envs_[0]->layout(); }
+  // The lids episodes draw from, and the one env i's episode uses.
+  const std::vector<LidVariant>& lid_variants() const { return variants_; }
+  int lid_variant(int i) const { return active_[i]; }
   const BatchBuffers& buffers() const { return buffers_; }
   const BatchInfo& info() const { return info_; }
   const LidEnv& env(int i) const { return *envs_[i]; }
@@ -52,10 +58,15 @@ class BatchedEnv {
 
  private:
   uint64_t NextEpisodeSeed(int env);
+  // Starts env i's next episode (drawing its lid variant).
+  void ResetEnv(int i);
   void StepRange(const float* actions, int begin, int end);
 
-  std::shared_ptr<const Scene> scene_;
-  std::vector<std::unique_ptr<LidEnv>> envs_;
+  std::vector<LidVariant> variants_;
+  std::vector<std::shared_ptr<const Scene>> scenes_;  // one per variant
+  std::vector<std::vector<std::unique_ptr<LidEnv>>> slots_;  // [env][variant]
+  std::vector<LidEnv*> envs_;  // the active env of each slot
+  std::vector<int> active_;    // its variant
   std::vector<uint64_t> episode_count_;
   std::vector<EpisodeMetrics> finished_;
   std::vector<uint8_t> physics_reset_;

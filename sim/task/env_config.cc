@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/config_bindings.h"
@@ -94,6 +95,28 @@ Bindings MakeBindings() {
       [](EnvParams& p) -> double& { return p.randomization.lid_friction_min; });
   num("randomization.lid_friction_max",
       [](EnvParams& p) -> double& { return p.randomization.lid_friction_max; });
+  // A YAML list or a comma-separated string (`--set ...=cylinder,square`).
+  b.Bind("randomization.lid_shapes", [](EnvParams& p, const YAML::Node& n) {
+    std::vector<std::string> names;
+    if (n.IsSequence()) {
+      names = n.as<std::vector<std::string>>();
+    } else {
+      std::stringstream list(n.as<std::string>());
+      for (std::string name; std::getline(list, name, ',');)
+        if (!name.empty()) names.push_back(name);
+    }
+    p.randomization.lid_shapes.clear();
+    for (const auto& name : names)
+      p.randomization.lid_shapes.push_back(ParseLidShape(name));
+  });
+  flag("randomization.lid_radius",
+       [](EnvParams& p) -> bool& { return p.randomization.lid_radius; });
+  num("randomization.lid_radius_min",
+      [](EnvParams& p) -> double& { return p.randomization.lid_radius_min; });
+  num("randomization.lid_radius_max",
+      [](EnvParams& p) -> double& { return p.randomization.lid_radius_max; });
+  integer("randomization.lid_radius_count",
+          [](EnvParams& p) -> int& { return p.randomization.lid_radius_count; });
   num("init.pregrasp_standoff",
       [](EnvParams& p) -> double& { return p.init.pregrasp_standoff; });
   num("init.joint_range",

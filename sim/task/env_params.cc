@@ -50,6 +50,19 @@ void EnvParams::Validate() const {
               randomization.lid_friction_min <= randomization.lid_friction_max,
           "randomization.lid_friction_min", randomization.lid_friction_min,
           "(0, lid_friction_max]");
+  const auto& r = randomization;
+  Require(r.lid_radius_min >= 0.030 - 1e-12 && r.lid_radius_min <= r.lid_radius_max,
+          "randomization.lid_radius_min", r.lid_radius_min,
+          "[0.030 m, lid_radius_max]");
+  Require(r.lid_radius_max <= 0.045 + 1e-12, "randomization.lid_radius_max",
+          r.lid_radius_max, "[lid_radius_min, 0.045 m]");
+  Require(r.lid_radius_count >= 1 && r.lid_radius_count <= 16,
+          "randomization.lid_radius_count", r.lid_radius_count, "[1, 16]");
+  for (size_t i = 0; i < r.lid_shapes.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (r.lid_shapes[i] == r.lid_shapes[j])
+        throw std::invalid_argument("randomization.lid_shapes names " +
+                                    LidShapeName(r.lid_shapes[i]) + " twice");
   Require(init.pregrasp_standoff >= 0 && init.pregrasp_standoff < 0.03,
           "init.pregrasp_standoff", init.pregrasp_standoff, "[0, 0.03) m");
   Require(init.joint_range >= 0 && init.joint_range < 0.5, "init.joint_range",

@@ -4,6 +4,7 @@
 #define T2M_SIM_TASK_ENV_PARAMS_H_
 
 #include <string>
+#include <vector>
 
 #include "common/math_constants.h"
 #include "sim/scene/scene_params.h"
@@ -54,6 +55,16 @@ struct RandomizationParams {
   bool lid_friction = true;
   double lid_friction_min = 0.9;  // scale on the nominal lid friction loss
   double lid_friction_max = 1.5;
+  // The lid drawn per episode, for one policy on every lid (issue 19): a
+  // shape from `lid_shapes` (empty: lid.shape only) and, with `lid_radius`,
+  // a radius from an evenly spaced grid in [min, max] (one scene per grid
+  // point, built once). Evaluation always uses the lid it is given.
+  std::vector<LidShape> lid_shapes;
+  bool lid_radius = false;
+  double lid_radius_min = 0.035;   // m
+  double lid_radius_max = 0.0425;  // m
+  int lid_radius_count = 4;        // grid points
+  bool LidVaries() const { return !lid_shapes.empty() || lid_radius; }
 };
 
 struct InitParams {

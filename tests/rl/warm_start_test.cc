@@ -46,6 +46,28 @@ TEST(DemoDataset, DiscountedReturnsRestartAtEpisodeEnds) {
   EXPECT_FLOAT_EQ(d.actions[1][0].item<float>(), 1.0f);  // clamped to [-1, 1]
 }
 
+TEST(DemoDataset, SeveralFilesSeparatedByCommasAppendTheirEpisodes) {
+  const std::string a = WriteDemos("demos_a.csv", 1, 1, 1,
+                                   {{0, 0, 0.1, 0.2, 0.5, 10, 0, 0},
+                                    {0, 1, 0.1, 0.2, 0.5, 20, 0, 2}});
+  const std::string b = WriteDemos("demos_b.csv", 1, 1, 1,
+                                   {{0, 0, 0.7, 0.8, -0.5, 30, 0, 1}});
+  const DemoDataset d = LoadDemos(a + "," + b, 1, 1, 1, 0.5, 0.01);
+  ASSERT_EQ(d.size(), 3);
+  EXPECT_EQ(d.episodes, 2);
+  EXPECT_NEAR(d.returns[0].item<float>(), 0.1 + 0.5 * 0.2, 1e-6);
+  EXPECT_NEAR(d.returns[2].item<float>(), 0.3, 1e-6);  // b's own episode
+  EXPECT_FLOAT_EQ(d.obs[2][0].item<float>(), 0.7f);
+  // A bad file among them is named.
+  try {
+    LoadDemos(a + ",/nonexistent/demos.csv", 1, 1, 1, 0.5, 0.01);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/demos.csv"),
+              std::string::npos);
+  }
+}
+
 TEST(DemoDataset, RefusesNegativeIdsAndShuffledRows) {
   auto error = [](const std::vector<std::vector<double>>& rows) {
     const std::string path = WriteDemos("demos_bad_rows.csv", 1, 1, 1, rows);

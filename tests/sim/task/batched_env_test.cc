@@ -50,6 +50,41 @@ TEST(BatchedEnv, LayoutAndBuffersHaveTheDocumentedSizes) {
   EXPECT_EQ(batch.buffers().state.size(), 3u * l.state_dim);
 }
 
+TEST(BatchedEnv, EpisodesDrawTheirLidFromTheVariantsDeterministically) {
+  EnvParams p = QuietParams();
+  p.randomization.lid_shapes = {LidShape::kCylinder, LidShape::kSquare};
+  p.randomization.lid_radius = true;
+  p.randomization.lid_radius_min = 0.035;
+  p.randomization.lid_radius_max = 0.042;
+  p.randomization.lid_radius_count = 2;
+  p.control.max_episode_steps = 2;  // a new episode (and draw) every 2 steps
+  auto scene = std::make_shared<const Scene>(p.scene);
+  auto run = [&] {
+    BatchedEnv batch(scene, p, 4, 2, 7, MakeBuiltinTactileEncoder("pooled", 8));
+    EXPECT_EQ(batch.lid_variants().size(), 4u);
+    EXPECT_EQ(batch.lid_variants()[3].Name(), "square 42.0 mm");
+    std::vector<int> drawn;
+    std::vector<int> seen(4, 0);
+    std::vector<float> actions(4 * kNumHandJoints, 0.1f);
+    for (int t = 0; t < 24; ++t) {
+      for (int i = 0; i < batch.size(); ++i) {
+        const int v = batch.lid_variant(i);
+        drawn.push_back(v);
+        ++seen[v];
+        // The active env really is that lid.
+        const LidParams& lid = batch.env(i).scene().params().lid;
+        EXPECT_EQ(lid.shape, batch.lid_variants()[v].shape);
+        EXPECT_DOUBLE_EQ(lid.radius, batch.lid_variants()[v].radius);
+      }
+      batch.Step(actions.data());
+      for (float x : batch.buffers().obs) EXPECT_TRUE(std::isfinite(x));
+    }
+    for (int v = 0; v < 4; ++v) EXPECT_GT(seen[v], 0) << v;
+    return drawn;
+  };
+  EXPECT_EQ(run(), run());
+}
+
 TEST(BatchedEnv, NanActionsNeverCrashTheBatch) {
   EnvParams p = QuietParams();
   auto scene = std::make_shared<const Scene>(p.scene);

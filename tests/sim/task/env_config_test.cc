@@ -66,10 +66,46 @@ TEST(EnvConfig, ForLidAppliesTheShapeLastAndDefaultsWithoutAFile) {
   EXPECT_THROW(LoadEnvConfigForLid("", {}, "octagon"), std::invalid_argument);
 }
 
+TEST(EnvConfig, LidShapesAreAListOrACommaSeparatedString) {
+  const EnvParams list = ParseEnvConfig(
+      "randomization:\n  lid_shapes: [square, hexagon]\n", {}, "t.yaml");
+  ASSERT_EQ(list.randomization.lid_shapes.size(), 2u);
+  EXPECT_EQ(list.randomization.lid_shapes[1], LidShape::kHexagon);
+  const EnvParams set = ParseEnvConfig(
+      "", {"randomization.lid_shapes=cylinder,square"}, "t.yaml");
+  ASSERT_EQ(set.randomization.lid_shapes.size(), 2u);
+  EXPECT_EQ(set.randomization.lid_shapes[0], LidShape::kCylinder);
+  EXPECT_TRUE(set.randomization.LidVaries());
+  EXPECT_FALSE(EnvParams{}.randomization.LidVaries());
+  auto message = [](const std::vector<std::string>& overrides) {
+    try {
+      ParseEnvConfig("", overrides, "t.yaml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"randomization.lid_shapes=square,octagon"}).find("octagon"),
+            std::string::npos);
+  EXPECT_NE(message({"randomization.lid_shapes=square,square"}).find("twice"),
+            std::string::npos);
+  EXPECT_NE(message({"randomization.lid_radius_min=0.02"})
+                .find("randomization.lid_radius_min"),
+            std::string::npos);
+  EXPECT_NE(message({"randomization.lid_radius_max=0.05"})
+                .find("randomization.lid_radius_max"),
+            std::string::npos);
+  EXPECT_NE(message({"randomization.lid_radius_count=0"})
+                .find("randomization.lid_radius_count"),
+            std::string::npos);
+}
+
 TEST(EnvConfig, ShippedConfigsLoad) {
   for (const char* name :
        {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
-        "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon"}) {
+        "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon",
+        "cpr_rr_square", "cpr_rr_hexagon", "crr_rr_square", "crr_rr_hexagon",
+        "baseline_square", "baseline_hexagon", "tac2motion_all_lids"}) {
     const std::string path =
         std::string(T2M_SOURCE_DIR) + "/configs/" + name + ".yaml";
     EXPECT_NO_THROW(LoadEnvConfig(path)) << path;

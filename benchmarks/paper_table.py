@@ -1,0 +1,210 @@
+#!/usr/bin/python3
+"""Tables of benchmarks/paper_table.sh: per-seed metrics to mean ± std.
+
+  paper_table.py OUT BUDGET HYBRID_BUDGET
+
+Reads OUT/<method>/<shape>/s<seed>/eval*.csv (written by `tac2motion eval`)
+and metrics.csv, and writes (atomically) into OUT:
+  runs.csv          one row per run and evaluated lid: seed, RS, RT, SR,
+                    steps, training wall-clock
+  paper_table.csv   per method and lid: mean, std over seeds, seed count,
+                    and the paper's value
+  paper_table.md    the paper's layout, ours beside the paper's, the
+                    all-lids policy on held-out sizes, the targets checked
+                    and the wall-clock
+Cells that have not finished are left out; the seed count says how many
+seeds a cell has. Uses only the standard library (Debian's python3).
+"""
+import csv
+import glob
+import os
+import statistics
+import sys
+
+SHAPES = ["cylinder", "square", "hexagon"]
+METHODS = [  # directory, row name, paper's row
+    ("baseline", "Baseline", "Baseline"),
+    ("cpr_rr", "CPR+RR", "CPR+RR"),
+    ("crr_rr", "CRR+RR", "CRR+RR"),
+    ("tac2motion", "Tac2Motion", "Tac2Motion"),
+    ("hybrid", "Tac2Motion + MPC warm start (hybrid)", None),
+    ("all_lids", "Tac2Motion, one policy for all lids", None),
+]
+METRICS = ["rs", "rt", "sr"]
+
+
+def write_atomically(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def last_metrics_row(run):
+    try:
+        with open(os.path.join(run, "metrics.csv")) as f:
+            rows = list(csv.DictReader(f))
+        return rows[-1] if rows else {}
+    except OSError:
+        return {}
+
+
+def read_runs(out):
+    """[(method, size, shape, seed, rs, rt or None, sr, steps, wall_s)]."""
+    runs = []
+    for method, _, _ in METHODS:
+        for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
+            if not os.path.exists(os.path.join(run, "done")):
+                continue
+            seed = int(os.path.basename(run)[1:])
+            last = last_metrics_row(run)
+            steps = int(last.get("env_steps", 0) or 0)
+            wall = float(last.get("wall_s", 0) or 0)
+            for csv_name, size in (("eval.csv", "40 mm"), ("eval_r30.csv", "30 mm"),
+                                   ("eval_r45.csv", "45 mm")):
+                path = os.path.join(run, csv_name)
+                if not os.path.exists(path):
+                    continue
+                with open(path) as f:
+                    for r in csv.DictReader(f):
+                        rt = float(r["rt_mean"]) if r["rt_mean"] else None
+                        runs.append((method, size, r["shape"], seed, float(r["rs_mean"]),
+                                     rt, float(r["sr_mean"]), steps, wall))
+    return runs
+
+
+def paper_values():
+    here = os.path.dirname(os.path.abspath(__file__))
+    table = {}
+    with open(os.path.join(here, "paper_results.csv")) as f:
+        for r in csv.DictReader(f):
+            table[(r["method"], r["shape"])] = {m: float(r[m]) for m in METRICS}
+    return table
+
+
+def stats(values):
+    """(mean, std over seeds or 0 for one seed, n), or None for no value."""
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    std = statistics.stdev(values) if len(values) > 1 else 0.0
+    return statistics.mean(values), std, len(values)
+
+
+def cells(runs, method, size):
+    """{(shape, metric): stats} including shape 'avg' (per-seed averages)."""
+    mine = [r for r in runs if r[0] == method and r[1] == size]
+    result = {}
+    by_seed = {}
+    for _, _, shape, seed, rs, rt, sr, _, _ in mine:
+        by_seed.setdefault(seed, {})[shape] = {"rs": rs, "rt": rt, "sr": sr}
+    for metric in METRICS:
+        for shape in SHAPES:
+            s = stats([v[shape][metric] for v in by_seed.values() if shape in v])
+            if s:
+                result[(shape, metric)] = s
+        # The average over shapes, per seed that has all three.
+        full = [v for v in by_seed.values() if all(s in v for s in SHAPES)]
+        per_seed = []
+        for v in full:
+            vals = [v[s][metric] for s in SHAPES]
+            per_seed.append(None if None in vals else statistics.mean(vals))
+        s = stats(per_seed)
+        if s:
+            result[("avg", metric)] = s
+    return result
+
+
+def fmt(s, metric):
+    if s is None:
+        return "–"
+    digits = 4 if metric == "rs" else 2
+    mean, std, n = s
+    return f"{mean:.{digits}f} ± {std:.{digits}f} ({n})"
+
+
+def main():
+    out, budget, hybrid_budget = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+    runs = read_runs(out)
+    paper = paper_values()
+    lids = SHAPES + ["avg"]
+
+    csv_rows = ["method,size,shape,metric,mean,std,seeds,paper"]
+    md = [f"Per-shape training: {budget:,} steps per run from scratch; hybrid "
+          f"{hybrid_budget:,} steps after behaviour cloning 8 MPC episodes; "
+          "100 agents x 600 steps per evaluation, training randomization. "
+          "Cells: mean ± std over seeds (seeds).", ""]
+    header = ("| method | " + " | ".join(f"{m.upper()} {l}" for m in METRICS for l in lids) +
+              " |")
+    md += [header, "|" + "---|" * (1 + len(METRICS) * len(lids))]
+    for method, name, paper_name in METHODS:
+        c = cells(runs, method, "40 mm")
+        if c:
+            md.append(f"| {name} | " + " | ".join(
+                fmt(c.get((l, m)), m) for m in METRICS for l in lids) + " |")
+        if paper_name:
+            md.append(f"| {paper_name} (paper) | " + " | ".join(
+                f"{paper[(paper_name, l)][m]:.{4 if m == 'rs' else 2}f}" for m in METRICS
+                for l in lids) + " |")
+        for (shape, metric), (mean, std, n) in sorted(c.items()):
+            p = paper.get((paper_name, shape), {}).get(metric, "") if paper_name else ""
+            csv_rows.append(f"{name},40 mm,{shape},{metric},{mean:.6g},{std:.6g},{n},{p}")
+
+    # The all-lids policy on sizes it did not train on.
+    held_out = [(size, cells(runs, "all_lids", size)) for size in ("30 mm", "45 mm")]
+    if any(c for _, c in held_out):
+        md += ["", "All-lids policy on lid sizes outside its training range:", "",
+               "| size | " + " | ".join(f"{m.upper()} {l}" for m in METRICS for l in lids) + " |",
+               "|" + "---|" * (1 + len(METRICS) * len(lids))]
+        for size, c in held_out:
+            md.append(f"| {size} | " + " | ".join(
+                fmt(c.get((l, m)), m) for m in METRICS for l in lids) + " |")
+            for (shape, metric), (mean, std, n) in sorted(c.items()):
+                csv_rows.append(
+                    f"Tac2Motion all lids,{size},{shape},{metric},{mean:.6g},{std:.6g},{n},")
+
+    # The issue's targets, as measured.
+    md += ["", "Targets:", ""]
+    t2m, base = cells(runs, "tac2motion", "40 mm"), cells(runs, "baseline", "40 mm")
+    for label, c, target in (("Tac2Motion per shape", t2m, 0.74),
+                             ("Hybrid", cells(runs, "hybrid", "40 mm"), 0.85),
+                             ("All-lids policy", cells(runs, "all_lids", "40 mm"), 0.74)):
+        s = c.get(("avg", "sr"))
+        md.append(f"- {label}: SR avg {fmt(s, 'sr')} against >= {target}: " +
+                  ("not measured yet" if s is None else
+                   "reached" if s[0] >= target else "not reached"))
+    for shape in SHAPES:
+        a, b = t2m.get((shape, "sr")), base.get((shape, "sr"))
+        if a and b:
+            margin, spread = a[0] - b[0], a[1] + b[1]
+            md.append(f"- {shape}: Tac2Motion − baseline SR {margin:+.2f}, seed spread "
+                      f"(sum of stds) {spread:.2f}: " +
+                      ("above by more than the spread" if margin > spread else "not separated"))
+
+    # Wall-clock per run and in total.
+    run_rows = ["method,size,shape,seed,rs,rt,sr,env_steps,wall_s"]
+    walls = {}
+    for method, size, shape, seed, rs, rt, sr, steps, wall in runs:
+        run_rows.append(f"{method},{size},{shape},{seed},{rs:.6g},{'' if rt is None else f'{rt:.4g}'},"
+                        f"{sr:.4g},{steps},{wall:.0f}")
+        walls[(method, shape if method != "all_lids" else "all", seed)] = (steps, wall)
+    demo_wall = 0.0
+    for path in glob.glob(os.path.join(out, "demos", "*", "wall_s")):
+        with open(path) as f:
+            demo_wall += float(f.read())
+    total = sum(w for _, w in walls.values()) + demo_wall
+    md += ["", f"Wall-clock: {len(walls)} finished runs, training {sum(w for _, w in walls.values()) / 3600:.2f} h, "
+           f"MPC demos {demo_wall / 60:.1f} min, total {total / 3600:.2f} h (evaluation not counted).", "",
+           "| run | steps | training wall-clock | steps/s |", "|---|---|---|---|"]
+    for (method, shape, seed), (steps, wall) in sorted(walls.items()):
+        rate = f"{steps / wall:,.0f}" if wall > 0 else "–"
+        md.append(f"| {method}/{shape}/s{seed} | {steps:,} | {wall / 60:.1f} min | {rate} |")
+
+    write_atomically(os.path.join(out, "runs.csv"), "\n".join(run_rows) + "\n")
+    write_atomically(os.path.join(out, "paper_table.csv"), "\n".join(csv_rows) + "\n")
+    write_atomically(os.path.join(out, "paper_table.md"), "\n".join(md) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()

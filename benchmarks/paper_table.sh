@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# The paper's table per shape and over seeds, the hybrid per shape and the
+# all-lids policy (issue 19), in one resumable command (a macro benchmark,
+# not CI: hours of training).
+#   benchmarks/paper_table.sh [budget] [hybrid-budget] [build-dir] [out-dir]
+# Runs, in an order that fills the table seed by seed (seed 1 of every cell
+# first, so a partial run already gives every row):
+#   <out>/<method>/<shape>/s<seed>   method baseline | cpr_rr | crr_rr |
+#                                    tac2motion (from scratch, `budget`
+#                                    steps) | hybrid (Tac2Motion warm-started
+#                                    from the shape's MPC demos,
+#                                    `hybrid-budget` steps)
+#   <out>/all_lids/all/s<seed>       Tac2Motion on every shape at once
+#                                    (configs/tac2motion_all_lids.yaml),
+#                                    warm-started from all three demo sets
+# Stop it at any point (Ctrl-C: the running trainer saves) and run it again:
+# a run with <run>/done is skipped, a started one resumes from its
+# checkpoint, an evaluated one keeps its eval*.csv. Every run is evaluated
+# with 100 agents x 600 steps in its training randomization, evaluation
+# seed T2M_EVAL_SEED for every method; the tables (markdown + CSV), the
+# wall-clock and the curves across seeds are written at the end from
+# whatever has finished.
+# Env: T2M_SEEDS (default "1 2 3"), T2M_VARIANT_SEEDS (CPR+RR and CRR+RR,
+# default "1"), T2M_ONLY (a regex on the run path: run only those),
+# T2M_BIN (the binary; copy it away from the build tree for long runs).
+set -euo pipefail
+budget=${1:-4000000}
+hybrid_budget=${2:-2000000}
+build=${3:-build}
+out=${4:-runs/paper_table}
+bin=${T2M_BIN:-$build/apps/tac2motion}
+seeds=${T2M_SEEDS:-1 2 3}
+variant_seeds=${T2M_VARIANT_SEEDS:-1}
+only=${T2M_ONLY:-.}
+eval_seed=${T2M_EVAL_SEED:-7}
+shapes="cylinder square hexagon"
+[ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
+mkdir -p "$out"
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; budget $budget, hybrid $hybrid_budget"
+
+# MPC demonstrations per shape (8 episodes), shared by the hybrid's seeds.
+demos() {  # shape
+  local dir="$out/demos/$1"
+  [ -f "$dir/demos.csv" ] && return
+  mkdir -p "$out/demos"
+  local t0=$SECONDS
+  "$bin" gait --config "configs/tac2motion_$1.yaml" --lid "$1" --controller mpc \
+    --out "$dir" --episodes 8 > "$dir.log" 2>&1
+  echo "$((SECONDS - t0))" > "$dir/wall_s"
+  echo "demos $1: $(grep -E 'tracked' "$dir.log" | tail -n 1)"
+}
+
+train() {  # method shape seed
+  local method=$1 shape=$2 seed=$3
+  local dir="$out/$method/$shape/s$seed"
+  [[ "$dir" =~ $only ]] || return 0
+  if [ ! -f "$dir/done" ]; then
+    local config="configs/${method}_$shape.yaml" steps=$budget extra=()
+    case $method in
+      hybrid) config="configs/tac2motion_$shape.yaml"; steps=$hybrid_budget ;;
+      all_lids) config=configs/tac2motion_all_lids.yaml ;;
+    esac
+    if [ -f "$dir/checkpoint.pt" ]; then
+      extra=(--resume)
+    elif [ "$method" = hybrid ]; then
+      demos "$shape"
+      extra=(--warm-start "$out/demos/$shape" --set ppo.bc_weight=0.5)
+    elif [ "$method" = all_lids ]; then
+      for s in $shapes; do demos "$s"; done
+      extra=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon"
+             --set ppo.bc_weight=0.5)
+    fi
+    mkdir -p "$(dirname "$dir")"
+    echo "$(date +%H:%M) $method/$shape/s$seed: training to $steps steps ${extra[*]:0:1}"
+    "$bin" train --config "$config" --out "$dir" "${extra[@]}" \
+      --set ppo.total_steps="$steps" --set ppo.seed="$seed" >> "$dir.log" 2>&1 || {
+      rc=$?
+      echo "$method/$shape/s$seed: train exited $rc ($(tail -n 1 "$dir.log")); see $dir.log" >&2
+      exit "$rc"
+    }
+    touch "$dir/done"
+  fi
+  evaluate "$dir" "$shape"
+}
+
+evaluate() {  # run-dir shape
+  local dir=$1 shape=$2
+  run_eval() {  # csv lids extra...
+    local csv=$1 lids=$2; shift 2
+    [ -f "$dir/$csv" ] && return
+    "$bin" eval --policy "$dir/policy.pt" --lid "$lids" --agents 100 --steps 600 \
+      --seed "$eval_seed" --csv "$dir/$csv" "$@" > "$dir/${csv%.csv}.log" 2>&1
+  }
+  if [ "$shape" = all ]; then
+    run_eval eval.csv cylinder,square,hexagon
+    run_eval eval_r30.csv cylinder,square,hexagon --set lid.radius=0.030
+    run_eval eval_r45.csv cylinder,square,hexagon --set lid.radius=0.045
+  else
+    run_eval eval.csv "$shape"
+  fi
+}
+
+for seed in $seeds; do
+  for shape in $shapes; do train hybrid "$shape" "$seed"; done
+  for method in tac2motion baseline; do
+    for shape in $shapes; do train "$method" "$shape" "$seed"; done
+  done
+  if [ -f configs/tac2motion_all_lids.yaml ]; then train all_lids all "$seed"; fi
+  for vseed in $variant_seeds; do
+    [ "$vseed" = "$seed" ] || continue
+    for method in cpr_rr crr_rr; do
+      for shape in $shapes; do train "$method" "$shape" "$seed"; done
+    done
+  done
+done
+
+/usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget"
+if command -v jupyter-nbconvert > /dev/null; then
+  T2M_PAPER_TABLE="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
+    --output-dir "$out" notebooks/paper_table.ipynb > /dev/null 2>&1 &&
+    echo "curves: $out/paper_table.ipynb, $out/curves_*.png"
+fi
