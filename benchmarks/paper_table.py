@@ -9,6 +9,7 @@ and metrics.csv, and writes (atomically) into OUT:
                     steps, training wall-clock
   paper_table.csv   per method and lid: mean, std over seeds, seed count,
                     and the paper's value
+  paper_table_curves.csv  every run's batch RS and episodes per iteration
   paper_table.md    the paper's layout, ours beside the paper's, the
                     all-lids policy on held-out sizes, the targets checked
                     and the wall-clock
@@ -40,26 +41,30 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
-def last_metrics_row(run):
+def training_time(run):
+    """(env steps, wall-clock s, steps / median steps/s): the last excludes
+    pauses (a run stopped with SIGSTOP, or sharing the machine for a while)."""
     try:
         with open(os.path.join(run, "metrics.csv")) as f:
             rows = list(csv.DictReader(f))
-        return rows[-1] if rows else {}
     except OSError:
-        return {}
+        return 0, 0.0, 0.0
+    if not rows:
+        return 0, 0.0, 0.0
+    steps = int(rows[-1]["env_steps"])
+    rate = statistics.median(float(r["steps_per_s"]) for r in rows)
+    return steps, float(rows[-1].get("wall_s", 0) or 0), steps / rate if rate > 0 else 0.0
 
 
 def read_runs(out):
-    """[(method, size, shape, seed, rs, rt or None, sr, steps, wall_s)]."""
+    """[(method, size, shape, seed, rs, rt or None, sr, steps, (wall_s, busy_s))]."""
     runs = []
     for method, _, _ in METHODS:
         for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
             if not os.path.exists(os.path.join(run, "done")):
                 continue
             seed = int(os.path.basename(run)[1:])
-            last = last_metrics_row(run)
-            steps = int(last.get("env_steps", 0) or 0)
-            wall = float(last.get("wall_s", 0) or 0)
+            steps, wall, busy = training_time(run)
             for csv_name, size in (("eval.csv", "40 mm"), ("eval_r30.csv", "30 mm"),
                                    ("eval_r45.csv", "45 mm")):
                 path = os.path.join(run, csv_name)
@@ -69,7 +74,7 @@ def read_runs(out):
                     for r in csv.DictReader(f):
                         rt = float(r["rt_mean"]) if r["rt_mean"] else None
                         runs.append((method, size, r["shape"], seed, float(r["rs_mean"]),
-                                     rt, float(r["sr_mean"]), steps, wall))
+                                     rt, float(r["sr_mean"]), steps, (wall, busy)))
     return runs
 
 
@@ -121,6 +126,24 @@ def fmt(s, metric):
     digits = 4 if metric == "rs" else 2
     mean, std, n = s
     return f"{mean:.{digits}f} ± {std:.{digits}f} ({n})"
+
+
+def curves(out):
+    """Every run's training curve (finished or not), for the notebook."""
+    rows = ["method,shape,seed,finished,env_steps,wall_s,rs,episodes_done,episodes_revolved"]
+    for method, _, _ in METHODS:
+        for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
+            path = os.path.join(run, "metrics.csv")
+            if not os.path.exists(path):
+                continue
+            shape, seed = os.path.basename(os.path.dirname(run)), int(os.path.basename(run)[1:])
+            finished = int(os.path.exists(os.path.join(run, "done")))
+            with open(path) as f:
+                for r in csv.DictReader(f):
+                    rows.append(f"{method},{shape},{seed},{finished},{r['env_steps']},"
+                                f"{r.get('wall_s', '') or ''},{r['rs']},{r['episodes_done']},"
+                                f"{r['episodes_revolved']}")
+    return "\n".join(rows) + "\n"
 
 
 def main():
@@ -182,25 +205,31 @@ def main():
                       ("above by more than the spread" if margin > spread else "not separated"))
 
     # Wall-clock per run and in total.
-    run_rows = ["method,size,shape,seed,rs,rt,sr,env_steps,wall_s"]
+    run_rows = ["method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s"]
     walls = {}
     for method, size, shape, seed, rs, rt, sr, steps, wall in runs:
         run_rows.append(f"{method},{size},{shape},{seed},{rs:.6g},{'' if rt is None else f'{rt:.4g}'},"
-                        f"{sr:.4g},{steps},{wall:.0f}")
+                        f"{sr:.4g},{steps},{wall[0]:.0f},{wall[1]:.0f}")
         walls[(method, shape if method != "all_lids" else "all", seed)] = (steps, wall)
     demo_wall = 0.0
     for path in glob.glob(os.path.join(out, "demos", "*", "wall_s")):
         with open(path) as f:
             demo_wall += float(f.read())
-    total = sum(w for _, w in walls.values()) + demo_wall
-    md += ["", f"Wall-clock: {len(walls)} finished runs, training {sum(w for _, w in walls.values()) / 3600:.2f} h, "
-           f"MPC demos {demo_wall / 60:.1f} min, total {total / 3600:.2f} h (evaluation not counted).", "",
-           "| run | steps | training wall-clock | steps/s |", "|---|---|---|---|"]
-    for (method, shape, seed), (steps, wall) in sorted(walls.items()):
-        rate = f"{steps / wall:,.0f}" if wall > 0 else "–"
-        md.append(f"| {method}/{shape}/s{seed} | {steps:,} | {wall / 60:.1f} min | {rate} |")
+    wall_total = sum(w[0] for _, w in walls.values())
+    busy_total = sum(w[1] for _, w in walls.values())
+    md += ["", f"Wall-clock: {len(walls)} finished runs, training {wall_total / 3600:.2f} h "
+           f"({busy_total / 3600:.2f} h at each run's median rate, without pauses), "
+           f"MPC demos {demo_wall / 60:.1f} min, total {(wall_total + demo_wall) / 3600:.2f} h "
+           "(evaluation not counted).", "",
+           "| run | steps | training wall-clock | at the median rate | median steps/s |",
+           "|---|---|---|---|---|"]
+    for (method, shape, seed), (steps, (wall, busy)) in sorted(walls.items()):
+        rate = f"{steps / busy:,.0f}" if busy > 0 else "–"
+        md.append(f"| {method}/{shape}/s{seed} | {steps:,} | {wall / 60:.1f} min | "
+                  f"{busy / 60:.1f} min | {rate} |")
 
     write_atomically(os.path.join(out, "runs.csv"), "\n".join(run_rows) + "\n")
+    write_atomically(os.path.join(out, "paper_table_curves.csv"), curves(out))
     write_atomically(os.path.join(out, "paper_table.csv"), "\n".join(csv_rows) + "\n")
     write_atomically(os.path.join(out, "paper_table.md"), "\n".join(md) + "\n")
     print("\n".join(md))

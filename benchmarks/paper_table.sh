@@ -60,18 +60,22 @@ train() {  # method shape seed
       hybrid) config="configs/tac2motion_$shape.yaml"; steps=$hybrid_budget ;;
       all_lids) config=configs/tac2motion_all_lids.yaml ;;
     esac
+    # Warm starts clone the demos once, then keep a decaying BC term (the
+    # same --set on resume: it is part of the experiment).
+    if [ "$method" = hybrid ] || [ "$method" = all_lids ]; then
+      extra=(--set ppo.bc_weight=0.5)
+    fi
     if [ -f "$dir/checkpoint.pt" ]; then
-      extra=(--resume)
+      extra+=(--resume)
     elif [ "$method" = hybrid ]; then
       demos "$shape"
-      extra=(--warm-start "$out/demos/$shape" --set ppo.bc_weight=0.5)
+      extra+=(--warm-start "$out/demos/$shape")
     elif [ "$method" = all_lids ]; then
       for s in $shapes; do demos "$s"; done
-      extra=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon"
-             --set ppo.bc_weight=0.5)
+      extra+=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon")
     fi
     mkdir -p "$(dirname "$dir")"
-    echo "$(date +%H:%M) $method/$shape/s$seed: training to $steps steps ${extra[*]:0:1}"
+    echo "$(date +%H:%M) $method/$shape/s$seed: training to $steps steps ${extra[*]}"
     "$bin" train --config "$config" --out "$dir" "${extra[@]}" \
       --set ppo.total_steps="$steps" --set ppo.seed="$seed" >> "$dir.log" 2>&1 || {
       rc=$?
@@ -116,7 +120,7 @@ done
 
 /usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget"
 if command -v jupyter-nbconvert > /dev/null; then
-  T2M_PAPER_TABLE="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
+  T2M_DATA="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
     --output-dir "$out" notebooks/paper_table.ipynb > /dev/null 2>&1 &&
     echo "curves: $out/paper_table.ipynb, $out/curves_*.png"
 fi
