@@ -107,10 +107,15 @@ void RunGait(const GaitOptions& o) {
   const double seconds = o.demo.steps * env.PolicyDt();
   if (const std::string said = controller->Summary(); !said.empty())
     std::printf("%s\n", said.c_str());
+  if (demos.kept < demos.recorded)
+    std::printf(
+        "kept the %d of %d episodes that turned the lid furthest (all "
+        "recorded: mean lid rotation %.2f rad)\n",
+        demos.kept, demos.recorded, demos.recorded_mean_rotation);
   std::printf(
       "tracked in the env (%s): %d episodes, mean lid rotation %.2f rad in "
       "%.1f s (%.3f rad/s), mean return %.1f\n",
-      o.controller.c_str(), o.demo.episodes, demos.mean_rotation, seconds,
+      o.controller.c_str(), demos.kept, demos.mean_rotation, seconds,
       demos.mean_rotation / seconds, demos.mean_return);
   std::printf(
       "wrote %s\nwrote %s/demos.csv (%d rows)\nwrote %s/lid_angle.csv\n",
@@ -151,6 +156,10 @@ void RegisterGaitCommands(CLI::App& app) {
                   "gait (the optimized cycle, open loop) | mpc (replanned "
                   "every cycle from the lid's angle); tracks, tunes, records")
       ->check(CLI::IsMember({"gait", "mpc"}));
+  cmd->add_option("--keep-best", o->demo.keep_best,
+                  "keep only the K recorded episodes that turned the lid "
+                  "furthest (0: keep all)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--episodes", o->demo.episodes, "demo episodes")
       ->check(CLI::Range(1, 10000));
   cmd->add_option("--steps", o->demo.steps, "policy steps per demo episode")

@@ -154,7 +154,7 @@ def main():
 
     csv_rows = ["method,size,shape,metric,mean,std,seeds,paper"]
     md = [f"Per-shape training: {budget:,} steps per run from scratch; hybrid "
-          f"{hybrid_budget:,} steps after behaviour cloning 8 MPC episodes; "
+          f"{hybrid_budget:,} steps after behaviour cloning the best 8 of 32 MPC episodes; "
           "100 agents x 600 steps per evaluation, training randomization. "
           "Cells: mean ± std over seeds (seeds).", ""]
     header = ("| method | " + " | ".join(f"{m.upper()} {l}" for m in METRICS for l in lids) +

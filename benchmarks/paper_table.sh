@@ -8,7 +8,7 @@
 #   <out>/<method>/<shape>/s<seed>   method baseline | cpr_rr | crr_rr |
 #                                    tac2motion (from scratch, `budget`
 #                                    steps) | hybrid (Tac2Motion warm-started
-#                                    from the shape's MPC demos,
+#                                    from the shape's best MPC demos,
 #                                    `hybrid-budget` steps)
 #   <out>/all_lids/all/s<seed>       Tac2Motion on every shape at once
 #                                    (configs/tac2motion_all_lids.yaml),
@@ -38,14 +38,16 @@ shapes="cylinder square hexagon"
 mkdir -p "$out"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; budget $budget, hybrid $hybrid_budget"
 
-# MPC demonstrations per shape (8 episodes), shared by the hybrid's seeds.
+# MPC demonstrations per shape, shared by the hybrid's seeds: the 8 of 32
+# episodes that turned the lid furthest (on the square the MPC turns the lid
+# in a few episodes only: all 32 average 0.065 rad/s, the best 8 0.165).
 demos() {  # shape
   local dir="$out/demos/$1"
   [ -f "$dir/demos.csv" ] && return
   mkdir -p "$out/demos"
   local t0=$SECONDS
   "$bin" gait --config "configs/tac2motion_$1.yaml" --lid "$1" --controller mpc \
-    --out "$dir" --episodes 8 > "$dir.log" 2>&1
+    --out "$dir" --episodes 32 --keep-best 8 > "$dir.log" 2>&1
   echo "$((SECONDS - t0))" > "$dir/wall_s"
   echo "demos $1: $(grep -E 'tracked' "$dir.log" | tail -n 1)"
 }

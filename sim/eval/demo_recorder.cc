@@ -1,6 +1,10 @@
 #include "sim/eval/demo_recorder.h"
 
+#include <algorithm>
+#include <numeric>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/task/lid_env.h"
@@ -10,6 +14,11 @@ namespace t2m::sim {
 DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
                         const DemoParams& demo,
                         std::shared_ptr<const TactileEncoder> encoder) {
+  if (demo.keep_best > demo.episodes)
+    throw std::invalid_argument(
+        "keeping the best " + std::to_string(demo.keep_best) + " of " +
+        std::to_string(demo.episodes) +
+        " demo episodes: record at least as many as are kept");
   const Scene scene(params.scene);
   LidEnv env(scene, params, std::move(encoder));
   const ObservationLayout& layout = env.layout();
@@ -26,36 +35,66 @@ DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
   demos << ",reward,lid_delta,done\n";
   lid << "episode,time,lid_angle,lid_rotation\n";
   const double dt = params.PolicyDt();
-  DemoSummary summary;
+  struct Episode {
+    std::string demos, lid;
+    int rows = 0;
+    double rotation = 0, return_sum = 0;
+  };
+  std::vector<Episode> recorded(demo.episodes);
   for (int e = 0; e < demo.episodes; ++e) {
     env.Reset(demo.seed + e);
     controller.Reset(ControlContextFor(params));
-    double rotation = 0;
+    Episode& ep = recorded[e];
+    std::ostringstream rows, lid_rows;
+    rows.precision(7);
+    lid_rows.precision(7);
     for (int t = 0; t < demo.steps; ++t) {
       env.ObservationDouble(obs.data());
       env.WriteObservationAndState(obs_f.data(), state.data());
       controller.Observe(SimulatedFeedback(env.scene(), env.data()));
       controller.Act(layout, obs.data(), action.data());
       const StepResult r = env.Step(action.data());
-      rotation += r.lid_delta;
+      ep.rotation += r.lid_delta;
       // done: 1 failure, 2 timeout or the end of the recording.
       const bool last = t + 1 == demo.steps;
       const int done = r.terminated || r.physics_reset ? 1
                        : (r.truncated || last)         ? 2
                                                        : 0;
-      demos << e << "," << t;
-      for (double v : obs) demos << "," << v;
-      for (float v : state) demos << "," << v;
-      for (double a : action) demos << "," << a;
-      demos << "," << r.reward.total << "," << r.lid_delta << "," << done
-            << "\n";
-      lid << e << "," << (t + 1) * dt << "," << scene.LidAngle(env.data())
-          << "," << rotation << "\n";
-      ++summary.rows;
-      summary.mean_return += r.reward.total / demo.episodes;
+      rows << e << "," << t;
+      for (double v : obs) rows << "," << v;
+      for (float v : state) rows << "," << v;
+      for (double a : action) rows << "," << a;
+      rows << "," << r.reward.total << "," << r.lid_delta << "," << done
+           << "\n";
+      lid_rows << e << "," << (t + 1) * dt << "," << scene.LidAngle(env.data())
+               << "," << ep.rotation << "\n";
+      ++ep.rows;
+      ep.return_sum += r.reward.total;
       if (done) break;
     }
-    summary.mean_rotation += rotation / demo.episodes;
+    ep.demos = rows.str();
+    ep.lid = lid_rows.str();
+  }
+  // The kept episodes, written in recording order (ids stay increasing).
+  std::vector<int> order(demo.episodes);
+  std::iota(order.begin(), order.end(), 0);
+  const int keep = demo.keep_best > 0 ? demo.keep_best : demo.episodes;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return recorded[a].rotation > recorded[b].rotation;
+  });
+  order.resize(keep);
+  std::sort(order.begin(), order.end());
+  DemoSummary summary;
+  summary.recorded = demo.episodes;
+  summary.kept = keep;
+  for (const Episode& ep : recorded)
+    summary.recorded_mean_rotation += ep.rotation / demo.episodes;
+  for (int e : order) {
+    demos << recorded[e].demos;
+    lid << recorded[e].lid;
+    summary.rows += recorded[e].rows;
+    summary.mean_return += recorded[e].return_sum / keep;
+    summary.mean_rotation += recorded[e].rotation / keep;
   }
   summary.demos_csv = demos.str();
   summary.lid_csv = lid.str();

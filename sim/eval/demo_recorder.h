@@ -18,12 +18,19 @@ struct DemoParams {
   int episodes = 4;
   int steps = 600;  // policy steps per episode (10 s at 60 Hz)
   uint64_t seed = 1;
+  // Keep only the `keep_best` episodes that turned the lid furthest (0: all).
+  // A controller that turns some lids only sometimes (the MPC on the square)
+  // then teaches the turning episodes, not the stalled ones.
+  int keep_best = 0;
 };
 
 struct DemoSummary {
-  int rows = 0;
-  double mean_return = 0;
-  double mean_rotation = 0;  // rad per episode
+  int rows = 0;              // of the kept episodes
+  int recorded = 0;          // episodes run
+  int kept = 0;              // episodes written
+  double mean_return = 0;    // over the kept episodes
+  double mean_rotation = 0;  // rad per kept episode
+  double recorded_mean_rotation = 0;  // rad per recorded episode
   // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
   // observation, the critic's state, the action, the unscaled reward.
   std::string demos_csv;

@@ -1,11 +1,19 @@
 // The evaluator: a controller that throws on a worker fails the evaluation
-// with its error; an evaluation without an encoder is refused.
+// with its error; an evaluation without an encoder is refused. The demo
+// recorder keeps the episodes that turned the lid furthest.
 #include "sim/eval/evaluator.h"
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
+#include <string>
+
+#include "sim/control/scripted_twist.h"
+#include "sim/eval/demo_recorder.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::sim {
 namespace {
@@ -32,6 +40,55 @@ TEST(Evaluator, NeedsAnEncoder) {
   EXPECT_THROW(Evaluate(
                    EnvParams{}, [] { return std::unique_ptr<Controller>(); }, e,
                    nullptr),
+               std::invalid_argument);
+}
+
+// Episode id -> lid rotation (sum of lid_delta) in a demos.csv text.
+std::map<int, double> RotationPerEpisode(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // header: ...,reward,lid_delta,done
+  std::map<int, double> rotation;
+  while (std::getline(in, line)) {
+    const size_t done = line.rfind(','), delta = line.rfind(',', done - 1);
+    rotation[std::stoi(line)] +=
+        std::stod(line.substr(delta + 1, done - delta - 1));
+  }
+  return rotation;
+}
+
+TEST(DemoRecorder, KeepsTheEpisodesThatTurnedTheLidFurthest) {
+  const EnvParams p;
+  const Scene scene(p.scene);
+  ScriptedTwistController controller(scene, LidEnv::PregraspPose(scene, p));
+  DemoParams demo;
+  demo.episodes = 4;
+  demo.steps = 60;
+  const std::shared_ptr<const TactileEncoder> encoder =
+      MakeBuiltinTactileEncoder("pooled", 8);
+  const DemoSummary all = RecordDemos(p, controller, demo, encoder);
+  demo.keep_best = 2;
+  const DemoSummary best = RecordDemos(p, controller, demo, encoder);
+  const auto every = RotationPerEpisode(all.demos_csv);
+  const auto kept = RotationPerEpisode(best.demos_csv);
+  ASSERT_EQ(every.size(), 4u);
+  ASSERT_EQ(kept.size(), 2u);
+  EXPECT_EQ(best.recorded, 4);
+  EXPECT_EQ(best.kept, 2);
+  // Each kept episode is the recorded one, and turned at least as far as
+  // every dropped one.
+  for (const auto& [id, rotation] : kept) {
+    EXPECT_NEAR(rotation, every.at(id), 1e-9);
+    for (const auto& [other, r] : every) {
+      if (!kept.count(other)) {
+        EXPECT_GE(rotation, r);
+      }
+    }
+  }
+  EXPECT_GE(best.mean_rotation, best.recorded_mean_rotation);
+  EXPECT_NEAR(best.recorded_mean_rotation, all.mean_rotation, 1e-9);
+  demo.keep_best = 5;
+  EXPECT_THROW(RecordDemos(p, controller, demo, encoder),
                std::invalid_argument);
 }
 
