@@ -85,8 +85,8 @@ int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
   const bool lead = group == nullptr || group->rank() == 0;
   const double memory = AvailableMemoryBytes();
   // An env per lid variant in every slot when the lid varies.
-  const double needed = config.ppo.num_envs * kBytesPerEnv *
-                        sim::LidVariants(config.env).size();
+  const double needed =
+      config.ppo.num_envs * kBytesPerEnv * sim::LidVariants(config.env).size();
   if (memory > 0 && needed > 0.8 * memory)
     throw std::runtime_error(
         "ppo.num_envs = " + std::to_string(config.ppo.num_envs) +

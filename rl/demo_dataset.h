@@ -20,9 +20,10 @@ struct DemoDataset {
 };
 
 // `path` is a demos.csv or a folder holding one, or several of them
-// separated by commas (e.g. one per lid shape; their episodes append). Throws std::runtime_error
-// naming the file and line when malformed, and when its sizes differ from
-// what the env expects (e.g. demos recorded with another tactile encoder).
+// separated by commas (e.g. one per lid shape; their episodes append). Throws
+// std::runtime_error naming the file and line when malformed, and when its
+// sizes differ from what the env expects (e.g. demos recorded with another
+// tactile encoder).
 DemoDataset LoadDemos(const std::string& path, int obs_dim, int state_dim,
                       int action_dim, double gamma, double reward_scale);
 

@@ -26,7 +26,8 @@ if(JUPYTER_NBCONVERT)
             ${PROJECT_SOURCE_DIR}/notebooks/training_curves.ipynb
             ${PROJECT_SOURCE_DIR}/notebooks/comparison.ipynb
             ${PROJECT_SOURCE_DIR}/notebooks/gait.ipynb
-            ${PROJECT_SOURCE_DIR}/notebooks/dds_latency.ipynb)
+            ${PROJECT_SOURCE_DIR}/notebooks/dds_latency.ipynb
+            ${PROJECT_SOURCE_DIR}/notebooks/paper_table.ipynb)
   set_tests_properties(notebooks_execute PROPERTIES TIMEOUT 300)
 else()
   message(WARNING "jupyter-nbconvert not found: the notebooks test is skipped (scripts/install-deps.sh installs it)")

@@ -25,11 +25,11 @@ struct DemoParams {
 };
 
 struct DemoSummary {
-  int rows = 0;              // of the kept episodes
-  int recorded = 0;          // episodes run
-  int kept = 0;              // episodes written
-  double mean_return = 0;    // over the kept episodes
-  double mean_rotation = 0;  // rad per kept episode
+  int rows = 0;                       // of the kept episodes
+  int recorded = 0;                   // episodes run
+  int kept = 0;                       // episodes written
+  double mean_return = 0;             // over the kept episodes
+  double mean_rotation = 0;           // rad per kept episode
   double recorded_mean_rotation = 0;  // rad per recorded episode
   // episode,step,obs_*,state_*,act_*,reward,lid_delta,done: the actor's
   // observation, the critic's state, the action, the unscaled reward.

@@ -22,11 +22,13 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
   for (const LidVariant& v : variants_) {
     variant_params.push_back(WithLid(params, v));
     variant_params.back().Validate();
-    scenes_.push_back(params.randomization.LidVaries()
-                          ? std::make_shared<const Scene>(
-                                variant_params.back().scene)
-                          : scene);
   }
+  // The given scene is the lid when it does not vary.
+  if (!params.randomization.LidVaries())
+    scenes_.push_back(std::move(scene));
+  else
+    for (const EnvParams& p : variant_params)
+      scenes_.push_back(std::make_shared<const Scene>(p.scene));
   slots_.resize(num_envs);
   for (int v = 0; v < num_variants; ++v) {
     const auto pregrasp = LidEnv::PregraspPose(*scenes_[v], variant_params[v]);
@@ -121,7 +123,7 @@ void BatchedEnv::StepRange(const float* actions, int begin, int end) {
       if (!r.physics_reset) ResetEnv(i);
     }
     envs_[i]->WriteObservationAndState(&buffers_.obs[i * l.obs_dim],
-                                 &buffers_.state[i * l.state_dim]);
+                                       &buffers_.state[i * l.state_dim]);
   }
 }
 

@@ -63,7 +63,7 @@ class BatchedEnv {
   void StepRange(const float* actions, int begin, int end);
 
   std::vector<LidVariant> variants_;
-  std::vector<std::shared_ptr<const Scene>> scenes_;  // one per variant
+  std::vector<std::shared_ptr<const Scene>> scenes_;         // one per variant
   std::vector<std::vector<std::unique_ptr<LidEnv>>> slots_;  // [env][variant]
   std::vector<LidEnv*> envs_;  // the active env of each slot
   std::vector<int> active_;    // its variant

@@ -115,8 +115,9 @@ Bindings MakeBindings() {
       [](EnvParams& p) -> double& { return p.randomization.lid_radius_min; });
   num("randomization.lid_radius_max",
       [](EnvParams& p) -> double& { return p.randomization.lid_radius_max; });
-  integer("randomization.lid_radius_count",
-          [](EnvParams& p) -> int& { return p.randomization.lid_radius_count; });
+  integer("randomization.lid_radius_count", [](EnvParams& p) -> int& {
+    return p.randomization.lid_radius_count;
+  });
   num("init.pregrasp_standoff",
       [](EnvParams& p) -> double& { return p.init.pregrasp_standoff; });
   num("init.joint_range",

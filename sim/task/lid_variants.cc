@@ -20,9 +20,9 @@ std::vector<LidVariant> LidVariants(const EnvParams& params) {
     const int n = r.lid_radius_count;
     for (int i = 0; i < n; ++i)
       radii.push_back(n == 1 ? 0.5 * (r.lid_radius_min + r.lid_radius_max)
-                             : r.lid_radius_min + (r.lid_radius_max -
-                                                   r.lid_radius_min) *
-                                                      i / (n - 1));
+                             : r.lid_radius_min +
+                                   (r.lid_radius_max - r.lid_radius_min) * i /
+                                       (n - 1));
   }
   std::vector<LidVariant> variants;
   for (LidShape shape : shapes)

@@ -15,7 +15,7 @@ namespace t2m::sim {
 
 struct LidVariant {
   LidShape shape = LidShape::kCylinder;
-  double radius = 0.040;  // m
+  double radius = 0.040;     // m
   std::string Name() const;  // e.g. "square 37.5 mm"
 };
 

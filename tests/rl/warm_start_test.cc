@@ -47,11 +47,11 @@ TEST(DemoDataset, DiscountedReturnsRestartAtEpisodeEnds) {
 }
 
 TEST(DemoDataset, SeveralFilesSeparatedByCommasAppendTheirEpisodes) {
-  const std::string a = WriteDemos("demos_a.csv", 1, 1, 1,
-                                   {{0, 0, 0.1, 0.2, 0.5, 10, 0, 0},
-                                    {0, 1, 0.1, 0.2, 0.5, 20, 0, 2}});
-  const std::string b = WriteDemos("demos_b.csv", 1, 1, 1,
-                                   {{0, 0, 0.7, 0.8, -0.5, 30, 0, 1}});
+  const std::string a = WriteDemos(
+      "demos_a.csv", 1, 1, 1,
+      {{0, 0, 0.1, 0.2, 0.5, 10, 0, 0}, {0, 1, 0.1, 0.2, 0.5, 20, 0, 2}});
+  const std::string b =
+      WriteDemos("demos_b.csv", 1, 1, 1, {{0, 0, 0.7, 0.8, -0.5, 30, 0, 1}});
   const DemoDataset d = LoadDemos(a + "," + b, 1, 1, 1, 0.5, 0.01);
   ASSERT_EQ(d.size(), 3);
   EXPECT_EQ(d.episodes, 2);

@@ -85,8 +85,9 @@ TEST(EnvConfig, LidShapesAreAListOrACommaSeparatedString) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message({"randomization.lid_shapes=square,octagon"}).find("octagon"),
-            std::string::npos);
+  EXPECT_NE(
+      message({"randomization.lid_shapes=square,octagon"}).find("octagon"),
+      std::string::npos);
   EXPECT_NE(message({"randomization.lid_shapes=square,square"}).find("twice"),
             std::string::npos);
   EXPECT_NE(message({"randomization.lid_radius_min=0.02"})
