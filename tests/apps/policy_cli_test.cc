@@ -25,12 +25,12 @@ std::vector<std::string> Eval(const std::string& policy,
   return args;
 }
 
-// The committed square policy (PPO warm-started from MPC demos, README):
-// the first controller here that turns the square, kept turning it.
+// The committed square policy (the hybrid: PPO warm-started from the best
+// MPC demos, benchmarks/paper_table.sh seed 1, README) keeps turning it.
 TEST(PolicyCli, TheCommittedSquarePolicyTurnsTheSquare) {
   const Result r = RunCli(
       {"eval", "--policy",
-       std::string(T2M_SOURCE_DIR) + "/models/tac2motion_mpc_warm_square.pt",
+       std::string(T2M_SOURCE_DIR) + "/models/tac2motion_hybrid_square.pt",
        "--lid", "square", "--agents", "4", "--steps", "300"});
   ASSERT_EQ(r.rc, 0) << r.output;
   const size_t row = r.output.find("| " + std::string(T2M_SOURCE_DIR));
