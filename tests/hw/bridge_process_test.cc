@@ -178,13 +178,21 @@ TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
   ASSERT_GE(client.WaitForMode(msg::HAND_RUNNING, kStartup), 0)
       << "deploy never drove the hand";
   EXPECT_GT(PeakSpeed(client, 1.0), 0.5) << "the scripted gait should move";
+  msg::HandStatus before;
+  ASSERT_TRUE(client.Status(&before));
   deploy.Kill(SIGKILL);
   const double took = client.WaitForMode(msg::HAND_HOLDING, 5);
   ASSERT_GE(took, 0) << "hand did not hold";
+  // Commands the hand took after the kill (in flight, or from a stray
+  // commander on this domain): tells a late watchdog from a live sender.
+  msg::HandStatus after;
+  ASSERT_TRUE(client.Status(&after));
   // 250 ms watchdog + one 60 Hz tick + the status message's trip; the bound
   // is generous because a loaded CI machine delays both processes (the
   // figure is logged: 0.26-0.28 s on an idle machine).
-  std::printf("  hold %.3f s after the kill\n", took);
+  std::printf(
+      "  hold %.3f s after the kill; %llu commands accepted after it\n", took,
+      static_cast<unsigned long long>(after.accepted() - before.accepted()));
   EXPECT_LT(took, 0.25 + 0.35);
   EXPECT_GT(took, 0.2) << "held before the watchdog timeout";
   // Holding: the set points stay exactly where they were; the joints only
