@@ -28,7 +28,8 @@ LidShape ParseLidShape(const std::string& name) {
 }
 
 void SceneParams::Validate() const {
-  Require(lid.radius >= 0.030 - 1e-12 && lid.radius <= 0.045 + 1e-12,
+  Require(lid.radius >= kMinLidRadius - 1e-12 &&
+              lid.radius <= kMaxLidRadius + 1e-12,
           "lid.radius", lid.radius, "[0.030, 0.045] m");
   Require(lid.height >= 0.005 && lid.height <= 0.05, "lid.height", lid.height,
           "[0.005, 0.05] m");

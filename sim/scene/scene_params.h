@@ -15,6 +15,10 @@ enum class LidShape { kCylinder, kSquare, kHexagon };
 std::string LidShapeName(LidShape shape);
 LidShape ParseLidShape(const std::string& name);
 
+// The lid sizes the hand mount and grasp support (reachability_test.cc).
+inline constexpr double kMinLidRadius = 0.030;  // m
+inline constexpr double kMaxLidRadius = 0.045;  // m
+
 struct LidParams {
   LidShape shape = LidShape::kCylinder;
   // Cylinder radius, or for square/hexagon the inscribed radius (centre to

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "common/seed_mix.h"
+
 namespace t2m::sim {
 
 BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
@@ -68,12 +70,9 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
 
 uint64_t BatchedEnv::NextEpisodeSeed(int env) {
   // SplitMix-style mixing of (batch seed, env, episode): independent streams.
-  uint64_t z = seed_ +
-               0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(env) + 1) +
-               0xBF58476D1CE4E5B9ull * (episode_count_[env]++);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
+  return common::MixSeed(
+      seed_ + 0x9E3779B97F4A7C15ull * (static_cast<uint64_t>(env) + 1) +
+      0xBF58476D1CE4E5B9ull * (episode_count_[env]++));
 }
 
 void BatchedEnv::ResetEnv(int i) {

@@ -51,12 +51,13 @@ void EnvParams::Validate() const {
           "randomization.lid_friction_min", randomization.lid_friction_min,
           "(0, lid_friction_max]");
   const auto& r = randomization;
-  Require(
-      r.lid_radius_min >= 0.030 - 1e-12 && r.lid_radius_min <= r.lid_radius_max,
-      "randomization.lid_radius_min", r.lid_radius_min,
-      "[0.030 m, lid_radius_max]");
-  Require(r.lid_radius_max <= 0.045 + 1e-12, "randomization.lid_radius_max",
-          r.lid_radius_max, "[lid_radius_min, 0.045 m]");
+  Require(r.lid_radius_min >= kMinLidRadius - 1e-12 &&
+              r.lid_radius_min <= r.lid_radius_max,
+          "randomization.lid_radius_min", r.lid_radius_min,
+          "[0.030 m, lid_radius_max]");
+  Require(r.lid_radius_max <= kMaxLidRadius + 1e-12,
+          "randomization.lid_radius_max", r.lid_radius_max,
+          "[lid_radius_min, 0.045 m]");
   Require(r.lid_radius_count >= 1 && r.lid_radius_count <= 16,
           "randomization.lid_radius_count", r.lid_radius_count, "[1, 16]");
   for (size_t i = 0; i < r.lid_shapes.size(); ++i)

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "common/seed_mix.h"
+
 namespace t2m::sim {
 
 std::string LidVariant::Name() const {
@@ -40,10 +42,7 @@ EnvParams WithLid(const EnvParams& params, const LidVariant& variant) {
 int DrawLidVariant(uint64_t episode_seed, int count) {
   // A SplitMix64 finalizer of a salted seed: the env's own generator starts
   // from the unsalted seed, so this draw does not shift its stream.
-  uint64_t z = episode_seed ^ 0xD1B54A32D192ED03ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
+  const uint64_t z = common::MixSeed(episode_seed ^ 0xD1B54A32D192ED03ull);
   return static_cast<int>(z % static_cast<uint64_t>(count));
 }
 
