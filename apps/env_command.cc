@@ -10,8 +10,10 @@
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
 #include "rl/tactile_encoder_factory.h"
+#include "sim/control/controller.h"
 #include "sim/task/batched_env.h"
 #include "sim/task/env_config.h"
+#include "sim/task/lid_env.h"
 
 namespace t2m::apps {
 namespace {
@@ -56,6 +58,10 @@ void RunRollout(const RolloutOptions& o) {
       float* a = &actions[i * sim::kNumHandJoints];
       for (int j = 0; j < l.obs_dim; ++j)
         obs[j] = batch.buffers().obs[i * l.obs_dim + j];
+      // The simulation knows the lid angle; the MPC replans from it (as in
+      // `eval`), policies ignore it.
+      const sim::LidEnv& env = batch.env(i);
+      controllers[i]->Observe(sim::SimulatedFeedback(env.scene(), env.data()));
       controllers[i]->Act(l, obs.data(), act.data());
       for (int j = 0; j < sim::kNumHandJoints; ++j)
         a[j] = static_cast<float>(act[j]);
@@ -98,6 +104,8 @@ void RunRollout(const RolloutOptions& o) {
       std::printf(" %s %.4f", sim::RewardTermName(k), term_sums[k] / total);
   std::printf("\n  %.0f policy steps/s on %d threads\n", total / seconds,
               o.threads);
+  if (const std::string said = controllers[0]->Summary(); !said.empty())
+    std::printf("  env 0: %s\n", said.c_str());
   std::printf("  observation layout: %s\n", l.Describe().c_str());
 }
 

@@ -1,7 +1,8 @@
 // The CLI under hostile but realistic use: shell metacharacters in paths,
 // replacing or sharing a run folder, resuming a different experiment,
 // non-finite config values, signals. Each case checks the exit code and that
-// the error is one line naming the problem.
+// the error is one line naming the problem. Also: `env rollout` gives a
+// model-based controller what the simulation knows (the lid angle).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -187,6 +188,20 @@ TEST(Cli, BadInputIsNamedInOneLineBeforeAnyWork) {
         << c.expected << " in: " << r.output;
     EXPECT_EQ(Lines(r.output), 1) << r.output;
   }
+}
+
+// The MPC replans from the lid angle; in simulation it is measured, as in
+// `eval` (estimating it from the pads instead turned the square -0.07 rad
+// in 300 steps against 1.06 measured).
+TEST(Cli, RolloutGivesTheMpcTheSimulatedLidAngle) {
+  const Result r =
+      RunCli({"env", "rollout", "--controller", "mpc", "--config",
+              std::string(T2M_SOURCE_DIR) + "/configs/tac2motion_cylinder.yaml",
+              "--set", "tactile.encoder=pooled", "--envs", "1", "--threads",
+              "1", "--steps", "60"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("env 0: mpc:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lid measured"), std::string::npos) << r.output;
 }
 
 }  // namespace
