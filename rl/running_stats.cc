@@ -6,6 +6,23 @@
 #include <string>
 
 namespace t2m::rl {
+namespace {
+
+// Chan et al.'s pairwise combination: folds `b` into the moments of `count`
+// rows (mean, var per column); the caller adds b.count to its count.
+void CombineInto(double count, std::vector<double>& mean,
+                 std::vector<double>& var, const Moments& b) {
+  const double total = count + b.count;
+  for (size_t j = 0; j < mean.size(); ++j) {
+    const double delta = b.mean[j] - mean[j];
+    const double m2 = var[j] * count + b.var[j] * b.count +
+                      delta * delta * count * b.count / total;
+    mean[j] += delta * b.count / total;
+    var[j] = m2 / total;
+  }
+}
+
+}  // namespace
 
 RunningMeanStd::RunningMeanStd(int dim, double epsilon)
     : mean_(dim, 0.0), var_(dim, 1.0), count_(epsilon), epsilon_(epsilon) {}
@@ -39,15 +56,8 @@ void Moments::Add(const Moments& other) {
     throw std::invalid_argument(
         "moments of different sizes: " + std::to_string(mean.size()) + " and " +
         std::to_string(other.mean.size()));
-  const double total = count + other.count;
-  for (size_t j = 0; j < mean.size(); ++j) {
-    const double delta = other.mean[j] - mean[j];
-    const double m2 = var[j] * count + other.var[j] * other.count +
-                      delta * delta * count * other.count / total;
-    mean[j] += delta * other.count / total;
-    var[j] = m2 / total;
-  }
-  count = total;
+  CombineInto(count, mean, var, other);
+  count += other.count;
 }
 
 void RunningMeanStd::Update(const float* rows, int count) {
@@ -61,17 +71,8 @@ void RunningMeanStd::Merge(const Moments& batch) {
     throw std::invalid_argument("normalizer size mismatch: expected " +
                                 std::to_string(dim()) + ", got " +
                                 std::to_string(batch.mean.size()));
-  const double count = batch.count;
-  for (int j = 0; j < dim(); ++j) {
-    const double m = batch.mean[j], v = batch.var[j];
-    const double total = count_ + count;
-    const double delta = m - mean_[j];
-    const double m2 =
-        var_[j] * count_ + v * count + delta * delta * count_ * count / total;
-    mean_[j] += delta * count / total;
-    var_[j] = m2 / total;
-  }
-  count_ += count;
+  CombineInto(count_, mean_, var_, batch);
+  count_ += batch.count;
 }
 
 void RunningMeanStd::Normalize(float* rows, int count, float clip) const {
