@@ -148,6 +148,8 @@ def curves(out):
 
 def main():
     out, budget, hybrid_budget = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+    if not os.path.isdir(out):
+        sys.exit(f"paper_table.py: no run folder {out} (benchmarks/paper_table.sh makes it)")
     runs = read_runs(out)
     paper = paper_values()
     lids = SHAPES + ["avg"]
@@ -206,11 +208,14 @@ def main():
 
     # Wall-clock per run and in total.
     run_rows = ["method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s"]
-    walls = {}
+    walls, scores = {}, {}
     for method, size, shape, seed, rs, rt, sr, steps, wall in runs:
         run_rows.append(f"{method},{size},{shape},{seed},{rs:.6g},{'' if rt is None else f'{rt:.4g}'},"
                         f"{sr:.4g},{steps},{wall[0]:.0f},{wall[1]:.0f}")
-        walls[(method, shape if method != "all_lids" else "all", seed)] = (steps, wall)
+        key = (method, shape if method != "all_lids" else "all", seed)
+        walls[key] = (steps, wall)
+        if size == "40 mm":  # the all-lids run: its three shapes, averaged
+            scores.setdefault(key, []).append((rs, rt, sr))
     demo_wall = 0.0
     for path in glob.glob(os.path.join(out, "demos", "*", "wall_s")):
         with open(path) as f:
@@ -221,12 +226,19 @@ def main():
            f"({busy_total / 3600:.2f} h at each run's median rate, without pauses), "
            f"MPC demos {demo_wall / 60:.1f} min, total {(wall_total + demo_wall) / 3600:.2f} h "
            "(evaluation not counted).", "",
-           "| run | steps | training wall-clock | at the median rate | median steps/s |",
-           "|---|---|---|---|---|"]
-    for (method, shape, seed), (steps, (wall, busy)) in sorted(walls.items()):
+           "| run | RS | RT [s] | SR | steps | training wall-clock | at the median rate | "
+           "median steps/s |",
+           "|---|---|---|---|---|---|---|---|"]
+    for key, (steps, (wall, busy)) in sorted(walls.items()):
+        method, shape, seed = key
         rate = f"{steps / busy:,.0f}" if busy > 0 else "–"
-        md.append(f"| {method}/{shape}/s{seed} | {steps:,} | {wall / 60:.1f} min | "
-                  f"{busy / 60:.1f} min | {rate} |")
+        per_lid = scores.get(key, [])
+        rts = [rt for _, rt, _ in per_lid if rt is not None]
+        rs = f"{statistics.mean(r for r, _, _ in per_lid):.4f}" if per_lid else "–"
+        rt = f"{statistics.mean(rts):.2f}" if rts else "–"
+        sr = f"{statistics.mean(x for _, _, x in per_lid):.2f}" if per_lid else "–"
+        md.append(f"| {method}/{shape}/s{seed} | {rs} | {rt} | {sr} | {steps:,} | "
+                  f"{wall / 60:.1f} min | {busy / 60:.1f} min | {rate} |")
 
     write_atomically(os.path.join(out, "runs.csv"), "\n".join(run_rows) + "\n")
     write_atomically(os.path.join(out, "paper_table_curves.csv"), curves(out))
