@@ -12,6 +12,7 @@
 #include "common/atomic_file.h"
 #include "rl/policy_file.h"
 #include "sim/task/env_config.h"
+#include "sim/task/lid_variants.h"
 #include "sim/task/policy_interface.h"
 
 namespace t2m::apps {
@@ -50,6 +51,13 @@ void RunInfo(const std::string& path) {
               sim::LidShapeName(env.scene.lid.shape).c_str(),
               1e3 * env.scene.lid.radius,
               sim::RewardVariantName(env.reward.variant).c_str());
+  // A policy for several lids drew one of these per episode.
+  if (const auto lids = sim::LidVariants(env); lids.size() > 1) {
+    std::printf("  lids        %zu, one per episode:", lids.size());
+    for (size_t i = 0; i < lids.size(); ++i)
+      std::printf("%s %s", i ? "," : "", lids[i].Name().c_str());
+    std::printf("\n");
+  }
   std::printf("  tactile     %s%s\n", env.tactile.encoder.c_str(),
               m.encoder_bytes.empty()
                   ? " (built in)"

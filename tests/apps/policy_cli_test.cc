@@ -1,8 +1,9 @@
 // Self-describing policies from the command line: a trained policy runs in
 // eval without --config, on another lid with --set lid.shape; a setting
 // that contradicts its training is one line naming the key; `policy info`
-// says what the file holds; an older file without a config is one line
-// saying how to convert it, and `policy convert` makes it self-describing.
+// says what the file holds (and the lids of a multi-lid policy); an older
+// file without a config is one line saying how to convert it, and `policy
+// convert` makes it self-describing.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -38,6 +39,23 @@ TEST(PolicyCli, TheCommittedSquarePolicyTurnsTheSquare) {
   const size_t cell = r.output.find('|', row + 1) + 1;
   const double rs = std::stod(r.output.substr(cell));
   EXPECT_GT(rs, 0.02) << r.output;  // rad/step; the open-loop gait: 0.0001
+}
+
+// `policy info` names the lids a multi-lid policy drew from; a per-shape
+// policy has one lid and no such line.
+TEST(PolicyCli, InfoListsTheLidsOfAPolicyTrainedOnSeveral) {
+  const std::string models = std::string(T2M_SOURCE_DIR) + "/models/";
+  Result r = RunCli({"policy", "info", models + "tac2motion_all_lids.pt"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("lids        12, one per episode: cylinder 35.0 mm"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("hexagon 42.5 mm"), std::string::npos) << r.output;
+  r = RunCli({"policy", "info", models + "tac2motion_square.pt"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("task        square lid"), std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("lids "), std::string::npos) << r.output;
 }
 
 TEST(PolicyCli, APolicyRunsWithoutItsConfigAndRefusesAContradictingOne) {
