@@ -18,18 +18,29 @@ seeds a cell has. Uses only the standard library (Debian's python3).
 """
 import csv
 import glob
+import io
 import os
 import statistics
 import sys
 
 SHAPES = ["cylinder", "square", "hexagon"]
+ALL_LIDS_NAME = "Tac2Motion, one policy for all lids"
+
+
+def csv_line(*fields):
+    """One CSV row, quoting fields that hold a comma (method names do)."""
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="").writerow(fields)
+    return buf.getvalue()
+
+
 METHODS = [  # directory, row name, paper's row
     ("baseline", "Baseline", "Baseline"),
     ("cpr_rr", "CPR+RR", "CPR+RR"),
     ("crr_rr", "CRR+RR", "CRR+RR"),
     ("tac2motion", "Tac2Motion", "Tac2Motion"),
     ("hybrid", "Tac2Motion + MPC warm start (hybrid)", None),
-    ("all_lids", "Tac2Motion, one policy for all lids", None),
+    ("all_lids", ALL_LIDS_NAME, None),
 ]
 METRICS = ["rs", "rt", "sr"]
 
@@ -173,7 +184,8 @@ def main():
                 for l in lids) + " |")
         for (shape, metric), (mean, std, n) in sorted(c.items()):
             p = paper.get((paper_name, shape), {}).get(metric, "") if paper_name else ""
-            csv_rows.append(f"{name},40 mm,{shape},{metric},{mean:.6g},{std:.6g},{n},{p}")
+            csv_rows.append(csv_line(name, "40 mm", shape, metric, f"{mean:.6g}",
+                                     f"{std:.6g}", n, p))
 
     # The all-lids policy on sizes it did not train on.
     held_out = [(size, cells(runs, "all_lids", size)) for size in ("30 mm", "45 mm")]
@@ -185,8 +197,8 @@ def main():
             md.append(f"| {size} | " + " | ".join(
                 fmt(c.get((l, m)), m) for m in METRICS for l in lids) + " |")
             for (shape, metric), (mean, std, n) in sorted(c.items()):
-                csv_rows.append(
-                    f"Tac2Motion all lids,{size},{shape},{metric},{mean:.6g},{std:.6g},{n},")
+                csv_rows.append(csv_line(ALL_LIDS_NAME, size, shape, metric,
+                                         f"{mean:.6g}", f"{std:.6g}", n, ""))
 
     # The issue's targets, as measured.
     md += ["", "Targets:", ""]

@@ -122,7 +122,11 @@ done
 
 /usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget"
 if command -v jupyter-nbconvert > /dev/null; then
-  T2M_DATA="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
-    --output-dir "$out" notebooks/paper_table.ipynb > /dev/null 2>&1 &&
+  if T2M_DATA="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
+    --output-dir "$out" notebooks/paper_table.ipynb > "$out/notebook.log" 2>&1; then
     echo "curves: $out/paper_table.ipynb, $out/curves_*.png"
+  else
+    echo "paper_table: the curves notebook failed, see $out/notebook.log" >&2
+    exit 1
+  fi
 fi
