@@ -222,8 +222,9 @@ def main():
     run_rows = ["method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s"]
     walls, scores = {}, {}
     for method, size, shape, seed, rs, rt, sr, steps, wall in runs:
-        run_rows.append(f"{method},{size},{shape},{seed},{rs:.6g},{'' if rt is None else f'{rt:.4g}'},"
-                        f"{sr:.4g},{steps},{wall[0]:.0f},{wall[1]:.0f}")
+        run_rows.append(csv_line(method, size, shape, seed, f"{rs:.6g}",
+                                 "" if rt is None else f"{rt:.4g}", f"{sr:.4g}", steps,
+                                 f"{wall[0]:.0f}", f"{wall[1]:.0f}"))
         key = (method, shape if method != "all_lids" else "all", seed)
         walls[key] = (steps, wall)
         if size == "40 mm":  # the all-lids run: its three shapes, averaged
