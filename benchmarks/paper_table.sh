@@ -15,7 +15,8 @@
 #                                    warm-started from all three demo sets
 # Stop it at any point (Ctrl-C: the running trainer saves) and run it again:
 # a run with <run>/done is skipped, a started one resumes from its
-# checkpoint, an evaluated one keeps its eval*.csv. Every run is evaluated
+# checkpoint (one stopped before its first checkpoint starts over), an
+# evaluated one keeps its eval*.csv. Every run is evaluated
 # with 100 agents x 600 steps in its training randomization, evaluation
 # seed T2M_EVAL_SEED for every method; the tables (markdown + CSV), the
 # wall-clock and the curves across seeds are written at the end from
@@ -69,12 +70,18 @@ train() {  # method shape seed
     fi
     if [ -f "$dir/checkpoint.pt" ]; then
       extra+=(--resume)
-    elif [ "$method" = hybrid ]; then
-      demos "$shape"
-      extra+=(--warm-start "$out/demos/$shape")
-    elif [ "$method" = all_lids ]; then
-      for s in $shapes; do demos "$s"; done
-      extra+=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon")
+    else
+      # A folder without a checkpoint was stopped before its first one:
+      # nothing to continue, so it starts over.
+      if [ -d "$dir" ]; then extra+=(--force); fi
+      case $method in
+        hybrid)
+          demos "$shape"
+          extra+=(--warm-start "$out/demos/$shape") ;;
+        all_lids)
+          for s in $shapes; do demos "$s"; done
+          extra+=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon") ;;
+      esac
     fi
     mkdir -p "$(dirname "$dir")"
     echo "$(date +%H:%M) $method/$shape/s$seed: training to $steps steps ${extra[*]}"

@@ -20,3 +20,10 @@ add_dependencies(apps_policy_cli_test tac2motion)
 target_compile_definitions(apps_policy_cli_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(apps_policy_cli_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# benchmarks/paper_table.sh end to end on a tiny budget: restart, skip, tables.
+t2m_add_test(apps_paper_table_script_test paper_table_script_test.cc)
+add_dependencies(apps_paper_table_script_test tac2motion)
+target_compile_definitions(apps_paper_table_script_test PRIVATE
+  T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(apps_paper_table_script_test PRIVATE ${PROJECT_SOURCE_DIR})
