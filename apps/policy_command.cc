@@ -47,16 +47,21 @@ void RunInfo(const std::string& path) {
   std::printf("  written by  tac2motion %s\n", m.toolkit_version.c_str());
   const sim::EnvParams env =
       sim::ParseEnvConfig(m.env_config, {}, path + " (its training config)");
-  std::printf("  task        %s lid, radius %.0f mm, reward %s\n",
-              sim::LidShapeName(env.scene.lid.shape).c_str(),
-              1e3 * env.scene.lid.radius,
-              sim::RewardVariantName(env.reward.variant).c_str());
-  // A policy for several lids drew one of these per episode.
-  if (const auto lids = sim::LidVariants(env); lids.size() > 1) {
+  // A policy for several lids drew one of `lids` per episode: its config's
+  // lid is only the scene it was built from.
+  const auto lids = sim::LidVariants(env);
+  const std::string reward = sim::RewardVariantName(env.reward.variant);
+  if (lids.size() > 1) {
+    std::printf("  task        one lid per episode (below), reward %s\n",
+                reward.c_str());
     std::printf("  lids        %zu, one per episode:", lids.size());
     for (size_t i = 0; i < lids.size(); ++i)
       std::printf("%s %s", i ? "," : "", lids[i].Name().c_str());
     std::printf("\n");
+  } else {
+    std::printf("  task        %s lid, radius %.0f mm, reward %s\n",
+                sim::LidShapeName(env.scene.lid.shape).c_str(),
+                1e3 * env.scene.lid.radius, reward.c_str());
   }
   std::printf("  tactile     %s%s\n", env.tactile.encoder.c_str(),
               m.encoder_bytes.empty()

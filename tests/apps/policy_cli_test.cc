@@ -51,6 +51,10 @@ TEST(PolicyCli, InfoListsTheLidsOfAPolicyTrainedOnSeveral) {
             std::string::npos)
       << r.output;
   EXPECT_NE(r.output.find("hexagon 42.5 mm"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("task        one lid per episode (below), reward "
+                          "tac2motion"),
+            std::string::npos)
+      << r.output;
   r = RunCli({"policy", "info", models + "tac2motion_square.pt"});
   ASSERT_EQ(r.rc, 0) << r.output;
   EXPECT_NE(r.output.find("task        square lid"), std::string::npos)
