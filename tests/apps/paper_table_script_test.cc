@@ -27,7 +27,7 @@ Result RunScript(const std::string& out) {
                      {std::string("T2M_BIN=") + T2M_BINARY,
                       "T2M_ONLY=tac2motion/cylinder/s1", "T2M_SEEDS=1"});
   Result r;
-  r.rc = p.Wait(600);
+  r.rc = p.Wait(140);  // two calls within the test's 300 s
   r.output = Slurp(log);
   return r;
 }
