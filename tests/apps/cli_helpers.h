@@ -38,16 +38,23 @@ inline std::string Dir() {
   return dir;
 }
 
-// `env`: "NAME=value" entries added to the child's environment.
-inline Result RunCli(std::vector<std::string> args, double timeout = 120,
-                     const std::vector<std::string>& env = {}) {
-  args.insert(args.begin(), T2M_BINARY);
+// Runs `args` (a program and its arguments) as a child process; `env`:
+// "NAME=value" entries added to the child's environment.
+inline Result RunCommand(const std::vector<std::string>& args, double timeout,
+                         const std::vector<std::string>& env = {}) {
   const std::string log = Dir() + "/last.log";
   testing::Process p(args, log, env);
   Result r;
   r.rc = p.Wait(timeout);
   r.output = Slurp(log);
   return r;
+}
+
+// The tac2motion binary with `args`.
+inline Result RunCli(std::vector<std::string> args, double timeout = 120,
+                     const std::vector<std::string>& env = {}) {
+  args.insert(args.begin(), T2M_BINARY);
+  return RunCommand(args, timeout, env);
 }
 
 inline int Lines(const std::string& text) {

@@ -22,14 +22,10 @@ Result RunScript(const std::string& out) {
                               "' && bash benchmarks/paper_table.sh 8192 8192 "
                               "build '" +
                               out + "'";
-  const std::string log = out + ".log";
-  testing::Process p({"/bin/bash", "-c", command}, log,
-                     {std::string("T2M_BIN=") + T2M_BINARY,
-                      "T2M_ONLY=tac2motion/cylinder/s1", "T2M_SEEDS=1"});
-  Result r;
-  r.rc = p.Wait(140);  // two calls within the test's 300 s
-  r.output = Slurp(log);
-  return r;
+  // Two calls within the test's 300 s.
+  return RunCommand({"/bin/bash", "-c", command}, 140,
+                    {std::string("T2M_BIN=") + T2M_BINARY,
+                     "T2M_ONLY=tac2motion/cylinder/s1", "T2M_SEEDS=1"});
 }
 
 TEST(PaperTableScript,
