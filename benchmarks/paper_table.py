@@ -11,8 +11,8 @@ and metrics.csv, and writes (atomically) into OUT:
                     and the paper's value
   paper_table_curves.csv  every run's batch RS and episodes per iteration
   paper_table.md    the paper's layout, ours beside the paper's, the
-                    all-lids policy on held-out sizes, the targets checked
-                    and the wall-clock
+                    all-lids policy on held-out sizes, the targets checked,
+                    the wall-clock and each run's reward per step by term
 Cells that have not finished are left out; the seed count says how many
 seeds a cell has. Uses only the standard library (Debian's python3).
 """
@@ -139,6 +139,24 @@ def fmt(s, metric):
     return f"{mean:.{digits}f} ± {std:.{digits}f} ({n})"
 
 
+# Weighted reward terms per step in metrics.csv, as the README names them.
+REWARD_TERMS = [("mean_reward", "reward/step"), ("r_cpr", "λ_cpr·ΣG"),
+                ("r_crr", "λ_crr·releases"), ("r_rr", "rotation"), ("r_gaiting", "gaiting"),
+                ("r_baseline_twist", "baseline twist"),
+                ("r_baseline_distance", "baseline tip distance"), ("rs", "batch RS")]
+
+
+def reward_terms(run, last=10):
+    """Each term's mean over the run's last `last` iterations, and the steps
+    reached: what a policy is paid for where training ended."""
+    with open(os.path.join(run, "metrics.csv")) as f:
+        rows = list(csv.DictReader(f))[-last:]
+    if not rows:
+        return None, 0
+    means = [statistics.mean(float(r.get(c) or 0) for r in rows) for c, _ in REWARD_TERMS]
+    return means, int(rows[-1]["env_steps"])
+
+
 def curves(out):
     """Every run's training curve (finished or not), for the notebook."""
     rows = ["method,shape,seed,finished,env_steps,wall_s,rs,episodes_done,episodes_revolved"]
@@ -252,6 +270,18 @@ def main():
         sr = f"{statistics.mean(x for _, _, x in per_lid):.2f}" if per_lid else "–"
         md.append(f"| {method}/{shape}/s{seed} | {rs} | {rt} | {sr} | {steps:,} | "
                   f"{wall / 60:.1f} min | {busy / 60:.1f} min | {rate} |")
+
+    # Why a run turns the lid or not: what it is paid for at the end.
+    md += ["", "Reward per step by term (weighted, mean of each run's last 10 iterations):",
+           "", "| run | " + " | ".join(label for _, label in REWARD_TERMS) + " |",
+           "|---|" + "---|" * len(REWARD_TERMS)]
+    for method, shape, seed in sorted(walls):
+        means, steps = reward_terms(os.path.join(out, method, shape, f"s{seed}"))
+        if means is None:
+            continue
+        md.append(f"| {method}/{shape}/s{seed} ({steps / 1e6:.1f}M) | " + " | ".join(
+            f"{v:.4f}" if c == "rs" else f"{v:.3f}" if c == "r_crr" else f"{v:.2f}"
+            for v, (c, _) in zip(means, REWARD_TERMS)) + " |")
 
     write_atomically(os.path.join(out, "runs.csv"), "\n".join(run_rows) + "\n")
     write_atomically(os.path.join(out, "paper_table_curves.csv"), curves(out))

@@ -1,7 +1,7 @@
 // benchmarks/paper_table.sh end to end on a budget of two iterations: a run
 // stopped before its first checkpoint starts over (it cannot be resumed), a
-// finished run is evaluated and written to the tables, and a second call
-// redoes nothing. The real script, trainer and evaluation, as a user runs it.
+// finished run is evaluated and written to the tables (with its reward
+// breakdown), and a second call redoes nothing. The real script, trainer and evaluation, as a user runs it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -47,7 +47,13 @@ TEST(PaperTableScript,
   ASSERT_TRUE(fs::exists(run + "/eval.csv"));
   const std::string table = Slurp(out + "/paper_table.csv");
   EXPECT_NE(table.find("cylinder"), std::string::npos) << table;
-  EXPECT_TRUE(fs::exists(out + "/paper_table.md"));
+  // The reward breakdown names the run and the steps it reached.
+  const std::string markdown = Slurp(out + "/paper_table.md");
+  const auto terms = markdown.find("Reward per step by term");
+  ASSERT_NE(terms, std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("| tac2motion/cylinder/s1 (0.0M) | ", terms),
+            std::string::npos)
+      << markdown;
 
   const auto evaluated = fs::last_write_time(run + "/eval.csv");
   const Result second = RunScript(out);
