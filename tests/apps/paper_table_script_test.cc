@@ -1,7 +1,8 @@
 // benchmarks/paper_table.sh end to end on a budget of two iterations: a run
 // stopped before its first checkpoint starts over (it cannot be resumed), a
 // finished run is evaluated and written to the tables (with its reward
-// breakdown), and a second call redoes nothing. The real script, trainer and evaluation, as a user runs it.
+// breakdown), and a second call redoes nothing. The real script, trainer and
+// evaluation, as a user runs it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
