@@ -42,8 +42,9 @@ struct TrainOptions {
   int nproc = 1;               // ranks to start on this machine
 };
 
-// About 2.4 MB of MuJoCo and buffers per env (1000 envs use 2.4 GB).
-constexpr double kBytesPerEnv = 2.6e6;
+// About 0.8 MB of MuJoCo and buffers per env, with headroom (measured:
+// 1024 envs 1.05 GB resident, 256 slots x 12 lid variants 2.56 GB).
+constexpr double kBytesPerEnv = 1.0e6;
 
 double AvailableMemoryBytes() {
   std::ifstream in("/proc/meminfo");

@@ -26,7 +26,9 @@ std::string BuildSceneXml(const SceneParams& params) {
       // for millimetre contacts and cuts collision time by a third.
       .Set("mpr_tolerance", 1e-5)
       .Set("gravity", {0, 0, -9.81});
-  root.Add("size").Set("nconmax", 100).Set("njmax", 400);
+  root.Add("size")
+      .Set("nconmax", params.max_contacts)
+      .Set("njmax", params.max_constraint_rows);
 
   XmlElement& visual = root.Add("visual");
   visual.Add("global").Set("offwidth", 1280).Set("offheight", 720);

@@ -50,6 +50,10 @@ void SceneParams::Validate() const {
           "lid.guide_half_size", lid.guide_half_size, "(0, 0.01) m");
   Require(taxels_per_finger >= 1 && taxels_per_finger <= 64,
           "taxels_per_finger", taxels_per_finger, "[1, 64]");
+  Require(max_contacts >= 1 && max_contacts <= 10000, "scene.max_contacts",
+          max_contacts, "[1, 10000]");
+  Require(max_constraint_rows >= 1 && max_constraint_rows <= 10000,
+          "scene.max_constraint_rows", max_constraint_rows, "[1, 10000]");
   Require(timestep > 0 && timestep <= 0.02, "timestep", timestep,
           "(0, 0.02] s");
   Require(bottle_height > 0.02, "bottle_height", bottle_height, "> 0.02 m");

@@ -44,6 +44,10 @@ Bindings MakeBindings() {
           [](EnvParams& p) -> int& { return p.scene.lid.num_guides; });
   integer("scene.taxels_per_finger",
           [](EnvParams& p) -> int& { return p.scene.taxels_per_finger; });
+  integer("scene.max_contacts",
+          [](EnvParams& p) -> int& { return p.scene.max_contacts; });
+  integer("scene.max_constraint_rows",
+          [](EnvParams& p) -> int& { return p.scene.max_constraint_rows; });
   num("scene.timestep",
       [](EnvParams& p) -> double& { return p.scene.timestep; });
   num("scene.fingertip_friction",

@@ -101,9 +101,13 @@ void LidEnv::ApplyLidParams() {
 
 bool LidEnv::PhysicsBroken() const {
   const mjData* d = data_.get();
+  // A full contact or constraint buffer drops contacts silently: the step
+  // is as wrong as a NaN one.
   if (d->warning[mjWARN_BADQACC].number > 0 ||
       d->warning[mjWARN_BADQPOS].number > 0 ||
-      d->warning[mjWARN_BADQVEL].number > 0)
+      d->warning[mjWARN_BADQVEL].number > 0 ||
+      d->warning[mjWARN_CONTACTFULL].number > 0 ||
+      d->warning[mjWARN_CNSTRFULL].number > 0)
     return true;
   for (int i = 0; i < model_->nv; ++i)
     if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3) return true;

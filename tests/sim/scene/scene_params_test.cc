@@ -29,6 +29,10 @@ TEST(SceneParams, ErrorsNameTheField) {
   p = {};
   p.lid.damping = -1;
   EXPECT_NE(ValidationError(p).find("lid.damping"), std::string::npos);
+  p = {};
+  p.max_constraint_rows = 0;
+  EXPECT_NE(ValidationError(p).find("scene.max_constraint_rows"),
+            std::string::npos);
 }
 
 TEST(SceneParams, ParsesLidShapes) {

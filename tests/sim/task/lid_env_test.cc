@@ -1,5 +1,6 @@
 // The lid env: smoothing and clamping, termination at rho, timeouts,
-// recovery from a physics blow-up, the lid hinge, the baseline distance.
+// recovery from a physics blow-up and from full MuJoCo buffers, the lid
+// hinge, the baseline distance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -92,6 +93,50 @@ TEST(LidEnv, PhysicsBlowUpResetsTheEpisode) {
   env.ObservationDouble(obs.data());
   for (double v : obs) ASSERT_TRUE(std::isfinite(v));
   EXPECT_FALSE(env.Step(zero).physics_reset);
+}
+
+// Steps of seeded random actions from one reset: the physics resets and
+// the final joint positions.
+struct RandomEpisode {
+  int physics_resets = 0;
+  std::vector<double> qpos;
+};
+RandomEpisode RunRandomActions(const EnvParams& p, int steps) {
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  env.Reset(4);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  double action[kNumHandJoints];
+  RandomEpisode out;
+  for (int t = 0; t < steps; ++t) {
+    for (double& a : action) a = uniform(rng);
+    if (env.Step(action).physics_reset) ++out.physics_resets;
+  }
+  out.qpos.assign(env.data()->qpos, env.data()->qpos + env.model()->nq);
+  return out;
+}
+
+TEST(LidEnv, FullMujocoBuffersResetTheEpisode) {
+  // 26 rows: above the 23 the pre-grasp's joint limits take, below the 37
+  // this episode reaches once fingers touch the lid.
+  EnvParams tiny = QuietParams();
+  tiny.scene.max_contacts = 2;
+  tiny.scene.max_constraint_rows = 26;
+  EXPECT_GT(RunRandomActions(tiny, 200).physics_resets, 0);
+}
+
+TEST(LidEnv, DefaultMujocoBuffersChangeNoStep) {
+  // The smaller default buffers hold what the task needs: no reset, and
+  // bit for bit the physics of buffers twice as large.
+  EnvParams large = QuietParams();
+  large.scene.max_contacts = 100;
+  large.scene.max_constraint_rows = 400;
+  const RandomEpisode ours = RunRandomActions(QuietParams(), 200);
+  const RandomEpisode reference = RunRandomActions(large, 200);
+  EXPECT_EQ(ours.physics_resets, 0);
+  EXPECT_EQ(reference.physics_resets, 0);
+  EXPECT_EQ(ours.qpos, reference.qpos);
 }
 
 // The lid hinge: a cap has no return spring (method.md, "The lid hinge").
