@@ -134,10 +134,8 @@ void BatchedEnv::Step(const float* actions) {
     if (buffers_.terminated[i] || buffers_.truncated[i]) ++info_.episodes;
     if (physics_reset_[i]) {
       ++info_.physics_resets;
-      spdlog::warn(
-          "env {}: physics blow-up (NaN/instability), episode reset "
-          "({} so far)",
-          i, info_.physics_resets);
+      spdlog::warn("env {}: physics broken ({}), episode reset ({} so far)", i,
+                   envs_[i]->last_physics_failure(), info_.physics_resets);
     }
   }
 }

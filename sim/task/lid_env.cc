@@ -99,19 +99,22 @@ void LidEnv::ApplyLidParams() {
   model_->qpos_spring[index.lid_qpos] = lid_start_angle_;
 }
 
-bool LidEnv::PhysicsBroken() const {
+const char* LidEnv::PhysicsFailure() const {
   const mjData* d = data_.get();
-  // A full contact or constraint buffer drops contacts silently: the step
-  // is as wrong as a NaN one.
+  constexpr const char* kUnstable = "NaN or unstable state";
   if (d->warning[mjWARN_BADQACC].number > 0 ||
       d->warning[mjWARN_BADQPOS].number > 0 ||
-      d->warning[mjWARN_BADQVEL].number > 0 ||
-      d->warning[mjWARN_CONTACTFULL].number > 0 ||
-      d->warning[mjWARN_CNSTRFULL].number > 0)
-    return true;
+      d->warning[mjWARN_BADQVEL].number > 0)
+    return kUnstable;
+  // A full buffer drops contacts silently: the step is as wrong as a NaN.
+  if (d->warning[mjWARN_CONTACTFULL].number > 0)
+    return "contact buffer full (scene.max_contacts)";
+  if (d->warning[mjWARN_CNSTRFULL].number > 0)
+    return "constraint buffer full (scene.max_constraint_rows)";
   for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3) return true;
-  return false;
+    if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3)
+      return kUnstable;
+  return nullptr;
 }
 
 void LidEnv::Sense() {
@@ -166,8 +169,9 @@ StepResult LidEnv::Step(const double* action) {
     }
   }
 
-  if (PhysicsBroken()) {
+  if (const char* failure = PhysicsFailure()) {
     // Counted, logged by the caller, and the episode restarts cleanly.
+    last_physics_failure_ = failure;
     Reset(rng_());
     result.physics_reset = true;
     result.terminated = true;

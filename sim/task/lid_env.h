@@ -80,6 +80,8 @@ class LidEnv {
   // The soft-finger coupling, or null when the virtual torque is off.
   const VirtualTorque* virtual_torque() const { return virtual_torque_.get(); }
   double lid_start_angle() const { return lid_start_angle_; }
+  // Why the last physics reset happened (null before any): for the log.
+  const char* last_physics_failure() const { return last_physics_failure_; }
 
   static JointValues PregraspPose(const Scene& scene, const EnvParams& p);
 
@@ -89,7 +91,8 @@ class LidEnv {
   void ApplyLidParams();
   // Tactile, tip positions, observation noise (the kinematics are current).
   void Sense();
-  bool PhysicsBroken() const;
+  // Null while the state is sound, else what broke.
+  const char* PhysicsFailure() const;
   double Gaussian() { return normal_(rng_); }
 
   const Scene& scene_;
@@ -97,6 +100,7 @@ class LidEnv {
   std::shared_ptr<const TactileEncoder> encoder_;
   std::shared_ptr<mjModel> model_;
   DataPtr data_;
+  const char* last_physics_failure_ = nullptr;
   ObservationLayout layout_;
   JointValues pregrasp_{};
 

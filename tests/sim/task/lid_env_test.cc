@@ -87,6 +87,7 @@ TEST(LidEnv, PhysicsBlowUpResetsTheEpisode) {
   env.mutable_data()->qvel[scene.index().joint_dof[0]] = 1e9;  // blow up
   const StepResult r = env.Step(zero);
   EXPECT_TRUE(r.physics_reset);
+  EXPECT_STREQ(env.last_physics_failure(), "NaN or unstable state");
   EXPECT_TRUE(r.terminated);
   EXPECT_EQ(env.metrics().steps, 0);  // a fresh episode
   std::vector<double> obs(env.layout().obs_dim);
@@ -99,6 +100,7 @@ TEST(LidEnv, PhysicsBlowUpResetsTheEpisode) {
 // the final joint positions.
 struct RandomEpisode {
   int physics_resets = 0;
+  std::string last_failure;
   std::vector<double> qpos;
 };
 RandomEpisode RunRandomActions(const EnvParams& p, int steps) {
@@ -114,6 +116,7 @@ RandomEpisode RunRandomActions(const EnvParams& p, int steps) {
     if (env.Step(action).physics_reset) ++out.physics_resets;
   }
   out.qpos.assign(env.data()->qpos, env.data()->qpos + env.model()->nq);
+  if (env.last_physics_failure()) out.last_failure = env.last_physics_failure();
   return out;
 }
 
@@ -123,7 +126,11 @@ TEST(LidEnv, FullMujocoBuffersResetTheEpisode) {
   EnvParams tiny = QuietParams();
   tiny.scene.max_contacts = 2;
   tiny.scene.max_constraint_rows = 26;
-  EXPECT_GT(RunRandomActions(tiny, 200).physics_resets, 0);
+  const RandomEpisode episode = RunRandomActions(tiny, 200);
+  EXPECT_GT(episode.physics_resets, 0);
+  EXPECT_NE(episode.last_failure.find("buffer full (scene.max_"),
+            std::string::npos)
+      << episode.last_failure;
 }
 
 TEST(LidEnv, DefaultMujocoBuffersChangeNoStep) {
