@@ -149,8 +149,11 @@ REWARD_TERMS = [("mean_reward", "reward/step"), ("r_cpr", "λ_cpr·ΣG"),
 def reward_terms(run, last=10):
     """Each term's mean over the run's last `last` iterations, and the steps
     reached: what a policy is paid for where training ended."""
-    with open(os.path.join(run, "metrics.csv")) as f:
-        rows = list(csv.DictReader(f))[-last:]
+    try:
+        with open(os.path.join(run, "metrics.csv")) as f:
+            rows = list(csv.DictReader(f))[-last:]
+    except OSError:
+        return None, 0
     if not rows:
         return None, 0
     means = [statistics.mean(float(r.get(c) or 0) for r in rows) for c, _ in REWARD_TERMS]
