@@ -17,6 +17,7 @@ Cells that have not finished are left out; the seed count says how many
 seeds a cell has. Uses only the standard library (Debian's python3).
 """
 import csv
+import functools
 import glob
 import io
 import os
@@ -52,14 +53,21 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
+@functools.lru_cache(maxsize=None)
+def metrics_rows(run):
+    """The run's metrics.csv rows (read once for every table), or () if it
+    has none."""
+    try:
+        with open(os.path.join(run, "metrics.csv")) as f:
+            return tuple(csv.DictReader(f))
+    except OSError:
+        return ()
+
+
 def training_time(run):
     """(env steps, wall-clock s, steps / median steps/s): the last excludes
     pauses (a run stopped with SIGSTOP, or sharing the machine for a while)."""
-    try:
-        with open(os.path.join(run, "metrics.csv")) as f:
-            rows = list(csv.DictReader(f))
-    except OSError:
-        return 0, 0.0, 0.0
+    rows = metrics_rows(run)
     if not rows:
         return 0, 0.0, 0.0
     steps = int(rows[-1]["env_steps"])
@@ -149,11 +157,7 @@ REWARD_TERMS = [("mean_reward", "reward/step"), ("r_cpr", "λ_cpr·ΣG"),
 def reward_terms(run, last=10):
     """Each term's mean over the run's last `last` iterations, and the steps
     reached: what a policy is paid for where training ended."""
-    try:
-        with open(os.path.join(run, "metrics.csv")) as f:
-            rows = list(csv.DictReader(f))[-last:]
-    except OSError:
-        return None, 0
+    rows = metrics_rows(run)[-last:]
     if not rows:
         return None, 0
     means = [statistics.mean(float(r.get(c) or 0) for r in rows) for c, _ in REWARD_TERMS]
@@ -165,16 +169,15 @@ def curves(out):
     rows = ["method,shape,seed,finished,env_steps,wall_s,rs,episodes_done,episodes_revolved"]
     for method, _, _ in METHODS:
         for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
-            path = os.path.join(run, "metrics.csv")
-            if not os.path.exists(path):
+            metrics = metrics_rows(run)  # none for a run's s<seed>.log
+            if not metrics:
                 continue
             shape, seed = os.path.basename(os.path.dirname(run)), int(os.path.basename(run)[1:])
             finished = int(os.path.exists(os.path.join(run, "done")))
-            with open(path) as f:
-                for r in csv.DictReader(f):
-                    rows.append(f"{method},{shape},{seed},{finished},{r['env_steps']},"
-                                f"{r.get('wall_s', '') or ''},{r['rs']},{r['episodes_done']},"
-                                f"{r['episodes_revolved']}")
+            for r in metrics:
+                rows.append(f"{method},{shape},{seed},{finished},{r['env_steps']},"
+                            f"{r.get('wall_s', '') or ''},{r['rs']},{r['episodes_done']},"
+                            f"{r['episodes_revolved']}")
     return "\n".join(rows) + "\n"
 
 
