@@ -27,6 +27,7 @@ add_library(t2m_optimization
   gait_check.cc
   gait_controller.cc
   gait_nlp.cc
+  solve_status.cc
   gait_params.cc
   gait_problem.cc
   gait_problem_hessian.cc

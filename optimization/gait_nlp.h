@@ -10,19 +10,10 @@
 #include <vector>
 
 #include "optimization/gait_params.h"
+#include "optimization/solve_status.h"
 #include "sim/scene/scene.h"
 
 namespace t2m::optimization {
-
-enum class SolveStatus {
-  kSolved,          // converged to tolerance
-  kAcceptable,      // converged to Ipopt's "acceptable" tolerance
-  kInfeasible,      // locally infeasible (no gait satisfies the constraints)
-  kIterationLimit,  // stopped at max_iterations
-  kTimeLimit,       // stopped at max_seconds
-  kFailed,          // numerical trouble, evaluation error, ...
-};
-const char* SolveStatusName(SolveStatus status);
 
 struct GaitSolveResult {
   SolveStatus status = SolveStatus::kFailed;

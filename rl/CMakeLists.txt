@@ -3,6 +3,7 @@ add_library(t2m_rl
   actor_critic.cc
   blas_library.cc
   checkpoint.cc
+  checkpoint_header.cc
   gae.cc
   learned_tactile_encoder.cc
   policy_controller.cc
