@@ -5,6 +5,7 @@ t2m_add_test(hw_unit_test
   LIBS tac2motion::hw)
 t2m_add_test(hw_bridge_test
   bridge_process_test.cc
+  bridge_security_test.cc
   LIBS tac2motion::hw)
 # The bridge tests start the real binary as separate processes.
 add_dependencies(hw_bridge_test tac2motion)

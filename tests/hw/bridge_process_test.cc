@@ -1,14 +1,15 @@
 // The bridge end to end, in real processes over real DDS: `tac2motion
 // hwsim` and `tac2motion deploy` as children, this test as a third
-// participant that watches (and attacks) them.
+// participant that watches (and attacks) them. Security and restarts are
+// in bridge_security_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "hw/dds_participant.h"
 #include "hw/messages.h"
+#include "tests/hw/bridge_launch.h"
 #include "tests/hw/dds_client.h"
 #include "tests/hw/process.h"
 
@@ -16,58 +17,6 @@ namespace t2m::hw {
 namespace {
 
 using t2m::testing::Process;
-// s: a freshly started hwsim (scene, grasp IK, discovery) on a busy machine.
-constexpr double kStartup = 30;
-
-// Each test its own domain, so that tests may run in parallel.
-int Domain(int offset) { return 150 + 10 * (getpid() % 8) + offset; }
-
-std::string Dir() {
-  std::string dir =
-      ::testing::TempDir() + "/t2m_bridge_" + std::to_string(getpid());
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::vector<std::string> Hwsim(int domain, double duration) {
-  return {T2M_BINARY,   "hwsim",
-          "--domain",   std::to_string(domain),
-          "--duration", std::to_string(duration)};
-}
-
-std::vector<std::string> Deploy(int domain,
-                                const std::vector<std::string>& controller,
-                                double duration) {
-  std::vector<std::string> args = {T2M_BINARY,        "deploy",
-                                   "--domain",        std::to_string(domain),
-                                   "--duration",      std::to_string(duration),
-                                   "--state-timeout", std::to_string(kStartup)};
-  args.insert(args.end(), controller.begin(), controller.end());
-  return args;
-}
-
-// The set points the hand's joint controllers track.
-sim::JointValues SetPoints(const msg::JointState& s) {
-  sim::JointValues q{};
-  std::string error;
-  EXPECT_TRUE(NamedToPolicyOrder(Names(s.name()), s.target(), true, &q, &error))
-      << error;
-  return q;
-}
-
-msg::JointCommand MakeCommand(uint64_t seq, const sim::JointValues& q) {
-  msg::JointCommand c;
-  c.header().stamp_ns(NowNs());
-  c.header().seq(seq);
-  c.mode(msg::COMMAND_POSITION);
-  for (const auto& joint : sim::kHandJoints) c.name().emplace_back(joint.name);
-  c.position().assign(q.begin(), q.end());
-  return c;
-}
-
-void Sleep(double s) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(s));
-}
 
 TEST(Bridge, DeployTurnsTheLidOverDdsWithTheTrainedPolicyAndTheGait) {
   const int domain = Domain(0);
@@ -247,65 +196,6 @@ TEST(Bridge, EStopStopsMotionUntilReset) {
   ASSERT_TRUE(client.State(&state));
   EXPECT_GT(MaxDifference(SetPoints(state), frozen), 0.01)
       << "moves again after reset";
-}
-
-TEST(Bridge, SecurityKeepsOutParticipantsWithoutValidCredentials) {
-  const int domain = Domain(4);
-  const std::string pki = Dir() + "/pki";
-  ASSERT_EQ(std::system(("bash " + std::string(T2M_SOURCE_DIR) +
-                         "/scripts/make_test_pki.sh " + pki + " " +
-                         std::to_string(domain) + " > /dev/null")
-                            .c_str()),
-            0);
-  Process hand({T2M_BINARY, "hwsim", "--bridge", pki + "/t2m_hand.yaml",
-                "--duration", "30"},
-               Dir() + "/hwsim_secure.log");
-  Client authorized(LoadBridgeConfig(pki + "/t2m_deploy.yaml").dds);
-  msg::JointState state;
-  ASSERT_TRUE(authorized.State(&state, kStartup))
-      << "authorized participant reads nothing";
-  const sim::JointValues rest = Positions(state);
-  {
-    Client intruder(LoadBridgeConfig(pki + "/t2m_intruder.yaml").dds);
-    Client plain(domain);  // no security at all
-    for (Client* c : {&intruder, &plain}) {
-      msg::JointState stolen;
-      EXPECT_FALSE(c->State(&stolen, 3))
-          << "read state without valid credentials";
-      sim::JointValues moved = rest;
-      for (double& v : moved) v += 0.2;
-      for (uint64_t seq = 1; seq <= 20; ++seq) {
-        msg::JointCommand cmd = MakeCommand(seq, moved);
-        c->Command(cmd);
-        Sleep(0.02);
-      }
-    }
-  }
-  msg::HandStatus status;
-  ASSERT_TRUE(authorized.Status(&status));
-  EXPECT_EQ(status.accepted(), 0u);
-  ASSERT_TRUE(authorized.State(&state));
-  EXPECT_LT(MaxDifference(Positions(state), rest), 3e-3);
-}
-
-TEST(Bridge, SharedMemoryLeftoversOfAKilledHandDoNotBreakTheNextStart) {
-  const int domain = Domain(5);
-  {
-    Process first(Hwsim(domain, 30), Dir() + "/hwsim_first.log");
-    Client client(domain);
-    msg::JointState state;
-    ASSERT_TRUE(client.State(&state, kStartup));
-    first.Kill(SIGKILL);  // no clean-up of its shared-memory segments
-    first.Wait(5);
-  }
-  Process second(Hwsim(domain, 30), Dir() + "/hwsim_second.log");
-  Client client(domain);
-  msg::JointState state;
-  ASSERT_TRUE(client.State(&state, kStartup))
-      << "no state after restarting over leftovers";
-  Process deploy(Deploy(domain, {"--controller", "scripted"}, 2),
-                 Dir() + "/deploy_shm.log");
-  EXPECT_EQ(deploy.Wait(60), 0);
 }
 
 }  // namespace

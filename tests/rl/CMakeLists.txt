@@ -6,6 +6,7 @@ t2m_add_test(rl_test
   ppo_test.cc
   checkpoint_test.cc
   distributed_test.cc
+  launch_settings_test.cc
   policy_file_test.cc
   overlap_test.cc
   ppo_loss_test.cc
