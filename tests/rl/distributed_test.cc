@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "error_of.h"
 #include "flat_parameters.h"
 #include "point_mass_env.h"
 #include "rl/distributed/launch_settings.h"
@@ -21,15 +22,6 @@
 
 namespace t2m::rl::distributed {
 namespace {
-
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
 
 LaunchSettings Rank(int rank, int world, int port, double timeout = 20) {
   LaunchSettings s;

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "error_of.h"
 #include "rl/distributed/launch_settings.h"
 
 namespace t2m::rl::distributed {
@@ -19,15 +20,6 @@ LaunchSettings Read(const Env& env) {
     const auto it = env.find(name);
     return it == env.end() ? nullptr : it->second.c_str();
   });
-}
-
-std::string ErrorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
 }
 
 TEST(LaunchSettings, NoVariablesIsOneProcess) {
