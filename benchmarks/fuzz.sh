@@ -27,7 +27,7 @@ declare -A sources=(
   [trajectory_csv]="optimization/trajectory_io.cc common/atomic_file.cc sim/scene/shadow_hand_spec.cc"
   [hand_safety]="${hand[*]}"
   [demos_csv]="rl/demo_dataset.cc"
-  [checkpoint]="rl/policy_controller.cc rl/checkpoint.cc rl/actor_critic.cc rl/running_stats.cc common/atomic_file.cc"
+  [checkpoint]="rl/policy_controller.cc rl/checkpoint.cc rl/checkpoint_header.cc rl/actor_critic.cc rl/running_stats.cc common/atomic_file.cc"
 )
 # libtorch (not instrumented; its own allocations are not ours to leak-check)
 torch_flags=(-I/usr/include/torch/csrc/api/include -ltorch -ltorch_cpu -lc10)
