@@ -1,12 +1,16 @@
 #!/usr/bin/python3
 """Tables of benchmarks/paper_table.sh: per-seed metrics to mean ± std.
 
-  paper_table.py OUT BUDGET HYBRID_BUDGET
+  paper_table.py OUT BUDGET HYBRID_BUDGET [RECORD]
 
 Reads OUT/<method>/<shape>/s<seed>/eval*.csv (written by `tac2motion eval`)
 and metrics.csv, and writes (atomically) into OUT:
   runs.csv          one row per run and evaluated lid: seed, RS, RT, SR,
                     steps, training wall-clock
+RECORD (benchmarks/paper_table_runs.csv) is runs.csv kept in the repository:
+run folders live on one machine, the record goes with the code. Its runs
+count in the tables unless OUT holds the same run (then OUT's wins), and it
+is rewritten with every run finished in OUT.
   paper_table.csv   per method and lid: mean, std over seeds, seed count,
                     and the paper's value
   paper_table_curves.csv  every run's batch RS and episodes per iteration
@@ -17,12 +21,13 @@ Cells that have not finished are left out; the seed count says how many
 seeds a cell has. Uses only the standard library (Debian's python3).
 """
 import csv
-import functools
 import glob
 import io
 import os
 import statistics
 import sys
+
+from paper_runs import merge, metrics_rows, read_record, read_runs, run_key
 
 SHAPES = ["cylinder", "square", "hexagon"]
 ALL_LIDS_NAME = "Tac2Motion, one policy for all lids"
@@ -51,50 +56,6 @@ def write_atomically(path, text):
     with open(tmp, "w") as f:
         f.write(text)
     os.replace(tmp, path)
-
-
-@functools.lru_cache(maxsize=None)
-def metrics_rows(run):
-    """The run's metrics.csv rows (read once for every table), or () if it
-    has none."""
-    try:
-        with open(os.path.join(run, "metrics.csv")) as f:
-            return tuple(csv.DictReader(f))
-    except OSError:
-        return ()
-
-
-def training_time(run):
-    """(env steps, wall-clock s, steps / median steps/s): the last excludes
-    pauses (a run stopped with SIGSTOP, or sharing the machine for a while)."""
-    rows = metrics_rows(run)
-    if not rows:
-        return 0, 0.0, 0.0
-    steps = int(rows[-1]["env_steps"])
-    rate = statistics.median(float(r["steps_per_s"]) for r in rows)
-    return steps, float(rows[-1].get("wall_s", 0) or 0), steps / rate if rate > 0 else 0.0
-
-
-def read_runs(out):
-    """[(method, size, shape, seed, rs, rt or None, sr, steps, (wall_s, busy_s))]."""
-    runs = []
-    for method, _, _ in METHODS:
-        for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
-            if not os.path.exists(os.path.join(run, "done")):
-                continue
-            seed = int(os.path.basename(run)[1:])
-            steps, wall, busy = training_time(run)
-            for csv_name, size in (("eval.csv", "40 mm"), ("eval_r30.csv", "30 mm"),
-                                   ("eval_r45.csv", "45 mm")):
-                path = os.path.join(run, csv_name)
-                if not os.path.exists(path):
-                    continue
-                with open(path) as f:
-                    for r in csv.DictReader(f):
-                        rt = float(r["rt_mean"]) if r["rt_mean"] else None
-                        runs.append((method, size, r["shape"], seed, float(r["rs_mean"]),
-                                     rt, float(r["sr_mean"]), steps, (wall, busy)))
-    return runs
 
 
 def paper_values():
@@ -182,10 +143,15 @@ def curves(out):
 
 
 def main():
+    if len(sys.argv) not in (4, 5):
+        sys.exit("usage: paper_table.py OUT BUDGET HYBRID_BUDGET [RECORD]")
     out, budget, hybrid_budget = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+    record = sys.argv[4] if len(sys.argv) == 5 else None
     if not os.path.isdir(out):
         sys.exit(f"paper_table.py: no run folder {out} (benchmarks/paper_table.sh makes it)")
-    runs = read_runs(out)
+    local = read_runs(out, [m for m, _, _ in METHODS])
+    runs = merge(local, read_record(record))
+    from_record = {run_key(r) for r in runs} - {run_key(r) for r in local}
     paper = paper_values()
     lids = SHAPES + ["avg"]
 
@@ -262,7 +228,9 @@ def main():
     md += ["", f"Wall-clock: {len(walls)} finished runs, training {wall_total / 3600:.2f} h "
            f"({busy_total / 3600:.2f} h at each run's median rate, without pauses), "
            f"MPC demos {demo_wall / 60:.1f} min, total {(wall_total + demo_wall) / 3600:.2f} h "
-           "(evaluation not counted).", "",
+           "(evaluation not counted)" +
+           (f"; {len(from_record)} runs from the record {record} (marked *: their folders "
+            "are not on this machine, so no reward breakdown)" if from_record else "") + ".", "",
            "| run | RS | RT [s] | SR | steps | training wall-clock | at the median rate | "
            "median steps/s |",
            "|---|---|---|---|---|---|---|---|"]
@@ -274,7 +242,8 @@ def main():
         rs = f"{statistics.mean(r for r, _, _ in per_lid):.4f}" if per_lid else "–"
         rt = f"{statistics.mean(rts):.2f}" if rts else "–"
         sr = f"{statistics.mean(x for _, _, x in per_lid):.2f}" if per_lid else "–"
-        md.append(f"| {method}/{shape}/s{seed} | {rs} | {rt} | {sr} | {steps:,} | "
+        mark = "*" if key in from_record else ""
+        md.append(f"| {method}/{shape}/s{seed}{mark} | {rs} | {rt} | {sr} | {steps:,} | "
                   f"{wall / 60:.1f} min | {busy / 60:.1f} min | {rate} |")
 
     # Why a run turns the lid or not: what it is paid for at the end.
@@ -290,6 +259,8 @@ def main():
             for v, (c, _) in zip(means, REWARD_TERMS)) + " |")
 
     write_atomically(os.path.join(out, "runs.csv"), "\n".join(run_rows) + "\n")
+    if record:
+        write_atomically(record, "\n".join(run_rows) + "\n")
     write_atomically(os.path.join(out, "paper_table_curves.csv"), curves(out))
     write_atomically(os.path.join(out, "paper_table.csv"), "\n".join(csv_rows) + "\n")
     write_atomically(os.path.join(out, "paper_table.md"), "\n".join(md) + "\n")

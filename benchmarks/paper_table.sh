@@ -21,9 +21,16 @@
 # seed T2M_EVAL_SEED for every method; the tables (markdown + CSV), the
 # wall-clock and the curves across seeds are written at the end from
 # whatever has finished.
+# Run folders stay on the machine; what each finished run measured is kept in
+# the repository's record (T2M_RECORD, default benchmarks/paper_table_runs.csv,
+# rewritten after every run: commit it). A run in the record whose folder is
+# not here is taken from the record, not trained again (delete its rows to
+# re-run it). The rows of the first 32 runs were copied from the per-run table
+# of the README (RS to 4 decimals) after their folders were lost with a machine.
 # Env: T2M_SEEDS (default "1 2 3"), T2M_VARIANT_SEEDS (CPR+RR and CRR+RR,
 # default "1"), T2M_ONLY (a regex on the run path: run only those),
-# T2M_BIN (the binary; copy it away from the build tree for long runs).
+# T2M_BIN (the binary; copy it away from the build tree for long runs),
+# T2M_RECORD (see above).
 set -euo pipefail
 budget=${1:-4000000}
 hybrid_budget=${2:-2000000}
@@ -34,6 +41,7 @@ seeds=${T2M_SEEDS:-1 2 3}
 variant_seeds=${T2M_VARIANT_SEEDS:-1}
 only=${T2M_ONLY:-.}
 eval_seed=${T2M_EVAL_SEED:-7}
+record=${T2M_RECORD:-benchmarks/paper_table_runs.csv}
 shapes="cylinder square hexagon"
 [ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
 mkdir -p "$out"
@@ -53,10 +61,25 @@ demos() {  # shape
   echo "demos $1: $(grep -E 'tracked' "$dir.log" | tail -n 1)"
 }
 
+# True if the record holds the run (the all-lids run: any of its lids).
+recorded() {  # method shape seed
+  [ -f "$record" ] && awk -F, -v m="$1" -v s="$2" -v n="$3" \
+    'NR > 1 && $1 == m && ($3 == s || s == "all") && $4 == n { found = 1 }
+     END { exit !found }' "$record"
+}
+
+tables() {
+  /usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget" "$record"
+}
+
 train() {  # method shape seed
   local method=$1 shape=$2 seed=$3
   local dir="$out/$method/$shape/s$seed"
   [[ "$dir" =~ $only ]] || return 0
+  if [ ! -f "$dir/done" ] && recorded "$method" "$shape" "$seed"; then
+    echo "$method/$shape/s$seed: in $record (its folder is not here); delete its rows there to run it again"
+    return 0
+  fi
   if [ ! -f "$dir/done" ]; then
     local config="configs/${method}_$shape.yaml" steps=$budget extra=()
     case $method in
@@ -94,6 +117,7 @@ train() {  # method shape seed
     touch "$dir/done"
   fi
   evaluate "$dir" "$shape"
+  tables > /dev/null  # the record has the run as soon as it is evaluated
 }
 
 evaluate() {  # run-dir shape
@@ -127,7 +151,7 @@ for seed in $seeds; do
   done
 done
 
-/usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget"
+tables
 if command -v jupyter-nbconvert > /dev/null; then
   if T2M_DATA="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
     --output-dir "$out" notebooks/paper_table.ipynb > "$out/notebook.log" 2>&1; then

@@ -1,7 +1,8 @@
 // benchmarks/paper_table.sh end to end on a budget of two iterations: a run
 // stopped before its first checkpoint starts over (it cannot be resumed), a
 // finished run is evaluated and written to the tables (with its reward
-// breakdown), and a second call redoes nothing. The real script, trainer and
+// breakdown) and to the record, a run in the record is not trained again,
+// and a second call redoes nothing. The real script, trainer and
 // evaluation, as a user runs it.
 #include <gtest/gtest.h>
 
@@ -17,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Result RunScript(const std::string& out) {
+Result RunScript(const std::string& out, const std::string& record) {
   // The script reads configs/ and notebooks/ relative to the repository.
   const std::string command = std::string("cd '") + T2M_SOURCE_DIR +
                               "' && bash benchmarks/paper_table.sh 8192 8192 "
@@ -26,28 +27,54 @@ Result RunScript(const std::string& out) {
   // Two calls within the test's 300 s.
   return RunCommand({"/bin/bash", "-c", command}, 140,
                     {std::string("T2M_BIN=") + T2M_BINARY,
-                     "T2M_ONLY=tac2motion/cylinder/s1", "T2M_SEEDS=1"});
+                     "T2M_ONLY=tac2motion/(cylinder|hexagon)/s1",
+                     "T2M_SEEDS=1", "T2M_RECORD=" + record});
 }
+
+constexpr char kRecordHeader[] =
+    "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s\n";
 
 TEST(PaperTableScript,
      RestartsARunStoppedBeforeItsFirstCheckpointAndSkipsFinishedOnes) {
   const std::string out = Dir() + "/paper_table";
   const std::string run = out + "/tac2motion/cylinder/s1";
+  const std::string record = Dir() + "/paper_table_runs.csv";
   fs::remove_all(out);
   // What a stop before the first checkpoint leaves: the metrics header only.
   fs::create_directories(run);
   std::ofstream(run + "/metrics.csv") << "iteration,steps\n";
+  // A run finished on another machine: only its row is here.
+  std::ofstream(record) << kRecordHeader
+                        << "tac2motion,40 mm,hexagon,1,0.0616,1.82,1,"
+                           "4001792,2634,1944\n";
 
-  const Result first = RunScript(out);
+  const Result first = RunScript(out, record);
   ASSERT_EQ(first.rc, 0) << first.output;
   EXPECT_NE(first.output.find(
                 "tac2motion/cylinder/s1: training to 8192 steps --force"),
             std::string::npos)
       << first.output;
+  EXPECT_NE(first.output.find("tac2motion/hexagon/s1: in " + record),
+            std::string::npos)
+      << first.output;
+  EXPECT_FALSE(fs::exists(out + "/tac2motion/hexagon/s1"));
   EXPECT_TRUE(fs::exists(run + "/done"));
   ASSERT_TRUE(fs::exists(run + "/eval.csv"));
   const std::string table = Slurp(out + "/paper_table.csv");
-  EXPECT_NE(table.find("cylinder"), std::string::npos) << table;
+  EXPECT_NE(table.find("Tac2Motion,40 mm,cylinder,sr,"), std::string::npos)
+      << table;
+  // The recorded run's figures are in the table as they were recorded.
+  EXPECT_NE(table.find("Tac2Motion,40 mm,hexagon,rs,0.0616,0,1,"),
+            std::string::npos)
+      << table;
+  // The record now holds both runs: the new one is kept with the code.
+  const std::string rows = Slurp(record);
+  EXPECT_EQ(rows.rfind(kRecordHeader, 0), 0u) << rows;
+  EXPECT_NE(rows.find("\ntac2motion,40 mm,cylinder,1,"), std::string::npos)
+      << rows;
+  EXPECT_NE(rows.find("\ntac2motion,40 mm,hexagon,1,0.0616,1.82,1,4001792,"),
+            std::string::npos)
+      << rows;
   // The reward breakdown names the run and the steps it reached.
   const std::string markdown = Slurp(out + "/paper_table.md");
   const auto terms = markdown.find("Reward per step by term");
@@ -57,11 +84,30 @@ TEST(PaperTableScript,
       << markdown;
 
   const auto evaluated = fs::last_write_time(run + "/eval.csv");
-  const Result second = RunScript(out);
+  const Result second = RunScript(out, record);
   ASSERT_EQ(second.rc, 0) << second.output;
   EXPECT_EQ(second.output.find("training to"), std::string::npos)
       << second.output;
   EXPECT_EQ(fs::last_write_time(run + "/eval.csv"), evaluated);
+}
+
+// A damaged record stops the tables with the file and line, not a traceback.
+TEST(PaperTableScript, MalformedRecordRowIsOneLineNamingIt) {
+  const std::string out = Dir() + "/paper_table_bad_record";
+  const std::string record = out + "/record.csv";
+  fs::create_directories(out);
+  std::ofstream(record) << kRecordHeader
+                        << "baseline,40 mm,square,1,0.001,,0,4001792,996,936\n"
+                        << "baseline,40 mm,square,2,not-a-number,,0,1,1,1\n";
+  const Result r = RunCommand({"/usr/bin/python3", std::string(T2M_SOURCE_DIR) +
+                                                       "/benchmarks/paper_table.py",
+                               out, "4000000", "2000000", record},
+                              60, {});
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.output.find("paper_table.py: " + record + ":3: malformed run row"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
 }
 
 }  // namespace
