@@ -27,8 +27,8 @@ Result RunScript(const std::string& out, const std::string& record) {
   // Two calls within the test's 300 s.
   return RunCommand({"/bin/bash", "-c", command}, 140,
                     {std::string("T2M_BIN=") + T2M_BINARY,
-                     "T2M_ONLY=tac2motion/(cylinder|hexagon)/s1",
-                     "T2M_SEEDS=1", "T2M_RECORD=" + record});
+                     "T2M_ONLY=tac2motion/(cylinder|hexagon)/s1", "T2M_SEEDS=1",
+                     "T2M_RECORD=" + record});
 }
 
 constexpr char kRecordHeader[] =
@@ -99,13 +99,15 @@ TEST(PaperTableScript, MalformedRecordRowIsOneLineNamingIt) {
   std::ofstream(record) << kRecordHeader
                         << "baseline,40 mm,square,1,0.001,,0,4001792,996,936\n"
                         << "baseline,40 mm,square,2,not-a-number,,0,1,1,1\n";
-  const Result r = RunCommand({"/usr/bin/python3", std::string(T2M_SOURCE_DIR) +
-                                                       "/benchmarks/paper_table.py",
-                               out, "4000000", "2000000", record},
-                              60, {});
+  const Result r =
+      RunCommand({"/usr/bin/python3",
+                  std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py",
+                  out, "4000000", "2000000", record},
+                 60, {});
   EXPECT_NE(r.rc, 0);
-  EXPECT_NE(r.output.find("paper_table.py: " + record + ":3: malformed run row"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("paper_table.py: " + record + ":3: malformed run row"),
+      std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
 }
