@@ -7,16 +7,16 @@ Reads OUT/<method>/<shape>/s<seed>/eval*.csv (written by `tac2motion eval`)
 and metrics.csv, and writes (atomically) into OUT:
   runs.csv          one row per run and evaluated lid: seed, RS, RT, SR,
                     steps, training wall-clock
-RECORD (benchmarks/paper_table_runs.csv) is runs.csv kept in the repository:
-run folders live on one machine, the record goes with the code. Its runs
-count in the tables unless OUT holds the same run (then OUT's wins), and it
-is rewritten with every run finished in OUT.
   paper_table.csv   per method and lid: mean, std over seeds, seed count,
                     and the paper's value
   paper_table_curves.csv  every run's batch RS and episodes per iteration
   paper_table.md    the paper's layout, ours beside the paper's, the
                     all-lids policy on held-out sizes, the targets checked,
                     the wall-clock and each run's reward per step by term
+RECORD (benchmarks/paper_table_runs.csv) is runs.csv kept in the repository:
+run folders live on one machine, the record goes with the code. Its runs
+count in the tables unless OUT holds the same run (then OUT's wins), and it
+is rewritten with every run finished in OUT.
 Cells that have not finished are left out; the seed count says how many
 seeds a cell has. Uses only the standard library (Debian's python3).
 """
