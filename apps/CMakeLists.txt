@@ -1,10 +1,23 @@
+# The controllers commands run by name (the registry) and the --policy /
+# --controller choice: a library of its own so that its factory test can
+# link it without the program.
+add_library(t2m_apps_controllers
+  controller_choice.cc
+  controllers/controller_registry.cc
+  controllers/gait_controllers.cc
+  controllers/reference_controllers.cc
+)
+target_include_directories(t2m_apps_controllers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_apps_controllers PUBLIC tac2motion::sim
+  tac2motion::rl tac2motion::optimization CLI11::CLI11)
+
 # The `tac2motion` command-line program: one file per command family, each
 # parsing its options and calling the libraries.
 add_executable(tac2motion
   bridge_options.cc
   cli_checks.h
   compare_command.cc
-  controller_choice.cc
+  config_command.cc
   env_command.cc
   eval_command.cc
   gait_command.cc
@@ -23,7 +36,8 @@ add_executable(tac2motion
   training_log.cc
   video_encoder.cc
 )
-target_link_libraries(tac2motion PRIVATE tac2motion::sim tac2motion::rl
+target_link_libraries(tac2motion PRIVATE t2m_apps_controllers
+  tac2motion::sim tac2motion::rl
   tac2motion::optimization tac2motion::hw CLI11::CLI11)
 # Where `compare` finds benchmarks/paper_results.csv when run from elsewhere.
 if(TARGET t2m_hw_ros)

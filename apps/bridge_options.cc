@@ -21,8 +21,8 @@ void AddBridgeOptions(CLI::App& cmd, BridgeOptions& o, bool env) {
   cmd.add_option("--domain", o.domain, "DDS domain id (overrides the config)")
       ->check(CLI::Range(0, 232));
   if (!env) return;
-  cmd.add_option("--lid", o.lid, "cylinder | square | hexagon")
-      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
+  cmd.add_option("--lid", o.lid, sim::LidShapeChoices())
+      ->check(CLI::IsMember(sim::LidShapeNames()));
   cmd.add_option("--config", o.config, "env config (scene, tactile, control)");
   cmd.add_option("--set", o.overrides, "env override key=value");
 }

@@ -16,7 +16,7 @@ namespace t2m::apps {
 struct BridgeOptions {
   std::string bridge;  // YAML; empty = defaults
   int domain = -1;     // overrides dds.domain_id when >= 0
-  std::string lid = "cylinder";
+  std::string lid = sim::LidShapeRegistry().front().name;
   std::string config;
   std::vector<std::string> overrides;
 

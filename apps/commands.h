@@ -28,6 +28,8 @@ void RegisterRenderCommands(CLI::App& app);
 void RegisterRosCommands(CLI::App& app);
 // policy info | convert
 void RegisterPolicyCommands(CLI::App& app);
+// config docs (the generated key reference)
+void RegisterConfigCommands(CLI::App& app);
 
 }  // namespace t2m::apps
 

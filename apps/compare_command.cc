@@ -15,7 +15,7 @@
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
-#include "rl/tactile_encoder_factory.h"
+#include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
 #include "sim/eval/paper_results.h"
 #include "sim/task/env_config.h"
@@ -40,9 +40,9 @@ struct Method {
 };
 
 struct CompareOptions {
-  std::string lids = "cylinder,square,hexagon";
+  std::string lids = sim::AllLidShapesList();
   std::vector<std::string> methods;  // "name=policy.pt" or "name=gait"
-  std::string config = "configs/tac2motion_cylinder.yaml";
+  std::string config = sim::LidShapeRegistry().front().default_config;
   std::vector<std::string> overrides;
   std::string out = "runs/compare";
   std::string paper = "benchmarks/paper_results.csv";
@@ -60,14 +60,20 @@ std::vector<std::string> DefaultMethods() {
           "Tac2Motion + gait warm start=models/tac2motion_warm_cylinder.pt"};
 }
 
+bool IsRegisteredController(const std::string& name) {
+  for (const ControllerEntry& e : ControllerRegistry())
+    if (e.name == name && (e.uses & kUseEval)) return true;
+  return false;
+}
+
 std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
   std::vector<Method> methods;
   for (const std::string& spec : specs) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-      throw std::invalid_argument("--method '" + spec +
-                                  "': expected name=policy.pt, name=gait, "
-                                  "name=mpc or name=policy.pt@config.yaml");
+      throw std::invalid_argument(
+          "--method '" + spec + "': expected name=policy.pt, name=<" +
+          ControllerChoices(kUseEval) + "> or name=policy.pt@config.yaml");
     Method m;
     m.name = spec.substr(0, eq);
     std::string what = spec.substr(eq + 1);
@@ -77,7 +83,7 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
       m.config = what.substr(at + 1);
       what = what.substr(0, at);
     }
-    if (what == "gait" || what == "mpc" || what == "scripted") {
+    if (IsRegisteredController(what)) {
       m.choice.controller = what;
     } else if (!fs::exists(what)) {
       std::printf(
@@ -143,12 +149,9 @@ void RunCompare(const CompareOptions& o) {
   // Read before the first evaluation: a bad file fails in a second.
   const std::vector<sim::PaperResult> paper =
       sim::ReadPaperResults(ResolvePaperResults(o.paper));
-  std::vector<std::string> shapes;
-  std::stringstream lids(o.lids);
-  for (std::string s; std::getline(lids, s, ',');) {
-    sim::ParseLidShape(s);  // every shape is checked before the first runs
-    shapes.push_back(s);
-  }
+  std::vector<std::string> shapes;  // all checked before the first runs
+  for (sim::LidShape shape : sim::ParseLidShapeList(o.lids, "--lid"))
+    shapes.push_back(sim::LidShapeName(shape));
   CheckWritableFolder(o.out);
   std::vector<std::string> names;
   std::vector<std::vector<sim::EvalResult>> results;
@@ -161,13 +164,11 @@ void RunCompare(const CompareOptions& o) {
       const std::string config =
           !m.config.empty() ? m.config
                             : (m.choice.policy.empty() ? o.config : "");
-      const sim::EnvParams env =
-          EnvParamsFor(m.choice, config, o.overrides, shape);
-      const double rate = 1.0 / env.PolicyDt();
-      const auto encoder = rl::MakeTactileEncoder(env.tactile.encoder,
-                                                  env.scene.taxels_per_finger);
+      const sim::EnvAssembly env(
+          EnvParamsFor(m.choice, config, o.overrides, shape));
+      const double rate = 1.0 / env.params().PolicyDt();
       results.back().push_back(sim::Evaluate(
-          env, MakeControllerFactory(m.choice, env, rate), o.eval, encoder));
+          env, MakeControllerFactory(m.choice, env, rate, kUseEval), o.eval));
       std::printf("  %s on %s: RS %.4f, SR %.2f\n", m.name.c_str(),
                   shape.c_str(), results.back().back().rs.mean,
                   results.back().back().sr.mean);
@@ -198,13 +199,14 @@ void RegisterCompareCommands(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* cmd = app.add_subcommand(
       "compare", "model-based vs learned controllers on the paper's metrics");
-  cmd->add_option("--lid", o->lids, "comma-separated shapes");
+  cmd->add_option("--lid", o->lids,
+                  "comma-separated shapes from " + sim::LidShapeChoices());
   cmd->add_option(
       "--method", o->methods,
-      "name=policy.pt[@config.yaml], name=gait or name=mpc (repeatable; "
-      "@config evaluates that method in its own env; default: gait, mpc, "
-      "baseline, CPR+RR, CRR+RR, Tac2Motion, warm-started from "
-      "models/)");
+      "name=policy.pt[@config.yaml] or name=<" + ControllerChoices(kUseEval) +
+          "> (repeatable; @config evaluates that method in its own env; "
+          "default: gait, mpc, baseline, CPR+RR, CRR+RR, Tac2Motion, "
+          "warm-started from models/)");
   cmd->add_option("--config", o->config, "env config for every method");
   cmd->add_option("--set", o->overrides, "env override key=value");
   cmd->add_option("--agents", o->eval.agents, "agents per shape")

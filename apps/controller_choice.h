@@ -1,7 +1,7 @@
-// Which controller a command runs (--policy, or --controller scripted |
-// gait | mpc | zero | random with an optional --trajectory), built for one env
-// config and control rate. Shared by `eval`, `env rollout`, `render`,
-// `compare` and `deploy`.
+// Which controller a command runs (--policy, or --controller NAME from the
+// registry with an optional --trajectory), built for one assembled env and
+// control rate. Shared by `eval`, `env rollout`, `render`, `compare` and
+// `deploy`.
 #ifndef T2M_APPS_CONTROLLER_CHOICE_H_
 #define T2M_APPS_CONTROLLER_CHOICE_H_
 
@@ -9,28 +9,32 @@
 #include <cstdint>
 #include <string>
 
+#include "apps/controllers/controller_registry.h"
 #include "sim/eval/evaluator.h"
 
 namespace t2m::apps {
 
 struct ControllerChoice {
   std::string policy;      // a trained policy (.pt)
-  std::string controller;  // scripted | gait | zero | random
+  std::string controller;  // a name from apps/controllers/controller_registry
   std::string trajectory;  // gait: a trajectory.csv instead of solving
   // Act() runs against a clock (deploy): the MPC never waits for a plan.
   bool real_time = false;
 };
 
-void AddControllerOptions(CLI::App& command, ControllerChoice& choice);
+// --policy, --controller (the registry's entries that accept `use`) and
+// --trajectory.
+void AddControllerOptions(CLI::App& command, ControllerChoice& choice,
+                          ControllerUse use);
 
 // Throws std::invalid_argument unless exactly one of policy/controller is
-// set (and the policy fits this env's observation). `control_rate` (Hz)
-// is the rate Act() will be called at (the env's 60, or deploy's 10).
-// `seed` seeds the random controller (each controller made draws its own
-// stream from it).
+// set, the controller is registered for `use` and the policy fits the env's
+// observation. `control_rate` (Hz) is the rate Act() will be called at (the
+// env's policy rate, or deploy's). `seed` seeds the random controller.
 sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
-                                             const sim::EnvParams& env,
+                                             const sim::EnvAssembly& env,
                                              double control_rate,
+                                             ControllerUse use,
                                              uint64_t seed = 1);
 
 // The env a command runs `choice` in. A self-describing policy runs in its

@@ -9,9 +9,8 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
-#include "rl/tactile_encoder_factory.h"
 #include "sim/control/controller.h"
-#include "sim/task/batched_env.h"
+#include "sim/task/env_assembly.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
 
@@ -29,18 +28,18 @@ struct RolloutOptions {
 };
 
 void RunRollout(const RolloutOptions& o) {
-  const sim::EnvParams params =
-      EnvParamsFor(o.choice, o.config, o.overrides, "");
-  auto scene = std::make_shared<const sim::Scene>(params.scene);
-  sim::BatchedEnv batch(scene, params, o.envs, o.threads, o.seed,
-                        rl::MakeTactileEncoder(params.tactile.encoder,
-                                               scene->taxels_per_finger()));
+  const sim::EnvAssembly assembly(
+      EnvParamsFor(o.choice, o.config, o.overrides, ""));
+  const sim::EnvParams& params = assembly.params();
+  const std::unique_ptr<sim::BatchedEnv> batch_owner =
+      assembly.MakeBatch(o.envs, o.threads, o.seed);
+  sim::BatchedEnv& batch = *batch_owner;
   const sim::ObservationLayout& l = batch.layout();
   ControllerChoice choice = o.choice;
   if (choice.policy.empty() && choice.controller.empty())
     choice.controller = "scripted";
-  const sim::ControllerFactory factory =
-      MakeControllerFactory(choice, params, 1.0 / params.PolicyDt(), o.seed);
+  const sim::ControllerFactory factory = MakeControllerFactory(
+      choice, assembly, 1.0 / params.PolicyDt(), kUseRollout, o.seed);
   const sim::ControlContext context = sim::ControlContextFor(params);
   std::vector<std::unique_ptr<sim::Controller>> controllers;
   for (int i = 0; i < o.envs; ++i) {
@@ -120,7 +119,7 @@ void RegisterEnvCommands(CLI::App& app) {
   rollout->add_option("--config", o->config, "YAML config (configs/*.yaml)");
   rollout->add_option("--set", o->overrides,
                       "override: key=value (repeatable)");
-  AddControllerOptions(*rollout, o->choice);
+  AddControllerOptions(*rollout, o->choice, kUseRollout);
   rollout->add_option("--envs", o->envs, "number of environments")
       ->check(CLI::Range(1, 100000));
   rollout->add_option("--threads", o->threads, "worker threads")

@@ -2,14 +2,13 @@
 // model-based controller, per lid shape and on average, plus CSV.
 #include <cstdio>
 #include <memory>
-#include <sstream>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
-#include "rl/tactile_encoder_factory.h"
+#include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
 #include "sim/task/env_config.h"
 
@@ -20,7 +19,7 @@ struct EvalOptions {
   ControllerChoice choice;
   std::string config;
   std::vector<std::string> overrides;
-  std::string lids = "cylinder,square,hexagon";
+  std::string lids = sim::AllLidShapesList();
   std::string csv;
   sim::EvalParams eval;
 };
@@ -29,22 +28,16 @@ void RunEval(const EvalOptions& o) {
   CheckWritableFile(o.csv);
   // Every shape is checked before the first is evaluated.
   std::vector<std::string> shapes;
-  std::stringstream lids(o.lids);
-  for (std::string s; std::getline(lids, s, ',');) {
-    sim::ParseLidShape(s);  // throws on "" or an unknown name
-    shapes.push_back(s);
-  }
-  if (shapes.empty()) throw std::invalid_argument("--lid: no shape given");
+  for (sim::LidShape shape : sim::ParseLidShapeList(o.lids, "--lid"))
+    shapes.push_back(sim::LidShapeName(shape));
   std::vector<sim::EvalResult> results;
   for (const std::string& shape : shapes) {
-    const sim::EnvParams params =
-        EnvParamsFor(o.choice, o.config, o.overrides, shape);
-    const double rate = 1.0 / params.PolicyDt();
+    const sim::EnvAssembly env(
+        EnvParamsFor(o.choice, o.config, o.overrides, shape));
+    const double rate = 1.0 / env.params().PolicyDt();
     const sim::ControllerFactory factory =
-        MakeControllerFactory(o.choice, params, rate);
-    const auto encoder = rl::MakeTactileEncoder(params.tactile.encoder,
-                                                params.scene.taxels_per_finger);
-    results.push_back(sim::Evaluate(params, factory, o.eval, encoder));
+        MakeControllerFactory(o.choice, env, rate, kUseEval);
+    results.push_back(sim::Evaluate(env, factory, o.eval));
     const sim::EvalResult& r = results.back();
     std::printf(
         "  %s: fingers in contact %.2f ± %.2f, deepest hand-lid penetration "
@@ -68,11 +61,12 @@ void RegisterEvalCommands(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* eval = app.add_subcommand(
       "eval", "RS / RT / SR of a controller (paper's table)");
-  AddControllerOptions(*eval, o->choice);
+  AddControllerOptions(*eval, o->choice, kUseEval);
   eval->add_option("--config", o->config,
                    "env config (default: a policy's own training config)");
   eval->add_option("--set", o->overrides, "env override key=value");
-  eval->add_option("--lid", o->lids, "comma-separated shapes");
+  eval->add_option("--lid", o->lids,
+                   "comma-separated shapes from " + sim::LidShapeChoices());
   eval->add_option("--agents", o->eval.agents, "agents per shape")
       ->check(CLI::Range(1, 100000));
   eval->add_option("--steps", o->eval.steps, "policy steps per agent")

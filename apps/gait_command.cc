@@ -9,6 +9,7 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
+#include "apps/controllers/controller_registry.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
 #include "optimization/gait_check.h"
@@ -17,16 +18,15 @@
 #include "optimization/gait_tuner.h"
 #include "optimization/mpc_controller.h"
 #include "optimization/trajectory_io.h"
-#include "rl/tactile_encoder_factory.h"
 #include "sim/eval/demo_recorder.h"
+#include "sim/task/env_assembly.h"
 #include "sim/task/env_config.h"
-#include "sim/task/lid_env.h"
 
 namespace t2m::apps {
 namespace {
 
 struct GaitOptions {
-  std::string lid = "cylinder";
+  std::string lid = sim::LidShapeRegistry().front().name;
   std::string out = "demos/cylinder";
   std::string config;
   std::vector<std::string> overrides;
@@ -47,7 +47,8 @@ void RunGait(const GaitOptions& o) {
       o.gait_file.empty() ? optimization::DefaultGait()
                           : optimization::LoadGaitSchedule(o.gait_file);
   optimization::ValidateGaitParams(o.nlp);
-  const sim::Scene scene(env.scene);
+  const sim::EnvAssembly assembly(env);
+  const sim::Scene& scene = assembly.scene();
 
   optimization::GaitNlpParams nlp = o.nlp;
   nlp.exact_hessian = o.hessian == "exact";
@@ -56,7 +57,7 @@ void RunGait(const GaitOptions& o) {
     tuning.max_evaluations = o.tune_evaluations;
     tuning.algorithm = o.tune_algorithm;
     tuning.closed_loop = o.controller == "mpc";
-    const auto tuned = optimization::TuneGait(env, gait, nlp, tuning);
+    const auto tuned = optimization::TuneGait(assembly, gait, nlp, tuning);
     std::printf(
         "tuning (%s, %zu evaluations, stopped: %s): best %.3f rad/s "
         "at period %.3f s, squeeze %.1f mm\n",
@@ -65,8 +66,8 @@ void RunGait(const GaitOptions& o) {
         1e3 * tuned.best.squeeze);
     nlp = tuned.best;
   }
-  auto scene_ptr = std::make_shared<const sim::Scene>(env.scene);
-  optimization::GaitSolver solver(*scene_ptr, gait, nlp);
+  const std::shared_ptr<const sim::Scene>& scene_ptr = assembly.shared_scene();
+  optimization::GaitSolver solver(scene, gait, nlp);
   const optimization::GaitSolveResult solved = solver.Solve();
   std::printf(
       "gait NLP (%s, K = %d): %s after %d iterations in %.2f s, "
@@ -87,9 +88,7 @@ void RunGait(const GaitOptions& o) {
   const std::string trajectory_path = o.out + "/trajectory.csv";
   optimization::WriteTrajectoryCsv(trajectory_path, solved.trajectory);
 
-  const auto encoder =
-      rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
-  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  const sim::JointValues& pregrasp = assembly.pregrasp();
   std::unique_ptr<sim::Controller> controller;
   if (o.controller == "mpc") {
     optimization::MpcParams mpc;
@@ -101,7 +100,7 @@ void RunGait(const GaitOptions& o) {
         solved.trajectory, pregrasp, optimization::AtOptimizedSpeed());
   }
   const sim::DemoSummary demos =
-      sim::RecordDemos(env, *controller, o.demo, encoder);
+      sim::RecordDemos(assembly, *controller, o.demo);
   common::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
   common::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
   const double seconds = o.demo.steps * env.PolicyDt();
@@ -128,8 +127,8 @@ void RegisterGaitCommands(CLI::App& app) {
   auto o = std::make_shared<GaitOptions>();
   CLI::App* cmd = app.add_subcommand(
       "gait", "optimize a finger gait (Ipopt, NLopt) and record demos");
-  cmd->add_option("--lid", o->lid, "cylinder | square | hexagon")
-      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
+  cmd->add_option("--lid", o->lid, sim::LidShapeChoices())
+      ->check(CLI::IsMember(sim::LidShapeNames()));
   cmd->add_option("--out", o->out, "output folder");
   cmd->add_option("--config", o->config, "env config");
   cmd->add_option("--set", o->overrides, "env override key=value");
@@ -152,10 +151,15 @@ void RegisterGaitCommands(CLI::App& app) {
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--tune-algorithm", o->tune_algorithm, "bobyqa | cobyla")
       ->check(CLI::IsMember({"bobyqa", "cobyla"}));
+  std::vector<std::string> sources;
+  for (const ControllerEntry& e : ControllerRegistry())
+    if (e.uses & kUseDemos) sources.push_back(e.name);
   cmd->add_option("--controller", o->controller,
-                  "gait (the optimized cycle, open loop) | mpc (replanned "
-                  "every cycle from the lid's angle); tracks, tunes, records")
-      ->check(CLI::IsMember({"gait", "mpc"}));
+                  ControllerChoices(kUseDemos) +
+                      ": the demo source (gait: the optimized cycle, open "
+                      "loop; mpc: replanned every cycle from the lid's "
+                      "angle); tracks, tunes, records")
+      ->check(CLI::IsMember(sources));
   cmd->add_option("--keep-best", o->demo.keep_best,
                   "keep only the K recorded episodes that turned the lid "
                   "furthest (0: keep all)")

@@ -19,7 +19,6 @@
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "hw/sim_hand_node.h"
-#include "rl/tactile_encoder_factory.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::apps {
@@ -65,16 +64,14 @@ void RunDeployCmd(const DeployCmdOptions& o) {
     bridge.deploy.tactile = hw::ParseTactileSource(o.tactile);
   // A self-describing policy brings its own env config (scene, tactile,
   // control); --config is then only checked against it.
-  const sim::EnvParams env =
-      EnvParamsFor(o.choice, o.bridge.config, o.bridge.overrides, o.bridge.lid);
-  const auto encoder =
-      rl::MakeTactileEncoder(env.tactile.encoder, env.scene.taxels_per_finger);
+  const sim::EnvAssembly env(EnvParamsFor(o.choice, o.bridge.config,
+                                          o.bridge.overrides, o.bridge.lid));
   ControllerChoice choice = o.choice;
   choice.real_time = true;  // the MPC must not wait for Ipopt here
   const auto controller =
-      MakeControllerFactory(choice, env, bridge.deploy.rate)();
-  const hw::DeploySummary s = hw::RunDeploy(bridge, env, encoder, *controller,
-                                            o.deploy, StopOnSignal());
+      MakeControllerFactory(choice, env, bridge.deploy.rate, kUseDeploy)();
+  const hw::DeploySummary s =
+      hw::RunDeploy(bridge, env, *controller, o.deploy, StopOnSignal());
   std::printf("deploy (%s at %.0f Hz): %s\n", ControllerLabel(o.choice).c_str(),
               bridge.deploy.rate, s.Describe().c_str());
   if (const std::string said = controller->Summary(); !said.empty())
@@ -195,7 +192,7 @@ void RegisterHwCommands(CLI::App& app) {
   CLI::App* deploy =
       app.add_subcommand("deploy", "run a controller against a hand over DDS");
   AddBridgeOptions(*deploy, d->bridge);
-  AddControllerOptions(*deploy, d->choice);
+  AddControllerOptions(*deploy, d->choice, kUseDeploy);
   deploy->add_option("--duration", d->deploy.duration, "s (0 = until Ctrl-C)")
       ->check(FiniteIn(0, 1e7));
   deploy->add_option("--log", d->deploy.log_path, "per-cycle CSV log");

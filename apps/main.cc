@@ -13,6 +13,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "rl/tactile_encoder_factory.h"
 #include "sim/scene/mujoco_handles.h"
 
 namespace {
@@ -38,6 +39,8 @@ int Run(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   t2m::sim::InstallMujocoHandlers();
+  // Pretrained and embedded tactile encoders are rl/'s (libtorch).
+  t2m::rl::ProvideLearnedTactileEncoders();
   CLI::App app{"tac2motion: tactile-guided lid twisting with a Shadow Hand"};
   app.require_subcommand(1);
   t2m::apps::RegisterSceneCommands(app);
@@ -51,6 +54,7 @@ int Run(int argc, char** argv) {
   t2m::apps::RegisterCompareCommands(app);
   t2m::apps::RegisterRenderCommands(app);
   t2m::apps::RegisterPolicyCommands(app);
+  t2m::apps::RegisterConfigCommands(app);
   // An unknown command is named (CLI11 would only say one is required).
   if (argc > 1 && argv[1][0] != '-') {
     std::string known;

@@ -12,7 +12,6 @@
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
 #include "apps/video_encoder.h"
-#include "rl/tactile_encoder_factory.h"
 #include "sim/render/offscreen_renderer.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
@@ -23,21 +22,24 @@ namespace {
 struct RenderOptions {
   ControllerChoice choice;
   std::vector<std::string> compare;  // two controller specs side by side
-  std::string config, lid = "cylinder", out = "rollout.mp4";
+  std::string config, lid = sim::LidShapeRegistry().front().name,
+                      out = "rollout.mp4";
   std::vector<std::string> overrides;
   int steps = 300;  // policy steps (5 s at 60 Hz)
   uint64_t seed = 1;
   sim::RenderParams render;
 };
 
-// "gait", "scripted", "zero", "random" or a policy file.
+// A registered controller's name or a policy file; --trajectory goes to the
+// controllers that take one.
 ControllerChoice ChoiceFromSpec(const std::string& spec,
                                 const std::string& trajectory) {
   ControllerChoice c;
-  if (spec == "gait") c.trajectory = trajectory;
   const bool policy =
       spec.size() > 3 && spec.compare(spec.size() - 3, 3, ".pt") == 0;
   (policy ? c.policy : c.controller) = spec;
+  if (!policy && FindController(spec, kUseRender).takes_trajectory)
+    c.trajectory = trajectory;
   return c;
 }
 
@@ -46,20 +48,18 @@ class RenderedRollout {
  public:
   RenderedRollout(const ControllerChoice& choice, const RenderOptions& o)
       : label_(ControllerLabel(choice)),
-        env_params_(EnvParamsFor(choice, o.config, o.overrides, o.lid)),
-        scene_(env_params_.scene),
-        env_(scene_, env_params_,
-             rl::MakeTactileEncoder(env_params_.tactile.encoder,
-                                    env_params_.scene.taxels_per_finger)),
-        controller_(MakeControllerFactory(choice, env_params_,
-                                          1.0 / env_params_.PolicyDt())()),
+        assembly_(EnvParamsFor(choice, o.config, o.overrides, o.lid)),
+        owned_env_(assembly_.MakeEnv()),
+        env_(*owned_env_),
+        controller_(
+            MakeControllerFactory(choice, assembly_, rate(), kUseRender)()),
         renderer_(env_.model(), o.render),
         obs_(env_.layout().obs_dim) {
     env_.Reset(o.seed);  // the same episode for every rollout
-    controller_->Reset(sim::ControlContextFor(env_params_));
+    controller_->Reset(sim::ControlContextFor(assembly_.params()));
   }
 
-  double rate() const { return 1.0 / env_params_.PolicyDt(); }
+  double rate() const { return 1.0 / assembly_.params().PolicyDt(); }
   double rotation() const { return rotation_; }
   bool ended() const { return ended_; }
   const std::string& label() const { return label_; }
@@ -80,7 +80,7 @@ class RenderedRollout {
 
   const std::vector<unsigned char>& Frame(int total_steps) {
     sim::FrameOverlay overlay;
-    overlay.site_ids = scene_.index().taxel_site;
+    overlay.site_ids = assembly_.scene().index().taxel_site;
     overlay.heat = env_.tactile().penetration;
     char values[160];
     std::snprintf(values, sizeof(values), "%s\n%.2f rad (%.2f rev)\n%d / %d%s",
@@ -93,9 +93,9 @@ class RenderedRollout {
 
  private:
   std::string label_;
-  sim::EnvParams env_params_;
-  sim::Scene scene_;
-  sim::LidEnv env_;
+  sim::EnvAssembly assembly_;
+  std::unique_ptr<sim::LidEnv> owned_env_;
+  sim::LidEnv& env_;
   std::unique_ptr<sim::Controller> controller_;
   sim::OffscreenRenderer renderer_;
   std::vector<double> obs_;
@@ -160,16 +160,16 @@ void RegisterRenderCommands(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render", "video of a rollout (offscreen MuJoCo + ffmpeg)");
-  AddControllerOptions(*cmd, o->choice);
+  AddControllerOptions(*cmd, o->choice, kUseRender);
   cmd->add_option("--compare", o->compare,
-                  "two controllers side by side on the same seed: gait, "
-                  "scripted, zero, random or a policy .pt")
+                  "two controllers side by side on the same seed: " +
+                      ControllerChoices(kUseRender) + " or a policy .pt")
       ->expected(2);
   cmd->add_option("--config", o->config,
                   "env config (default: a policy's own training config)");
   cmd->add_option("--set", o->overrides, "env override key=value");
-  cmd->add_option("--lid", o->lid, "cylinder | square | hexagon")
-      ->check(CLI::IsMember({"cylinder", "square", "hexagon"}));
+  cmd->add_option("--lid", o->lid, sim::LidShapeChoices())
+      ->check(CLI::IsMember(sim::LidShapeNames()));
   cmd->add_option("--out", o->out, "video file (.mp4)");
   cmd->add_option("--steps", o->steps, "policy steps")
       ->check(CLI::Range(1, 100000));

@@ -17,7 +17,7 @@ namespace t2m::apps {
 namespace {
 
 struct SceneOptions {
-  std::string lid = "cylinder";
+  std::string lid = sim::LidShapeRegistry().front().name;
   double radius = 0.040;
   int taxels = 8;
   double seconds = 10.0;
@@ -34,7 +34,8 @@ sim::SceneParams ToParams(const SceneOptions& o) {
 }
 
 void AddSceneOptions(CLI::App* cmd, SceneOptions& o) {
-  cmd->add_option("--lid", o.lid, "cylinder | square | hexagon");
+  cmd->add_option("--lid", o.lid, sim::LidShapeChoices())
+      ->check(CLI::IsMember(sim::LidShapeNames()));
   cmd->add_option("--radius", o.radius,
                   "lid radius or half-width [m], 0.030-0.045");
   cmd->add_option("--taxels", o.taxels, "taxels per fingertip (>= 1)");

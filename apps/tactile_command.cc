@@ -9,6 +9,8 @@
 #include "apps/commands.h"
 #include "apps/output_paths.h"
 #include "rl/tactile_autoencoder.h"
+#include "rl/tactile_dataset.h"
+#include "rl/tactile_pretraining.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::apps {

@@ -23,9 +23,10 @@
 #include "rl/blas_library.h"
 #include "rl/distributed/launch_settings.h"
 #include "rl/distributed/process_group.h"
+#include "rl/policy_file.h"
 #include "rl/ppo_trainer.h"
-#include "rl/tactile_encoder_factory.h"
 #include "rl/train_config.h"
+#include "sim/task/env_assembly.h"
 #include "sim/task/lid_variants.h"
 
 namespace t2m::apps {
@@ -55,23 +56,25 @@ double AvailableMemoryBytes() {
   return 0;                                      // unknown: no bound
 }
 
-int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group);
+int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
+             rl::distributed::ProcessGroup* group);
 
 // Joins the distributed run the environment describes (if any), trains,
 // and tells the other ranks why when this rank fails.
 int RunTrainAsRank(const TrainOptions& o) {
-  // Parse first: a bad config must not touch the run folder or the network.
-  rl::LoadTrainConfig(o.config, o.overrides);
+  // Parse first, once: a bad config must not touch the run folder or the
+  // network.
+  const rl::TrainConfig config = rl::LoadTrainConfig(o.config, o.overrides);
   const rl::distributed::LaunchSettings launch =
       rl::distributed::ReadLaunchSettings();
-  if (!launch.distributed()) return RunTrain(o, nullptr);
+  if (!launch.distributed()) return RunTrain(o, config, nullptr);
   rl::distributed::ProcessGroup group(launch);
   if (group.rank() == 0)
     std::printf("distributed: %d ranks, rendezvous at %s:%d\n",
                 group.world_size(), launch.master_addr.c_str(),
                 launch.master_port);
   try {
-    const int rc = RunTrain(o, &group);
+    const int rc = RunTrain(o, config, &group);
     group.Barrier("final barrier");  // nobody leaves while others need it
     return rc;
   } catch (const std::exception& e) {
@@ -80,8 +83,8 @@ int RunTrainAsRank(const TrainOptions& o) {
   }
 }
 
-int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
-  const rl::TrainConfig config = rl::LoadTrainConfig(o.config, o.overrides);
+int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
+             rl::distributed::ProcessGroup* group) {
   // Rank 0 alone owns the run folder and writes to the terminal.
   const bool lead = group == nullptr || group->rank() == 0;
   const double memory = AvailableMemoryBytes();
@@ -113,15 +116,12 @@ int RunTrain(const TrainOptions& o, rl::distributed::ProcessGroup* group) {
                                "; only the budget may change");
   }
   if (lead) common::WriteFileAtomically(saved_config, effective);
-  auto scene = std::make_shared<const sim::Scene>(config.env.scene);
-  const auto encoder = rl::MakeTactileEncoder(config.env.tactile.encoder,
-                                              scene->taxels_per_finger());
+  const sim::EnvAssembly assembly(config.env);
   // Each rank's envs draw their own randomization (seed offset by rank).
   const unsigned long env_seed =
       config.ppo.seed + (group ? 1000003ul * group->rank() : 0ul);
   rl::BatchedLidEnv env(
-      std::make_unique<sim::BatchedEnv>(scene, config.env, config.ppo.num_envs,
-                                        config.ppo.threads, env_seed, encoder));
+      assembly.MakeBatch(config.ppo.num_envs, config.ppo.threads, env_seed));
   rl::PpoTrainer trainer(env, config.ppo, group);
   // The policy files describe themselves: no --config to run them.
   trainer.set_policy_metadata(rl::MakePolicyMetadata(effective));

@@ -9,6 +9,7 @@
 #include <cstdlib>
 
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/lid_env.h"
 
 namespace t2m::sim {
@@ -30,7 +31,7 @@ int Run(int argc, char** argv) {
       p.virtual_torque.mode = VirtualTorqueMode::kOff;
       p.termination_distance = 1.0;  // keep stepping however far the lid goes
       const Scene scene(p.scene);
-      LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+      LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
       env.Reset(1);
       double corner = radius;
       for (const auto& c : scene.profile().Corners())

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "optimization/gait_nlp.h"
+#include "optimization/gait_trajectory.h"
 #include "optimization/mpc_controller.h"
 
 namespace {

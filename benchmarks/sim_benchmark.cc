@@ -9,6 +9,7 @@
 #include "common/thread_pool.h"
 #include "model/soft_finger_model.h"
 #include "sim/kinematics/grasp_pose.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/batched_env.h"
 
 namespace t2m::sim {
@@ -53,7 +54,7 @@ std::unique_ptr<BatchedEnv> WarmBatch(int n, int threads) {
   const EnvParams p = OverheadParams();
   auto batch = std::make_unique<BatchedEnv>(
       std::make_shared<const Scene>(p.scene), p, n, threads, 0,
-      MakeBuiltinTactileEncoder(p.tactile.encoder, p.scene.taxels_per_finger));
+      MakeTactileEncoder(p.tactile.encoder, p.scene.taxels_per_finger));
   std::vector<float> close(n * kNumHandJoints, 0.3f);
   for (int t = 0; t < 20; ++t) batch->Step(close.data());
   return batch;

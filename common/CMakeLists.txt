@@ -4,6 +4,7 @@
 add_library(t2m_common
   atomic_file.cc
   config_bindings.cc
+  config_fields.cc
   thread_pool.cc
 )
 add_library(tac2motion::common ALIAS t2m_common)

@@ -72,11 +72,14 @@ std::string DeploySummary::Describe() const {
   return text;
 }
 
-DeploySummary RunDeploy(
-    const BridgeConfig& config, const sim::EnvParams& env,
-    const std::shared_ptr<const sim::TactileEncoder>& encoder,
-    sim::Controller& controller, const DeployOptions& options,
-    const std::atomic<bool>& stop) {
+DeploySummary RunDeploy(const BridgeConfig& config,
+                        const sim::EnvAssembly& assembly,
+                        sim::Controller& controller,
+                        const DeployOptions& options,
+                        const std::atomic<bool>& stop) {
+  const sim::EnvParams& env = assembly.params();
+  const std::shared_ptr<const sim::TactileEncoder>& encoder =
+      assembly.encoder();
   ValidateBridgeConfig(config);
   const double rate = config.deploy.rate;
   DdsParticipant participant(config.dds, "t2m_deploy");
@@ -92,10 +95,9 @@ DeploySummary RunDeploy(
       participant, kJointCommandTopic, TopicKind::kCommand, rate);
 
   // What the env would know: the layout, the encoder, the lid's centre.
-  const sim::Scene scene(env.scene);
+  const sim::Scene& scene = assembly.scene();
+  const sim::ObservationLayout& layout = assembly.layout();
   const int k = scene.taxels_per_finger();
-  const sim::ObservationLayout layout = sim::ObservationLayout::Make(
-      encoder->dim(), k, static_cast<int>(scene.index().guide_site.size()));
   double lid_center[3];
   {
     sim::DataPtr scratch = sim::MakeData(scene.model());

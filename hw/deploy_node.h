@@ -15,7 +15,7 @@
 #include "hw/hand_safety.h"
 #include "hw/loop_timer.h"
 #include "sim/control/controller.h"
-#include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_assembly.h"
 #include "sim/task/env_params.h"
 
 namespace t2m::hw {
@@ -37,11 +37,13 @@ struct DeploySummary {
   std::string Describe() const;
 };
 
-DeploySummary RunDeploy(
-    const BridgeConfig& config, const sim::EnvParams& env,
-    const std::shared_ptr<const sim::TactileEncoder>& encoder,
-    sim::Controller& controller, const DeployOptions& options,
-    const std::atomic<bool>& stop);
+// `assembly` is the env the controller was made for: its scene, encoder
+// and settings are the observation and action code's.
+DeploySummary RunDeploy(const BridgeConfig& config,
+                        const sim::EnvAssembly& assembly,
+                        sim::Controller& controller,
+                        const DeployOptions& options,
+                        const std::atomic<bool>& stop);
 
 }  // namespace t2m::hw
 

@@ -10,7 +10,8 @@
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "sim/sensing/tactile.h"
-#include "sim/task/lid_env.h"
+#include "sim/sensing/tactile_encoder_registry.h"
+#include "sim/task/env_assembly.h"
 
 namespace t2m::hw {
 namespace {
@@ -87,11 +88,13 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       participant, kLidTopic, TopicKind::kStream, rate);
 
   // The scene, started in the env's pre-grasp with the lid at rest.
-  const sim::Scene scene(env.scene);
+  // hwsim serves raw readings, so any encoder will do for the assembly.
+  const sim::EnvAssembly assembly(env, sim::MakeTactileEncoder("pooled", 1));
+  const sim::Scene& scene = assembly.scene();
   const mjModel* m = scene.model();
   sim::DataPtr data = sim::MakeData(m);
   const sim::SceneIndex& index = scene.index();
-  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  const sim::JointValues& pregrasp = assembly.pregrasp();
   auto reset_physics = [&] {
     scene.Reset(m, data.get());
     for (int j = 0; j < sim::kNumHandJoints; ++j) {

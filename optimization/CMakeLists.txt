@@ -27,16 +27,18 @@ add_library(t2m_optimization
   gait_check.cc
   gait_controller.cc
   gait_nlp.cc
+  ipopt_status.cc
   solve_status.cc
   gait_params.cc
   gait_problem.cc
   gait_problem_hessian.cc
   gait_schedule.cc
-  gait_constraint.cc
+  gait_layout.cc
   contact_constraints.cc
   rate_constraints.cc
   gait_tuner.cc
   grasp_ik.cc
+  knot_kinematics.cc
   lid_angle_estimator.cc
   mpc_controller.cc
   plan_worker.cc

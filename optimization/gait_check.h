@@ -8,6 +8,7 @@
 #include <string>
 
 #include "optimization/gait_params.h"
+#include "optimization/gait_trajectory.h"
 #include "sim/scene/scene.h"
 
 namespace t2m::optimization {

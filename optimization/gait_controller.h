@@ -7,6 +7,7 @@
 #define T2M_OPTIMIZATION_GAIT_CONTROLLER_H_
 
 #include "optimization/gait_params.h"
+#include "optimization/gait_trajectory.h"
 #include "sim/control/controller.h"
 #include "sim/task/env_params.h"
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "optimization/gait_params.h"
+#include "optimization/gait_trajectory.h"
 #include "optimization/solve_status.h"
 #include "sim/scene/scene.h"
 

@@ -1,4 +1,5 @@
-// Parameters of the finger-gaiting NLP and the trajectory it produces.
+// Parameters of the finger-gaiting NLP (the trajectory it produces is
+// gait_trajectory.h).
 #ifndef T2M_OPTIMIZATION_GAIT_PARAMS_H_
 #define T2M_OPTIMIZATION_GAIT_PARAMS_H_
 
@@ -56,31 +57,6 @@ void ValidateGaitParams(const GaitNlpParams& params);
 // a hold to swing_clearance over lift_time.
 double RequiredClearance(const KnotSchedule& schedule,
                          const GaitNlpParams& params, int knot, int finger);
-
-// Holds that began before a cycle (the MPC's), by finger: the lid-frame
-// polar angle (rad) of the rim point each keeps.
-struct HeldContacts {
-  std::array<bool, sim::kNumFingers> held{};
-  std::array<double, sim::kNumFingers> psi{};
-};
-
-// One optimized cycle: knot k at time k·period/K; the cycle repeats with
-// the hand pose periodic and the lid advanced by `rotation`.
-struct GaitTrajectory {
-  std::string lid_shape;
-  double lid_radius = 0;  // m
-  GaitNlpParams params;
-  GaitSchedule gait;
-  KnotSchedule schedule;
-  std::vector<sim::JointValues> q;  // [k], rad
-  std::vector<double> lid_angle;    // [k], rad (lid_angle[0] = 0)
-  double start_lid_angle = 0;       // rad, the lid at knot 0 (the MPC's start)
-  double rotation = 0;              // rad per cycle
-  std::array<double, sim::kNumFingers> contact_angles{};  // rad, world rays
-
-  int knots() const { return static_cast<int>(q.size()); }
-  double dt() const { return params.period / knots(); }
-};
 
 }  // namespace t2m::optimization
 

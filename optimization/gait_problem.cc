@@ -1,4 +1,5 @@
 #include "optimization/gait_problem.h"
+#include "optimization/gait_trajectory.h"
 
 #include <algorithm>
 #include <cmath>

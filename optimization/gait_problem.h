@@ -13,6 +13,7 @@
 
 #include "optimization/gait_constraint.h"
 #include "optimization/gait_params.h"
+#include "optimization/gait_trajectory.h"
 #include "sim/scene/scene.h"
 
 namespace t2m::optimization {

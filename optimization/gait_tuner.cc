@@ -8,10 +8,9 @@
 
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
+#include "optimization/gait_trajectory.h"
 #include "optimization/mpc_controller.h"
 #include "sim/eval/evaluator.h"
-#include "sim/sensing/tactile_encoder.h"
-#include "sim/task/lid_env.h"
 
 namespace t2m::optimization {
 namespace {
@@ -19,8 +18,7 @@ namespace {
 constexpr int kDims = 4;  // period, squeeze, thumb offset, finger offset
 
 struct TuningContext {
-  const sim::EnvParams* env;
-  std::shared_ptr<const sim::Scene> scene;
+  const sim::EnvAssembly* env;
   const GaitSchedule* gait;
   GaitNlpParams base;
   GaitTuningParams tuning;
@@ -48,13 +46,12 @@ double Objective(unsigned, const double* u, double*, void* data) {
     trial.squeeze = p.squeeze;
     trial.thumb_offset = p.thumb_angle_offset;
     trial.finger_offset = p.finger_angle_offset;
-    GaitSolver solver(*c.scene, *c.gait, p);
+    GaitSolver solver(c.env->scene(), *c.gait, p);
     const GaitSolveResult solved = solver.Solve();
     trial.solved = solved.ok();
     if (trial.solved && c.tuning.closed_loop) {
-      const sim::JointValues pregrasp =
-          sim::LidEnv::PregraspPose(*c.scene, *c.env);
-      auto scene = c.scene;
+      const sim::JointValues& pregrasp = c.env->pregrasp();
+      auto scene = c.env->shared_scene();
       const GaitWarmStart& warm = solver.last_solution();
       const GaitTrajectory& plan = solved.trajectory;
       trial.speed = TrackedLidSpeed(
@@ -90,7 +87,7 @@ double Normalized(double v, double lo, double hi) {
 
 }  // namespace
 
-double TrackedLidSpeed(const sim::EnvParams& env,
+double TrackedLidSpeed(const sim::EnvAssembly& env,
                        const sim::ControllerFactory& factory, int agents,
                        int steps, uint64_t seed) {
   sim::EvalParams eval;
@@ -98,17 +95,13 @@ double TrackedLidSpeed(const sim::EnvParams& env,
   eval.steps = steps;
   eval.seed = seed;
   eval.threads = 1;
-  const sim::EvalResult r =
-      sim::Evaluate(env, factory, eval,
-                    sim::MakeBuiltinTactileEncoder(
-                        env.tactile.encoder, env.scene.taxels_per_finger));
-  return r.rs.mean / env.PolicyDt();
+  const sim::EvalResult r = sim::Evaluate(env, factory, eval);
+  return r.rs.mean / env.params().PolicyDt();
 }
 
-double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
+double TrackedLidSpeed(const sim::EnvAssembly& env, const GaitTrajectory& gait,
                        int agents, int steps, uint64_t seed) {
-  const sim::Scene scene(env.scene);
-  const sim::JointValues pregrasp = sim::LidEnv::PregraspPose(scene, env);
+  const sim::JointValues& pregrasp = env.pregrasp();
   return TrackedLidSpeed(
       env,
       [&] {
@@ -118,7 +111,7 @@ double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
       agents, steps, seed);
 }
 
-TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,
+TuningResult TuneGait(const sim::EnvAssembly& env, const GaitSchedule& gait,
                       const GaitNlpParams& start,
                       const GaitTuningParams& tuning) {
   if (tuning.algorithm != "bobyqa" && tuning.algorithm != "cobyla")
@@ -126,10 +119,9 @@ TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,
                                 "': expected bobyqa or cobyla");
   if (tuning.max_evaluations < 1)
     throw std::invalid_argument("gait tuning: max_evaluations must be >= 1");
-  auto scene = std::make_shared<const sim::Scene>(env.scene);
   TuningResult result;
   result.best = start;
-  TuningContext context{&env, scene, &gait, start, tuning, &result};
+  TuningContext context{&env, &gait, start, tuning, &result};
   nlopt_opt opt = nlopt_create(
       tuning.algorithm == "bobyqa" ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, kDims);
   if (!opt) throw std::runtime_error("gait tuning: nlopt_create failed");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "optimization/gait_params.h"
+#include "optimization/gait_trajectory.h"
 #include "sim/eval/evaluator.h"
 #include "sim/task/env_params.h"
 
@@ -42,15 +43,15 @@ struct TuningResult {
 };
 
 // `env` gives the scene and the randomization the gait is tracked under.
-TuningResult TuneGait(const sim::EnvParams& env, const GaitSchedule& gait,
+TuningResult TuneGait(const sim::EnvAssembly& env, const GaitSchedule& gait,
                       const GaitNlpParams& start,
                       const GaitTuningParams& tuning);
 
 // Mean lid speed (rad/s) of the gait tracked in `agents` rollouts.
-double TrackedLidSpeed(const sim::EnvParams& env, const GaitTrajectory& gait,
+double TrackedLidSpeed(const sim::EnvAssembly& env, const GaitTrajectory& gait,
                        int agents, int steps, uint64_t seed);
 // The same for any controller (e.g. the MPC).
-double TrackedLidSpeed(const sim::EnvParams& env,
+double TrackedLidSpeed(const sim::EnvAssembly& env,
                        const sim::ControllerFactory& factory, int agents,
                        int steps, uint64_t seed);
 

@@ -1,4 +1,5 @@
 #include "optimization/mpc_controller.h"
+#include "optimization/gait_trajectory.h"
 
 #include <spdlog/spdlog.h>
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "optimization/gait_nlp.h"
+#include "optimization/gait_trajectory.h"
 #include "optimization/lid_angle_estimator.h"
 #include "optimization/plan_worker.h"
 #include "sim/control/controller.h"

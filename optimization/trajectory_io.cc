@@ -1,4 +1,5 @@
 #include "optimization/trajectory_io.h"
+#include "optimization/gait_trajectory.h"
 
 #include <cmath>
 #include <fstream>

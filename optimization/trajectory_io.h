@@ -9,6 +9,7 @@
 #include <string>
 
 #include "optimization/gait_params.h"
+#include "optimization/gait_trajectory.h"
 
 namespace t2m::optimization {
 

@@ -9,6 +9,7 @@ add_library(t2m_rl
   policy_controller.cc
   policy_file.cc
   ppo_loss.cc
+  ppo_params.cc
   ppo_trainer.cc
   ppo_update.cc
   ppo_warm_start.cc
@@ -19,6 +20,8 @@ add_library(t2m_rl
   rollout_collector.cc
   running_stats.cc
   tactile_autoencoder.cc
+  tactile_dataset.cc
+  tactile_pretraining.cc
   tactile_encoder_factory.cc
   train_config.cc
   vector_env.cc

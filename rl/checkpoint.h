@@ -10,7 +10,7 @@
 #include <string>
 
 #include "rl/actor_critic.h"
-#include "rl/policy_file.h"
+#include "rl/policy_metadata.h"
 #include "rl/running_stats.h"
 
 namespace t2m::rl {

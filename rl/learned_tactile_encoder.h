@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rl/tactile_autoencoder.h"
+#include "sim/sensing/tactile_encoder.h"
 
 namespace t2m::rl {
 

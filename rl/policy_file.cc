@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "rl/checkpoint.h"
-#include "rl/tactile_encoder_factory.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
 #include "sim/task/observation_layout.h"
 
@@ -76,10 +76,11 @@ void EmbedPolicyConfig(const std::string& in, const std::string& config_yaml,
   // The config must describe this policy's observation.
   const sim::EnvParams env = sim::ParseEnvConfig(config_yaml, {}, "--config");
   const int k = env.scene.taxels_per_finger;
-  const int obs_dim = sim::ObservationLayout::Make(
-                          MakeTactileEncoder(env.tactile.encoder, k)->dim(), k,
-                          env.scene.lid.num_guides)
-                          .obs_dim;
+  const int obs_dim =
+      sim::ObservationLayout::Make(
+          sim::MakeTactileEncoder(env.tactile.encoder, k)->dim(), k,
+          env.scene.lid.num_guides)
+          .obs_dim;
   if (obs_dim != p.model->shape().obs_dim)
     throw std::runtime_error("policy '" + in + "' expects observations of " +
                              std::to_string(p.model->shape().obs_dim) +

@@ -10,21 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "rl/policy_metadata.h"
+
 namespace t2m::rl {
-
-// What SaveCheckpoint embeds (empty for files written before it existed).
-struct PolicyMetadata {
-  std::string env_config;       // the run's config.yaml text
-  std::string encoder_bytes;    // the tactile encoder file; "" = built in
-  std::string toolkit_version;  // ToolkitVersion() of the writer
-  bool empty() const { return env_config.empty(); }
-};
-
-// tactile.encoder names the encoder embedded in policy P as P + this.
-inline constexpr char kEmbeddedEncoderSuffix[] = "#tactile_encoder";
-inline std::string EmbeddedEncoderName(const std::string& policy_path) {
-  return policy_path + kEmbeddedEncoderSuffix;
-}
 
 // "0.1.0+g<commit>" (the commit checked out when the build was configured).
 std::string ToolkitVersion();

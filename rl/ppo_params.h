@@ -1,10 +1,13 @@
 // PPO hyperparameters (defaults from the issue and the baseline code), all
-// settable in the YAML "ppo:" section or with --set ppo.<key>=<value>.
+// settable in the YAML "ppo:" section or with --set ppo.<key>=<value>; their
+// keys, ranges and help are declared in ppo_params.cc.
 #ifndef T2M_RL_PPO_PARAMS_H_
 #define T2M_RL_PPO_PARAMS_H_
 
 #include <string>
 #include <vector>
+
+#include "common/config_fields.h"
 
 namespace t2m::rl {
 
@@ -54,8 +57,14 @@ struct PpoParams {
   double bc_weight = 0.0;
   double bc_decay = 0.98;
 
+  // The ranges of PpoFields(), then the layer lists and minibatch_size <=
+  // num_envs × horizon; throws std::invalid_argument naming the key.
   void Validate() const;
 };
+
+// Every ppo.* key, declared once (key, range, unit, help): train_config.cc
+// parses with it and docs/config.md lists it.
+const common::ConfigFields<PpoParams>& PpoFields();
 
 }  // namespace t2m::rl
 

@@ -5,13 +5,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <random>
 #include <sstream>
 #include <stdexcept>
-
-#include "rl/learned_tactile_encoder.h"
-#include "sim/control/scripted_twist.h"
-#include "sim/task/batched_env.h"
 
 namespace t2m::rl {
 namespace {
@@ -38,85 +33,6 @@ TactileAutoencoderImpl::TactileAutoencoderImpl(int input_dim, int hidden,
       "decoder",
       torch::nn::Sequential(torch::nn::Linear(latent, hidden), torch::nn::ELU(),
                             torch::nn::Linear(hidden, input_dim)));
-}
-
-torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
-                                    const TactilePretrainParams& p) {
-  auto scene = std::make_shared<const sim::Scene>(env.scene);
-  // The samples are the raw readings, not the encoder's features, so the
-  // cheapest built-in encoder serves.
-  sim::BatchedEnv batch(scene, env, p.envs, p.threads, p.seed,
-                        sim::MakeBuiltinTactileEncoder("pooled", 1));
-  const int k = scene->taxels_per_finger();
-  const int features = 2 * sim::kNumFingers * k;
-  const sim::ObservationLayout& l = batch.layout();
-  std::vector<std::unique_ptr<sim::ScriptedTwistController>> scripted;
-  const sim::ControlContext context = sim::ControlContextFor(env);
-  for (int i = 0; i < p.envs; ++i) {
-    scripted.push_back(std::make_unique<sim::ScriptedTwistController>(
-        *scene, batch.env(0).pregrasp()));
-    scripted.back()->Reset(context);
-  }
-  std::mt19937 rng(static_cast<unsigned>(p.seed));
-  std::uniform_real_distribution<float> uniform(-1, 1);
-  torch::Tensor data = torch::empty({int64_t(p.envs) * p.steps, features});
-  float* out = data.data_ptr<float>();
-  std::vector<float> actions(p.envs * sim::kNumHandJoints);
-  std::vector<double> obs(l.obs_dim), act(sim::kNumHandJoints);
-  for (int t = 0; t < p.steps; ++t) {
-    for (int i = 0; i < p.envs; ++i) {
-      float* a = &actions[i * sim::kNumHandJoints];
-      if (i % 2 == 0) {
-        for (int j = 0; j < l.obs_dim; ++j)
-          obs[j] = batch.buffers().obs[i * l.obs_dim + j];
-        scripted[i]->Act(l, obs.data(), act.data());
-        for (int j = 0; j < sim::kNumHandJoints; ++j)
-          a[j] = static_cast<float>(act[j]);
-      } else {
-        for (int j = 0; j < sim::kNumHandJoints; ++j) a[j] = uniform(rng);
-      }
-    }
-    batch.Step(actions.data());
-    for (int i = 0; i < p.envs; ++i) {
-      if (batch.buffers().terminated[i] || batch.buffers().truncated[i])
-        scripted[i]->Reset(context);
-      TactileFeatures(batch.env(i).tactile(),
-                      out + (int64_t(t) * p.envs + i) * features);
-    }
-  }
-  return data;
-}
-
-TactilePretrainResult PretrainTactileAutoencoder(const torch::Tensor& data,
-                                                 const TactilePretrainParams& p,
-                                                 TactileAutoencoder& model) {
-  torch::manual_seed(p.seed);
-  const int64_t n = data.size(0);
-  const torch::Tensor order = torch::randperm(n, torch::kInt64);
-  const int64_t n_test = std::max<int64_t>(1, n / 10);
-  const torch::Tensor test = data.index_select(0, order.slice(0, 0, n_test));
-  const torch::Tensor train = data.index_select(0, order.slice(0, n_test, n));
-  model = TactileAutoencoder(int(data.size(1)), p.hidden, p.latent);
-  torch::optim::Adam optimizer(model->parameters(), p.learning_rate);
-  const int64_t m = train.size(0);
-  for (int epoch = 0; epoch < p.epochs; ++epoch) {
-    const torch::Tensor perm = torch::randperm(m, torch::kInt64);
-    for (int64_t b = 0; b + p.minibatch <= m; b += p.minibatch) {
-      const auto x = train.index_select(0, perm.slice(0, b, b + p.minibatch));
-      const auto loss = torch::mse_loss(model->forward(x), x);
-      optimizer.zero_grad();
-      loss.backward();
-      optimizer.step();
-    }
-  }
-  torch::NoGradGuard no_grad;
-  TactilePretrainResult r;
-  r.samples = static_cast<int>(n);
-  r.train_mse = torch::mse_loss(model->forward(train), train).item<double>();
-  r.test_mse = torch::mse_loss(model->forward(test), test).item<double>();
-  r.mean_predictor_mse =
-      torch::mse_loss(train.mean(0, true).expand_as(test), test).item<double>();
-  return r;
 }
 
 void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,

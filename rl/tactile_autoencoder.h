@@ -1,5 +1,6 @@
 // The tactile embedding of the paper: a small autoencoder trained
-// beforehand on taxel readings collected from rollouts, then frozen. Its
+// beforehand on taxel readings collected from rollouts (tactile_dataset.h,
+// tactile_pretraining.h), then frozen; here the model and its file. Its
 // input per taxel is (cd, min(d, 3 cm)/3 cm); the encoder is
 // Linear-ELU-Linear-Tanh to `latent` values in [-1, 1].
 #ifndef T2M_RL_TACTILE_AUTOENCODER_H_
@@ -12,8 +13,6 @@
 #include <string>
 
 #include "sim/sensing/tactile.h"
-#include "sim/sensing/tactile_encoder.h"
-#include "sim/task/env_params.h"
 
 namespace t2m::rl {
 
@@ -38,34 +37,6 @@ class TactileAutoencoderImpl : public torch::nn::Module {
   torch::nn::Sequential encoder_{nullptr}, decoder_{nullptr};
 };
 TORCH_MODULE(TactileAutoencoder);
-
-struct TactilePretrainParams {
-  int envs = 32;
-  int steps = 400;  // rollout steps per env for the dataset
-  int hidden = 64;
-  int latent = 16;
-  int epochs = 30;
-  int minibatch = 256;
-  double learning_rate = 1e-3;
-  uint64_t seed = 1;
-  int threads = 2;
-};
-
-struct TactilePretrainResult {
-  int samples = 0;
-  double train_mse = 0, test_mse = 0;
-  double mean_predictor_mse = 0;  // test MSE of predicting the train mean
-};
-
-// Rollouts: half the envs run the scripted squeeze-and-rotate motion, half
-// random actions, with the env's randomization; every step's readings are
-// a sample. Returns [samples × features].
-torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
-                                    const TactilePretrainParams& params);
-
-TactilePretrainResult PretrainTactileAutoencoder(
-    const torch::Tensor& data, const TactilePretrainParams& params,
-    TactileAutoencoder& model);
 
 void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,
                             int taxels_per_finger);

@@ -12,9 +12,14 @@ add_library(t2m_sim_scene
   scene/hand_builder.cc
   scene/lid_builder.cc
   scene/lid_profile.cc
+  scene/lid_shape.cc
+  scene/lid_shapes/cylinder_lid.cc
+  scene/lid_shapes/hexagon_lid.cc
+  scene/lid_shapes/square_lid.cc
   scene/mujoco_handles.cc
   scene/scene.cc
   scene/scene_builder.cc
+  scene/scene_fields.cc
   scene/scene_params.cc
   scene/shadow_hand_spec.cc
   scene/xml_element.cc
@@ -32,13 +37,16 @@ add_library(t2m_sim_sensing
   sensing/kinematic_tactile.cc
   sensing/tactile.cc
   sensing/tactile_encoder.cc
+  sensing/tactile_encoder_registry.cc
 )
 target_link_libraries(t2m_sim_sensing PUBLIC t2m_sim_scene)
 
 add_library(t2m_sim_task
   task/action_filter.cc
   task/batched_env.cc
+  task/env_assembly.cc
   task/env_config.cc
+  task/env_fields.cc
   task/env_params.cc
   task/lid_env.cc
   task/lid_variants.cc
@@ -53,12 +61,14 @@ target_link_libraries(t2m_sim_task
 
 add_library(t2m_sim_control
   control/controller.cc
+  control/reference_controllers.cc
   control/scripted_twist.cc
 )
 target_link_libraries(t2m_sim_control PUBLIC t2m_sim_task)
 
 add_library(t2m_sim_eval
   eval/demo_recorder.cc
+  eval/eval_tables.cc
   eval/evaluator.cc
   eval/paper_results.cc
   eval/rotation_metrics.cc

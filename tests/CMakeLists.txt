@@ -32,3 +32,8 @@ if(JUPYTER_NBCONVERT)
 else()
   message(WARNING "jupyter-nbconvert not found: the notebooks test is skipped (scripts/install-deps.sh installs it)")
 endif()
+
+# docs/config.md is generated from the field declarations: fails when stale
+# (regenerate with `tac2motion config docs --out docs/config.md`).
+add_test(NAME config_docs_current
+  COMMAND sh -c "$<TARGET_FILE:tac2motion> config docs | diff -u ${PROJECT_SOURCE_DIR}/docs/config.md -")

@@ -4,6 +4,8 @@
 #ifndef T2M_SIM_CONTROL_CONTROLLER_H_
 #define T2M_SIM_CONTROL_CONTROLLER_H_
 
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "sim/scene/scene.h"
@@ -51,6 +53,9 @@ class Controller {
   // re-solves); empty for most.
   virtual std::string Summary() const { return {}; }
 };
+
+// Makes one controller per agent or episode (they may keep state).
+using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
 
 }  // namespace t2m::sim
 

@@ -11,16 +11,17 @@
 
 namespace t2m::sim {
 
-DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
-                        const DemoParams& demo,
-                        std::shared_ptr<const TactileEncoder> encoder) {
+DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
+                        const DemoParams& demo) {
+  const EnvParams& params = assembly.params();
   if (demo.keep_best > demo.episodes)
     throw std::invalid_argument(
         "keeping the best " + std::to_string(demo.keep_best) + " of " +
         std::to_string(demo.episodes) +
         " demo episodes: record at least as many as are kept");
-  const Scene scene(params.scene);
-  LidEnv env(scene, params, std::move(encoder));
+  const Scene& scene = assembly.scene();
+  const std::unique_ptr<LidEnv> owned = assembly.MakeEnv();
+  LidEnv& env = *owned;
   const ObservationLayout& layout = env.layout();
   std::vector<double> obs(layout.obs_dim);
   std::vector<float> obs_f(layout.obs_dim), state(layout.state_dim);

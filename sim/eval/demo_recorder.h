@@ -9,7 +9,7 @@
 #include <string>
 
 #include "sim/control/controller.h"
-#include "sim/sensing/tactile_encoder.h"
+#include "sim/task/env_assembly.h"
 #include "sim/task/env_params.h"
 
 namespace t2m::sim {
@@ -38,9 +38,8 @@ struct DemoSummary {
 };
 
 // Records and returns both CSV texts (write them with WriteFileAtomically).
-DemoSummary RecordDemos(const EnvParams& params, Controller& controller,
-                        const DemoParams& demo,
-                        std::shared_ptr<const TactileEncoder> encoder);
+DemoSummary RecordDemos(const EnvAssembly& env, Controller& controller,
+                        const DemoParams& demo);
 
 }  // namespace t2m::sim
 

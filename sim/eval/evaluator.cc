@@ -10,12 +10,10 @@
 namespace t2m::sim {
 using common::ThreadPool;
 
-EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
-                    const EvalParams& eval,
-                    std::shared_ptr<const TactileEncoder> encoder) {
-  const Scene scene(params.scene);
-  if (!encoder) throw std::invalid_argument("Evaluate needs a tactile encoder");
-  const auto pregrasp = LidEnv::PregraspPose(scene, params);
+EvalResult Evaluate(const EnvAssembly& assembly,
+                    const ControllerFactory& factory, const EvalParams& eval) {
+  const EnvParams& params = assembly.params();
+  const Scene& scene = assembly.scene();
   EvalResult result;
   result.label = LidShapeName(params.scene.lid.shape);
   result.agents.resize(eval.agents);
@@ -23,7 +21,8 @@ EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
   const double dt = params.PolicyDt();
   ThreadPool pool(eval.threads);
   pool.ParallelFor(eval.agents, [&](int begin, int end) {
-    LidEnv env(scene, params, encoder, pregrasp);
+    const std::unique_ptr<LidEnv> owned = assembly.MakeEnv();
+    LidEnv& env = *owned;
     std::vector<double> obs(env.layout().obs_dim);
     double action[kNumHandJoints];
     RotationTrace trace;
@@ -71,74 +70,6 @@ EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
   result.fingers_in_contact = Summarize(contact);
   result.deepest_penetration = Summarize(depth);
   return result;
-}
-
-std::string FormatPaperTable(
-    const std::vector<std::string>& methods,
-    const std::vector<std::vector<EvalResult>>& results) {
-  std::string out;
-  if (results.empty()) return out;
-  std::string header = "| method |", rule = "|---|";
-  for (const char* metric : {"RS", "RT [s/rev]", "SR"}) {
-    for (const auto& shape : results[0]) {
-      header += " " + std::string(metric) + " " + shape.label + " |";
-      rule += "---|";
-    }
-    header += " " + std::string(metric) + " avg |";
-    rule += "---|";
-  }
-  out += header + "\n" + rule + "\n";
-  for (size_t m = 0; m < methods.size(); ++m) {
-    out += "| " + methods[m] + " |";
-    for (int metric = 0; metric < 3; ++metric) {
-      MetricSummary avg;
-      int shapes = 0;
-      for (const auto& r : results[m]) {
-        const MetricSummary& s = metric == 0 ? r.rs : metric == 1 ? r.rt : r.sr;
-        out += " " + FormatMetric(s, metric == 0 ? 4 : 2, metric == 1) + " |";
-        if (s.count > 0) {
-          avg.mean += s.mean;
-          avg.std += s.std;
-          ++shapes;
-        }
-      }
-      // The average is over the shapes that have a value (RT: where some
-      // agent completed a revolution); its "std" is the mean of the stds.
-      if (shapes > 0) {
-        avg.mean /= shapes;
-        avg.std /= shapes;
-        avg.count = shapes;
-      }
-      // RT's average says over how many shapes it is ("(1/3)").
-      avg.of = static_cast<int>(results[m].size());
-      out += " " +
-             FormatMetric(avg, metric == 0 ? 4 : 2,
-                          metric == 1 && shapes < avg.of) +
-             " |";
-    }
-    out += "\n";
-  }
-  return out;
-}
-
-std::string FormatEvalCsv(const std::vector<std::string>& methods,
-                          const std::vector<std::vector<EvalResult>>& results) {
-  std::string out =
-      "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,sr_mean\n";
-  // rt_* are over the rt_count agents that completed a revolution (empty
-  // when none did).
-  char line[256];
-  for (size_t m = 0; m < methods.size(); ++m)
-    for (const auto& r : results[m]) {
-      char rt[64] = ",";
-      if (r.rt.count > 0)
-        std::snprintf(rt, sizeof(rt), "%.4f,%.4f", r.rt.mean, r.rt.std);
-      std::snprintf(line, sizeof(line), "%s,%s,%zu,%.6f,%.6f,%s,%d,%.4f\n",
-                    methods[m].c_str(), r.label.c_str(), r.agents.size(),
-                    r.rs.mean, r.rs.std, rt, r.rt.count, r.sr.mean);
-      out += line;
-    }
-  return out;
 }
 
 }  // namespace t2m::sim

@@ -12,8 +12,7 @@
 
 #include "sim/control/controller.h"
 #include "sim/eval/rotation_metrics.h"
-#include "sim/sensing/tactile_encoder.h"
-#include "sim/task/env_params.h"
+#include "sim/task/env_assembly.h"
 
 namespace t2m::sim {
 
@@ -37,22 +36,10 @@ struct EvalResult {
   MetricSummary fingers_in_contact, deepest_penetration;
 };
 
-using ControllerFactory = std::function<std::unique_ptr<Controller>()>;
-
-// `encoder` must be the one params.tactile.encoder names (the policy was
-// trained on its features).
-EvalResult Evaluate(const EnvParams& params, const ControllerFactory& factory,
-                    const EvalParams& eval,
-                    std::shared_ptr<const TactileEncoder> encoder);
-
-// The paper's table layout, one row per method: RS, RT, SR per shape and
-// their average, as markdown ("mean ± std").
-std::string FormatPaperTable(
-    const std::vector<std::string>& methods,
-    const std::vector<std::vector<EvalResult>>& results);
-// One CSV row per (method, shape) with means, stds and counts.
-std::string FormatEvalCsv(const std::vector<std::string>& methods,
-                          const std::vector<std::vector<EvalResult>>& results);
+// Every agent's env comes from `env` (its scene, encoder and pre-grasp),
+// one controller per agent from `factory`.
+EvalResult Evaluate(const EnvAssembly& env, const ControllerFactory& factory,
+                    const EvalParams& eval);
 
 }  // namespace t2m::sim
 

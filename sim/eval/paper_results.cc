@@ -87,6 +87,7 @@ std::string FormatPaperResults(const std::vector<PaperResult>& results) {
   for (const std::string& method : order) {
     std::vector<double> rs, rt, sr;
     PaperResult avg{method, "avg", -1, -1, -1};
+    // The paper's own three shapes, in its column order.
     for (const std::string shape : {"cylinder", "square", "hexagon"})
       for (const PaperResult* r : rows[method])
         if (r->shape == shape) {

@@ -14,15 +14,7 @@ using common::kTwoPi;
 }  // namespace
 
 double SuccessTimeLimit(LidShape shape) {
-  switch (shape) {
-    case LidShape::kCylinder:
-      return 2.5;
-    case LidShape::kSquare:
-      return 5.0;
-    case LidShape::kHexagon:
-      return 3.5;
-  }
-  return 2.5;
+  return SpecOf(shape).success_time_limit;
 }
 
 bool RevolvedWithinLimit(double first_revolution_time, double limit) {

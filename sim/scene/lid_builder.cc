@@ -14,8 +14,8 @@ constexpr int kLidContype = 0;
 constexpr double kBottleRadiusFraction = 0.75;
 constexpr int kLidConaffinity = 1;  // collides with the hand (contype 1)
 
-void AddLidGeom(const SceneParams& p, XmlElement& lid, XmlElement& asset) {
-  const double half_height = p.lid.height / 2;
+void AddLidGeom(const SceneParams& p, const LidProfile& profile,
+                XmlElement& lid, XmlElement& asset) {
   XmlElement& geom = lid.Add("geom");
   geom.Set("name", kLidGeomName)
       .Set("mass", p.lid.mass)
@@ -24,32 +24,15 @@ void AddLidGeom(const SceneParams& p, XmlElement& lid, XmlElement& asset) {
       .Set("conaffinity", kLidConaffinity)
       .Set("condim", 3)
       .Set("rgba", {0.85, 0.3, 0.2, 1});
-  switch (p.lid.shape) {
-    case LidShape::kCylinder:
-      geom.Set("type", "cylinder").Set("size", {p.lid.radius, half_height});
-      break;
-    case LidShape::kSquare:
-      geom.Set("type", "box")
-          .Set("size", {p.lid.radius, p.lid.radius, half_height});
-      break;
-    case LidShape::kHexagon: {
-      // A real hexagonal prism: 12 vertices, MuJoCo takes the convex hull.
-      std::vector<double> vertices;
-      for (double z : {-half_height, half_height})
-        for (const auto& c : LidProfile(p.lid.shape, p.lid.radius).Corners())
-          vertices.insert(vertices.end(), {c[0], c[1], z});
-      asset.Add("mesh").Set("name", "lid_hexagon").Set("vertex", vertices);
-      geom.Set("type", "mesh").Set("mesh", "lid_hexagon");
-      break;
-    }
-  }
+  // The shape's own geometry (sim/scene/lid_shapes/<name>_lid.cc).
+  SpecOf(p.lid.shape).build_geometry(profile, p.lid.height / 2, geom, asset);
 }
 
-void AddGuides(const SceneParams& p, XmlElement& lid) {
+void AddGuides(const SceneParams& p, const LidProfile& profile,
+               XmlElement& lid) {
   // Guides sit on the rim at mid-height of the lid's side, evenly spaced by
   // arc length, each box aligned with the local rim tangent. Sites: they
   // move with the lid but never collide.
-  const LidProfile profile(p.lid.shape, p.lid.radius);
   const double spacing = profile.Perimeter() / p.lid.num_guides;
   const double g = p.lid.guide_half_size;
   for (int i = 0; i < p.lid.num_guides; ++i) {
@@ -95,8 +78,9 @@ void AddBottleAndLid(const SceneParams& p, XmlElement& worldbody,
       // creep; a high impedance keeps the creep under ~1e-3 rad/s.
       .Set("solimpfriction", {0.99, 0.9999, 0.001})
       .Set("armature", p.lid.armature);
-  AddLidGeom(p, lid, asset);
-  AddGuides(p, lid);
+  const LidProfile profile(p.lid.shape, p.lid.radius);
+  AddLidGeom(p, profile, lid, asset);
+  AddGuides(p, profile, lid);
   lid.Add("site").Set("name", "lid_top").Set("pos", {0, 0, p.lid.height / 2});
 }
 

@@ -10,10 +10,7 @@ using common::kPi;
 }
 
 LidProfile::LidProfile(LidShape shape, double radius)
-    : sides_(shape == LidShape::kCylinder ? 0
-             : shape == LidShape::kSquare ? 4
-                                          : 6),
-      radius_(radius) {}
+    : sides_(SpecOf(shape).sides), radius_(radius) {}
 
 double LidProfile::Perimeter() const {
   if (sides_ == 0) return 2 * kPi * radius_;

@@ -1,13 +1,14 @@
-// The lid's horizontal cross-section (circle, square or regular hexagon) in
-// the lid frame: rim points, normals and distances. Used by the scene builder
-// to place guides, by tests and by the optimizers to target the rim.
+// The lid's horizontal cross-section (a circle or a regular polygon with the
+// registered shape's sides, sim/scene/lid_shape.h) in the lid frame: rim
+// points, normals and distances. Used by the scene builder to place guides, by
+// tests and by the optimizers to target the rim.
 #ifndef T2M_SIM_SCENE_LID_PROFILE_H_
 #define T2M_SIM_SCENE_LID_PROFILE_H_
 
 #include <array>
 #include <vector>
 
-#include "sim/scene/scene_params.h"
+#include "sim/scene/lid_shape.h"
 
 namespace t2m::sim {
 

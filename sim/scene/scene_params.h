@@ -1,19 +1,16 @@
 // Parameters of the generated lid-twisting scene. Units: metres, kilograms,
-// seconds, radians, N·m. Validate() throws std::invalid_argument naming the
-// offending field.
+// seconds, radians, N·m. Their config keys, ranges and help are declared in
+// scene_fields.cc; Validate() throws std::invalid_argument naming the
+// offending key.
 #ifndef T2M_SIM_SCENE_SCENE_PARAMS_H_
 #define T2M_SIM_SCENE_SCENE_PARAMS_H_
 
 #include <array>
 #include <string>
 
+#include "sim/scene/lid_shape.h"
+
 namespace t2m::sim {
-
-enum class LidShape { kCylinder, kSquare, kHexagon };
-
-// "cylinder", "square", "hexagon"; ParseLidShape throws on anything else.
-std::string LidShapeName(LidShape shape);
-LidShape ParseLidShape(const std::string& name);
 
 // The lid sizes the hand mount and grasp support (reachability_test.cc).
 inline constexpr double kMinLidRadius = 0.030;  // m

@@ -1,7 +1,6 @@
 #include "sim/sensing/tactile_encoder.h"
 
 #include <algorithm>
-#include <stdexcept>
 
 namespace t2m::sim {
 
@@ -19,17 +18,6 @@ void PooledTactileEncoder::Encode(const TactileReadings& r, double* out) const {
     out[3 * f + 1] = *std::max_element(cd, cd + k);
     out[3 * f + 2] = 100.0 * *std::min_element(d, d + k);
   }
-}
-
-std::unique_ptr<TactileEncoder> MakeBuiltinTactileEncoder(
-    const std::string& name, int taxels_per_finger) {
-  if (name == "identity")
-    return std::make_unique<IdentityTactileEncoder>(taxels_per_finger);
-  if (name == "pooled") return std::make_unique<PooledTactileEncoder>();
-  throw std::invalid_argument(
-      "tactile.encoder '" + name +
-      "' is not built into sim/: expected pooled or identity "
-      "(pretrained *.pt encoders are loaded by rl::MakeTactileEncoder)");
 }
 
 }  // namespace t2m::sim

@@ -38,11 +38,7 @@ class PooledTactileEncoder : public TactileEncoder {
   void Encode(const TactileReadings& readings, double* out) const override;
 };
 
-// The encoders built into sim/: "identity" | "pooled"; throws naming the
-// value otherwise. Apps use rl::MakeTactileEncoder
-// (rl/tactile_encoder_factory.h), which also loads pretrained *.pt encoders.
-std::unique_ptr<TactileEncoder> MakeBuiltinTactileEncoder(
-    const std::string& name, int taxels_per_finger);
+// Encoders are made by name through sim/sensing/tactile_encoder_registry.h.
 
 }  // namespace t2m::sim
 

@@ -4,6 +4,8 @@
 #ifndef T2M_SIM_TASK_ENV_CONFIG_H_
 #define T2M_SIM_TASK_ENV_CONFIG_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <string>
 #include <vector>
 
@@ -22,6 +24,11 @@ EnvParams LoadEnvConfig(const std::string& path,
 EnvParams ParseEnvConfig(const std::string& yaml_text,
                          const std::vector<std::string>& overrides = {},
                          const std::string& source = "<string>");
+// The same from a document already parsed (a train config's, whose `ppo:`
+// section is the trainer's and is skipped here).
+EnvParams ParseEnvConfigNode(const YAML::Node& root,
+                             const std::vector<std::string>& overrides,
+                             const std::string& source);
 
 // What every command does: the config file (or the defaults when `path` is
 // empty), then the overrides, then lid.shape = `lid_shape`.

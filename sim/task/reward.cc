@@ -69,6 +69,26 @@ constexpr TermDefinition kTerms[kNumRewardTerms] = {
 
 const char* RewardTermName(int term) { return kTerms[term].name; }
 
+const std::vector<RewardWeightField>& RewardWeightFields() {
+  static const std::vector<RewardWeightField> kFields = {
+      {"contact_pressure", &Weights::contact_pressure, "λ_cpr (cpr)"},
+      {"contact_release", &Weights::contact_release, "λ_crr (crr)"},
+      {"rotation", &Weights::rotation, "λ_rr (rr)"},
+      {"angle", &Weights::angle, "λ_angle (angle)"},
+      {"action", &Weights::action, "λ_action (action)"},
+      {"work", &Weights::work, "λ_work (work)"},
+      {"gaiting", &Weights::gaiting, "λ_gaiting (gaiting)"},
+      {"baseline_twist", &Weights::baseline_twist, "baseline twist"},
+      {"baseline_distance", &Weights::baseline_distance,
+       "baseline fingertip-to-guide distance"},
+      {"baseline_pose", &Weights::baseline_pose, "baseline lid-axis pose"},
+      {"baseline_action", &Weights::baseline_action,
+       "baseline action penalty (action)"},
+      {"baseline_work", &Weights::baseline_work, "baseline work"},
+  };
+  return kFields;
+}
+
 const std::vector<WeightedTerm>& VariantTerms(RewardVariant variant) {
   static const std::vector<WeightedTerm> kTac2Motion = {
       {kTermContactPressure, &Weights::contact_pressure},

@@ -8,7 +8,8 @@
 //               angle, action and work penalties; gaiting is Tac2Motion's own.
 //   baseline:   Lin et al.: twist + fingertip distance + pose + action + work.
 // A new variant is a new list in reward.cc; a new term is a function in
-// reward_terms.h, an entry in RewardTerm and one line in the term table.
+// reward_terms.h, an entry in RewardTerm, one line in the term table and,
+// for a new weight, a RewardWeights member and one RewardWeightFields line.
 #ifndef T2M_SIM_TASK_REWARD_H_
 #define T2M_SIM_TASK_REWARD_H_
 
@@ -53,6 +54,16 @@ struct RewardInputs {
   FingerPoints tip_velocity{};             // m/s
   FingerValues tip_distance{};             // m, pad to nearest guide (baseline)
 };
+
+// Every weight of RewardWeights, declared once: its config key
+// (reward.<key>) and what it scales. Config parsing, validation ([0, 1e6])
+// and docs/config.md come from this list.
+struct RewardWeightField {
+  const char* key;
+  double RewardWeights::*weight;
+  const char* help;
+};
+const std::vector<RewardWeightField>& RewardWeightFields();
 
 // One term of a variant and the weight that scales it.
 struct WeightedTerm {

@@ -165,7 +165,7 @@ TEST(Cli, BadInputIsNamedInOneLineBeforeAnyWork) {
   const std::vector<Case> cases = {
       {{"frobnicate"}, "unknown command 'frobnicate'"},
       {{"eval", "--controller", "zero", "--lid", "cylinder,,foo"},
-       "unknown lid shape ''"},
+       "--lid 'cylinder,,foo': an empty shape name"},
       {{"eval", "--controller", "zero", "--config", Dir()},
        "not a regular file"},
       {{"eval", "--controller", "zero", "--config", dup},

@@ -10,8 +10,10 @@
 #include "optimization/gait_check.h"
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
+#include "optimization/gait_trajectory.h"
 #include "optimization/trajectory_io.h"
 #include "sim/eval/demo_recorder.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
 
@@ -127,17 +129,13 @@ TEST_F(GaitNlpTest, TrajectoryCsvRoundTripAndMalformedFiles) {
 }
 
 TEST_F(GaitNlpTest, TrackedGaitTurnsTheLidTheOpeningWay) {
-  const sim::EnvParams env = sim::ParseEnvConfig("", {});
-  const sim::Scene scene(env.scene);
-  GaitController controller(result_->trajectory,
-                            sim::LidEnv::PregraspPose(scene, env),
+  const sim::EnvAssembly env(sim::ParseEnvConfig("", {}));
+  GaitController controller(result_->trajectory, env.pregrasp(),
                             AtOptimizedSpeed());
   sim::DemoParams demo;
   demo.episodes = 2;
   demo.steps = 300;  // 5 s
-  const sim::DemoSummary s = sim::RecordDemos(
-      env, controller, demo,
-      sim::MakeBuiltinTactileEncoder("pooled", env.scene.taxels_per_finger));
+  const sim::DemoSummary s = sim::RecordDemos(env, controller, demo);
   EXPECT_EQ(s.rows, 600);
   // Counter-clockwise (opening), at least half a revolution in 5 s.
   EXPECT_GT(s.mean_rotation, 3.14);

@@ -3,6 +3,7 @@
 // lid (the square's corners make the rim geometry piecewise), from a start
 // as the MPC sets it (lid turned, knot 0 pulled toward a measured hand).
 #include "optimization/gait_problem.h"
+#include "optimization/gait_trajectory.h"
 #include "sim/kinematics/grasp_pose.h"
 
 #include <gtest/gtest.h>
@@ -16,14 +17,14 @@ namespace {
 
 // A K = 12 problem on the shape under test, and a point off its guess so
 // that every term (θ_k, θ_start, Δ) is non-trivial.
-class GaitProblemTest : public ::testing::TestWithParam<const char*> {
+class GaitProblemTest : public ::testing::TestWithParam<std::string> {
  protected:
   GaitProblemTest() : scene_(Params(GetParam())) {
     GaitNlpParams params;
     params.knots = 12;
     problem_ = std::make_unique<GaitProblem>(scene_, DefaultGait(), params);
   }
-  static sim::SceneParams Params(const char* shape) {
+  static sim::SceneParams Params(const std::string& shape) {
     sim::SceneParams sp;
     sp.lid.shape = sim::ParseLidShape(shape);
     return sp;
@@ -143,7 +144,7 @@ TEST_P(GaitProblemTest, HessianOfTheLagrangianMatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, GaitProblemTest,
-                         ::testing::Values("cylinder", "square", "hexagon"));
+                         ::testing::ValuesIn(sim::LidShapeNames()));
 
 TEST(GaitProblem, RejectsBadParameters) {
   const sim::Scene scene(sim::SceneParams{});

@@ -9,7 +9,7 @@ namespace t2m::optimization {
 namespace {
 
 class GraspIkTest
-    : public ::testing::TestWithParam<std::tuple<const char*, double>> {};
+    : public ::testing::TestWithParam<std::tuple<std::string, double>> {};
 
 TEST_P(GraspIkTest, PutsEveryPadOnTheRimWithinOneMillimetre) {
   sim::SceneParams sp;
@@ -45,7 +45,7 @@ TEST_P(GraspIkTest, PutsEveryPadOnTheRimWithinOneMillimetre) {
 
 INSTANTIATE_TEST_SUITE_P(
     Shapes, GraspIkTest,
-    ::testing::Combine(::testing::Values("cylinder", "square", "hexagon"),
+    ::testing::Combine(::testing::ValuesIn(sim::LidShapeNames()),
                        ::testing::Values(0.030, 0.040, 0.045)));
 
 TEST(GraspIk, InactiveFingersKeepTheirStartingPose) {

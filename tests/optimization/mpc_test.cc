@@ -8,11 +8,13 @@
 
 #include "optimization/gait_check.h"
 #include "optimization/gait_controller.h"
+#include "optimization/gait_trajectory.h"
 #include "optimization/lid_angle_estimator.h"
 #include "optimization/mpc_controller.h"
 #include "optimization/plan_worker.h"
 #include "sim/eval/evaluator.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
 
@@ -101,7 +103,7 @@ TEST(MpcReplan, APerturbedLidAngleKeepsEveryHoldOnAFace) {
 TEST_F(MpcTest, ALateSolveKeepsThePreviousPlan) {
   const sim::EnvParams env = sim::ParseEnvConfig("", {});
   const std::shared_ptr<const sim::TactileEncoder> encoder =
-      sim::MakeBuiltinTactileEncoder("pooled", env.scene.taxels_per_finger);
+      sim::MakeTactileEncoder("pooled", env.scene.taxels_per_finger);
   const auto pregrasp = sim::LidEnv::PregraspPose(*scene_, env);
   MpcParams params;
   params.wait_for_plans = false;
@@ -151,7 +153,7 @@ TEST_F(MpcTest, TheFingertipLidEstimateFollowsTheLid) {
   const sim::EnvParams env = sim::ParseEnvConfig("", {});
   const sim::Scene scene(env.scene);
   const std::shared_ptr<const sim::TactileEncoder> encoder =
-      sim::MakeBuiltinTactileEncoder("pooled", env.scene.taxels_per_finger);
+      sim::MakeTactileEncoder("pooled", env.scene.taxels_per_finger);
   sim::LidEnv lid_env(scene, env, encoder,
                       sim::LidEnv::PregraspPose(scene, env));
   GaitController gait(cold_->trajectory, sim::LidEnv::PregraspPose(scene, env),
@@ -206,9 +208,10 @@ TEST_F(MpcTest, ClosedLoopTurnsTheLidAndIsReproducible) {
   eval.steps = 180;  // 3 s: the approach and a few replanned cycles
   eval.threads = 1;
   const std::shared_ptr<const sim::TactileEncoder> encoder =
-      sim::MakeBuiltinTactileEncoder("pooled", env.scene.taxels_per_finger);
-  const sim::EvalResult a = sim::Evaluate(env, factory, eval, encoder);
-  const sim::EvalResult b = sim::Evaluate(env, factory, eval, encoder);
+      sim::MakeTactileEncoder("pooled", env.scene.taxels_per_finger);
+  const sim::EnvAssembly assembly(env, encoder);
+  const sim::EvalResult a = sim::Evaluate(assembly, factory, eval);
+  const sim::EvalResult b = sim::Evaluate(assembly, factory, eval);
   EXPECT_GT(a.agents[0].rotation, 0.2) << "rad in 3 s";
   EXPECT_EQ(a.agents[0].rotation, b.agents[0].rotation);
   // Replanned for real: the controller's own statistics.

@@ -8,8 +8,7 @@ namespace t2m::optimization {
 namespace {
 
 TEST(RimGeometry, ContactDerivativeMatchesFiniteDifferences) {
-  for (auto shape : {sim::LidShape::kCylinder, sim::LidShape::kSquare,
-                     sim::LidShape::kHexagon}) {
+  for (auto shape : sim::AllLidShapes()) {
     const sim::LidProfile profile(shape, 0.04);
     for (double psi : {0.1, 0.6, 1.9, -0.4}) {  // away from polygon corners
       const double h = 1e-6;

@@ -13,10 +13,18 @@
 #include "rl/ppo_trainer.h"
 #include "rl/tactile_autoencoder.h"
 #include "rl/tactile_encoder_factory.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "tiny_ppo.h"
 
 namespace t2m::rl {
 namespace {
+
+// The registry's encoder, with rl/'s learned kinds provided (as main does).
+std::shared_ptr<const sim::TactileEncoder> LearnedEncoder(
+    const std::string& name, int taxels_per_finger) {
+  ProvideLearnedTactileEncoders();
+  return sim::MakeTactileEncoder(name, taxels_per_finger);
+}
 
 std::string Temp(const std::string& name) {
   return ::testing::TempDir() + "/policy_file_" + name;
@@ -53,9 +61,9 @@ TEST(PolicyFile, TheTrainersFilesCarryTheConfigAndTheEncoder) {
   EXPECT_EQ(info.env_steps, 32);
   // The embedded encoder is the file's, with the encoder gone.
   std::remove(encoder.c_str());
-  const auto embedded = MakeTactileEncoder(EmbeddedEncoderName(policy), 8);
+  const auto embedded = LearnedEncoder(EmbeddedEncoderName(policy), 8);
   EXPECT_EQ(embedded->dim(), 4);
-  EXPECT_THROW(MakeTactileEncoder(encoder, 8), std::runtime_error);
+  EXPECT_THROW(LearnedEncoder(encoder, 8), std::runtime_error);
 }
 
 TEST(PolicyFile, OlderFilesAreNotSelfDescribingAndConvertChecksTheObservation) {

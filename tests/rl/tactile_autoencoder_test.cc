@@ -1,6 +1,8 @@
 // The tactile autoencoder learns to reconstruct real taxel readings, and the
 // frozen plain-C++ encoder used by the env equals the libtorch one.
 #include "rl/tactile_autoencoder.h"
+#include "rl/tactile_dataset.h"
+#include "rl/tactile_pretraining.h"
 
 #include <gtest/gtest.h>
 #include <torch/torch.h>
@@ -9,9 +11,17 @@
 
 #include "rl/learned_tactile_encoder.h"
 #include "rl/tactile_encoder_factory.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 
 namespace t2m::rl {
 namespace {
+
+// The registry's encoder, with rl/'s learned kinds provided (as main does).
+std::shared_ptr<const sim::TactileEncoder> LearnedEncoder(
+    const std::string& name, int taxels_per_finger) {
+  ProvideLearnedTactileEncoders();
+  return sim::MakeTactileEncoder(name, taxels_per_finger);
+}
 
 TEST(TactileAutoencoder, LearnsAndRoundTrips) {
   sim::EnvParams env;
@@ -32,7 +42,7 @@ TEST(TactileAutoencoder, LearnsAndRoundTrips) {
   const std::string path = ::testing::TempDir() + "/t2m_tae.pt";
   SaveTactileAutoencoder(path, model, 8);
   TactileAutoencoder loaded = LoadTactileAutoencoder(path, 8);
-  const auto encoder = MakeTactileEncoder(path, 8);
+  const auto encoder = LearnedEncoder(path, 8);
   EXPECT_EQ(encoder->dim(), p.latent);
   // A reading with some taxels touching.
   sim::TactileReadings readings;
@@ -49,7 +59,7 @@ TEST(TactileAutoencoder, LearnsAndRoundTrips) {
     EXPECT_NEAR(z[j], reference[0][j].item<float>(), 1e-5);
   EXPECT_THROW(LoadTactileAutoencoder(path, 4), std::runtime_error);  // other k
   std::remove(path.c_str());
-  EXPECT_THROW(MakeTactileEncoder("/nonexistent/encoder.pt", 8),
+  EXPECT_THROW(LearnedEncoder("/nonexistent/encoder.pt", 8),
                std::runtime_error);
 }
 

@@ -2,15 +2,19 @@
 # scene test, the grasp poses it starts from).
 t2m_add_test(sim_scene_test
   scene/lid_profile_test.cc
+  scene/lid_shape_registry_test.cc
   scene/scene_params_test.cc
   scene/scene_test.cc
   LIBS t2m_sim_kinematics)
+target_compile_definitions(sim_scene_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 t2m_add_test(sim_kinematics_test kinematics/reachability_test.cc
   LIBS t2m_sim_kinematics)
-t2m_add_test(sim_sensing_test sensing/tactile_test.cc LIBS t2m_sim_sensing)
+t2m_add_test(sim_sensing_test sensing/tactile_test.cc
+  sensing/tactile_encoder_registry_test.cc LIBS t2m_sim_sensing)
 t2m_add_test(sim_task_test
   task/batched_env_test.cc
   task/env_config_test.cc
+  task/env_fields_test.cc
   task/lid_env_test.cc
   task/reward_test.cc
   task/virtual_torque_test.cc

@@ -11,6 +11,7 @@
 
 #include "sim/control/scripted_twist.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/lid_env.h"
 #include "tests/sim/task/quiet_params.h"
 
@@ -26,7 +27,7 @@ TEST_P(ScriptedTwist, TurnsTheLidInTheOpeningDirection) {
   p.randomization.lid_friction = false;
   p.init.lid_angle_range = 0;  // the script's grasps are solved at angle 0
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(11);
   ScriptedTwistController controller(scene, env.pregrasp());
   std::vector<double> obs(env.layout().obs_dim);
@@ -45,9 +46,7 @@ TEST_P(ScriptedTwist, TurnsTheLidInTheOpeningDirection) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shapes, ScriptedTwist,
-                         ::testing::Values(LidShape::kCylinder,
-                                           LidShape::kSquare,
-                                           LidShape::kHexagon));
+                         ::testing::ValuesIn(AllLidShapes()));
 
 }  // namespace
 }  // namespace t2m::sim

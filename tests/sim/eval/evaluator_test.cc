@@ -1,5 +1,5 @@
 // The evaluator: a controller that throws on a worker fails the evaluation
-// with its error; an evaluation without an encoder is refused. The demo
+// with its error; an env assembly without an encoder is refused. The demo
 // recorder keeps the episodes that turned the lid furthest.
 #include "sim/eval/evaluator.h"
 
@@ -24,23 +24,18 @@ TEST(Evaluator, AControllerThatThrowsFailsTheEvaluationCleanly) {
   e.agents = 4;
   e.steps = 2;
   e.threads = 2;
+  const EnvAssembly env(p);
   EXPECT_THROW(Evaluate(
-                   p,
+                   env,
                    []() -> std::unique_ptr<Controller> {
                      throw std::runtime_error("cannot load the policy");
                    },
-                   e, MakeBuiltinTactileEncoder("pooled", 8)),
+                   e),
                std::runtime_error);
 }
 
-TEST(Evaluator, NeedsAnEncoder) {
-  EvalParams e;
-  e.agents = 1;
-  e.steps = 1;
-  EXPECT_THROW(Evaluate(
-                   EnvParams{}, [] { return std::unique_ptr<Controller>(); }, e,
-                   nullptr),
-               std::invalid_argument);
+TEST(EnvAssembly, NeedsAnEncoder) {
+  EXPECT_THROW(EnvAssembly(EnvParams{}, nullptr), std::invalid_argument);
 }
 
 // Episode id -> lid rotation (sum of lid_delta) in a demos.csv text.
@@ -58,17 +53,14 @@ std::map<int, double> RotationPerEpisode(const std::string& csv) {
 }
 
 TEST(DemoRecorder, KeepsTheEpisodesThatTurnedTheLidFurthest) {
-  const EnvParams p;
-  const Scene scene(p.scene);
-  ScriptedTwistController controller(scene, LidEnv::PregraspPose(scene, p));
+  const EnvAssembly env{EnvParams{}};
+  ScriptedTwistController controller(env.scene(), env.pregrasp());
   DemoParams demo;
   demo.episodes = 4;
   demo.steps = 60;
-  const std::shared_ptr<const TactileEncoder> encoder =
-      MakeBuiltinTactileEncoder("pooled", 8);
-  const DemoSummary all = RecordDemos(p, controller, demo, encoder);
+  const DemoSummary all = RecordDemos(env, controller, demo);
   demo.keep_best = 2;
-  const DemoSummary best = RecordDemos(p, controller, demo, encoder);
+  const DemoSummary best = RecordDemos(env, controller, demo);
   const auto every = RotationPerEpisode(all.demos_csv);
   const auto kept = RotationPerEpisode(best.demos_csv);
   ASSERT_EQ(every.size(), 4u);
@@ -88,8 +80,7 @@ TEST(DemoRecorder, KeepsTheEpisodesThatTurnedTheLidFurthest) {
   EXPECT_GE(best.mean_rotation, best.recorded_mean_rotation);
   EXPECT_NEAR(best.recorded_mean_rotation, all.mean_rotation, 1e-9);
   demo.keep_best = 5;
-  EXPECT_THROW(RecordDemos(p, controller, demo, encoder),
-               std::invalid_argument);
+  EXPECT_THROW(RecordDemos(env, controller, demo), std::invalid_argument);
 }
 
 }  // namespace

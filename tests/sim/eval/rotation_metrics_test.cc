@@ -3,6 +3,7 @@
 // shape's limit, and the table cells.
 #include "sim/eval/rotation_metrics.h"
 
+#include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
 
 #include <gtest/gtest.h>
@@ -71,8 +72,7 @@ TEST(RotationMetrics, EarlyTerminationAddsNoRotationAfterwards) {
 }
 
 TEST(RotationMetrics, RevolutionJustBeforeAndAfterEachShapesLimit) {
-  for (LidShape shape :
-       {LidShape::kCylinder, LidShape::kSquare, LidShape::kHexagon}) {
+  for (LidShape shape : AllLidShapes()) {
     const double limit = SuccessTimeLimit(shape);
     const int limit_steps = static_cast<int>(std::lround(limit / kDt));
     // Reaches 2π exactly on the step that lands on the limit: success.

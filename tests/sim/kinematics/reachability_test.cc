@@ -31,11 +31,9 @@ TEST_P(Reachability, EveryPadReachesTheRim) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SmallAndLarge, Reachability,
-    ::testing::Combine(::testing::Values(LidShape::kCylinder, LidShape::kSquare,
-                                         LidShape::kHexagon),
-                       ::testing::Values(0.030, 0.045)));
+INSTANTIATE_TEST_SUITE_P(SmallAndLarge, Reachability,
+                         ::testing::Combine(::testing::ValuesIn(AllLidShapes()),
+                                            ::testing::Values(0.030, 0.045)));
 
 TEST(GraspPose, PadsSitNearTheRimWithoutDeepPenetration) {
   for (double radius : {0.030, 0.040, 0.045}) {

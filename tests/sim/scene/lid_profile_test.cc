@@ -20,8 +20,7 @@ TEST(LidProfile, PerimeterMatchesClosedForm) {
 }
 
 TEST(LidProfile, RimPointsLieOnTheRim) {
-  for (LidShape shape :
-       {LidShape::kCylinder, LidShape::kSquare, LidShape::kHexagon}) {
+  for (LidShape shape : AllLidShapes()) {
     const LidProfile profile(shape, 0.035);
     for (int i = 0; i < 50; ++i) {
       const RimPoint arc = profile.PointAtArc(i * profile.Perimeter() / 50);

@@ -111,11 +111,10 @@ TEST_P(SceneAtRest, TenSecondsStable) {
         << kHandJoints[i].name;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ShapesAndSizes, SceneAtRest,
-    ::testing::Combine(::testing::Values(LidShape::kCylinder, LidShape::kSquare,
-                                         LidShape::kHexagon),
-                       ::testing::Values(0.030, 0.040, 0.045)));
+INSTANTIATE_TEST_SUITE_P(ShapesAndSizes, SceneAtRest,
+                         ::testing::Combine(::testing::ValuesIn(AllLidShapes()),
+                                            ::testing::Values(0.030, 0.040,
+                                                              0.045)));
 
 TEST(Scene, ExportedXmlLoadsAsWritten) {
   const Scene scene(Params(LidShape::kHexagon, 0.035));

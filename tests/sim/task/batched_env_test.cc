@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/batched_env.h"
 #include "tests/sim/task/quiet_params.h"
 
@@ -18,8 +19,7 @@ namespace {
 std::vector<float> Trajectory(int threads) {
   EnvParams p;  // randomization on: it must be seeded per env
   auto scene = std::make_shared<const Scene>(p.scene);
-  BatchedEnv batch(scene, p, 6, threads, 42,
-                   MakeBuiltinTactileEncoder("pooled", 8));
+  BatchedEnv batch(scene, p, 6, threads, 42, MakeTactileEncoder("pooled", 8));
   std::vector<float> actions(6 * kNumHandJoints), out;
   for (int t = 0; t < 40; ++t) {
     for (size_t i = 0; i < actions.size(); ++i)
@@ -42,7 +42,7 @@ TEST(BatchedEnv, SameSeedIsBitIdenticalForOneAndTwoThreads) {
 TEST(BatchedEnv, LayoutAndBuffersHaveTheDocumentedSizes) {
   EnvParams p;
   auto scene = std::make_shared<const Scene>(p.scene);
-  BatchedEnv batch(scene, p, 3, 1, 0, MakeBuiltinTactileEncoder("pooled", 8));
+  BatchedEnv batch(scene, p, 3, 1, 0, MakeTactileEncoder("pooled", 8));
   const ObservationLayout& l = batch.layout();
   EXPECT_EQ(l.obs_dim, 3 * 22 + 15 + 3);  // q, q̇, q^d, pooled z, lid centre
   EXPECT_EQ(l.state_dim, l.obs_dim + 3 + 15 + 40 + 48 + 5);
@@ -60,7 +60,7 @@ TEST(BatchedEnv, EpisodesDrawTheirLidFromTheVariantsDeterministically) {
   p.control.max_episode_steps = 2;  // a new episode (and draw) every 2 steps
   auto scene = std::make_shared<const Scene>(p.scene);
   auto run = [&] {
-    BatchedEnv batch(scene, p, 4, 2, 7, MakeBuiltinTactileEncoder("pooled", 8));
+    BatchedEnv batch(scene, p, 4, 2, 7, MakeTactileEncoder("pooled", 8));
     EXPECT_EQ(batch.lid_variants().size(), 4u);
     EXPECT_EQ(batch.lid_variants()[3].Name(), "square 42.0 mm");
     std::vector<int> drawn;
@@ -88,7 +88,7 @@ TEST(BatchedEnv, EpisodesDrawTheirLidFromTheVariantsDeterministically) {
 TEST(BatchedEnv, NanActionsNeverCrashTheBatch) {
   EnvParams p = QuietParams();
   auto scene = std::make_shared<const Scene>(p.scene);
-  BatchedEnv batch(scene, p, 2, 2, 0, MakeBuiltinTactileEncoder("pooled", 8));
+  BatchedEnv batch(scene, p, 2, 2, 0, MakeTactileEncoder("pooled", 8));
   std::vector<float> actions(2 * kNumHandJoints, std::nanf(""));
   for (int t = 0; t < 5; ++t) batch.Step(actions.data());
   for (float v : batch.buffers().obs) ASSERT_TRUE(std::isfinite(v));

@@ -14,6 +14,7 @@
 #include "common/math_constants.h"
 #include "sim/kinematics/grasp_pose.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
 #include "tests/sim/task/quiet_params.h"
@@ -24,8 +25,7 @@ namespace {
 TEST(LidEnv, ActionSmoothingAndClampingMatchTheFormulas) {
   const EnvParams p = QuietParams();
   const Scene scene(p.scene);
-  LidEnv env(scene, p,
-             MakeBuiltinTactileEncoder("pooled", scene.taxels_per_finger()));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", scene.taxels_per_finger()));
   env.Reset(3);
   auto target = env.targets();
   double smoothed[kNumHandJoints] = {};
@@ -49,17 +49,17 @@ TEST(LidEnv, TerminatesExactlyAtRho) {
   EnvParams p = QuietParams();
   const Scene scene(p.scene);
   // Measure the current max taxel distance, then set ρ just above / at it.
-  LidEnv probe(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv probe(scene, p, MakeTactileEncoder("pooled", 8));
   const double zero[kNumHandJoints] = {};
   probe.Reset(5);
   probe.Step(zero);
   const double d = probe.tactile().MaxDistance();
   p.termination_distance = d;  // d ≥ ρ → terminate
-  LidEnv at(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv at(scene, p, MakeTactileEncoder("pooled", 8));
   at.Reset(5);
   EXPECT_TRUE(at.Step(zero).terminated);
   p.termination_distance = d * 1.0001;
-  LidEnv below(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv below(scene, p, MakeTactileEncoder("pooled", 8));
   below.Reset(5);
   EXPECT_FALSE(below.Step(zero).terminated);
 }
@@ -68,7 +68,7 @@ TEST(LidEnv, TimeoutIsFlaggedApartFromFailure) {
   EnvParams p = QuietParams();
   p.control.max_episode_steps = 5;
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(1);
   const double zero[kNumHandJoints] = {};
   StepResult r;
@@ -80,7 +80,7 @@ TEST(LidEnv, TimeoutIsFlaggedApartFromFailure) {
 TEST(LidEnv, PhysicsBlowUpResetsTheEpisode) {
   const EnvParams p = QuietParams();
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(2);
   const double zero[kNumHandJoints] = {};
   env.Step(zero);
@@ -105,7 +105,7 @@ struct RandomEpisode {
 };
 RandomEpisode RunRandomActions(const EnvParams& p, int steps) {
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(4);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> uniform(-1, 1);
@@ -167,7 +167,7 @@ TEST(LidHinge, AStiffLidHasNoPreloadAtReset) {
   EnvParams p = QuietParams();
   p.scene.lid.stiffness = 0.005;
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   const int dof = scene.index().lid_dof;
   int nonzero_start = 0;
   for (uint64_t seed = 1; seed <= 8; ++seed) {

@@ -13,6 +13,7 @@
 #include "sim/control/scripted_twist.h"
 #include "sim/kinematics/grasp_pose.h"
 #include "sim/sensing/tactile_encoder.h"
+#include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_env.h"
 #include "tests/sim/task/quiet_params.h"
@@ -32,7 +33,7 @@ TwistRun RunScriptedTwist(bool virtual_torque, double squeeze) {
   p.virtual_torque.mode =
       virtual_torque ? VirtualTorqueMode::kOn : VirtualTorqueMode::kOff;
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(4);
   ScriptedTwistParams sp;
   sp.squeeze = squeeze;
@@ -75,7 +76,7 @@ HoldRun HoldAndPush(double squeeze) {
   p.init.lid_angle_range = 0;
   p.virtual_torque.mode = VirtualTorqueMode::kOn;
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(4);
   ScriptedTwistParams sp;
   sp.squeeze = squeeze;
@@ -117,7 +118,7 @@ TEST(VirtualTorque, PatchForceEqualsMuJoCosNormalForce) {
   p.virtual_torque.mode = VirtualTorqueMode::kOn;
   p.randomization.lid_friction = false;
   const Scene scene(p.scene);
-  LidEnv env(scene, p, MakeBuiltinTactileEncoder("pooled", 8));
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(4);
   ScriptedTwistParams sp;
   ScriptedTwistController controller(scene, env.pregrasp(), sp);

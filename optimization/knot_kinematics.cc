@@ -1,16 +1,11 @@
-#include "optimization/gait_constraint.h"
+#include "optimization/knot_kinematics.h"
+
 #include "sim/kinematics/grasp_residual.h"
 
 #include <algorithm>
 #include <array>
 
 namespace t2m::optimization {
-
-double GaitContext::HoldStartAngle(const double* x, int k, int f) const {
-  const int start = schedule->hold_start[k][f];
-  return x[layout.ThetaIndex(start)] -
-         (schedule->hold_wraps[k][f] ? x[layout.DeltaIndex()] : 0);
-}
 
 namespace {
 

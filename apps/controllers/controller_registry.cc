@@ -1,0 +1,57 @@
+#include "apps/controllers/controller_registry.h"
+
+#include <stdexcept>
+
+namespace t2m::apps {
+
+const std::vector<ControllerEntry>& ControllerRegistry() {
+  // One line per controller; the order is the order of every help text.
+  static const std::vector<ControllerEntry> registry = {
+      {"scripted", "a keyframed squeeze-and-twist (sim/control)",
+       kUseEverywhere, false, MakeScriptedControllers},
+      {"gait", "the Ipopt finger gait, played open loop (optimization/)",
+       kUseEverywhere | kUseDemos, true, MakeGaitControllers},
+      {"mpc", "the gait NLP re-solved from the measured lid angle",
+       kUseEverywhere | kUseDemos, true, MakeMpcControllers},
+      {"zero", "no motion: holds the pre-grasp", kUseEverywhere, false,
+       MakeZeroControllers},
+      {"random", "uniform random actions in [-1, 1]", kUseEverywhere, false,
+       MakeRandomControllers},
+  };
+  return registry;
+}
+
+namespace {
+
+std::vector<std::string> NamesFor(ControllerUse use) {
+  std::vector<std::string> names;
+  for (const ControllerEntry& e : ControllerRegistry())
+    if (e.uses & use) names.push_back(e.name);
+  return names;
+}
+
+}  // namespace
+
+const ControllerEntry& FindController(const std::string& name,
+                                      ControllerUse use) {
+  for (const ControllerEntry& e : ControllerRegistry())
+    if (e.name == name && (e.uses & use)) return e;
+  const std::vector<std::string> names = NamesFor(use);
+  std::string expected;
+  for (size_t i = 0; i < names.size(); ++i)
+    expected += (i == 0                  ? ""
+                 : i + 1 == names.size() ? " or "
+                                         : ", ") +
+                names[i];
+  throw std::invalid_argument("--controller '" + name + "': expected " +
+                              expected);
+}
+
+std::string ControllerChoices(ControllerUse use) {
+  std::string out;
+  for (const std::string& name : NamesFor(use))
+    out += (out.empty() ? "" : " | ") + name;
+  return out;
+}
+
+}  // namespace t2m::apps

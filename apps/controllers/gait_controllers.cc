@@ -1,0 +1,78 @@
+// Factories of the Ipopt gait's controllers: the open-loop gait and the MPC.
+// Each solves the gait NLP once (or reads a --trajectory) per command and
+// lid; the controllers it makes share the solution.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "apps/controllers/controller_registry.h"
+#include "optimization/gait_controller.h"
+#include "optimization/gait_nlp.h"
+#include "optimization/gait_trajectory.h"
+#include "optimization/mpc_controller.h"
+#include "optimization/trajectory_io.h"
+
+namespace t2m::apps {
+
+sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request) {
+  const sim::EnvAssembly& env = *request.env;
+  const std::string shape = sim::LidShapeName(env.params().scene.lid.shape);
+  optimization::GaitTrajectory gait;
+  if (!request.trajectory.empty()) {
+    gait = optimization::ReadTrajectoryCsv(request.trajectory);
+    if (gait.lid_shape != shape)
+      spdlog::warn("trajectory {} was optimized for a {} lid, running on a {}",
+                   request.trajectory, gait.lid_shape, shape);
+  } else {
+    const auto solved =
+        optimization::SolveGait(env.scene(), optimization::DefaultGait(),
+                                optimization::GaitNlpParams{});
+    std::printf("  %s: gait NLP %s, %d iterations, %.2f s\n", shape.c_str(),
+                solved.solver_message.c_str(), solved.iterations,
+                solved.seconds);
+    if (!solved.ok())
+      throw std::runtime_error("gait NLP failed (" + solved.solver_message +
+                               ")");
+    gait = solved.trajectory;
+  }
+  const double time_scale = optimization::TimeScaleFor(
+      gait, sim::ControlContextFor(env.params(), request.control_rate));
+  if (time_scale > 1)
+    spdlog::info("gait played {:.2f}x slower to fit {:.0f} Hz control",
+                 time_scale, request.control_rate);
+  return [gait, pregrasp = env.pregrasp()] {
+    return std::make_unique<optimization::GaitController>(gait, pregrasp);
+  };
+}
+
+// One cold solve here (the open-loop gait and its primal-dual solution),
+// shared by every controller as its first warm start. A --trajectory gives
+// the NLP parameters and schedule (e.g. a tuned gait).
+sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request) {
+  const sim::EnvAssembly& env = *request.env;
+  optimization::GaitNlpParams nlp;  // as the open-loop gait's (K = 24)
+  optimization::GaitSchedule schedule = optimization::DefaultGait();
+  if (!request.trajectory.empty()) {
+    const auto given = optimization::ReadTrajectoryCsv(request.trajectory);
+    nlp = given.params;
+    schedule = given.gait;
+  }
+  optimization::GaitSolver solver(env.scene(), schedule, nlp);
+  const auto solved = solver.Solve();
+  std::printf("  %s: MPC's first gait NLP %s, %d iterations, %.2f s\n",
+              sim::LidShapeName(env.params().scene.lid.shape).c_str(),
+              solved.solver_message.c_str(), solved.iterations, solved.seconds);
+  if (!solved.ok())
+    throw std::runtime_error("gait NLP failed (" + solved.solver_message + ")");
+  optimization::MpcParams params;
+  params.wait_for_plans = !request.real_time;
+  return [scene = env.shared_scene(), gait = solved.trajectory,
+          warm = solver.last_solution(), pregrasp = env.pregrasp(), params] {
+    return std::make_unique<optimization::MpcController>(scene, gait, warm,
+                                                         pregrasp, params);
+  };
+}
+
+}  // namespace t2m::apps

@@ -1,0 +1,100 @@
+#include "sim/scene/scene_fields.h"
+
+namespace t2m::sim {
+namespace {
+
+using common::Range;
+using Fields = common::ConfigFields<SceneParams>;
+
+Fields MakeSceneFields() {
+  Fields f;
+  f.Custom(
+      "lid.shape", "name",
+      [](SceneParams& p, const YAML::Node& n) {
+        p.lid.shape = ParseLidShape(n.as<std::string>());
+      },
+      [](const SceneParams& p) { return LidShapeName(p.lid.shape); },
+      LidShapeChoices(), "the lid's cross-section (sim/scene/lid_shape.h)");
+  f.Number(
+      "lid.radius", [](SceneParams& p) -> double& { return p.lid.radius; },
+      Range::Closed(kMinLidRadius, kMaxLidRadius), "m",
+      "cylinder radius, or the polygon's inscribed radius");
+  f.Number(
+      "lid.height", [](SceneParams& p) -> double& { return p.lid.height; },
+      Range::Closed(0.005, 0.05), "m", "lid height");
+  f.Number(
+      "lid.mass", [](SceneParams& p) -> double& { return p.lid.mass; },
+      Range::Above(0), "kg", "lid mass");
+  f.Number(
+      "lid.friction", [](SceneParams& p) -> double& { return p.lid.friction; },
+      Range::OpenClosed(0, 10), "",
+      "sliding friction coefficient against the fingertips");
+  f.Number(
+      "lid.stiffness",
+      [](SceneParams& p) -> double& { return p.lid.stiffness; },
+      Range::AtLeast(0), "N·m/rad",
+      "hinge spring (0: a cap has none), referenced to the start angle");
+  f.Number(
+      "lid.damping", [](SceneParams& p) -> double& { return p.lid.damping; },
+      Range::Closed(0, 100), "N·m·s/rad", "hinge damping");
+  f.Number(
+      "lid.friction_loss",
+      [](SceneParams& p) -> double& { return p.lid.friction_loss; },
+      Range::AtLeast(0), "N·m",
+      "hinge dry friction, nominal (randomization scales it)");
+  f.Number(
+      "lid.armature", [](SceneParams& p) -> double& { return p.lid.armature; },
+      Range::Above(0), "kg·m²", "hinge rotor inertia (thread and seal)");
+  f.Number(
+      "lid.num_guides", [](SceneParams& p) -> int& { return p.lid.num_guides; },
+      Range::Closed(1, 256), "", "contact guides evenly spaced on the rim");
+  f.Number(
+      "lid.guide_half_size",
+      [](SceneParams& p) -> double& { return p.lid.guide_half_size; },
+      Range::Open(0, 0.01), "m", "half edge of each guide box");
+  f.Number(
+      "scene.taxels_per_finger",
+      [](SceneParams& p) -> int& { return p.taxels_per_finger; },
+      Range::Closed(1, 64), "", "taxel sites k on each distal pad");
+  f.Number(
+      "scene.max_contacts",
+      [](SceneParams& p) -> int& { return p.max_contacts; },
+      Range::Closed(1, 10000), "", "MuJoCo nconmax (per-step buffer)");
+  f.Number(
+      "scene.max_constraint_rows",
+      [](SceneParams& p) -> int& { return p.max_constraint_rows; },
+      Range::Closed(1, 10000), "", "MuJoCo njmax (per-step buffer)");
+  f.Number(
+      "scene.timestep", [](SceneParams& p) -> double& { return p.timestep; },
+      Range::OpenClosed(0, 0.02), "s", "physics step");
+  f.Number(
+      "scene.fingertip_friction",
+      [](SceneParams& p) -> double& { return p.fingertip_friction; },
+      Range::OpenClosed(0, 10), "", "sliding friction of the fingertips");
+  f.Number(
+      "scene.bottle_height",
+      [](SceneParams& p) -> double& { return p.bottle_height; },
+      Range::Open(0.02, 1), "m", "height of the lid's bottom face");
+  f.Number(
+      "hand.joint_damping",
+      [](SceneParams& p) -> double& { return p.hand.joint_damping; },
+      Range::Closed(0, 100), "N·m·s/rad", "damping of every hand joint");
+  f.Number(
+      "hand.joint_armature",
+      [](SceneParams& p) -> double& { return p.hand.joint_armature; },
+      Range::OpenClosed(0, 1), "kg·m²", "armature of every hand joint");
+  f.Number(
+      "hand.joint_friction_loss",
+      [](SceneParams& p) -> double& { return p.hand.joint_friction_loss; },
+      Range::Closed(0, 10), "N·m", "dry friction of every hand joint");
+  return f;
+}
+
+}  // namespace
+
+const common::ConfigFields<SceneParams>& SceneFields() {
+  static const Fields fields = MakeSceneFields();
+  return fields;
+}
+
+}  // namespace t2m::sim
