@@ -100,6 +100,19 @@ class ConfigFields {
          },
          nullptr});
   }
+  // Free text (a path, a name the config's reader checks).
+  template <typename Ref>
+  void Text(const std::string& key, Ref ref, const std::string& help) {
+    Add({key, "text", "", help, "any",
+         [ref, key](Params& p, const YAML::Node& n) {
+           ref(p) = ReadValue<std::string>(n, key);
+         },
+         [ref](const Params& p) {
+           const std::string& v = ref(const_cast<Params&>(p));
+           return v.empty() ? std::string("\"\"") : v;
+         },
+         nullptr});
+  }
   // Anything else (a name from a list, a list): its own setter, its shown
   // value and the text of what it accepts.
   void Custom(const std::string& key, const std::string& type, Setter set,

@@ -25,6 +25,7 @@ target_link_libraries(t2m_hw_msgs PUBLIC fastrtps fastcdr)
 
 add_library(t2m_hw
   bridge_config.cc
+  bridge_fields.cc
   dds_participant.cc
   deploy_node.cc
   hand_endpoint.cc

@@ -9,100 +9,10 @@
 
 #include "common/config_bindings.h"
 #include "common/param_check.h"
+#include "hw/bridge_fields.h"
 
 namespace t2m::hw {
 using common::Require;
-namespace {
-
-using Bindings = common::ConfigBindings<BridgeConfig>;
-
-Bindings MakeBindings() {
-  Bindings b;
-  b.Field<int>("dds.domain_id",
-               [](BridgeConfig& c) -> int& { return c.dds.domain_id; });
-  b.Field<bool>("dds.loopback_only",
-                [](BridgeConfig& c) -> bool& { return c.dds.loopback_only; });
-  b.Field<bool>("dds.shared_memory",
-                [](BridgeConfig& c) -> bool& { return c.dds.shared_memory; });
-  b.Field<std::string>("dds.topic_prefix", [](BridgeConfig& c) -> std::string& {
-    return c.dds.topic_prefix;
-  });
-  b.Field<bool>("dds.security.enabled", [](BridgeConfig& c) -> bool& {
-    return c.dds.security.enabled;
-  });
-  b.Field<std::string>("dds.security.identity_ca",
-                       [](BridgeConfig& c) -> std::string& {
-                         return c.dds.security.identity_ca;
-                       });
-  b.Field<std::string>("dds.security.identity_certificate",
-                       [](BridgeConfig& c) -> std::string& {
-                         return c.dds.security.identity_certificate;
-                       });
-  b.Field<std::string>("dds.security.private_key",
-                       [](BridgeConfig& c) -> std::string& {
-                         return c.dds.security.private_key;
-                       });
-  b.Field<std::string>("dds.security.permissions_ca",
-                       [](BridgeConfig& c) -> std::string& {
-                         return c.dds.security.permissions_ca;
-                       });
-  b.Field<std::string>("dds.security.governance",
-                       [](BridgeConfig& c) -> std::string& {
-                         return c.dds.security.governance;
-                       });
-  b.Field<std::string>("dds.security.permissions",
-                       [](BridgeConfig& c) -> std::string& {
-                         return c.dds.security.permissions;
-                       });
-  b.Bind("hand.kind", [](BridgeConfig& c, const YAML::Node& n) {
-    c.hand.kind = ParseHandKind(n.as<std::string>());
-  });
-  b.Field<double>("hand.rate",
-                  [](BridgeConfig& c) -> double& { return c.hand.rate; });
-  b.Field<double>("hand.ema",
-                  [](BridgeConfig& c) -> double& { return c.hand.ema; });
-  b.Field<double>("hand.watchdog_timeout", [](BridgeConfig& c) -> double& {
-    return c.hand.safety.watchdog_timeout;
-  });
-  b.Field<double>("hand.stale_after", [](BridgeConfig& c) -> double& {
-    return c.hand.safety.stale_after;
-  });
-  b.Field<double>("hand.max_step", [](BridgeConfig& c) -> double& {
-    return c.hand.safety.max_step;
-  });
-  b.Field<double>("hand.limit_margin", [](BridgeConfig& c) -> double& {
-    return c.hand.safety.limit_margin;
-  });
-  b.Field<double>("deploy.rate",
-                  [](BridgeConfig& c) -> double& { return c.deploy.rate; });
-  b.Field<double>("deploy.state_timeout", [](BridgeConfig& c) -> double& {
-    return c.deploy.state_timeout;
-  });
-  b.Bind("deploy.tactile", [](BridgeConfig& c, const YAML::Node& n) {
-    c.deploy.tactile = ParseTactileSource(n.as<std::string>());
-  });
-  using Text = std::string;
-  b.Field<Text>("ros.master_uri",
-                [](BridgeConfig& c) -> Text& { return c.ros.master_uri; });
-  b.Field<Text>("ros.node_name",
-                [](BridgeConfig& c) -> Text& { return c.ros.node_name; });
-  b.Field<Text>("ros.joint_states_topic", [](BridgeConfig& c) -> Text& {
-    return c.ros.joint_states_topic;
-  });
-  b.Field<Text>("ros.controller",
-                [](BridgeConfig& c) -> Text& { return c.ros.controller; });
-  b.Field<Text>("ros.joint_prefix",
-                [](BridgeConfig& c) -> Text& { return c.ros.joint_prefix; });
-  b.Field<double>("ros.time_from_start", [](BridgeConfig& c) -> double& {
-    return c.ros.time_from_start;
-  });
-  b.Field<double>("ros.state_timeout", [](BridgeConfig& c) -> double& {
-    return c.ros.state_timeout;
-  });
-  return b;
-}
-
-}  // namespace
 
 TactileSource ParseTactileSource(const std::string& name) {
   if (name == "hand") return TactileSource::kHand;
@@ -116,25 +26,7 @@ const char* TactileSourceName(TactileSource source) {
 }
 
 void ValidateBridgeConfig(const BridgeConfig& c) {
-  Require(c.dds.domain_id >= 0 && c.dds.domain_id <= 232, "dds.domain_id",
-          c.dds.domain_id, "[0, 232]");
-  Require(c.hand.rate >= 1 && c.hand.rate <= 1000, "hand.rate", c.hand.rate,
-          "[1, 1000] Hz");
-  Require(c.hand.ema > 0 && c.hand.ema <= 1, "hand.ema", c.hand.ema, "(0, 1]");
-  Require(c.hand.safety.watchdog_timeout > 0, "hand.watchdog_timeout",
-          c.hand.safety.watchdog_timeout, "> 0 s");
-  Require(c.hand.safety.stale_after > 0, "hand.stale_after",
-          c.hand.safety.stale_after, "> 0 s");
-  Require(c.hand.safety.limit_margin >= 0 && c.hand.safety.limit_margin <= 0.5,
-          "hand.limit_margin", c.hand.safety.limit_margin, "[0, 0.5] rad");
-  Require(c.hand.safety.max_step > 0, "hand.max_step", c.hand.safety.max_step,
-          "> 0 rad");
-  Require(c.deploy.rate >= 1 && c.deploy.rate <= 1000, "deploy.rate",
-          c.deploy.rate, "[1, 1000] Hz");
-  Require(c.ros.time_from_start > 0 && c.ros.time_from_start <= 1,
-          "ros.time_from_start", c.ros.time_from_start, "(0, 1] s");
-  Require(c.ros.state_timeout > 0, "ros.state_timeout", c.ros.state_timeout,
-          "> 0 s");
+  BridgeFields().Validate(c);  // every key's declared range
   if (c.ros.node_name.empty() || c.ros.joint_states_topic.empty() ||
       c.ros.controller.empty())
     throw std::invalid_argument(
@@ -155,7 +47,7 @@ void ValidateBridgeConfig(const BridgeConfig& c) {
 
 BridgeConfig ParseBridgeConfig(const std::string& text,
                                const std::string& base_dir) {
-  static const Bindings bindings = MakeBindings();
+  const auto& bindings = BridgeFields().bindings();
   const std::string source = "bridge config";
   const YAML::Node root = common::LoadYaml(text, source);
   BridgeConfig c;

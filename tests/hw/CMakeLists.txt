@@ -1,8 +1,10 @@
 t2m_add_test(hw_unit_test
+  bridge_fields_test.cc
   driver_naming_test.cc
   hand_safety_test.cc
   joint_map_test.cc
   LIBS tac2motion::hw)
+target_include_directories(hw_unit_test PRIVATE ${PROJECT_SOURCE_DIR})
 t2m_add_test(hw_bridge_test
   bridge_process_test.cc
   bridge_security_test.cc

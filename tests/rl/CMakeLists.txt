@@ -10,6 +10,8 @@ t2m_add_test(rl_test
   policy_file_test.cc
   overlap_test.cc
   ppo_loss_test.cc
+  ppo_fields_test.cc
   tactile_autoencoder_test.cc
   warm_start_test.cc
   LIBS tac2motion::rl)
+target_include_directories(rl_test PRIVATE ${PROJECT_SOURCE_DIR})

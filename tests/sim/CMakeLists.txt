@@ -20,6 +20,7 @@ t2m_add_test(sim_task_test
   task/virtual_torque_test.cc
   LIBS t2m_sim_control)
 target_compile_definitions(sim_task_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(sim_task_test PRIVATE ${PROJECT_SOURCE_DIR})
 t2m_add_test(sim_control_test control/scripted_twist_test.cc LIBS t2m_sim_control)
 t2m_add_test(sim_eval_test eval/evaluator_test.cc eval/paper_results_test.cc
   eval/rotation_metrics_test.cc
