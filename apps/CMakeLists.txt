@@ -1,11 +1,12 @@
 # The controllers commands run by name (the registry) and the --policy /
 # --controller choice: a library of its own so that its factory test can
 # link it without the program.
+# A new controller family's factory file is picked up without editing this.
+file(GLOB T2M_CONTROLLER_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/controllers/*.cc)
 add_library(t2m_apps_controllers
   controller_choice.cc
-  controllers/controller_registry.cc
-  controllers/gait_controllers.cc
-  controllers/reference_controllers.cc
+  ${T2M_CONTROLLER_SOURCES}
 )
 target_include_directories(t2m_apps_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(t2m_apps_controllers PUBLIC tac2motion::sim

@@ -9,8 +9,7 @@
 #include <cstdlib>
 
 #include "sim/sensing/tactile_encoder.h"
-#include "sim/sensing/tactile_encoder_registry.h"
-#include "sim/task/lid_env.h"
+#include "sim/task/env_assembly.h"
 
 namespace t2m::sim {
 namespace {
@@ -30,8 +29,10 @@ int Run(int argc, char** argv) {
       p.init.lid_angle_range = p.init.joint_range = 0;
       p.virtual_torque.mode = VirtualTorqueMode::kOff;
       p.termination_distance = 1.0;  // keep stepping however far the lid goes
-      const Scene scene(p.scene);
-      LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+      const EnvAssembly assembly(p);
+      const Scene& scene = assembly.scene();
+      const std::unique_ptr<LidEnv> owned = assembly.MakeEnv();
+      LidEnv& env = *owned;
       env.Reset(1);
       double corner = radius;
       for (const auto& c : scene.profile().Corners())

@@ -11,6 +11,7 @@
 #include "sim/kinematics/grasp_pose.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/batched_env.h"
+#include "sim/task/env_assembly.h"
 
 namespace t2m::sim {
 using common::ThreadPool;
@@ -51,10 +52,7 @@ EnvParams OverheadParams() {
 }
 
 std::unique_ptr<BatchedEnv> WarmBatch(int n, int threads) {
-  const EnvParams p = OverheadParams();
-  auto batch = std::make_unique<BatchedEnv>(
-      std::make_shared<const Scene>(p.scene), p, n, threads, 0,
-      MakeTactileEncoder(p.tactile.encoder, p.scene.taxels_per_finger));
+  auto batch = EnvAssembly(OverheadParams()).MakeBatch(n, threads, 0);
   std::vector<float> close(n * kNumHandJoints, 0.3f);
   for (int t = 0; t < 20; ++t) batch->Step(close.data());
   return batch;

@@ -8,14 +8,16 @@
 #   control     the Controller interface and the scripted twist
 #   eval        evaluation, the RS/RT/SR metrics, demonstration recording
 #   render      offscreen EGL rendering
+# One file per registered lid shape (sim/scene/lid_shape.h): a new shape's
+# file is picked up without editing this list.
+file(GLOB T2M_LID_SHAPE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene/lid_shapes/*.cc)
 add_library(t2m_sim_scene
   scene/hand_builder.cc
   scene/lid_builder.cc
   scene/lid_profile.cc
   scene/lid_shape.cc
-  scene/lid_shapes/cylinder_lid.cc
-  scene/lid_shapes/hexagon_lid.cc
-  scene/lid_shapes/square_lid.cc
+  ${T2M_LID_SHAPE_SOURCES}
   scene/mujoco_handles.cc
   scene/scene.cc
   scene/scene_builder.cc

@@ -97,4 +97,17 @@ const common::ConfigFields<SceneParams>& SceneFields() {
   return fields;
 }
 
+std::string FirstSceneDifference(const SceneParams& a, const SceneParams& b) {
+  for (const auto& f : SceneFields().fields()) {
+    if (!f.listed) continue;
+    const std::string x = f.show(a), y = f.show(b);
+    if (x != y) return f.key + ": " + x + " vs " + y;
+  }
+  if (a.hand.palm_position != b.hand.palm_position ||
+      a.hand.palm_x_per_radius != b.hand.palm_x_per_radius ||
+      a.hand.thumb_contact_angle != b.hand.thumb_contact_angle)
+    return "the hand mount (palm position, thumb contact angle)";
+  return "";
+}
+
 }  // namespace t2m::sim

@@ -6,6 +6,7 @@
 
 #include "common/math_constants.h"
 #include "sim/kinematics/grasp_pose.h"
+#include "sim/scene/scene_fields.h"
 
 namespace t2m::sim {
 namespace {
@@ -34,6 +35,12 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       pregrasp_(pregrasp),
       filter_(params.control) {
   params_.Validate();
+  // The scene is given twice (compiled, and as params.scene): they must agree.
+  if (const std::string d = FirstSceneDifference(scene.params(), params_.scene);
+      !d.empty())
+    throw std::invalid_argument(
+        "LidEnv: the scene was compiled from other parameters than "
+        "params.scene (" + d + "); build both with sim::EnvAssembly");
   if (params_.VirtualTorqueEnabled())
     virtual_torque_ =
         std::make_unique<VirtualTorque>(scene, params_.virtual_torque);

@@ -79,11 +79,15 @@ TEST(ControllerRegistry, NamesAreUniqueAndUnknownOnesAreListed) {
     FindController("pid", kUseEval);
     FAIL() << "pid found";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "--controller 'pid': expected scripted, gait, mpc, zero or "
-                 "random");
+    // "--controller 'pid': expected scripted, gait, mpc, zero or random"
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("--controller 'pid': expected scripted, gait, ", 0),
+              0u)
+        << what;
+    for (const ControllerEntry& entry : ControllerRegistry())
+      EXPECT_NE(what.find(entry.name), std::string::npos) << what;
   }
-  EXPECT_EQ(ControllerChoices(kUseDemos), "gait | mpc");
+  EXPECT_EQ(ControllerChoices(kUseDemos).rfind("gait | mpc", 0), 0u);
 }
 
 TEST(ControllerRegistry, ExactlyOneOfPolicyOrController) {

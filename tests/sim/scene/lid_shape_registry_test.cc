@@ -94,14 +94,18 @@ TEST(LidShapeRegistry, NamesAreUniqueAndUnknownOnesAreListed) {
     EXPECT_TRUE(shapes.insert(static_cast<int>(spec.shape)).second);
   }
   try {
-    ParseLidShape("octagon");
-    FAIL() << "octagon parsed";
+    ParseLidShape("cone");
+    FAIL() << "cone parsed";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown lid shape 'octagon': expected cylinder, square or "
-                 "hexagon");
+    // "unknown lid shape 'cone': expected cylinder, square or hexagon"
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("unknown lid shape 'cone': expected cylinder, ", 0),
+              0u)
+        << what;
+    for (const std::string& name : LidShapeNames())
+      EXPECT_NE(what.find(name), std::string::npos) << what;
   }
-  EXPECT_EQ(LidShapeChoices(), "cylinder | square | hexagon");
+  EXPECT_EQ(LidShapeChoices().rfind("cylinder | square | hexagon", 0), 0u);
 }
 
 TEST(LidShapeRegistry, ListsAreCheckedWhole) {

@@ -45,6 +45,20 @@ TEST(LidEnv, ActionSmoothingAndClampingMatchTheFormulas) {
   EXPECT_DOUBLE_EQ(env.targets()[1], kHandJoints[1].upper);
 }
 
+TEST(LidEnv, RefusesASceneCompiledFromOtherParameters) {
+  EnvParams p = QuietParams();
+  const Scene scene(p.scene);
+  p.scene.lid.radius = 0.035;
+  try {
+    LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+    FAIL() << "a 40 mm scene ran as a 35 mm lid";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("lid.radius: 0.04 vs 0.035"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(LidEnv, TerminatesExactlyAtRho) {
   EnvParams p = QuietParams();
   const Scene scene(p.scene);
