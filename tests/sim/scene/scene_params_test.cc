@@ -41,10 +41,10 @@ TEST(SceneParams, ParsesLidShapes) {
   EXPECT_EQ(ParseLidShape("hexagon"), LidShape::kHexagon);
   EXPECT_EQ(LidShapeName(LidShape::kHexagon), "hexagon");
   try {
-    ParseLidShape("octagon");
+    ParseLidShape("cone");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("octagon"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cone"), std::string::npos);
   }
 }
 
