@@ -164,16 +164,29 @@ class ConfigFields {
         "|---|---|---|---|---|---|\n";
     for (const Field& f : fields_)
       if (f.listed)
-        out += "| `" + f.key + "` | " + f.type + " | " +
-               Escape(f.show(defaults)) + " | " + Escape(f.range) + " | " +
-               f.unit + " | " + Escape(f.help) + " |\n";
+        out.append("| `")
+            .append(f.key)
+            .append("` | ")
+            .append(f.type)
+            .append(" | ")
+            .append(Escape(f.show(defaults)))
+            .append(" | ")
+            .append(Escape(f.range))
+            .append(" | ")
+            .append(f.unit)
+            .append(" | ")
+            .append(Escape(f.help))
+            .append(" |\n");
     return out;
   }
 
  private:
   static std::string Escape(const std::string& s) {
     std::string out;
-    for (char c : s) out += c == '|' ? std::string("\\|") : std::string(1, c);
+    for (char c : s) {
+      if (c == '|') out += '\\';
+      out += c;
+    }
     return out;
   }
   void Add(Field f) {

@@ -8,11 +8,9 @@
 #include <stdexcept>
 
 #include "common/config_bindings.h"
-#include "common/param_check.h"
 #include "hw/bridge_fields.h"
 
 namespace t2m::hw {
-using common::Require;
 
 TactileSource ParseTactileSource(const std::string& name) {
   if (name == "hand") return TactileSource::kHand;

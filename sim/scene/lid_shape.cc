@@ -78,17 +78,19 @@ std::string AllLidShapesList() {
 
 std::vector<LidShape> ParseLidShapeList(const std::string& comma_separated,
                                         const std::string& what) {
+  const std::string where = what + " '" + comma_separated + "'";
   std::vector<LidShape> shapes;
   std::stringstream list(comma_separated);
   for (std::string name; std::getline(list, name, ',');) {
     if (name.empty())
-      throw std::invalid_argument(what + " '" + comma_separated +
-                                  "': an empty shape name");
+      throw std::invalid_argument(where + ": an empty shape name");
     const LidShape shape = ParseLidShape(name);
     for (LidShape seen : shapes)
-      if (seen == shape)
-        throw std::invalid_argument(what + " '" + comma_separated + "' names " +
-                                    name + " twice");
+      if (seen == shape) {
+        std::string message = where;
+        message.append(" names ").append(name).append(" twice");
+        throw std::invalid_argument(message);
+      }
     shapes.push_back(shape);
   }
   if (shapes.empty())

@@ -101,7 +101,11 @@ std::string FirstSceneDifference(const SceneParams& a, const SceneParams& b) {
   for (const auto& f : SceneFields().fields()) {
     if (!f.listed) continue;
     const std::string x = f.show(a), y = f.show(b);
-    if (x != y) return f.key + ": " + x + " vs " + y;
+    if (x != y) {
+      std::string difference = f.key;
+      difference.append(": ").append(x).append(" vs ").append(y);
+      return difference;
+    }
   }
   if (a.hand.palm_position != b.hand.palm_position ||
       a.hand.palm_x_per_radius != b.hand.palm_x_per_radius ||
