@@ -40,7 +40,8 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       !d.empty())
     throw std::invalid_argument(
         "LidEnv: the scene was compiled from other parameters than "
-        "params.scene (" + d + "); build both with sim::EnvAssembly");
+        "params.scene (" +
+        d + "); build both with sim::EnvAssembly");
   if (params_.VirtualTorqueEnabled())
     virtual_torque_ =
         std::make_unique<VirtualTorque>(scene, params_.virtual_torque);
