@@ -1,6 +1,7 @@
 // `tac2motion eval`: the paper's RS/RT/SR table for a trained policy or a
 // model-based controller, per lid shape and on average, plus CSV.
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
 #include "apps/cli_checks.h"
@@ -10,6 +11,7 @@
 #include "common/atomic_file.h"
 #include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
+#include "sim/eval/robustness_suite.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::apps {
@@ -21,8 +23,52 @@ struct EvalOptions {
   std::vector<std::string> overrides;
   std::string lids = sim::AllLidShapesList();
   std::string csv;
+  std::string suite;  // a bands file, or "robustness" (the shipped one)
   sim::EvalParams eval;
 };
+
+// "robustness" is the shipped suite; relative paths are tried from the
+// working directory, then from the source tree this binary was built from.
+std::string ResolveSuite(const std::string& suite) {
+  const std::string path =
+      suite == "robustness" ? "configs/robustness/bands.yaml" : suite;
+  if (path.empty() || path[0] == '/' || std::filesystem::exists(path))
+    return path;
+  const std::string in_source = std::string(T2M_SOURCE_DIR) + "/" + path;
+  return std::filesystem::exists(in_source) ? in_source : path;
+}
+
+// Every band on every lid; one table and, with --csv, one CSV.
+void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
+  const std::vector<sim::RobustnessBand> bands =
+      sim::LoadRobustnessSuite(ResolveSuite(o.suite));
+  std::vector<sim::BandResult> results;
+  double policy_dt = 0;
+  for (const std::string& shape : shapes)
+    for (const sim::RobustnessBand& band : bands) {
+      std::vector<std::string> overrides = o.overrides;
+      overrides.insert(overrides.end(), band.overrides.begin(),
+                       band.overrides.end());
+      const sim::EnvAssembly env(
+          EnvParamsFor(o.choice, o.config, overrides, shape));
+      policy_dt = env.params().PolicyDt();
+      const sim::ControllerFactory factory =
+          MakeControllerFactory(o.choice, env, 1.0 / policy_dt, kUseEval);
+      results.push_back({band, sim::Evaluate(env, factory, o.eval)});
+      const sim::EvalResult& r = results.back().result;
+      std::printf("  %s, %s: SR %.2f, RS %.4f rad/step\n", shape.c_str(),
+                  band.name.c_str(), r.sr.mean, r.rs.mean);
+    }
+  std::printf("\n%s (%d agents x %d steps per band, seed %llu)\n\n%s",
+              ControllerLabel(o.choice).c_str(), o.eval.agents, o.eval.steps,
+              static_cast<unsigned long long>(o.eval.seed),
+              sim::FormatRobustnessTable(results, policy_dt).c_str());
+  if (!o.csv.empty()) {
+    common::WriteFileAtomically(o.csv,
+                                sim::FormatRobustnessCsv(results, policy_dt));
+    std::printf("wrote %s\n", o.csv.c_str());
+  }
+}
 
 void RunEval(const EvalOptions& o) {
   CheckWritableFile(o.csv);
@@ -30,6 +76,7 @@ void RunEval(const EvalOptions& o) {
   std::vector<std::string> shapes;
   for (sim::LidShape shape : sim::ParseLidShapeList(o.lids, "--lid"))
     shapes.push_back(sim::LidShapeName(shape));
+  if (!o.suite.empty()) return RunSuite(o, shapes);
   std::vector<sim::EvalResult> results;
   for (const std::string& shape : shapes) {
     const sim::EnvAssembly env(
@@ -75,6 +122,9 @@ void RegisterEvalCommands(CLI::App& app) {
   eval->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   eval->add_option("--csv", o->csv, "write the results as CSV");
+  eval->add_option("--suite", o->suite,
+                   "evaluate on every band of a robustness suite: a bands "
+                   "YAML, or 'robustness' (configs/robustness/bands.yaml)");
   eval->callback([o] { RunEval(*o); });
 }
 

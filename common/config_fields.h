@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -99,6 +100,30 @@ class ConfigFields {
            return std::string(ref(const_cast<Params&>(p)) ? "true" : "false");
          },
          nullptr});
+  }
+  // An interval [lo, hi] (a YAML list of two numbers), both ends within
+  // `range` and lo <= hi.
+  template <typename Ref>
+  void Interval(const std::string& key, Ref ref, Range range,
+                const std::string& unit, const std::string& help) {
+    const std::string unit_suffix = unit.empty() ? "" : " " + unit;
+    Add({key, "interval", unit, help, "[lo, hi] in " + range.Text(),
+         [ref, key](Params& p, const YAML::Node& n) {
+           const auto v = ReadValue<std::vector<double>>(n, key);
+           if (v.size() != 2)
+             throw std::invalid_argument(key + " must be [lo, hi]");
+           ref(p) = {v[0], v[1]};
+         },
+         [ref](const Params& p) {
+           const std::array<double, 2>& v = ref(const_cast<Params&>(p));
+           return "[" + FormatNumber(v[0]) + ", " + FormatNumber(v[1]) + "]";
+         },
+         [ref, key, range, unit_suffix](const Params& p) {
+           const std::array<double, 2>& v = ref(const_cast<Params&>(p));
+           for (double end : v)
+             Require(range.Contains(end), key, end, range.Text() + unit_suffix);
+           Require(v[0] <= v[1], key, v[0], "lo <= hi");
+         }});
   }
   // Free text (a path, a name the config's reader checks).
   template <typename Ref>

@@ -12,6 +12,7 @@
 #include "sim/sensing/tactile.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_assembly.h"
+#include "sim/task/joint_target_loop.h"
 
 namespace t2m::hw {
 namespace {
@@ -108,7 +109,10 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   const int substeps = std::max(
       1, static_cast<int>(std::lround(1.0 / (rate * m->opt.timestep))));
 
-  sim::JointValues measured{}, smoothed = pregrasp;
+  sim::JointValues measured{};
+  // The joint loop the env runs between policy steps (control.joint_ema).
+  sim::JointTargetLoop joint_loop(config.hand.ema);
+  joint_loop.Reset(pregrasp);
   auto measure = [&] {
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       measured[j] = data->qpos[index.joint_qpos[j]];
@@ -134,13 +138,14 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     const bool running = hand.safety().mode() == HandMode::kRunning;
     // Running smooths the controller's steps; idle, holding and e-stopped
     // keep the joints' current targets exactly (no force step).
-    if (running)
-      for (int j = 0; j < sim::kNumHandJoints; ++j)
-        smoothed[j] =
-            config.hand.ema * applied[j] + (1 - config.hand.ema) * smoothed[j];
+    if (running) joint_loop.Tick(applied);
+    const sim::JointValues& smoothed = joint_loop.command();
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       data->ctrl[index.actuator[j]] = smoothed[j];
-    for (int s = 0; s < substeps; ++s) mj_step(m, data.get());
+    for (int s = 0; s < substeps; ++s) {
+      mj_step(m, data.get());
+      scene.LimitLidSpeed(data.get());  // lid.max_speed, as the env's step
+    }
     bool broken = false;
     for (int i = 0; i < m->nq && !broken; ++i)
       broken = !std::isfinite(data->qpos[i]);
@@ -150,7 +155,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
                     summary.physics_resets);
       reset_physics();
       measure();
-      smoothed = pregrasp;
+      joint_loop.Reset(pregrasp);
       hand.safety().Fault(measured);  // a real hand would fault, too
     }
     measure();
@@ -158,7 +163,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     sim::ComputeTactile(scene, m, data.get(), env.tactile.epsilon, tactile);
 
     reading.position = measured;
-    reading.target = smoothed;
+    reading.target = joint_loop.command();
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       reading.velocity[j] = data->qvel[index.joint_dof[j]];
       reading.effort[j] = data->actuator_force[index.actuator[j]];

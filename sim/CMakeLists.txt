@@ -49,6 +49,8 @@ add_library(t2m_sim_task
   task/env_assembly.cc
   task/env_config.cc
   task/env_fields.cc
+  task/episode_dynamics.cc
+  task/joint_target_loop.cc
   task/env_params.cc
   task/lid_env.cc
   task/lid_variants.cc
@@ -73,6 +75,7 @@ add_library(t2m_sim_eval
   eval/eval_tables.cc
   eval/evaluator.cc
   eval/paper_results.cc
+  eval/robustness_suite.cc
   eval/rotation_metrics.cc
 )
 target_link_libraries(t2m_sim_eval PUBLIC t2m_sim_control)

@@ -213,11 +213,12 @@ void AddShadowHand(const SceneParams& p, XmlElement& defaults,
     actuator.Add("position")
         .Set("name", std::string("A_") + j.name)
         .Set("joint", j.name)
-        .Set("kp", j.kp)
+        .Set("kp", j.kp * p.hand.kp_scale)
         .Set("ctrllimited", "true")
         .Set("ctrlrange", {j.lower, j.upper})
         .Set("forcelimited", "true")
-        .Set("forcerange", {-j.force_limit, j.force_limit});
+        .Set("forcerange", {-j.force_limit * p.hand.force_limit_scale,
+                            j.force_limit * p.hand.force_limit_scale});
   }
 }
 

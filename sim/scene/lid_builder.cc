@@ -73,7 +73,7 @@ void AddBottleAndLid(const SceneParams& p, XmlElement& worldbody,
       .Set("limited", "false")
       .Set("stiffness", p.lid.stiffness)
       .Set("damping", p.lid.damping)
-      .Set("frictionloss", p.lid.friction_loss)
+      .Set("frictionloss", p.lid.friction_loss + p.lid.brake_torque)
       // MuJoCo's dry friction is a soft constraint that lets a loaded joint
       // creep; a high impedance keeps the creep under ~1e-3 rad/s.
       .Set("solimpfriction", {0.99, 0.9999, 0.001})

@@ -1,5 +1,6 @@
 #include "sim/scene/scene.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "sim/scene/scene_builder.h"
@@ -91,6 +92,17 @@ double Scene::LidAngle(const mjData* d) const {
 
 double Scene::LidVelocity(const mjData* d) const {
   return d->qvel[index_.lid_dof];
+}
+
+bool Scene::LimitLidSpeed(mjData* d) const {
+  const double limit = params_.lid.max_speed;
+  double& speed = d->qvel[index_.lid_dof];
+  if (limit <= 0 || std::abs(speed) <= limit) return false;
+  const double clamped = std::copysign(limit, speed);
+  // Euler advanced the angle with the unclamped speed: take the excess back.
+  d->qpos[index_.lid_qpos] -= model_->opt.timestep * (speed - clamped);
+  speed = clamped;
+  return true;
 }
 
 }  // namespace t2m::sim

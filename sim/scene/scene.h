@@ -53,6 +53,11 @@ class Scene {
   // Lid angle about +z (rad) and its rate (rad/s).
   double LidAngle(const mjData* data) const;
   double LidVelocity(const mjData* data) const;
+  // lid.max_speed: clamps the hinge's speed to the limit and takes back the
+  // angle the excess speed added in the last (Euler) integration; call after
+  // each integration, before the next step's kinematics. True when it
+  // clamped.
+  bool LimitLidSpeed(mjData* data) const;
 
  private:
   void BuildIndex();

@@ -46,6 +46,16 @@ Fields MakeSceneFields() {
       "lid.armature", [](SceneParams& p) -> double& { return p.lid.armature; },
       Range::Above(0), "kg·m²", "hinge rotor inertia (thread and seal)");
   f.Number(
+      "lid.brake_torque",
+      [](SceneParams& p) -> double& { return p.lid.brake_torque; },
+      Range::Closed(0, 10), "N·m",
+      "extra dry friction of the hinge: the baseline code's cap brake");
+  f.Number(
+      "lid.max_speed",
+      [](SceneParams& p) -> double& { return p.lid.max_speed; },
+      Range::Closed(0, 1000), "rad/s",
+      "hinge speed limit (0 = none; the baseline code's cap: 3)");
+  f.Number(
       "lid.num_guides", [](SceneParams& p) -> int& { return p.lid.num_guides; },
       Range::Closed(1, 256), "", "contact guides evenly spaced on the rim");
   f.Number(
@@ -83,6 +93,14 @@ Fields MakeSceneFields() {
       "hand.joint_armature",
       [](SceneParams& p) -> double& { return p.hand.joint_armature; },
       Range::OpenClosed(0, 1), "kg·m²", "armature of every hand joint");
+  f.Number(
+      "hand.kp_scale",
+      [](SceneParams& p) -> double& { return p.hand.kp_scale; },
+      Range::Closed(0.1, 10), "", "scale on every position actuator's gain");
+  f.Number(
+      "hand.force_limit_scale",
+      [](SceneParams& p) -> double& { return p.hand.force_limit_scale; },
+      Range::Closed(0.1, 10), "", "scale on every actuator's force limit");
   f.Number(
       "hand.joint_friction_loss",
       [](SceneParams& p) -> double& { return p.hand.joint_friction_loss; },

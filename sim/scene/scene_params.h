@@ -36,6 +36,15 @@ struct LidParams {
   // Rotor inertia of the hinge (thread and seal), kg·m². Besides realism it
   // keeps MuJoCo's soft dry-friction constraint from creeping under load.
   double armature = 2e-4;
+  // The baseline code's cap resistance (Lin et al., twisting-lids): a brake
+  // joint pressed with a constant actuation (-0.3) whose friction resists
+  // the cap's turn, and a 3 rad/s limit on the cap joint. Here the brake is
+  // the dry-friction torque it causes, added to friction_loss (and scaled
+  // with it by the friction randomization, as the baseline scales both),
+  // and the limit is a clamp of the hinge speed after every physics step
+  // (PhysX enforces a joint's maximum velocity the same way). 0 = none.
+  double brake_torque = 0.0;       // N·m
+  double max_speed = 0.0;          // rad/s
   int num_guides = 16;             // contact guides evenly spaced on the rim
   double guide_half_size = 0.003;  // m, half edge of each guide box
 };
@@ -55,6 +64,10 @@ struct HandMountParams {
   double joint_damping = 0.05;        // N·m·s/rad
   double joint_armature = 0.0005;     // kg·m²
   double joint_friction_loss = 0.01;  // N·m
+  // Scales on every position actuator's gain (kp, and its bias) and force
+  // limit (shadow_hand_spec.cc): a hand stiffer or softer than the model.
+  double kp_scale = 1.0;
+  double force_limit_scale = 1.0;
 };
 
 struct SceneParams {

@@ -17,7 +17,18 @@ void AddControl(Fields& f) {
   f.Number(
       "control.substeps",
       [](EnvParams& p) -> int& { return p.control.substeps; },
-      Range::Closed(1, 20), "", "physics steps per policy step");
+      Range::Closed(1, 20), "",
+      "physics steps per joint-loop tick (= per policy step at policy_rate 0)");
+  f.Number(
+      "control.policy_rate",
+      [](EnvParams& p) -> double& { return p.control.policy_rate; },
+      Range::Closed(0, 1000), "Hz",
+      "policy rate (0 = every joint-loop tick; the paper's robot: 10)");
+  f.Number(
+      "control.joint_ema",
+      [](EnvParams& p) -> double& { return p.control.joint_ema; },
+      Range::OpenClosed(0, 1), "",
+      "per tick, on the held target (1 = none; hwsim's hand.ema: 0.5)");
   f.Number(
       "control.ema", [](EnvParams& p) -> double& { return p.control.ema; },
       Range::OpenClosed(0, 1), "",
@@ -109,6 +120,59 @@ void AddRandomization(Fields& f) {
       [](const EnvParams& p) { return ShapeList(p.randomization.lid_shapes); },
       "shapes from: " + LidShapeChoices(),
       "shapes drawn per episode ([]: lid.shape only)");
+  auto scale = [&f](const std::string& key,
+                    std::array<double, 2> RandomizationParams::*member,
+                    const std::string& help) {
+    f.Interval(
+        "randomization." + key,
+        [member](EnvParams& p) -> std::array<double, 2>& {
+          return p.randomization.*member;
+        },
+        Range::Closed(0.05, 20), "", help);
+  };
+  scale("actuator_kp", &R::actuator_kp,
+        "per-episode scale on every actuator's gain (baseline code: 0.8-1.1)");
+  scale("joint_damping", &R::joint_damping,
+        "per-episode scale on hand joint damping (baseline D gain: 0.7-1.2)");
+  scale("joint_friction", &R::joint_friction,
+        "per-episode scale on hand joint dry friction");
+  // MuJoCo takes the larger of two geoms' frictions: scale both to change
+  // the pad-lid contact below its nominal.
+  scale("fingertip_friction", &R::fingertip_friction,
+        "per-episode scale on the distal pads' sliding friction");
+  scale("lid_sliding_friction", &R::lid_sliding_friction,
+        "per-episode scale on the lid's sliding friction (baseline: "
+        "0.75-1.25; a contact uses the larger of pad's and lid's)");
+  scale("lid_mass", &R::lid_mass,
+        "per-episode scale on the lid's mass and inertia (baseline: 0.8-1.2)");
+  f.Number(
+      "randomization.lid_position",
+      [r](EnvParams& p) -> double& { return r(p).lid_position; },
+      Range::Closed(0, 0.02), "m",
+      "uniform ± x/y offset of bottle and lid per episode (baseline: "
+      "0.02)");
+  f.Number(
+      "randomization.observation_noise_std",
+      [r](EnvParams& p) -> double& { return r(p).observation_noise_std; },
+      Range::Closed(0, 1), "",
+      "Gaussian noise on every actor observation value, per step");
+  f.Number(
+      "randomization.action_latency",
+      [r](EnvParams& p) -> double& { return r(p).action_latency; },
+      Range::ClosedOpen(0, 1), "",
+      "probability that a step applies the previous action (baseline: "
+      "0.1)");
+  f.Number(
+      "randomization.frame_latency",
+      [r](EnvParams& p) -> double& { return r(p).frame_latency; },
+      Range::ClosedOpen(0, 1), "",
+      "probability that the actor sees the previous observation "
+      "(baseline: 0.1)");
+  f.Number(
+      "randomization.action_drop",
+      [r](EnvParams& p) -> double& { return r(p).action_drop; },
+      Range::ClosedOpen(0, 1), "",
+      "probability that a step's action is lost (targets hold)");
   f.Flag(
       "randomization.lid_radius",
       [r](EnvParams& p) -> bool& { return r(p).lid_radius; },
@@ -154,6 +218,25 @@ void AddInitTactileAndTorque(Fields& f) {
       [](const EnvParams& p) { return p.tactile.encoder; },
       "pooled | identity | <file>.pt | <policy.pt>#tactile_encoder",
       "the actor's tactile encoder (sim/sensing/tactile_encoder_registry.h)");
+  f.Custom(
+      "tactile.observation", "name",
+      [](EnvParams& p, const YAML::Node& n) {
+        const std::string v = n.as<std::string>();
+        if (v == "distance")
+          p.tactile.observation = TactileObservation::kDistance;
+        else if (v == "contact")
+          p.tactile.observation = TactileObservation::kContact;
+        else
+          throw std::invalid_argument("tactile.observation '" + v +
+                                      "': expected distance or contact");
+      },
+      [](const EnvParams& p) {
+        return std::string(p.tactile.observation == TactileObservation::kContact
+                               ? "contact"
+                               : "distance");
+      },
+      "distance | contact",
+      "the actor's taxel input: distances, or contact only (clamped to ε)");
   f.Number(
       "termination_distance",
       [](EnvParams& p) -> double& { return p.termination_distance; },

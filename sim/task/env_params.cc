@@ -4,6 +4,8 @@
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_fields.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace t2m::sim {
@@ -32,6 +34,20 @@ RewardVariant ParseRewardVariant(const std::string& name) {
                               "crr_rr or baseline");
 }
 
+int EnvParams::TicksPerPolicyStep() const {
+  if (control.policy_rate <= 0) return 1;
+  const double tick = scene.timestep * control.substeps;  // s
+  return std::max(
+      1, static_cast<int>(std::lround(1.0 / (control.policy_rate * tick))));
+}
+
+bool RandomizationParams::DynamicsVary() const {
+  for (const auto* r : {&actuator_kp, &joint_damping, &joint_friction,
+                        &fingertip_friction, &lid_sliding_friction, &lid_mass})
+    if ((*r)[0] != 1 || (*r)[1] != 1) return true;
+  return lid_position > 0;
+}
+
 void EnvParams::Validate() const {
   scene.Validate();
   EnvFields().Validate(*this);  // every key's declared range
@@ -48,6 +64,15 @@ void EnvParams::Validate() const {
         throw std::invalid_argument("randomization.lid_shapes names " +
                                     LidShapeName(r.lid_shapes[i]) + " twice");
   CheckTactileEncoderName(tactile.encoder);
+  if (control.policy_rate > 0) {
+    // The policy acts on a tick: its period is a whole number of ticks.
+    const double tick = scene.timestep * control.substeps;
+    const double ticks = 1.0 / (control.policy_rate * tick);
+    Require(std::abs(ticks - std::lround(ticks)) < 1e-6 && ticks >= 1,
+            "control.policy_rate", control.policy_rate,
+            "a divisor of the joint-loop rate 1/(scene.timestep × "
+            "control.substeps)");
+  }
   Require(termination_distance > tactile.epsilon, "termination_distance",
           termination_distance, "> tactile.epsilon");
 }

@@ -3,6 +3,7 @@
 #ifndef T2M_SIM_TASK_ENV_PARAMS_H_
 #define T2M_SIM_TASK_ENV_PARAMS_H_
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,14 @@ std::string RewardVariantName(RewardVariant v);
 RewardVariant ParseRewardVariant(const std::string& name);
 
 struct ControlParams {
-  int substeps = 2;           // physics steps per policy step (1/120 s each)
+  // Physics steps per joint-loop tick (1/120 s each: a 60 Hz tick). With
+  // policy_rate 0 a policy step is one tick (60 Hz, the v1 task).
+  int substeps = 2;
+  // Hz at which the policy acts; 0 = every tick. The paper's robot and the
+  // baseline code's sim act at 10 Hz: 6 ticks per policy step, the target
+  // held between them while the joint loop (joint_ema) tracks it.
+  double policy_rate = 0;
+  double joint_ema = 1.0;     // per tick, on the held target (1 = none)
   double ema = 0.75;          // η: ā_t = η·a_t + (1−η)·ā_{t−1}
   double action_scale = 0.1;  // rad per unit action
   double action_clip = 1.0;
@@ -65,6 +73,30 @@ struct RandomizationParams {
   double lid_radius_max = 0.0425;  // m
   int lid_radius_count = 4;        // grid points
   bool LidVaries() const { return !lid_shapes.empty() || lid_radius; }
+
+  // Per-episode scales on the hand's and the lid's physics, uniform in
+  // [lo, hi]; [1, 1] is off (nothing drawn). The baseline code's ranges
+  // (Lin et al., twisting-lids randomizer): P gain 0.8-1.1, D gain 0.7-1.2,
+  // object friction 0.75-1.25, mass 0.8-1.2 (sim/task/episode_dynamics.h).
+  std::array<double, 2> actuator_kp{1, 1};         // position-actuator gain
+  std::array<double, 2> joint_damping{1, 1};       // hand joint damping
+  std::array<double, 2> joint_friction{1, 1};      // hand joint dry friction
+  std::array<double, 2> fingertip_friction{1, 1};  // distal pads' sliding
+  std::array<double, 2> lid_sliding_friction{1, 1};
+  std::array<double, 2> lid_mass{1, 1};
+  double lid_position = 0;  // m, uniform ± offset of bottle and lid in x, y
+  // Per step, 0 = off: Gaussian noise on every actor observation value, and
+  // the probabilities that a step applies the previous step's action
+  // (action latency), that the actor sees the previous observation (frame
+  // latency), and that a step's action is lost so the targets hold.
+  double observation_noise_std = 0;
+  double action_latency = 0;
+  double frame_latency = 0;
+  double action_drop = 0;
+  bool DynamicsVary() const;
+  bool ObservationDelayedOrNoisy() const {
+    return observation_noise_std > 0 || frame_latency > 0;
+  }
 };
 
 struct InitParams {
@@ -73,9 +105,19 @@ struct InitParams {
   double lid_angle_range = common::kPi;  // rad, uniform ± initial angle
 };
 
+// What the actor's tactile encoder is given. `distance`: every taxel's
+// distance to the nearest guide (the v1 task's input: a learned encoder sees
+// min(d, 3 cm), the pooled one min d, so the actor perceives the guides up to
+// 3 cm away without touching them). `contact`: distances clamped to ε, so
+// a taxel farther than ε reads exactly as "no contact" (the paper's cd is
+// zero beyond ε; no contact sensor sees farther). Rewards and the critic's
+// privileged state keep the true distances either way.
+enum class TactileObservation { kDistance, kContact };
+
 struct TactileParams {
   double epsilon = 0.005;          // m, contact threshold ε
-  std::string encoder = "pooled";  // "pooled" | "identity"
+  std::string encoder = "pooled";  // "pooled" | "identity" | *.pt
+  TactileObservation observation = TactileObservation::kDistance;
 };
 
 struct EnvParams {
@@ -96,8 +138,12 @@ struct EnvParams {
            (virtual_torque.mode == VirtualTorqueMode::kAuto &&
             reward.variant != RewardVariant::kBaseline);
   }
-  // s per policy step (physics timestep × substeps; 1/60 by default).
-  double PolicyDt() const { return scene.timestep * control.substeps; }
+  // Joint-loop ticks per policy step (1 unless control.policy_rate is set).
+  int TicksPerPolicyStep() const;
+  // s per policy step (physics timestep × substeps × ticks; 1/60 by default).
+  double PolicyDt() const {
+    return scene.timestep * control.substeps * TicksPerPolicyStep();
+  }
 };
 
 }  // namespace t2m::sim

@@ -33,7 +33,9 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       model_(workspace ? std::move(workspace) : CopyModel(scene.model())),
       data_(MakeData(model_.get())),
       pregrasp_(pregrasp),
-      filter_(params.control) {
+      filter_(params.control),
+      joint_loop_(params.control.joint_ema),
+      dynamics_(scene, params.randomization) {
   params_.Validate();
   // The scene is given twice (compiled, and as params.scene): they must agree.
   if (const std::string d = FirstSceneDifference(scene.params(), params_.scene);
@@ -48,10 +50,13 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
   needs_guide_distances_ =
       VariantUses(params_.reward.variant, kTermBaselineDistance);
   tactile_.Resize(scene.taxels_per_finger());
+  actor_tactile_.Resize(scene.taxels_per_finger());
   tactile_embedding_.assign(encoder_->dim(), 0.0);
   layout_ = ObservationLayout::Make(
       encoder_->dim(), scene.taxels_per_finger(),
       static_cast<int>(scene.index().guide_site.size()));
+  fresh_obs_.assign(layout_.obs_dim, 0.0);
+  shown_obs_.assign(layout_.obs_dim, 0.0);
   if (layout_.obs_dim > kMaxObsDim)
     throw std::invalid_argument(
         "observation of " + std::to_string(layout_.obs_dim) +
@@ -74,6 +79,8 @@ void LidEnv::Reset(uint64_t seed) {
   }
   // The spring (if any) rests at the episode's start angle: no preload.
   lid_start_angle_ = params_.init.lid_angle_range * unit(rng_);
+  dynamics_.Draw(rng_);  // draws nothing unless the dynamics vary
+  have_previous_action_ = have_frame_ = false;
   ApplyLidParams();
   scene_.Reset(model_.get(), data_.get());  // also clears qfrc_applied
   if (virtual_torque_) virtual_torque_->Reset();
@@ -88,6 +95,7 @@ void LidEnv::Reset(uint64_t seed) {
     start[i] = q;
   }
   filter_.Reset(start);
+  joint_loop_.Reset(start);
   data_->qpos[index.lid_qpos] = lid_start_angle_;
   mj_forward(model_.get(), data_.get());
   joint_delta_.fill(0);
@@ -105,6 +113,7 @@ void LidEnv::ApplyLidParams() {
   model_->dof_frictionloss[index.lid_dof] =
       scene_.model()->dof_frictionloss[index.lid_dof] * friction_scale_;
   model_->qpos_spring[index.lid_qpos] = lid_start_angle_;
+  dynamics_.Apply(model_.get());
 }
 
 const char* LidEnv::PhysicsFailure() const {
@@ -129,7 +138,15 @@ void LidEnv::Sense() {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   ComputeTactile(scene_, m, d, params_.tactile.epsilon, tactile_);
-  encoder_->Encode(tactile_, tactile_embedding_.data());
+  if (params_.tactile.observation == TactileObservation::kContact) {
+    // The actor's copy: nothing beyond ε (rewards and critic keep tactile_).
+    actor_tactile_ = tactile_;
+    for (double& distance : actor_tactile_.distance)
+      distance = std::min(distance, params_.tactile.epsilon);
+    encoder_->Encode(actor_tactile_, tactile_embedding_.data());
+  } else {
+    encoder_->Encode(tactile_, tactile_embedding_.data());
+  }
   const double* center = d->xpos + 3 * scene_.index().lid_body;
   for (int f = 0; f < kNumFingers; ++f) {
     const double* p = d->site_xpos + 3 * scene_.index().pad_site[f];
@@ -140,6 +157,15 @@ void LidEnv::Sense() {
     measured_q_[i] =
         d->qpos[scene_.index().joint_qpos[i]] +
         (noise ? params_.randomization.joint_noise_std * Gaussian() : 0);
+  const RandomizationParams& dr = params_.randomization;
+  if (!dr.ObservationDelayedOrNoisy()) return;
+  // What the sensors deliver this tick; the actor may see the last one.
+  ComposeObservation(fresh_obs_.data());
+  if (dr.observation_noise_std > 0)
+    for (double& v : fresh_obs_) v += dr.observation_noise_std * Gaussian();
+  const bool late = dr.frame_latency > 0 && Uniform() < dr.frame_latency;
+  if (!late || !have_frame_) shown_obs_ = fresh_obs_;
+  have_frame_ = true;
 }
 
 StepResult LidEnv::Step(const double* action) {
@@ -152,12 +178,21 @@ StepResult LidEnv::Step(const double* action) {
 
   if (dr.action_noise)
     for (double& n : action_noise_) n = dr.action_noise_std * Gaussian();
+  // Action latency: this step applies the previous step's action.
+  const bool late = dr.action_latency > 0 && Uniform() < dr.action_latency &&
+                    have_previous_action_;
+  // A dropped action leaves the targets where they were.
+  const bool dropped = dr.action_drop > 0 && Uniform() < dr.action_drop;
+  const double* noise = dr.action_noise ? action_noise_.data() : nullptr;
   const auto& target =
-      filter_.Apply(action, dr.action_noise ? action_noise_.data() : nullptr);
-  for (int i = 0; i < kNumHandJoints; ++i) {
-    d->ctrl[index.actuator[i]] = target[i];
-    joint_before_[i] = d->qpos[index.joint_qpos[i]];
+      dropped ? filter_.targets()
+              : filter_.Apply(late ? previous_action_.data() : action, noise);
+  if (dr.action_latency > 0) {
+    std::copy(action, action + kNumHandJoints, previous_action_.begin());
+    have_previous_action_ = true;
   }
+  for (int i = 0; i < kNumHandJoints; ++i)
+    joint_before_[i] = d->qpos[index.joint_qpos[i]];
   const double lid_before = scene_.LidAngle(d);
   ApplyLidParams();
   // mj_step split as step2 (actuation, constraints, integration of the state
@@ -165,15 +200,24 @@ StepResult LidEnv::Step(const double* action) {
   // of the new state). Equivalent to mj_step for Euler, and it leaves the
   // kinematics current for sensing without an extra mj_kinematics.
   const double physics_dt = m->opt.timestep;
-  for (int s = 0; s < c.substeps; ++s) {
+  const int ticks = params_.TicksPerPolicyStep();
+  const int physics_steps = ticks * c.substeps;
+  for (int s = 0; s < physics_steps; ++s) {
+    // A joint-loop tick: the command moves toward the held target.
+    if (s % c.substeps == 0) {
+      const JointValues& command = joint_loop_.Tick(target);
+      for (int i = 0; i < kNumHandJoints; ++i)
+        d->ctrl[index.actuator[i]] = command[i];
+    }
     mj_step2(m, d);
+    scene_.LimitLidSpeed(d);
     if (virtual_torque_) virtual_torque_->MeasureNormalForces(m, d);
     mj_step1(m, d);
     if (virtual_torque_) {
       // Held over the next physics step.
       const double torque = virtual_torque_->Compute(m, d, physics_dt);
       d->qfrc_applied[index.lid_dof] = torque;
-      result.virtual_torque += torque / c.substeps;
+      result.virtual_torque += torque / physics_steps;
     }
   }
 
@@ -185,7 +229,7 @@ StepResult LidEnv::Step(const double* action) {
     result.terminated = true;
     return result;
   }
-  const double dt = c.substeps * m->opt.timestep;
+  const double dt = physics_steps * m->opt.timestep;
   for (int i = 0; i < kNumHandJoints; ++i) {
     joint_delta_[i] = d->qpos[index.joint_qpos[i]] - joint_before_[i];
     joint_vel_[i] = d->qvel[index.joint_dof[i]];
@@ -228,6 +272,14 @@ StepResult LidEnv::Step(const double* action) {
 }
 
 void LidEnv::ObservationDouble(double* out) const {
+  if (params_.randomization.ObservationDelayedOrNoisy()) {
+    std::copy(shown_obs_.begin(), shown_obs_.end(), out);
+    return;
+  }
+  ComposeObservation(out);
+}
+
+void LidEnv::ComposeObservation(double* out) const {
   const mjData* d = data_.get();
   const SceneIndex& index = scene_.index();
   JointValues velocity;

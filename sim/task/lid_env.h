@@ -19,6 +19,8 @@
 #include "sim/sensing/tactile_encoder.h"
 #include "sim/task/action_filter.h"
 #include "sim/task/env_params.h"
+#include "sim/task/episode_dynamics.h"
+#include "sim/task/joint_target_loop.h"
 #include "sim/task/observation_layout.h"
 #include "sim/task/reward.h"
 #include "sim/task/virtual_torque.h"
@@ -91,9 +93,14 @@ class LidEnv {
   void ApplyLidParams();
   // Tactile, tip positions, observation noise (the kinematics are current).
   void Sense();
+  // The actor observation from the current state (no latency, no noise).
+  void ComposeObservation(double* out) const;
   // Null while the state is sound, else what broke.
   const char* PhysicsFailure() const;
   double Gaussian() { return normal_(rng_); }
+  double Uniform() {
+    return std::uniform_real_distribution<double>(0, 1)(rng_);
+  }
 
   const Scene& scene_;
   EnvParams params_;
@@ -109,15 +116,22 @@ class LidEnv {
   double friction_scale_ = 1;
   double lid_start_angle_ = 0;  // rad, also the spring's rest angle
   ActionFilter filter_;
+  JointTargetLoop joint_loop_;  // the ticks between two policy steps
   JointValues action_noise_{}, joint_before_{};
   JointValues joint_delta_{}, torque_{}, joint_vel_{};
   JointValues measured_q_{};
   FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};
   TactileReadings tactile_;
+  TactileReadings actor_tactile_;  // tactile.observation = contact: clamped
   std::array<bool, kNumFingers> was_in_contact_{};
   std::vector<double> tactile_embedding_;
   EpisodeMetrics metrics_;
   std::unique_ptr<VirtualTorque> virtual_torque_;  // null when disabled
+  EpisodeDynamics dynamics_;  // per-episode gains, frictions, mass, offset
+  // Latency and drops (randomization.action_latency, frame_latency, ...).
+  JointValues previous_action_{};
+  bool have_previous_action_ = false, have_frame_ = false;
+  std::vector<double> fresh_obs_, shown_obs_;
   // The variant's reward reads the pads' guide distances (the baseline's).
   bool needs_guide_distances_ = false;
 };

@@ -19,12 +19,17 @@ std::vector<std::pair<std::string, std::string>> PolicyInterface(
       {"control.action_clip", Number(env.control.action_clip)},
       {"control.action_scale", Number(env.control.action_scale)},
       {"control.ema", Number(env.control.ema)},
+      {"control.joint_ema", Number(env.control.joint_ema)},
+      {"control.policy_rate", Number(1.0 / env.PolicyDt())},
       {"control.substeps", std::to_string(env.control.substeps)},
       {"lid.num_guides", std::to_string(env.scene.lid.num_guides)},
       {"scene.taxels_per_finger", std::to_string(env.scene.taxels_per_finger)},
       {"scene.timestep", Number(env.scene.timestep)},
       {"tactile.encoder", env.tactile.encoder},
       {"tactile.epsilon", Number(env.tactile.epsilon)},
+      {"tactile.observation",
+       env.tactile.observation == TactileObservation::kContact ? "contact"
+                                                               : "distance"},
   };
 }
 

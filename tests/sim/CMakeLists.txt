@@ -15,6 +15,8 @@ t2m_add_test(sim_task_test
   task/batched_env_test.cc
   task/env_config_test.cc
   task/env_fields_test.cc
+  task/episode_dynamics_test.cc
+  task/joint_target_loop_test.cc
   task/lid_env_test.cc
   task/reward_test.cc
   task/virtual_torque_test.cc
@@ -23,6 +25,7 @@ target_compile_definitions(sim_task_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURC
 target_include_directories(sim_task_test PRIVATE ${PROJECT_SOURCE_DIR})
 t2m_add_test(sim_control_test control/scripted_twist_test.cc LIBS t2m_sim_control)
 t2m_add_test(sim_eval_test eval/evaluator_test.cc eval/paper_results_test.cc
+  eval/robustness_suite_test.cc
   eval/rotation_metrics_test.cc
   LIBS t2m_sim_eval)
 target_compile_definitions(sim_eval_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,69 @@
+// The robustness suite's bands file: every shipped band parses against the
+// env's keys; errors name the file, the band and the problem; the table
+// counts the bands with SR >= 0.5.
+#include "sim/eval/robustness_suite.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace t2m::sim {
+namespace {
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseRobustnessSuite(yaml, "bands.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RobustnessSuite, TheShippedSuiteParsesWithBandsBeyondTraining) {
+  const auto bands = LoadRobustnessSuite(std::string(T2M_SOURCE_DIR) +
+                                         "/configs/robustness/bands.yaml");
+  EXPECT_GE(bands.size(), 20u);
+  int beyond = 0;
+  for (const RobustnessBand& b : bands) {
+    EXPECT_FALSE(b.description.empty()) << b.name;
+    beyond += b.in_distribution ? 0 : 1;
+  }
+  EXPECT_GE(beyond, 15);
+  EXPECT_TRUE(bands.front().in_distribution);
+}
+
+TEST(RobustnessSuite, BadBandsAreNamed) {
+  EXPECT_EQ(ErrorOf("bands: []"), "bands.yaml: no bands");
+  EXPECT_EQ(ErrorOf("nope: 1"), "bands.yaml: expected a list under 'bands'");
+  EXPECT_EQ(ErrorOf("bands:\n  - set: [lid.mass=0.1]\n"),
+            "bands.yaml: band 1 has no name");
+  EXPECT_EQ(ErrorOf("bands:\n  - name: a\n  - name: a\n"),
+            "bands.yaml: band 2 (a): the name is used twice");
+  EXPECT_EQ(ErrorOf("bands:\n  - name: a\n    sett: []\n"),
+            "bands.yaml: band 1 unknown field 'sett'");
+  EXPECT_NE(ErrorOf("bands:\n  - name: heavy\n    set: [lid.mas=0.1]\n")
+                .find("band 1 (heavy): --set: unknown key 'lid.mas'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("bands:\n  - name: heavy\n    set: [lid.mass=-1]\n")
+                .find("lid.mass"),
+            std::string::npos);
+}
+
+TEST(RobustnessSuite, TheTableCountsBandsAtOrAboveOneHalf) {
+  std::vector<BandResult> results(4);
+  const double sr[] = {1.0, 0.5, 0.49, 0.0};
+  for (int i = 0; i < 4; ++i) {
+    results[i].band.name = "b" + std::to_string(i);
+    results[i].result.label = "cylinder";
+    results[i].result.sr.mean = sr[i];
+  }
+  EXPECT_DOUBLE_EQ(FractionAtLeast(results, 0.5), 0.5);
+  const std::string table = FormatRobustnessTable(results, 1.0 / 60);
+  EXPECT_NE(table.find("Bands with SR >= 0.5: 0.50 (4 bands x lids)"),
+            std::string::npos)
+      << table;
+}
+
+}  // namespace
+}  // namespace t2m::sim
