@@ -30,7 +30,7 @@ struct EvalOptions {
 // "robustness" is the shipped suite; relative paths are tried from the
 // working directory, then from the source tree this binary was built from.
 std::string ResolveSuite(const std::string& suite) {
-  const std::string path =
+  std::string path =
       suite == "robustness" ? "configs/robustness/bands.yaml" : suite;
   if (path.empty() || path[0] == '/' || std::filesystem::exists(path))
     return path;
