@@ -16,13 +16,20 @@ command -v "$cxx" > /dev/null || { echo "fuzz: $cxx not found (apt-get install c
 mkdir -p "$out"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
        -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3)
-sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/scene/scene_params.cc
-            common/config_bindings.cc)
+# The env config and what its declared fields pull in (the lid-shape
+# registry with its geometry, the encoder registry, the reward weights).
+sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/task/env_fields.cc
+            sim/task/reward.cc sim/task/reward_terms.cc
+            sim/scene/scene_params.cc sim/scene/scene_fields.cc
+            sim/scene/lid_shape.cc sim/scene/lid_shapes/*.cc
+            sim/scene/lid_profile.cc sim/scene/xml_element.cc
+            sim/sensing/tactile_encoder_registry.cc sim/sensing/tactile_encoder.cc
+            common/config_bindings.cc common/config_fields.cc)
 hand=(hw/hand_safety.cc hw/joint_map.cc sim/scene/shadow_hand_spec.cc)
 declare -A sources=(
   [env_config]="${sim_params[*]}"
-  [train_config]="rl/train_config.cc ${sim_params[*]}"
-  [bridge_config]="hw/bridge_config.cc common/config_bindings.cc ${hand[*]}"
+  [train_config]="rl/train_config.cc rl/ppo_params.cc ${sim_params[*]}"
+  [bridge_config]="hw/bridge_config.cc hw/bridge_fields.cc common/config_bindings.cc common/config_fields.cc ${hand[*]}"
   [gait_schedule]="optimization/gait_schedule.cc common/config_bindings.cc sim/scene/shadow_hand_spec.cc"
   [trajectory_csv]="optimization/trajectory_io.cc common/atomic_file.cc sim/scene/shadow_hand_spec.cc"
   [hand_safety]="${hand[*]}"
