@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "common/name_lists.h"
+
 namespace t2m::apps {
 
 const std::vector<ControllerEntry>& ControllerRegistry() {
@@ -36,22 +38,12 @@ const ControllerEntry& FindController(const std::string& name,
                                       ControllerUse use) {
   for (const ControllerEntry& e : ControllerRegistry())
     if (e.name == name && (e.uses & use)) return e;
-  const std::vector<std::string> names = NamesFor(use);
-  std::string expected;
-  for (size_t i = 0; i < names.size(); ++i)
-    expected += (i == 0                  ? ""
-                 : i + 1 == names.size() ? " or "
-                                         : ", ") +
-                names[i];
   throw std::invalid_argument("--controller '" + name + "': expected " +
-                              expected);
+                              common::OrList(NamesFor(use)));
 }
 
 std::string ControllerChoices(ControllerUse use) {
-  std::string out;
-  for (const std::string& name : NamesFor(use))
-    out += (out.empty() ? "" : " | ") + name;
-  return out;
+  return common::Joined(NamesFor(use), " | ");
 }
 
 }  // namespace t2m::apps

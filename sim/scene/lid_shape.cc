@@ -3,6 +3,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/name_lists.h"
+
 namespace t2m::sim {
 
 // Defined in sim/scene/lid_shapes/<name>_lid.cc, one file per shape.
@@ -31,15 +33,8 @@ const LidShapeSpec& SpecOf(LidShape shape) {
 const LidShapeSpec& FindLidShape(const std::string& name) {
   for (const LidShapeSpec& spec : LidShapeRegistry())
     if (spec.name == name) return spec;
-  const std::vector<std::string> names = LidShapeNames();
-  std::string expected;
-  for (size_t i = 0; i < names.size(); ++i)
-    expected += (i == 0                  ? ""
-                 : i + 1 == names.size() ? " or "
-                                         : ", ") +
-                names[i];
   throw std::invalid_argument("unknown lid shape '" + name + "': expected " +
-                              expected);
+                              common::OrList(LidShapeNames()));
 }
 
 std::string LidShapeName(LidShape shape) { return SpecOf(shape).name; }
@@ -62,19 +57,9 @@ std::vector<LidShape> AllLidShapes() {
   return shapes;
 }
 
-std::string LidShapeChoices() {
-  std::string out;
-  for (const std::string& name : LidShapeNames())
-    out += (out.empty() ? "" : " | ") + name;
-  return out;
-}
+std::string LidShapeChoices() { return common::Joined(LidShapeNames(), " | "); }
 
-std::string AllLidShapesList() {
-  std::string out;
-  for (const std::string& name : LidShapeNames())
-    out += (out.empty() ? "" : ",") + name;
-  return out;
-}
+std::string AllLidShapesList() { return common::Joined(LidShapeNames(), ","); }
 
 std::vector<LidShape> ParseLidShapeList(const std::string& comma_separated,
                                         const std::string& what) {
