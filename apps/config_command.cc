@@ -13,6 +13,7 @@
 #include "hw/bridge_fields.h"
 #include "rl/ppo_params.h"
 #include "sim/task/env_fields.h"
+#include "sim/task/task_version.h"
 
 namespace t2m::apps {
 namespace {
@@ -26,7 +27,7 @@ std::string ConfigReference() {
          "dotted key) and with `--set key=value`. A value outside its range\n"
          "is an error naming the key.\n\n"
          "## Env (`configs/*.yaml`, every command)\n\n" +
-         sim::EnvConfigReference() +
+         sim::EnvConfigReference() + "\n" + sim::TaskVersionReference() +
          "\n## PPO (the `ppo:` section of a train config)\n\n" +
          rl::PpoFields().Reference(rl::PpoParams{}) +
          "\n## DDS bridge (`configs/bridge/*.yaml`, `--bridge`)\n\n" +

@@ -1,5 +1,7 @@
 #include "apps/controller_choice.h"
 
+#include <spdlog/spdlog.h>
+
 #include <memory>
 
 #include "rl/policy_controller.h"
@@ -18,6 +20,9 @@ void AddControllerOptions(CLI::App& command, ControllerChoice& choice,
   command.add_option("--trajectory", choice.trajectory,
                      "gait trajectory.csv for --controller gait (default: "
                      "solve the gait NLP)");
+  command.add_flag("--any-task", choice.any_task,
+                   "run --policy on a task version it was not trained on "
+                   "(keeping its control rate and tactile input)");
 }
 
 sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
@@ -47,6 +52,19 @@ sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
   sim::EnvParams env = config.empty() ? sim::ParseEnvConfig(metadata.env_config,
                                                             overrides, source)
                                       : from_file();
+  if (trained.task_version != env.task_version) {
+    const std::string what =
+        "policy '" + choice.policy + "' was trained on task v" +
+        std::to_string(trained.task_version) + ", this env is task v" +
+        std::to_string(env.task_version);
+    if (!choice.any_task)
+      throw std::invalid_argument(
+          what +
+          ": give --any-task to evaluate it there anyway (it keeps "
+          "its own control rate and tactile input)");
+    sim::AdoptPolicyInterface(trained, env);
+    spdlog::warn("{} (--any-task: the env keeps the policy's interface)", what);
+  }
   const std::string difference = sim::FirstInterfaceDifference(trained, env);
   if (!difference.empty())
     throw std::invalid_argument(

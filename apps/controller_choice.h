@@ -20,6 +20,9 @@ struct ControllerChoice {
   std::string trajectory;  // gait: a trajectory.csv instead of solving
   // Act() runs against a clock (deploy): the MPC never waits for a plan.
   bool real_time = false;
+  // Run a policy on another task version than it trained on (--any-task):
+  // the env keeps the policy's interface (rate, tactile input, ...).
+  bool any_task = false;
 };
 
 // --policy, --controller (the registry's entries that accept `use`) and
@@ -43,7 +46,9 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
 // (sim/task/policy_interface.h; one line naming the first differing key).
 // Otherwise `config` (or the defaults when empty). Then `overrides`, then
 // lid.shape = `lid_shape` unless it is empty. Throws for an old policy
-// file without `config`, saying how to convert it.
+// file without `config`, saying how to convert it, and for a task version
+// the policy was not trained on unless `choice.any_task`, in which case the
+// env takes the policy's interface settings.
 sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
                             const std::string& config,
                             std::vector<std::string> overrides,

@@ -29,9 +29,14 @@ struct EvalOptions {
 
 // "robustness" is the shipped suite; relative paths are tried from the
 // working directory, then from the source tree this binary was built from.
-std::string ResolveSuite(const std::string& suite) {
-  std::string path =
-      suite == "robustness" ? "configs/robustness/bands.yaml" : suite;
+// "robustness" is the suite of the env's task version (its training ranges
+// differ); anything else is a band file.
+std::string ResolveSuite(const std::string& suite, int task_version) {
+  std::string path = suite;
+  if (suite == "robustness")
+    path = task_version == 1 ? "configs/robustness/bands.yaml"
+                             : "configs/robustness/bands_v" +
+                                   std::to_string(task_version) + ".yaml";
   if (path.empty() || path[0] == '/' || std::filesystem::exists(path))
     return path;
   const std::string in_source = std::string(T2M_SOURCE_DIR) + "/" + path;
@@ -40,8 +45,11 @@ std::string ResolveSuite(const std::string& suite) {
 
 // Every band on every lid; one table and, with --csv, one CSV.
 void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
+  const int task_version =
+      EnvParamsFor(o.choice, o.config, o.overrides, shapes.front())
+          .task_version;
   const std::vector<sim::RobustnessBand> bands =
-      sim::LoadRobustnessSuite(ResolveSuite(o.suite));
+      sim::LoadRobustnessSuite(ResolveSuite(o.suite, task_version));
   std::vector<sim::BandResult> results;
   double policy_dt = 0;
   for (const std::string& shape : shapes)
@@ -91,8 +99,9 @@ void RunEval(const EvalOptions& o) {
         "%.1f ± %.1f mm\n",
         shape.c_str(), r.fingers_in_contact.mean, r.fingers_in_contact.std,
         1e3 * r.deepest_penetration.mean, 1e3 * r.deepest_penetration.std);
-    std::printf("evaluated %s: %d agents x %d steps\n", shape.c_str(),
-                o.eval.agents, o.eval.steps);
+    std::printf("evaluated %s: %d agents x %d steps (%.1f s at %.0f Hz)\n",
+                shape.c_str(), o.eval.agents, o.eval.steps, o.eval.steps / rate,
+                rate);
   }
   const std::string method = ControllerLabel(o.choice);
   std::printf("\n%s", sim::FormatPaperTable({method}, {results}).c_str());

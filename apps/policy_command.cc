@@ -63,6 +63,10 @@ void RunInfo(const std::string& path) {
                 sim::LidShapeName(env.scene.lid.shape).c_str(),
                 1e3 * env.scene.lid.radius, reward.c_str());
   }
+  std::printf("  task ver.   v%d%s\n", env.task_version,
+              env.task_version == 1
+                  ? " (60 Hz, the light lid: every policy before 2026-12-19)"
+                  : " (the paper's task: sim/task/task_version.cc)");
   std::printf("  tactile     %s%s\n", env.tactile.encoder.c_str(),
               m.encoder_bytes.empty()
                   ? " (built in)"

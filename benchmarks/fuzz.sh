@@ -19,6 +19,7 @@ flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undef
 # The env config and what its declared fields pull in (the lid-shape
 # registry with its geometry, the encoder registry, the reward weights).
 sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/task/env_fields.cc
+            sim/task/task_version.cc
             sim/task/reward.cc sim/task/reward_terms.cc
             sim/scene/scene_params.cc sim/scene/scene_fields.cc
             sim/scene/lid_shape.cc sim/scene/lid_shapes/*.cc

@@ -17,7 +17,7 @@
 # a run with <run>/done is skipped, a started one resumes from its
 # checkpoint (one stopped before its first checkpoint starts over), an
 # evaluated one keeps its eval*.csv. Every run is evaluated
-# with 100 agents x 600 steps in its training randomization, evaluation
+# with 100 agents x T2M_EVAL_STEPS (600) steps in its training randomization, evaluation
 # seed T2M_EVAL_SEED for every method; the tables (markdown + CSV), the
 # wall-clock and the curves across seeds are written at the end from
 # whatever has finished.
@@ -27,6 +27,11 @@
 # not here is taken from the record, not trained again (delete its rows to
 # re-run it). The rows of the first 32 runs were copied from the per-run table
 # of the README (RS to 4 decimals) after their folders were lost with a machine.
+# The paper's task (issue 32): T2M_CONFIGS=configs/v2 (the task.version 2
+# configs), T2M_EVAL_STEPS=100 (evaluations and demo episodes of 10 s at its 10 Hz,
+# as 600 steps are at 60 Hz),
+# T2M_SUITE=robustness (each run also gets robustness.csv), and its own
+# T2M_RECORD and out-dir.
 # Env: T2M_SEEDS (default "1 2 3"), T2M_VARIANT_SEEDS (CPR+RR and CRR+RR,
 # default "1"), T2M_ONLY (a regex on the run path: run only those),
 # T2M_BIN (the binary; copy it away from the build tree for long runs),
@@ -42,6 +47,9 @@ variant_seeds=${T2M_VARIANT_SEEDS:-1}
 only=${T2M_ONLY:-.}
 eval_seed=${T2M_EVAL_SEED:-7}
 record=${T2M_RECORD:-benchmarks/paper_table_runs.csv}
+configs=${T2M_CONFIGS:-configs}
+eval_steps=${T2M_EVAL_STEPS:-600}  # and the demos' episode length
+suite=${T2M_SUITE:-}
 shapes="cylinder square hexagon"
 [ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
 mkdir -p "$out"
@@ -55,8 +63,8 @@ demos() {  # shape
   [ -f "$dir/demos.csv" ] && return
   mkdir -p "$out/demos"
   local t0=$SECONDS
-  "$bin" gait --config "configs/tac2motion_$1.yaml" --lid "$1" --controller mpc \
-    --out "$dir" --episodes 32 --keep-best 8 > "$dir.log" 2>&1
+  "$bin" gait --config "$configs/tac2motion_$1.yaml" --lid "$1" --controller mpc \
+    --out "$dir" --episodes 32 --keep-best 8 --steps "$eval_steps" > "$dir.log" 2>&1
   echo "$((SECONDS - t0))" > "$dir/wall_s"
   echo "demos $1: $(grep -E 'tracked' "$dir.log" | tail -n 1)"
 }
@@ -81,10 +89,10 @@ train() {  # method shape seed
     return 0
   fi
   if [ ! -f "$dir/done" ]; then
-    local config="configs/${method}_$shape.yaml" steps=$budget extra=()
+    local config="$configs/${method}_$shape.yaml" steps=$budget extra=()
     case $method in
-      hybrid) config="configs/tac2motion_$shape.yaml"; steps=$hybrid_budget ;;
-      all_lids) config=configs/tac2motion_all_lids.yaml ;;
+      hybrid) config="$configs/tac2motion_$shape.yaml"; steps=$hybrid_budget ;;
+      all_lids) config="$configs/tac2motion_all_lids.yaml" ;;
     esac
     # Warm starts clone the demos once, then keep a decaying BC term (the
     # same --set on resume: it is part of the experiment).
@@ -125,7 +133,7 @@ evaluate() {  # run-dir shape
   run_eval() {  # csv lids extra...
     local csv=$1 lids=$2; shift 2
     [ -f "$dir/$csv" ] && return
-    "$bin" eval --policy "$dir/policy.pt" --lid "$lids" --agents 100 --steps 600 \
+    "$bin" eval --policy "$dir/policy.pt" --lid "$lids" --agents 100 --steps "$eval_steps" \
       --seed "$eval_seed" --csv "$dir/$csv" "$@" > "$dir/${csv%.csv}.log" 2>&1
   }
   if [ "$shape" = all ]; then
@@ -135,6 +143,14 @@ evaluate() {  # run-dir shape
   else
     run_eval eval.csv "$shape"
   fi
+  # The robustness table on the run's first lid (the all-lids run: cylinder).
+  if [ -n "$suite" ] && [ ! -f "$dir/robustness.csv" ]; then
+    local lid=$shape
+    [ "$shape" = all ] && lid=cylinder
+    "$bin" eval --policy "$dir/policy.pt" --lid "$lid" --suite "$suite" --agents 100 \
+      --steps "$eval_steps" --seed "$eval_seed" --csv "$dir/robustness.csv" \
+      > "$dir/robustness.log" 2>&1
+  fi
 }
 
 for seed in $seeds; do
@@ -142,7 +158,7 @@ for seed in $seeds; do
   for method in tac2motion baseline; do
     for shape in $shapes; do train "$method" "$shape" "$seed"; done
   done
-  if [ -f configs/tac2motion_all_lids.yaml ]; then train all_lids all "$seed"; fi
+  if [ -f "$configs/tac2motion_all_lids.yaml" ]; then train all_lids all "$seed"; fi
   for vseed in $variant_seeds; do
     [ "$vseed" = "$seed" ] || continue
     for method in cpr_rr crr_rr; do

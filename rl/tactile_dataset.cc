@@ -15,7 +15,8 @@ namespace t2m::rl {
 
 torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
                                     const TactilePretrainParams& p) {
-  // The samples are the raw readings, not the encoder's features, so the
+  // The samples are the actor's raw readings (clamped to ε for
+  // tactile.observation: contact), not the encoder's features, so the
   // cheapest built-in encoder serves.
   const sim::EnvAssembly assembly(env, sim::MakeTactileEncoder("pooled", 1));
   const std::unique_ptr<sim::BatchedEnv> batch_owner =
@@ -55,7 +56,7 @@ torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
     for (int i = 0; i < p.envs; ++i) {
       if (batch.buffers().terminated[i] || batch.buffers().truncated[i])
         scripted[i]->Reset(context);
-      TactileFeatures(batch.env(i).tactile(),
+      TactileFeatures(batch.env(i).actor_tactile(),
                       out + (int64_t(t) * p.envs + i) * features);
     }
   }

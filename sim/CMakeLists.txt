@@ -49,6 +49,7 @@ add_library(t2m_sim_task
   task/env_assembly.cc
   task/env_config.cc
   task/env_fields.cc
+  task/task_version.cc
   task/episode_dynamics.cc
   task/joint_target_loop.cc
   task/env_params.cc

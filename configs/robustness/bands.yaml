@@ -5,6 +5,8 @@
 # 0.02 N·m, damping 0.03, joint noise 0.02 rad, action noise 0.2); the rest
 # are beyond them, toward the baseline code's cap and randomization (Lin et
 # al., twisting-lids) and toward a real hand. A new band is one entry here.
+# `--suite robustness` uses this file for v1 policies and bands_v2.yaml for
+# the paper's task (task.version 2), whose training ranges are wider.
 bands:
   - name: nominal
     description: the training randomization as it is
@@ -22,11 +24,11 @@ bands:
     description: the baseline code's cap joint velocity limit
     set: [lid.max_speed=3]
   - name: brake 0.3
-    description: the baseline code's brake as 0.3 N·m of extra dry friction
+    description: 0.3 N·m of extra hinge dry friction (the baseline code's brake read as a torque; as a 0.3 N pad force it is 0.003 N·m)
     set: [lid.brake_torque=0.3]
   - name: baseline cap
-    description: friction 0.1, brake 0.3, 3 rad/s together (twisting-lids)
-    set: [lid.friction_loss=0.1, lid.brake_torque=0.3, lid.max_speed=3]
+    description: friction 0.1, brake pad 0.003 N·m, 3 rad/s together (twisting-lids; the v2 task's cap)
+    set: [lid.friction_loss=0.1, lid.brake_torque=0.003, lid.max_speed=3]
   - name: slippery contact
     description: pad-lid sliding friction 0.5 (training 1.0; MuJoCo uses the larger of the two geoms', so both change)
     set: [scene.fingertip_friction=0.5, lid.friction=0.5]

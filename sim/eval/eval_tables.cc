@@ -26,7 +26,13 @@ std::string FormatPaperTable(
       int shapes = 0;
       for (const auto& r : results[m]) {
         const MetricSummary& s = metric == 0 ? r.rs : metric == 1 ? r.rt : r.sr;
-        out += " " + FormatMetric(s, metric == 0 ? 4 : 2, metric == 1) + " |";
+        out += " " + FormatMetric(s, metric == 0 ? 4 : 2, metric == 1);
+        if (metric == 0 && r.policy_dt > 0) {  // and per second
+          char per_s[32];
+          std::snprintf(per_s, sizeof(per_s), " (%.2f/s)", r.RsPerSecond());
+          out += per_s;
+        }
+        out += " |";
         if (s.count > 0) {
           avg.mean += s.mean;
           avg.std += s.std;
@@ -55,18 +61,20 @@ std::string FormatPaperTable(
 std::string FormatEvalCsv(const std::vector<std::string>& methods,
                           const std::vector<std::vector<EvalResult>>& results) {
   std::string out =
-      "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,sr_mean\n";
+      "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,sr_mean,"
+      "rs_per_s\n";
   // rt_* are over the rt_count agents that completed a revolution (empty
-  // when none did).
+  // when none did); rs_* are rad per policy step, rs_per_s rad/s.
   char line[256];
   for (size_t m = 0; m < methods.size(); ++m)
     for (const auto& r : results[m]) {
       char rt[64] = ",";
       if (r.rt.count > 0)
         std::snprintf(rt, sizeof(rt), "%.4f,%.4f", r.rt.mean, r.rt.std);
-      std::snprintf(line, sizeof(line), "%s,%s,%zu,%.6f,%.6f,%s,%d,%.4f\n",
+      std::snprintf(line, sizeof(line), "%s,%s,%zu,%.6f,%.6f,%s,%d,%.4f,%.4f\n",
                     methods[m].c_str(), r.label.c_str(), r.agents.size(),
-                    r.rs.mean, r.rs.std, rt, r.rt.count, r.sr.mean);
+                    r.rs.mean, r.rs.std, rt, r.rt.count, r.sr.mean,
+                    r.RsPerSecond());
       out += line;
     }
   return out;

@@ -65,6 +65,7 @@ EvalResult Evaluate(const EnvAssembly& assembly,
   const RotationSummary summary = SummarizeAgents(
       std::vector<AgentRotation>(result.agents.begin(), result.agents.end()));
   result.rs = summary.rs;
+  result.policy_dt = dt;
   result.rt = summary.rt;
   result.sr = summary.sr;
   result.fingers_in_contact = Summarize(contact);

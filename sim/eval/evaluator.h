@@ -32,8 +32,10 @@ struct AgentResult : AgentRotation {
 struct EvalResult {
   std::string label;  // e.g. "cylinder"
   std::vector<AgentResult> agents;
-  MetricSummary rs, rt, sr;
+  MetricSummary rs, rt, sr;  // RS in rad per policy step
   MetricSummary fingers_in_contact, deepest_penetration;
+  double policy_dt = 0;  // s per policy step (RS ÷ policy_dt = rad/s)
+  double RsPerSecond() const { return policy_dt > 0 ? rs.mean / policy_dt : 0; }
 };
 
 // Every agent's env comes from `env` (its scene, encoder and pre-grasp),

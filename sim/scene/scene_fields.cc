@@ -49,7 +49,8 @@ Fields MakeSceneFields() {
       "lid.brake_torque",
       [](SceneParams& p) -> double& { return p.lid.brake_torque; },
       Range::Closed(0, 10), "N·m",
-      "extra dry friction of the hinge: the baseline code's cap brake");
+      "extra dry friction of the hinge: the baseline code's brake pad "
+      "(0.3 N on a 2 cm pad: 0.003)");
   f.Number(
       "lid.max_speed",
       [](SceneParams& p) -> double& { return p.lid.max_speed; },

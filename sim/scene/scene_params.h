@@ -37,9 +37,10 @@ struct LidParams {
   // keeps MuJoCo's soft dry-friction constraint from creeping under load.
   double armature = 2e-4;
   // The baseline code's cap resistance (Lin et al., twisting-lids): a brake
-  // joint pressed with a constant actuation (-0.3) whose friction resists
-  // the cap's turn, and a 3 rad/s limit on the cap joint. Here the brake is
-  // the dry-friction torque it causes, added to friction_loss (and scaled
+  // pad (2x2 cm, on a prismatic joint) pressed with a constant 0.3 N whose
+  // friction resists the cap's turn, and a 3 rad/s limit on the cap joint.
+  // Here the brake is the dry-friction torque it causes (0.3 N x 1.25 x
+  // 7.7 mm mean pad radius = 0.003 N·m), added to friction_loss (and scaled
   // with it by the friction randomization, as the baseline scales both),
   // and the limit is a clamp of the hinge speed after every physics step
   // (PhysX enforces a joint's maximum velocity the same way). 0 = none.

@@ -8,8 +8,30 @@
 
 #include "common/config_bindings.h"
 #include "sim/task/env_fields.h"
+#include "sim/task/task_version.h"
 
 namespace t2m::sim {
+namespace {
+
+// `task: {version: N}` (or `task.version: N`) in the document, then the last
+// `--set task.version=N`; 1 when neither says.
+int TaskVersionOf(const YAML::Node& root,
+                  const std::vector<std::string>& overrides,
+                  const std::string& source) {
+  EnvParams probe;
+  if (root.IsMap()) {
+    YAML::Node only(YAML::NodeType::Map);
+    if (root["task"]) only["task"] = root["task"];
+    if (root["task.version"]) only["task.version"] = root["task.version"];
+    EnvFields().bindings().ApplyMap(probe, only, "", source);
+  }
+  for (const std::string& o : overrides)
+    if (o.rfind("task.version=", 0) == 0)
+      EnvFields().bindings().ApplyOverride(probe, o);
+  return probe.task_version;
+}
+
+}  // namespace
 
 EnvParams ParseEnvConfig(const std::string& text,
                          const std::vector<std::string>& overrides,
@@ -22,6 +44,14 @@ EnvParams ParseEnvConfigNode(const YAML::Node& root,
                              const std::string& source) {
   const auto& bindings = EnvFields().bindings();
   EnvParams params;
+  // The task version first: its defaults are what the other keys apply over.
+  try {
+    params.task_version = TaskVersionOf(root, overrides, source);
+    for (const TaskDefault& d : TaskVersionDefaults(params.task_version))
+      bindings.ApplyOverride(params, d.key + "=" + d.value);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
+  }
   try {
     if (root.IsMap()) {
       // A train config (or a run's config.yaml) also has a `ppo:` section,

@@ -6,6 +6,7 @@
 #include "sim/scene/scene_fields.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/reward.h"
+#include "sim/task/task_version.h"
 
 namespace t2m::sim {
 namespace {
@@ -291,6 +292,13 @@ void AddInitTactileAndTorque(Fields& f) {
 
 Fields MakeEnvFields() {
   Fields f;
+  // Read first by env_config.cc: the version picks the defaults the other
+  // keys apply over.
+  f.Number(
+      "task.version", [](EnvParams& p) -> int& { return p.task_version; },
+      Range::Closed(kFirstTaskVersion, kLatestTaskVersion), "",
+      "the task's defaults: 1 = v1 (60 Hz, light lid), 2 = the paper's "
+      "(sim/task/task_version.cc)");
   f.Include(SceneFields(),
             [](EnvParams& p) -> SceneParams& { return p.scene; });
   AddControl(f);

@@ -121,6 +121,9 @@ struct TactileParams {
 };
 
 struct EnvParams {
+  // Which task's defaults these are (sim/task/task_version.h): 1 = the v1
+  // task of every policy trained before 2026-12-19, 2 = the paper's.
+  int task_version = 1;
   SceneParams scene;
   ControlParams control;
   RewardWeights reward;

@@ -69,6 +69,13 @@ class LidEnv {
   const ObservationLayout& layout() const { return layout_; }
   const EpisodeMetrics& metrics() const { return metrics_; }
   const TactileReadings& tactile() const { return tactile_; }
+  // What the actor's encoder is given (tactile.observation: contact clamps
+  // the distances to ε).
+  const TactileReadings& actor_tactile() const {
+    return params_.tactile.observation == TactileObservation::kContact
+               ? actor_tactile_
+               : tactile_;
+  }
   // The workspace model (its lid friction is this env's only while it steps).
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }

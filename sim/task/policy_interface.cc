@@ -1,5 +1,7 @@
 #include "sim/task/policy_interface.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace t2m::sim {
@@ -41,6 +43,26 @@ std::string FirstInterfaceDifference(const EnvParams& trained,
       return a[i].first + ": " + a[i].second + " in training, " + b[i].second +
              " now";
   return "";
+}
+
+void AdoptPolicyInterface(const EnvParams& trained, EnvParams& env) {
+  // The episode lasts as long in seconds as the env asked for.
+  const double episode_s = env.control.max_episode_steps * env.PolicyDt();
+  const ControlParams& c = trained.control;
+  env.control.action_clip = c.action_clip;
+  env.control.action_scale = c.action_scale;
+  env.control.ema = c.ema;
+  env.control.joint_ema = c.joint_ema;
+  env.control.policy_rate = c.policy_rate;
+  env.control.substeps = c.substeps;
+  env.scene.lid.num_guides = trained.scene.lid.num_guides;
+  env.scene.taxels_per_finger = trained.scene.taxels_per_finger;
+  env.scene.timestep = trained.scene.timestep;
+  env.tactile.encoder = trained.tactile.encoder;
+  env.tactile.epsilon = trained.tactile.epsilon;
+  env.tactile.observation = trained.tactile.observation;
+  env.control.max_episode_steps =
+      std::max(1, int(std::lround(episode_s / env.PolicyDt())));
 }
 
 }  // namespace t2m::sim

@@ -23,6 +23,10 @@ std::vector<std::pair<std::string, std::string>> PolicyInterface(
 std::string FirstInterfaceDifference(const EnvParams& trained,
                                      const EnvParams& now);
 
+// Sets `env`'s interface settings to `trained`'s (a policy run on another
+// task version keeps what it observes and how it acts).
+void AdoptPolicyInterface(const EnvParams& trained, EnvParams& env);
+
 }  // namespace t2m::sim
 
 #endif  // T2M_SIM_TASK_POLICY_INTERFACE_H_

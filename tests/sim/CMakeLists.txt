@@ -19,6 +19,7 @@ t2m_add_test(sim_task_test
   task/joint_target_loop_test.cc
   task/lid_env_test.cc
   task/reward_test.cc
+  task/task_version_test.cc
   task/virtual_torque_test.cc
   LIBS t2m_sim_control)
 target_compile_definitions(sim_task_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "sim/task/env_config.h"
 
 namespace t2m::sim {
 namespace {
@@ -20,17 +23,25 @@ std::string ErrorOf(const std::string& yaml) {
   return "";
 }
 
-TEST(RobustnessSuite, TheShippedSuiteParsesWithBandsBeyondTraining) {
-  const auto bands = LoadRobustnessSuite(std::string(T2M_SOURCE_DIR) +
-                                         "/configs/robustness/bands.yaml");
-  EXPECT_GE(bands.size(), 20u);
-  int beyond = 0;
-  for (const RobustnessBand& b : bands) {
-    EXPECT_FALSE(b.description.empty()) << b.name;
-    beyond += b.in_distribution ? 0 : 1;
+// Each task version's suite: parses, goes beyond training, and every band's
+// overrides are valid keys and values on that task.
+TEST(RobustnessSuite, TheShippedSuitesParseWithBandsBeyondTraining) {
+  for (const auto& [file, version] :
+       {std::pair<std::string, int>{"bands.yaml", 1}, {"bands_v2.yaml", 2}}) {
+    const auto bands = LoadRobustnessSuite(std::string(T2M_SOURCE_DIR) +
+                                           "/configs/robustness/" + file);
+    EXPECT_GE(bands.size(), 20u) << file;
+    int beyond = 0;
+    for (const RobustnessBand& b : bands) {
+      EXPECT_FALSE(b.description.empty()) << b.name;
+      beyond += b.in_distribution ? 0 : 1;
+      const EnvParams env = ParseEnvConfig(
+          "task: {version: " + std::to_string(version) + "}", b.overrides);
+      EXPECT_EQ(env.task_version, version) << file << ": " << b.name;
+    }
+    EXPECT_GE(beyond, 15) << file;
+    EXPECT_TRUE(bands.front().in_distribution) << file;
   }
-  EXPECT_GE(beyond, 15);
-  EXPECT_TRUE(bands.front().in_distribution);
 }
 
 TEST(RobustnessSuite, BadBandsAreNamed) {

@@ -106,10 +106,16 @@ TEST(EnvConfig, ShippedConfigsLoad) {
        {"tac2motion_cylinder", "cpr_rr_cylinder", "crr_rr_cylinder",
         "baseline_cylinder", "tac2motion_square", "tac2motion_hexagon",
         "cpr_rr_square", "cpr_rr_hexagon", "crr_rr_square", "crr_rr_hexagon",
-        "baseline_square", "baseline_hexagon", "tac2motion_all_lids"}) {
+        "baseline_square", "baseline_hexagon", "tac2motion_all_lids",
+        "v2/tac2motion_cylinder", "v2/tac2motion_square",
+        "v2/tac2motion_hexagon", "v2/baseline_cylinder",
+        "v2/tac2motion_all_lids"}) {
     const std::string path =
         std::string(T2M_SOURCE_DIR) + "/configs/" + name + ".yaml";
     EXPECT_NO_THROW(LoadEnvConfig(path)) << path;
+    // The v2 configs are the paper's task; the rest stay v1.
+    const bool v2 = std::string(name).rfind("v2/", 0) == 0;
+    EXPECT_EQ(LoadEnvConfig(path).task_version, v2 ? 2 : 1) << path;
   }
   EXPECT_THROW(LoadEnvConfig("/nonexistent.yaml"), std::invalid_argument);
 }
