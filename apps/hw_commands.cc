@@ -16,9 +16,12 @@
 #include "common/atomic_file.h"
 #include "hw/dds_participant.h"
 #include "hw/deploy_node.h"
+#include "hw/joint_map.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
+#include "hw/reality.h"
 #include "hw/sim_hand_node.h"
+#include "sim/scene/scene_params.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::apps {
@@ -28,25 +31,70 @@ struct HwsimOptions {
   BridgeOptions bridge;
   hw::SimHandOptions sim;
   std::string summary;
+  std::string reality;  // configs/reality/*.yaml
+  std::string policy;   // simulate the env this policy trained on
 };
 
 void RunHwsim(const HwsimOptions& o) {
   CheckWritableFile(o.summary);
   const hw::BridgeConfig bridge = o.bridge.Bridge();
+  hw::SimHandOptions sim = o.sim;
+  std::vector<std::string> overrides = o.bridge.overrides;
+  if (!o.reality.empty()) {
+    const hw::Reality reality = hw::LoadReality(o.reality);
+    hw::ValidateLink(reality.link, bridge.hand.rate);
+    // The reality's values win over --set: they define it.
+    overrides.insert(overrides.end(), reality.env_overrides.begin(),
+                     reality.env_overrides.end());
+    sim.link = reality.link;
+    spdlog::info("hwsim: reality '{}': {}", reality.name, reality.description);
+  }
+  ControllerChoice env_of;
+  env_of.policy = o.policy;
+  env_of.any_task = true;  // the hand is what it is; deploy checks the task
+  const sim::EnvParams env =
+      o.policy.empty()
+          ? sim::LoadEnvConfigForLid(o.bridge.config, overrides, o.bridge.lid)
+          : EnvParamsFor(env_of, o.bridge.config, overrides, o.bridge.lid);
+  if (!o.policy.empty()) sim.joint_ema = env.control.joint_ema;
   spdlog::info("hwsim: simulated hand on DDS domain {} ({}{})",
                bridge.dds.domain_id,
                bridge.dds.loopback_only ? "loopback" : "all interfaces",
                bridge.dds.security.enabled ? ", secure" : "");
-  const hw::SimHandSummary s =
-      hw::RunSimHand(bridge, o.bridge.Env(), o.sim, StopOnSignal());
+  const hw::SimHandSummary s = hw::RunSimHand(bridge, env, sim, StopOnSignal());
   std::printf("hwsim: %s\n", s.Describe().c_str());
   if (!o.summary.empty())
     common::WriteFileAtomically(o.summary, s.Describe() + "\n");
 }
 
+// A policy commands the joints it trained on: one trained on independent J1
+// and J2 loses their split on the real hand's J0 tendon, one trained coupled
+// never learned to set them apart. Refused unless `any_actuation`.
+void CheckPolicyActuation(const ControllerChoice& choice,
+                          const sim::EnvParams& env, hw::HandKind hand,
+                          bool any_actuation) {
+  if (choice.policy.empty()) return;  // the model-based ones command all 22
+  const sim::HandActuation trained = env.scene.hand.actuation;
+  const sim::HandActuation target = hand == hw::HandKind::kReal
+                                        ? sim::HandActuation::kCoupled
+                                        : sim::HandActuation::kIndependent;
+  if (trained == target) return;
+  const std::string what =
+      "policy '" + choice.policy + "' was trained on a" +
+      (trained == sim::HandActuation::kCoupled ? " coupled" : "n independent") +
+      " hand (hand.actuation) and --hand " +
+      (hand == hw::HandKind::kReal ? "real is coupled (J0 = J1 + J2)"
+                                   : "sim is independent");
+  if (!any_actuation)
+    throw std::invalid_argument(
+        what + ": give --any-actuation to deploy it there anyway");
+  spdlog::warn("deploy: {} (--any-actuation)", what);
+}
+
 struct DeployCmdOptions {
   BridgeOptions bridge;
   ControllerChoice choice;
+  bool any_actuation = false;
   hw::DeployOptions deploy;
   double rate = 0;           // overrides deploy.rate when > 0
   double state_timeout = 0;  // overrides deploy.state_timeout when > 0
@@ -66,6 +114,8 @@ void RunDeployCmd(const DeployCmdOptions& o) {
   // control); --config is then only checked against it.
   const sim::EnvAssembly env(EnvParamsFor(o.choice, o.bridge.config,
                                           o.bridge.overrides, o.bridge.lid));
+  CheckPolicyActuation(o.choice, env.params(), bridge.hand.kind,
+                       o.any_actuation);
   ControllerChoice choice = o.choice;
   choice.real_time = true;  // the MPC must not wait for Ipopt here
   const auto controller =
@@ -186,6 +236,15 @@ void RegisterHwCommands(CLI::App& app) {
   hwsim->add_flag("--echo", hs->sim.echo,
                   "latency benchmark: echo every command (no physics)");
   hwsim->add_option("--summary", hs->summary, "write the final summary here");
+  hwsim
+      ->add_option("--reality", hs->reality,
+                   "physics and link unlike training (configs/reality/)")
+      ->check(CLI::ExistingFile);
+  hwsim
+      ->add_option("--policy", hs->policy,
+                   "simulate the env this policy trained on (its config), "
+                   "then --set and the reality over it")
+      ->check(CLI::ExistingFile);
   hwsim->callback([hs] { RunHwsim(*hs); });
 
   auto d = std::make_shared<DeployCmdOptions>();
@@ -205,6 +264,9 @@ void RegisterHwCommands(CLI::App& app) {
       ->check(CLI::Range(0.1, 3600.0));
   deploy->add_option("--hand", d->hand, "sim | real (command joint naming)")
       ->check(CLI::IsMember({"sim", "real"}));
+  deploy->add_flag("--any-actuation", d->any_actuation,
+                   "deploy a policy onto a hand whose J1/J2 actuation "
+                   "(hand.actuation) is not the one it trained on");
   deploy
       ->add_option("--tactile", d->tactile,
                    "hand (its taxel topic) | kinematic (from joint positions "

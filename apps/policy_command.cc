@@ -11,6 +11,7 @@
 #include "apps/run_folder.h"
 #include "common/atomic_file.h"
 #include "rl/policy_file.h"
+#include "sim/scene/scene_params.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_variants.h"
 #include "sim/task/policy_interface.h"
@@ -67,6 +68,11 @@ void RunInfo(const std::string& path) {
               env.task_version == 1
                   ? " (60 Hz, the light lid: every policy before 2026-12-19)"
                   : " (the paper's task: sim/task/task_version.cc)");
+  std::printf("  rate        %.4g Hz (deploy --rate)\n", 1.0 / env.PolicyDt());
+  const bool coupled = env.scene.hand.actuation == sim::HandActuation::kCoupled;
+  std::printf("  actuation   %s (deploy --hand %s)\n",
+              sim::HandActuationName(env.scene.hand.actuation),
+              coupled ? "real" : "sim");
   std::printf("  tactile     %s%s\n", env.tactile.encoder.c_str(),
               m.encoder_bytes.empty()
                   ? " (built in)"

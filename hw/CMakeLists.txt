@@ -33,12 +33,13 @@ add_library(t2m_hw
   joint_map.cc
   loop_timer.cc
   qos.cc
+  reality.cc
   ros/driver_naming.cc
   sim_hand_node.cc
 )
 add_library(tac2motion::hw ALIAS t2m_hw)
 target_include_directories(t2m_hw PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(t2m_hw PUBLIC t2m_hw_msgs tac2motion::sim)
+target_link_libraries(t2m_hw PUBLIC t2m_hw_msgs tac2motion::sim yaml-cpp)
 
 # The ROS 1 adapter (ros/) builds only where Debian's roscpp is installed;
 # Debian ships no roscppConfig.cmake, so it is found with pkg-config.

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <utility>
 
 namespace t2m::hw {
 namespace {
@@ -56,6 +57,14 @@ HandEndpoint::HandEndpoint(DdsParticipant& participant,
   state_.target().assign(names.size(), 0.0);
 }
 
+void HandEndpoint::SetLink(const LinkParams& link, double hand_rate) {
+  ValidateLink(link, hand_rate);
+  command_delay_ = DelayLine<std::vector<msg::JointCommand>>(
+      link.CommandDelayTicks(hand_rate));
+  command_drop_ = link.command_drop;
+  drop_rng_.seed(link.seed);
+}
+
 void HandEndpoint::Reset(const sim::JointValues& measured) {
   safety_.Reset(measured);
   last_mode_ = safety_.mode();
@@ -69,13 +78,23 @@ const sim::JointValues& HandEndpoint::Update(const sim::JointValues& measured) {
     spdlog::warn("{}: e-stop {} ({})", node_, e.engaged() ? "engaged" : "reset",
                  e.reason().to_string());
   }
-  for (const msg::JointCommand& c : commands_.Drain()) {
-    std::string why;
-    if (!safety_.HandleCommand(ToCommandInput(c), now, measured, &why) &&
-        rejected_logged_++ < kRejectionsLogged)
-      spdlog::warn("{}: rejected command seq {}: {}", node_, c.header().seq(),
-                   why);
+  std::vector<msg::JointCommand> arrived;
+  std::bernoulli_distribution lost(command_drop_);
+  for (msg::JointCommand& c : commands_.Drain()) {
+    if (command_drop_ > 0 && lost(drop_rng_))
+      ++commands_dropped_;
+    else
+      arrived.push_back(std::move(c));
   }
+  // Handled when the link delivers them (at once on an ideal link).
+  if (const auto* due = command_delay_.Push(std::move(arrived)))
+    for (const msg::JointCommand& c : *due) {
+      std::string why;
+      if (!safety_.HandleCommand(ToCommandInput(c), now, measured, &why) &&
+          rejected_logged_++ < kRejectionsLogged)
+        spdlog::warn("{}: rejected command seq {}: {}", node_, c.header().seq(),
+                     why);
+    }
   return safety_.Tick(now);
 }
 

@@ -7,12 +7,16 @@
 
 #include <array>
 #include <cstdint>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "hw/bridge_config.h"
 #include "hw/dds_participant.h"
+#include "hw/delay_line.h"
 #include "hw/hand_safety.h"
 #include "hw/messages.h"
+#include "hw/reality.h"
 
 namespace t2m::hw {
 
@@ -28,6 +32,11 @@ class HandEndpoint {
   // `node` names the node in log lines ("hwsim: rejected command ...").
   HandEndpoint(DdsParticipant& participant, const BridgeConfig& config,
                std::string node);
+
+  // A reality's link on the command side: commands are lost with
+  // link.command_drop and handled link.command_latency_ms late.
+  void SetLink(const LinkParams& link, double hand_rate);
+  uint64_t commands_dropped() const { return commands_dropped_; }
 
   // Idle, holding `measured`; publishes the first status.
   void Reset(const sim::JointValues& measured);
@@ -57,6 +66,11 @@ class HandEndpoint {
   int64_t ticks_ = 0;
   int status_every_ = 1;  // ticks between periodic statuses
   int rejected_logged_ = 0;
+  // The link: this tick's surviving commands, handled `delay` ticks later.
+  DelayLine<std::vector<msg::JointCommand>> command_delay_;
+  double command_drop_ = 0;
+  std::mt19937_64 drop_rng_;
+  uint64_t commands_dropped_ = 0;
 };
 
 // The header every message carries: now (system clock) and a sequence number.

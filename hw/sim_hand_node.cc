@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/math_constants.h"
 #include "hw/dds_participant.h"
+#include "hw/delay_line.h"
 #include "hw/hand_endpoint.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
@@ -51,14 +53,22 @@ SimHandSummary RunEcho(DdsParticipant& participant, const BridgeConfig& config,
 }  // namespace
 
 std::string SimHandSummary::Describe() const {
-  char text[512];
+  char revolution[32] = "none";
+  if (first_revolution_s >= 0)
+    std::snprintf(revolution, sizeof(revolution), "at %.3f s",
+                  first_revolution_s);
+  char left[32] = "never";
+  if (left_running_s >= 0)
+    std::snprintf(left, sizeof(left), "at %.3f s", left_running_s);
+  char text[720];
   std::snprintf(
       text, sizeof(text),
       "%s; commands accepted %llu, rejected %llu (malformed %llu, "
       "non-finite %llu, stale %llu, out of order %llu, e-stopped %llu, "
       "out of range %llu), "
       "clamped %llu, rate limited %llu, watchdog trips %llu; final mode %s; "
-      "lid rotation %.3f rad; physics resets %d",
+      "lid rotation %.3f rad, %.3f rad in %.2f s running, first revolution "
+      "%s, left running %s; physics resets %d; dropped by the link %llu",
       loop.Describe("ticks").c_str(), (unsigned long long)counters.accepted,
       (unsigned long long)counters.rejected(),
       (unsigned long long)counters.rejected_malformed,
@@ -70,7 +80,8 @@ std::string SimHandSummary::Describe() const {
       (unsigned long long)counters.clamped,
       (unsigned long long)counters.rate_limited,
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode),
-      lid_rotation, physics_resets);
+      lid_rotation, running_rotation, running_seconds, revolution, left,
+      physics_resets, (unsigned long long)commands_dropped);
   return text;
 }
 
@@ -83,6 +94,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
 
   const double rate = config.hand.rate;
   HandEndpoint hand(participant, config, "hwsim");
+  hand.SetLink(options.link, rate);
   Writer<msg::TactileState, msg::TactileStatePubSubType> tactile_writer(
       participant, kTactileTopic, TopicKind::kStream, rate);
   Writer<msg::LidState, msg::LidStatePubSubType> lid_writer(
@@ -98,10 +110,9 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   const sim::JointValues& pregrasp = assembly.pregrasp();
   auto reset_physics = [&] {
     scene.Reset(m, data.get());
-    for (int j = 0; j < sim::kNumHandJoints; ++j) {
+    for (int j = 0; j < sim::kNumHandJoints; ++j)
       data->qpos[index.joint_qpos[j]] = pregrasp[j];
-      data->ctrl[index.actuator[j]] = pregrasp[j];
-    }
+    scene.WriteTargets(pregrasp, data.get());
     data->qpos[index.lid_qpos] = options.lid_angle;
     mj_forward(m, data.get());
   };
@@ -111,7 +122,8 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
 
   sim::JointValues measured{};
   // The joint loop the env runs between policy steps (control.joint_ema).
-  sim::JointTargetLoop joint_loop(config.hand.ema);
+  sim::JointTargetLoop joint_loop(options.joint_ema >= 0 ? options.joint_ema
+                                                         : config.hand.ema);
   joint_loop.Reset(pregrasp);
   auto measure = [&] {
     for (int j = 0; j < sim::kNumHandJoints; ++j)
@@ -122,13 +134,23 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   sim::TactileReadings tactile;
   tactile.Resize(scene.taxels_per_finger());
 
-  HandReading reading;
-  msg::TactileState tactile_msg;
-  tactile_msg.fingers().resize(sim::kNumFingers);
+  // What one tick measures; the link publishes it late and/or decimated.
+  struct Snapshot {
+    HandReading reading;
+    msg::TactileState tactile;
+    double lid_angle = 0, lid_velocity = 0;
+  };
+  DelayLine<Snapshot> state_delay(options.link.StateDelayTicks(rate));
+  const int state_every = options.link.StateEveryTicks(rate);
+  Snapshot now;
+  now.tactile.fingers().resize(sim::kNumFingers);
   msg::LidState lid_msg;
 
   SimHandSummary summary;
   const double lid_start = scene.LidAngle(data.get());
+  int64_t running_since = -1;  // tick of the first running tick
+  int64_t running_ticks = 0;
+  double lid_before = lid_start;
   LoopTimer timer(rate);
   const int64_t max_ticks =
       options.duration > 0 ? static_cast<int64_t>(options.duration * rate) : -1;
@@ -136,12 +158,18 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     timer.Wait();
     const sim::JointValues& applied = hand.Update(measured);
     const bool running = hand.safety().mode() == HandMode::kRunning;
+    const bool was_running = running_ticks > 0 && summary.left_running_s < 0;
     // Running smooths the controller's steps; idle, holding and e-stopped
     // keep the joints' current targets exactly (no force step).
     if (running) joint_loop.Tick(applied);
-    const sim::JointValues& smoothed = joint_loop.command();
-    for (int j = 0; j < sim::kNumHandJoints; ++j)
-      data->ctrl[index.actuator[j]] = smoothed[j];
+    if (running && running_since < 0) running_since = timer.ticks();
+    if (running) {
+      ++running_ticks;
+      summary.left_running_s = -1;
+    } else if (was_running) {
+      summary.left_running_s = (timer.ticks() - running_since) / rate;
+    }
+    scene.WriteTargets(joint_loop.command(), data.get());
     for (int s = 0; s < substeps; ++s) {
       mj_step(m, data.get());
       scene.LimitLidSpeed(data.get());  // lid.max_speed, as the env's step
@@ -155,41 +183,57 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
                     summary.physics_resets);
       reset_physics();
       measure();
+      lid_before = scene.LidAngle(data.get());  // the reset is no rotation
       joint_loop.Reset(pregrasp);
       hand.safety().Fault(measured);  // a real hand would fault, too
     }
     measure();
+    const double lid_now = scene.LidAngle(data.get());
+    if (running) summary.running_rotation += lid_now - lid_before;
+    lid_before = lid_now;
+    if (running_since >= 0 && summary.first_revolution_s < 0 &&
+        scene.LidAngle(data.get()) - lid_start >= common::kTwoPi)
+      summary.first_revolution_s = (timer.ticks() + 1 - running_since) / rate;
     mj_kinematics(m, data.get());
     sim::ComputeTactile(scene, m, data.get(), env.tactile.epsilon, tactile);
 
+    HandReading& reading = now.reading;
     reading.position = measured;
     reading.target = joint_loop.command();
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       reading.velocity[j] = data->qvel[index.joint_dof[j]];
-      reading.effort[j] = data->actuator_force[index.actuator[j]];
+      reading.effort[j] = scene.JointTorque(data.get(), j);
     }
-    hand.Publish(reading);
-    const uint64_t seq = hand.state_seq();  // tactile and lid share it
-    FillHeader(tactile_msg.header(), seq);
     const int k = scene.taxels_per_finger();
     for (int f = 0; f < sim::kNumFingers; ++f) {
-      msg::FingerTactile& ft = tactile_msg.fingers()[f];
+      msg::FingerTactile& ft = now.tactile.fingers()[f];
       ft.finger(sim::FingerCode(static_cast<sim::Finger>(f)));
       ft.distance().assign(tactile.distance.begin() + f * k,
                            tactile.distance.begin() + (f + 1) * k);
       ft.grasp_quality(tactile.grasp_quality[f]);
     }
-    tactile_writer.Write(tactile_msg);
-    FillHeader(lid_msg.header(), seq);
-    lid_msg.angle(scene.LidAngle(data.get()));
-    lid_msg.velocity(scene.LidVelocity(data.get()));
-    lid_writer.Write(lid_msg);
+    now.lid_angle = scene.LidAngle(data.get());
+    now.lid_velocity = scene.LidVelocity(data.get());
+    const Snapshot* due = state_delay.Push(now);
+    if (due && timer.ticks() % state_every == 0) {
+      hand.Publish(due->reading);
+      const uint64_t seq = hand.state_seq();  // tactile and lid share it
+      msg::TactileState tactile_msg = due->tactile;
+      FillHeader(tactile_msg.header(), seq);
+      tactile_writer.Write(tactile_msg);
+      FillHeader(lid_msg.header(), seq);
+      lid_msg.angle(due->lid_angle);
+      lid_msg.velocity(due->lid_velocity);
+      lid_writer.Write(lid_msg);
+    }
     timer.EndCycle();
   }
   summary.loop = timer.Stats();
   summary.counters = hand.safety().counters();
   summary.final_mode = hand.safety().mode();
   summary.lid_rotation = scene.LidAngle(data.get()) - lid_start;
+  summary.commands_dropped = hand.commands_dropped();
+  summary.running_seconds = running_ticks / rate;
   return summary;
 }
 

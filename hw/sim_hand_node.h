@@ -12,6 +12,7 @@
 #include "hw/bridge_config.h"
 #include "hw/hand_safety.h"
 #include "hw/loop_timer.h"
+#include "hw/reality.h"
 #include "sim/task/env_params.h"
 
 namespace t2m::hw {
@@ -22,6 +23,11 @@ struct SimHandOptions {
   // Latency benchmark: answer every command at once with a joint state
   // echoing its seq (no physics), instead of the control loop.
   bool echo = false;
+  // The joint loop's EMA per tick; < 0 = hand.ema. hwsim --policy sets the
+  // policy's control.joint_ema, so the nominal hand is the trained one.
+  double joint_ema = -1;
+  // The reality's link (latency, state rate, drops); ideal by default.
+  LinkParams link;
 };
 
 struct SimHandSummary {
@@ -29,7 +35,16 @@ struct SimHandSummary {
   SafetyCounters counters;
   HandMode final_mode = HandMode::kIdle;
   double lid_rotation = 0;  // rad, final minus initial lid angle
+  // The truth, not what the (maybe delayed) lid topic said, counted from
+  // the first tick in running mode: time spent running, the lid's rotation
+  // during it, the first revolution (+2π; -1 if none) and when the hand last
+  // left running (-1 if it never did; a deploy that ends trips the watchdog).
+  double running_seconds = 0;
+  double running_rotation = 0;  // rad
+  double first_revolution_s = -1;
+  double left_running_s = -1;
   int physics_resets = 0;
+  uint64_t commands_dropped = 0;  // by the reality's link
   std::string Describe() const;
 };
 

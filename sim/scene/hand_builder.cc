@@ -151,6 +151,35 @@ void AddThumb(XmlElement& palm, int k) {
   AddFingertip(distal, Finger::kThumb, 0.017, k);
 }
 
+// The real hand's coupled fingers: per FF..LF a fixed tendon J0 = J1 + J2
+// driven by one position actuator, and a limited tendon J2 - J1 >= 0 (the
+// tendon keeps J1 <= J2). J0's gain is half a joint's, as in the public
+// model (0.5 against kp 1), over a ctrl range of J1's plus J2's.
+void AddCoupledFingers(const SceneParams& p, XmlElement& tendon,
+                       XmlElement& actuator) {
+  for (const char* code : kCoupledFingerCodes) {
+    const std::string prefix = std::string("rh_") + code;
+    XmlElement& j0 = tendon.Add("fixed").Set("name", prefix + "J0");
+    j0.Add("joint").Set("joint", prefix + "J1").Set("coef", 1);
+    j0.Add("joint").Set("joint", prefix + "J2").Set("coef", 1);
+    XmlElement& order = tendon.Add("fixed")
+                            .Set("name", prefix + "J1_below_J2")
+                            .Set("limited", "true")
+                            .Set("range", {0.0, 1.571});
+    order.Add("joint").Set("joint", prefix + "J2").Set("coef", 1);
+    order.Add("joint").Set("joint", prefix + "J1").Set("coef", -1);
+    actuator.Add("position")
+        .Set("name", "A_" + prefix + "J0")
+        .Set("tendon", prefix + "J0")
+        .Set("kp", kCoupledJ0Kp * p.hand.kp_scale)
+        .Set("ctrllimited", "true")
+        .Set("ctrlrange", {0.0, 3.142})
+        .Set("forcelimited", "true")
+        .Set("forcerange", {-kCoupledJ0ForceLimit * p.hand.force_limit_scale,
+                            kCoupledJ0ForceLimit * p.hand.force_limit_scale});
+  }
+}
+
 void AddHandDefaults(const SceneParams& p, XmlElement& root_default) {
   XmlElement& hand = root_default.Add("default").Set("class", "hand");
   hand.Add("joint")
@@ -161,18 +190,26 @@ void AddHandDefaults(const SceneParams& p, XmlElement& root_default) {
       .Set("frictionloss", p.hand.joint_friction_loss);
   // contype 1 / conaffinity 0: the hand collides with the lid and bottle
   // (conaffinity 1) but never with itself, which keeps collision cheap.
-  hand.Add("geom")
-      .Set("contype", 1)
+  XmlElement& geom = hand.Add("geom");
+  geom.Set("contype", 1)
       .Set("conaffinity", 0)
       .Set("condim", 3)
       .Set("friction", {p.fingertip_friction, 0.005, 0.0001})
       .Set("rgba", {0.25, 0.25, 0.28, 1});
+  // Written only when not MuJoCo's defaults, so the default scene's XML
+  // (and every trained policy's scene) stays as it was.
+  const HandMountParams defaults;
+  if (p.hand.contact_timeconst != defaults.contact_timeconst ||
+      p.hand.contact_dmin != defaults.contact_dmin)
+    geom.Set("solref", {p.hand.contact_timeconst, 1.0})
+        .Set("solimp", {p.hand.contact_dmin, 0.95, 0.001});
 }
 
 }  // namespace
 
-void AddShadowHand(const SceneParams& p, XmlElement& defaults,
-                   XmlElement& worldbody, XmlElement& actuator) {
+void AddShadowHand(const SceneParams& p, XmlElement& mujoco,
+                   XmlElement& defaults, XmlElement& worldbody,
+                   XmlElement& actuator) {
   AddHandDefaults(p, defaults);
   const auto& mount = p.hand.palm_position;
   const double top = p.bottle_height + p.lid.height;
@@ -209,7 +246,9 @@ void AddShadowHand(const SceneParams& p, XmlElement& defaults,
   AddFinger(metacarpal, Finger::kLittle, {0, 0, 0.06579}, 1, k);
   AddThumb(palm, k);
 
+  const bool coupled = p.hand.actuation == HandActuation::kCoupled;
   for (const auto& j : kHandJoints) {
+    if (coupled && IsCoupledJoint(j.name)) continue;  // driven through J0
     actuator.Add("position")
         .Set("name", std::string("A_") + j.name)
         .Set("joint", j.name)
@@ -220,6 +259,7 @@ void AddShadowHand(const SceneParams& p, XmlElement& defaults,
         .Set("forcerange", {-j.force_limit * p.hand.force_limit_scale,
                             j.force_limit * p.hand.force_limit_scale});
   }
+  if (coupled) AddCoupledFingers(p, mujoco.Add("tendon"), actuator);
 }
 
 }  // namespace t2m::sim

@@ -37,9 +37,25 @@ void Scene::BuildIndex() {
     const int joint = RequireId(m, mjOBJ_JOINT, kHandJoints[i].name);
     index_.joint_qpos[i] = m->jnt_qposadr[joint];
     index_.joint_dof[i] = m->jnt_dofadr[joint];
+    const bool coupled = params_.hand.actuation == HandActuation::kCoupled &&
+                         IsCoupledJoint(kHandJoints[i].name);
     index_.actuator[i] =
-        RequireId(m, mjOBJ_ACTUATOR, std::string("A_") + kHandJoints[i].name);
+        coupled ? -1
+                : RequireId(m, mjOBJ_ACTUATOR,
+                            std::string("A_") + kHandJoints[i].name);
   }
+  index_.coupled.clear();
+  if (params_.hand.actuation == HandActuation::kCoupled)
+    for (const char* code : kCoupledFingerCodes) {
+      const std::string prefix = std::string("rh_") + code;
+      SceneIndex::CoupledFinger f;
+      f.actuator = RequireId(m, mjOBJ_ACTUATOR, "A_" + prefix + "J0");
+      for (int i = 0; i < kNumHandJoints; ++i) {
+        if (kHandJoints[i].name == prefix + "J1") f.j1 = i;
+        if (kHandJoints[i].name == prefix + "J2") f.j2 = i;
+      }
+      index_.coupled.push_back(f);
+    }
   index_.lid_body = RequireId(m, mjOBJ_BODY, kLidBodyName);
   index_.lid_joint = RequireId(m, mjOBJ_JOINT, kLidJointName);
   index_.lid_qpos = m->jnt_qposadr[index_.lid_joint];
@@ -103,6 +119,20 @@ bool Scene::LimitLidSpeed(mjData* d) const {
   d->qpos[index_.lid_qpos] -= model_->opt.timestep * (speed - clamped);
   speed = clamped;
   return true;
+}
+
+void Scene::WriteTargets(const JointValues& targets, mjData* data) const {
+  for (int i = 0; i < kNumHandJoints; ++i)
+    if (index_.actuator[i] >= 0) data->ctrl[index_.actuator[i]] = targets[i];
+  for (const SceneIndex::CoupledFinger& f : index_.coupled)
+    data->ctrl[f.actuator] = targets[f.j1] + targets[f.j2];
+}
+
+double Scene::JointTorque(const mjData* data, int j) const {
+  const int a = index_.actuator[j];
+  // qfrc_actuator holds the tendon's share on each of J1 and J2.
+  return a >= 0 ? data->actuator_force[a]
+                : data->qfrc_actuator[index_.joint_dof[j]];
 }
 
 }  // namespace t2m::sim

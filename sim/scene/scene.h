@@ -18,7 +18,14 @@ namespace t2m::sim {
 struct SceneIndex {
   std::array<int, kNumHandJoints> joint_qpos{};  // qpos address per hand joint
   std::array<int, kNumHandJoints> joint_dof{};   // dof address per hand joint
-  std::array<int, kNumHandJoints> actuator{};    // actuator id per hand joint
+  // Actuator id per hand joint; -1 for a coupled hand's J1 and J2.
+  std::array<int, kNumHandJoints> actuator{};
+  // The coupled hand's J0 actuators (FF, MF, RF, LF) and the policy-order
+  // indices of their J1 and J2; empty for the independent hand.
+  struct CoupledFinger {
+    int actuator = -1, j1 = -1, j2 = -1;
+  };
+  std::vector<CoupledFinger> coupled;
   int lid_body = -1, lid_joint = -1, lid_qpos = -1, lid_dof = -1;
   int lid_geom = -1;
   std::array<int, kNumFingers> pad_site{};  // fingertip pad site per finger
@@ -49,6 +56,12 @@ class Scene {
   // centre of mass (xfrc_applied), as the real hand's position controller
   // does. Lasts until xfrc_applied is cleared (mj_resetData clears it).
   void ApplyGravityCompensation(const mjModel* model, mjData* data) const;
+
+  // Joint targets (policy order) into the position actuators' ctrl: one per
+  // joint, or for a coupled finger J0 = J1 + J2.
+  void WriteTargets(const JointValues& targets, mjData* data) const;
+  // The actuators' torque on hand joint j (N·m), either actuation.
+  double JointTorque(const mjData* data, int j) const;
 
   // Lid angle about +z (rad) and its rate (rad/s).
   double LidAngle(const mjData* data) const;

@@ -44,7 +44,7 @@ std::string BuildSceneXml(const SceneParams& params) {
   XmlElement& actuator = root.Add("actuator");
 
   AddBottleAndLid(params, worldbody, asset);
-  AddShadowHand(params, defaults, worldbody, actuator);
+  AddShadowHand(params, root, defaults, worldbody, actuator);
   return root.ToString();
 }
 

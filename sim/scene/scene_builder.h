@@ -23,10 +23,12 @@ std::string GuideSiteName(int guide);  // "lid_guide_03"
 std::string BuildSceneXml(const SceneParams& params);
 
 // Adds the hand's default class to `defaults`, the palm and fingers under
-// `worldbody` and the 22 position actuators under `actuator`.
+// `worldbody` and its position actuators under `actuator` (22, or for the
+// coupled hand 14 plus four on J0 tendons, added to `mujoco`'s <tendon>).
 // Defined in hand_builder.cc.
-void AddShadowHand(const SceneParams& params, XmlElement& defaults,
-                   XmlElement& worldbody, XmlElement& actuator);
+void AddShadowHand(const SceneParams& params, XmlElement& mujoco,
+                   XmlElement& defaults, XmlElement& worldbody,
+                   XmlElement& actuator);
 
 // Adds the bottle, the lid with its hinge and guides, and the hexagon mesh
 // asset when needed. Defined in lid_builder.cc.

@@ -106,6 +106,24 @@ Fields MakeSceneFields() {
       "hand.joint_friction_loss",
       [](SceneParams& p) -> double& { return p.hand.joint_friction_loss; },
       Range::Closed(0, 10), "N·m", "dry friction of every hand joint");
+  f.Custom(
+      "hand.actuation", "name",
+      [](SceneParams& p, const YAML::Node& n) {
+        p.hand.actuation = ParseHandActuation(n.as<std::string>());
+      },
+      [](const SceneParams& p) { return HandActuationName(p.hand.actuation); },
+      "independent | coupled",
+      "J1/J2 of FF..LF: 22 actuators, or the real hand's tendon J0 = J1 + J2");
+  f.Number(
+      "hand.contact_timeconst",
+      [](SceneParams& p) -> double& { return p.hand.contact_timeconst; },
+      Range::Closed(0.004, 0.2), "s",
+      "the hand's contact solref time constant (larger: softer)");
+  f.Number(
+      "hand.contact_dmin",
+      [](SceneParams& p) -> double& { return p.hand.contact_dmin; },
+      Range::Closed(0.1, 0.95), "",
+      "the hand's contact solimp dmin (smaller: softer at first touch)");
   return f;
 }
 

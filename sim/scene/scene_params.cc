@@ -9,6 +9,18 @@
 
 namespace t2m::sim {
 using common::Require;
+
+const char* HandActuationName(HandActuation actuation) {
+  return actuation == HandActuation::kCoupled ? "coupled" : "independent";
+}
+
+HandActuation ParseHandActuation(const std::string& name) {
+  if (name == "independent") return HandActuation::kIndependent;
+  if (name == "coupled") return HandActuation::kCoupled;
+  throw std::invalid_argument("hand.actuation '" + name +
+                              "': expected independent or coupled");
+}
+
 void SceneParams::Validate() const {
   SceneFields().Validate(*this);  // every key's range
   SpecOf(lid.shape);              // a registered shape

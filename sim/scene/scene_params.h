@@ -50,6 +50,15 @@ struct LidParams {
   double guide_half_size = 0.003;  // m, half edge of each guide box
 };
 
+// How the four fingers' J1 and J2 are driven. Independent: one position
+// actuator each (the paper's 22-joint hand). Coupled: the real Shadow Hand's
+// one motor per finger, a position actuator on the tendon J0 = J1 + J2
+// (kp 0.5, the public model's), with a second tendon keeping J1 <= J2; the
+// 22 targets still arrive, and their J1 + J2 is J0's command.
+enum class HandActuation { kIndependent, kCoupled };
+const char* HandActuationName(HandActuation actuation);
+HandActuation ParseHandActuation(const std::string& name);
+
 struct HandMountParams {
   // Palm origin in the world, relative to the centre of the lid's top face,
   // for a 40 mm lid. The palm faces down (-z), the fingers point along +x.
@@ -69,6 +78,11 @@ struct HandMountParams {
   // limit (shadow_hand_spec.cc): a hand stiffer or softer than the model.
   double kp_scale = 1.0;
   double force_limit_scale = 1.0;
+  HandActuation actuation = HandActuation::kIndependent;
+  // Softness of the hand's contacts (solref time constant, solimp's dmin):
+  // MuJoCo's defaults; larger / smaller is a softer fingertip.
+  double contact_timeconst = 0.02;  // s
+  double contact_dmin = 0.9;
 };
 
 struct SceneParams {

@@ -17,4 +17,11 @@ std::string TaxelSiteName(Finger finger, int taxel) {
          std::to_string(taxel);
 }
 
+bool IsCoupledJoint(const std::string& name) {
+  for (const char* code : kCoupledFingerCodes)
+    for (const char* j : {"J1", "J2"})
+      if (name == std::string("rh_") + code + j) return true;
+  return false;
+}
+
 }  // namespace t2m::sim

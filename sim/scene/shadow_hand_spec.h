@@ -59,6 +59,15 @@ inline constexpr std::array<HandJointSpec, kNumHandJoints> kHandJoints = {{
 // Name of the tactile pad site of a finger ("rh_FF_pad") and of its taxel j
 // ("rh_FF_taxel_3"): sim/ code finds sensors by these names.
 std::string PadSiteName(Finger finger);
+
+// The real hand's coupled fingers (one motor for J1 and J2, commanded as
+// J0 = J1 + J2) and the J0 actuator of the coupled scene.
+inline constexpr std::array<const char*, 4> kCoupledFingerCodes = {"FF", "MF",
+                                                                   "RF", "LF"};
+inline constexpr double kCoupledJ0Kp = 0.5;  // N·m/rad, the public model
+inline constexpr double kCoupledJ0ForceLimit = 1.0;  // N·m
+// True for rh_{FF,MF,RF,LF}J{1,2}.
+bool IsCoupledJoint(const std::string& name);
 std::string TaxelSiteName(Finger finger, int taxel);
 
 }  // namespace t2m::sim

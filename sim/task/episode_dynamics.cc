@@ -39,13 +39,15 @@ void EpisodeDynamics::Apply(mjModel* w) const {
   const mjModel* m = scene_.model();
   const SceneIndex& index = scene_.index();
   const EpisodeScales& s = scales_;
-  for (int j = 0; j < kNumHandJoints; ++j) {
-    // A position actuator: force = kp·ctrl − kp·q (gain and bias together).
-    const int a = index.actuator[j];
+  // Every actuator is the hand's position actuator (joint or J0 tendon):
+  // force = kp·ctrl − kp·q, gain and bias together.
+  for (int a = 0; a < m->nu; ++a) {
     w->actuator_gainprm[a * mjNGAIN] =
         m->actuator_gainprm[a * mjNGAIN] * s.actuator_kp;
     w->actuator_biasprm[a * mjNBIAS + 1] =
         m->actuator_biasprm[a * mjNBIAS + 1] * s.actuator_kp;
+  }
+  for (int j = 0; j < kNumHandJoints; ++j) {
     const int dof = index.joint_dof[j];
     w->dof_damping[dof] = m->dof_damping[dof] * s.joint_damping;
     w->dof_frictionloss[dof] = m->dof_frictionloss[dof] * s.joint_friction;

@@ -91,9 +91,9 @@ void LidEnv::Reset(uint64_t seed) {
         std::clamp(pregrasp_[i] + params_.init.joint_range * unit(rng_),
                    spec.lower, spec.upper);
     data_->qpos[index.joint_qpos[i]] = q;
-    data_->ctrl[index.actuator[i]] = q;
     start[i] = q;
   }
+  scene_.WriteTargets(start, data_.get());
   filter_.Reset(start);
   joint_loop_.Reset(start);
   data_->qpos[index.lid_qpos] = lid_start_angle_;
@@ -205,9 +205,7 @@ StepResult LidEnv::Step(const double* action) {
   for (int s = 0; s < physics_steps; ++s) {
     // A joint-loop tick: the command moves toward the held target.
     if (s % c.substeps == 0) {
-      const JointValues& command = joint_loop_.Tick(target);
-      for (int i = 0; i < kNumHandJoints; ++i)
-        d->ctrl[index.actuator[i]] = command[i];
+      scene_.WriteTargets(joint_loop_.Tick(target), d);
     }
     mj_step2(m, d);
     scene_.LimitLidSpeed(d);
@@ -233,7 +231,7 @@ StepResult LidEnv::Step(const double* action) {
   for (int i = 0; i < kNumHandJoints; ++i) {
     joint_delta_[i] = d->qpos[index.joint_qpos[i]] - joint_before_[i];
     joint_vel_[i] = d->qvel[index.joint_dof[i]];
-    torque_[i] = d->actuator_force[index.actuator[i]];
+    torque_[i] = scene_.JointTorque(d, i);
   }
   tip_previous_ = tip_position_;
   Sense();

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <ostream>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -64,6 +65,16 @@ TEST_P(ControllerRegistryTest, BuildsAndRunsOnEveryLid) {
     EXPECT_TRUE(std::isfinite(r.rs.mean));
   }
 }
+
+}  // namespace
+
+// gtest prints a parameter by its name, not its bytes (found by ADL, so in
+// the type's namespace).
+void PrintTo(const ControllerEntry& entry, std::ostream* out) {
+  *out << entry.name;
+}
+
+namespace {
 
 INSTANTIATE_TEST_SUITE_P(
     Registry, ControllerRegistryTest, ::testing::ValuesIn(ControllerRegistry()),

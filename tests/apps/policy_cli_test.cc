@@ -91,9 +91,21 @@ TEST(PolicyCli, APolicyRunsWithoutItsConfigAndRefusesAContradictingOne) {
   for (const char* expected :
        {"actor 84 -> [16] -> 22", "written by  tac2motion 0.",
         "reward tac2motion", "tactile     pooled (built in)",
-        "control.action_scale=0.1", "encoder: pooled"})
+        "control.action_scale=0.1", "encoder: pooled",
+        "actuation   independent (deploy --hand sim)"})
     EXPECT_NE(r.output.find(expected), std::string::npos)
         << expected << " in " << r.output;
+  // The real hand's J0 tendon is not what it trained on: refused before
+  // any DDS traffic, in one line.
+  r = RunCli({"deploy", "--policy", policy, "--hand", "real", "--duration", "1",
+              "--domain", "231"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("trained on an independent hand (hand.actuation) "
+                          "and --hand real is coupled (J0 = J1 + J2): give "
+                          "--any-actuation"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
 }
 
 TEST(PolicyCli, AnOlderPolicyFileSaysHowToConvertIt) {

@@ -4,6 +4,7 @@ t2m_add_test(sim_scene_test
   scene/lid_profile_test.cc
   scene/lid_shape_registry_test.cc
   scene/scene_params_test.cc
+  scene/coupled_hand_test.cc
   scene/scene_test.cc
   LIBS t2m_sim_kinematics)
 target_compile_definitions(sim_scene_test PRIVATE T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <ostream>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -79,6 +80,16 @@ TEST_P(LidShapeRegistryTest, CompiledGeometryIsTheProfile) {
     }
   }
 }
+
+}  // namespace
+
+// gtest prints a parameter by its name, not its bytes (found by ADL, so in
+// the type's namespace).
+void PrintTo(const LidShapeSpec& entry, std::ostream* out) {
+  *out << entry.name;
+}
+
+namespace {
 
 INSTANTIATE_TEST_SUITE_P(
     Registry, LidShapeRegistryTest, ::testing::ValuesIn(LidShapeRegistry()),

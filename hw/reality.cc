@@ -1,0 +1,123 @@
+#include "hw/reality.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace t2m::hw {
+namespace {
+
+constexpr double kMaxLatencyMs = 1000;
+
+int Ticks(double seconds, double rate) {
+  return static_cast<int>(std::lround(seconds * rate));
+}
+
+double ReadNumber(const YAML::Node& node, const std::string& where) {
+  try {
+    const double v = node.as<double>();
+    if (!std::isfinite(v)) throw std::invalid_argument("");
+    return v;
+  } catch (const std::exception&) {
+    throw std::invalid_argument(where + ": expected a number, got '" +
+                                node.as<std::string>("?") + "'");
+  }
+}
+
+void ReadLink(const YAML::Node& node, const std::string& file,
+              LinkParams& link) {
+  if (!node.IsMap())
+    throw std::invalid_argument(file + ": link: expected a map");
+  for (const auto& kv : node) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string where = file + ": link." + key;
+    if (key == "command_latency_ms") {
+      link.command_latency_ms = ReadNumber(kv.second, where);
+    } else if (key == "state_latency_ms") {
+      link.state_latency_ms = ReadNumber(kv.second, where);
+    } else if (key == "state_rate") {
+      link.state_rate = ReadNumber(kv.second, where);
+    } else if (key == "command_drop") {
+      link.command_drop = ReadNumber(kv.second, where);
+    } else if (key == "seed") {
+      link.seed = static_cast<uint64_t>(ReadNumber(kv.second, where));
+    } else {
+      throw std::invalid_argument(
+          where +
+          ": unknown key (command_latency_ms, state_latency_ms, "
+          "state_rate, command_drop, seed)");
+    }
+  }
+}
+
+}  // namespace
+
+bool LinkParams::IsIdeal() const {
+  return command_latency_ms == 0 && state_latency_ms == 0 && state_rate == 0 &&
+         command_drop == 0;
+}
+
+int LinkParams::CommandDelayTicks(double hand_rate) const {
+  return Ticks(command_latency_ms / 1e3, hand_rate);
+}
+
+int LinkParams::StateDelayTicks(double hand_rate) const {
+  return Ticks(state_latency_ms / 1e3, hand_rate);
+}
+
+int LinkParams::StateEveryTicks(double hand_rate) const {
+  return state_rate > 0 ? std::max(1, Ticks(1.0 / state_rate, hand_rate)) : 1;
+}
+
+void ValidateLink(const LinkParams& link, double hand_rate) {
+  auto in = [](double v, double lo, double hi, const std::string& what) {
+    if (!(v >= lo && v <= hi))
+      throw std::invalid_argument(
+          "reality: link." + what + " = " + std::to_string(v) + " outside [" +
+          std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  };
+  in(link.command_latency_ms, 0, kMaxLatencyMs, "command_latency_ms");
+  in(link.state_latency_ms, 0, kMaxLatencyMs, "state_latency_ms");
+  in(link.command_drop, 0, 0.99, "command_drop");
+  if (link.state_rate != 0) in(link.state_rate, 1, hand_rate, "state_rate");
+}
+
+Reality LoadReality(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument("reality '" + path + "': cannot read the file");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument("reality '" + path + "': " + e.what());
+  }
+  if (!root.IsMap())
+    throw std::invalid_argument("reality '" + path + "': expected a map");
+  Reality r;
+  r.name = std::filesystem::path(path).stem().string();
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "description") {
+      r.description = kv.second.as<std::string>();
+    } else if (key == "set") {
+      if (!kv.second.IsMap())
+        throw std::invalid_argument(path + ": set: expected a map key: value");
+      for (const auto& s : kv.second)
+        r.env_overrides.push_back(s.first.as<std::string>() + "=" +
+                                  s.second.as<std::string>());
+    } else if (key == "link") {
+      ReadLink(kv.second, path, r.link);
+    } else {
+      throw std::invalid_argument(path + ": " + key +
+                                  ": unknown key (description, set, link)");
+    }
+  }
+  if (r.description.empty())
+    throw std::invalid_argument(path + ": description: required (one line)");
+  return r;
+}
+
+}  // namespace t2m::hw
