@@ -23,6 +23,7 @@ struct EvalOptions {
   std::vector<std::string> overrides;
   std::string lids = sim::AllLidShapesList();
   std::string csv;
+  std::string trace;  // per-step lid rotation CSV
   std::string suite;  // a bands file, or "robustness" (the shipped one)
   sim::EvalParams eval;
 };
@@ -80,10 +81,13 @@ void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
 
 void RunEval(const EvalOptions& o) {
   CheckWritableFile(o.csv);
+  CheckWritableFile(o.trace);
   // Every shape is checked before the first is evaluated.
   std::vector<std::string> shapes;
   for (sim::LidShape shape : sim::ParseLidShapeList(o.lids, "--lid"))
     shapes.push_back(sim::LidShapeName(shape));
+  if (!o.suite.empty() && !o.trace.empty())
+    throw std::invalid_argument("--trace: one evaluation only, not a --suite");
   if (!o.suite.empty()) return RunSuite(o, shapes);
   std::vector<sim::EvalResult> results;
   for (const std::string& shape : shapes) {
@@ -109,6 +113,10 @@ void RunEval(const EvalOptions& o) {
     common::WriteFileAtomically(o.csv, sim::FormatEvalCsv({method}, {results}));
     std::printf("wrote %s\n", o.csv.c_str());
   }
+  if (!o.trace.empty()) {
+    common::WriteFileAtomically(o.trace, sim::FormatTraceCsv(results));
+    std::printf("wrote %s\n", o.trace.c_str());
+  }
 }
 
 }  // namespace
@@ -131,6 +139,8 @@ void RegisterEvalCommands(CLI::App& app) {
   eval->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   eval->add_option("--csv", o->csv, "write the results as CSV");
+  eval->add_option("--trace", o->trace,
+                   "write every agent's lid rotation per step as CSV");
   eval->add_option("--suite", o->suite,
                    "evaluate on every band of a robustness suite: a bands "
                    "YAML, or 'robustness' (configs/robustness/bands.yaml)");

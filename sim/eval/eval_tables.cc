@@ -80,4 +80,20 @@ std::string FormatEvalCsv(const std::vector<std::string>& methods,
   return out;
 }
 
+std::string FormatTraceCsv(const std::vector<EvalResult>& results) {
+  std::string out = "shape,agent,step,time_s,lid_rotation\n";
+  char line[160];
+  for (const EvalResult& r : results)
+    for (size_t a = 0; a < r.agents.size(); ++a) {
+      const std::vector<double>& trace = r.agents[a].lid_rotation;
+      for (size_t t = 0; t < trace.size(); ++t) {
+        std::snprintf(line, sizeof(line), "%s,%zu,%zu,%.4f,%.6f\n",
+                      r.label.c_str(), a, t + 1, (t + 1) * r.policy_dt,
+                      trace[t]);
+        out += line;
+      }
+    }
+  return out;
+}
+
 }  // namespace t2m::sim

@@ -18,6 +18,9 @@ std::string FormatPaperTable(
 // One CSV row per (method, shape) with means, stds and counts.
 std::string FormatEvalCsv(const std::vector<std::string>& methods,
                           const std::vector<std::vector<EvalResult>>& results);
+// Every agent's lid rotation after each policy step, one row per step
+// (shape,agent,step,time_s,lid_rotation): what deploy's --log traces over DDS.
+std::string FormatTraceCsv(const std::vector<EvalResult>& results);
 
 }  // namespace t2m::sim
 

@@ -54,6 +54,7 @@ EvalResult Evaluate(const EnvAssembly& assembly,
       }
       static_cast<AgentRotation&>(r) =
           MeasureAgent(trace, eval.steps, dt, limit);
+      r.lid_rotation = trace.rotation;
       if (r.steps > 0) r.fingers_in_contact /= r.steps;
     }
   });

@@ -25,8 +25,9 @@ struct EvalParams {
 
 struct AgentResult : AgentRotation {
   // Plausibility checks of how the lid was turned:
-  double fingers_in_contact = 0;   // mean number of fingers with G_i > 0
-  double deepest_penetration = 0;  // m, deepest hand-lid contact seen
+  double fingers_in_contact = 0;     // mean number of fingers with G_i > 0
+  double deepest_penetration = 0;    // m, deepest hand-lid contact seen
+  std::vector<double> lid_rotation;  // rad after each policy step (--trace)
 };
 
 struct EvalResult {

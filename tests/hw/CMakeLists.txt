@@ -9,6 +9,7 @@ target_include_directories(hw_unit_test PRIVATE ${PROJECT_SOURCE_DIR})
 t2m_add_test(hw_bridge_test
   bridge_process_test.cc
   bridge_security_test.cc
+  sim2sim_trace_test.cc
   LIBS tac2motion::hw)
 # The bridge tests start the real binary as separate processes.
 add_dependencies(hw_bridge_test tac2motion)

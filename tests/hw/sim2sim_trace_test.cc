@@ -1,0 +1,108 @@
+// Deploy over DDS into the nominal reality measures what `eval` measures: the
+// committed hybrid cylinder policy's lid-angle trace through hwsim (its own
+// env assembly and joint loop, the bridge's safety, real DDS between two
+// processes) follows eval's within a tolerance. Measured on a 2-core AMD
+// EPYC: the DDS trace lags eval's mean by 0.19-0.26 rad (a few ticks of
+// transport and the hand's rate limit), first revolution 1.60 s vs 1.59 s.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/hw/bridge_launch.h"
+#include "tests/hw/process.h"
+
+namespace t2m::hw {
+namespace {
+
+using t2m::testing::Process;
+
+std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+int Column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<int>(it - header.begin());
+}
+
+TEST(Sim2Sim, DeployIntoTheNominalRealityTracesWhatEvalTraces) {
+  std::filesystem::current_path(T2M_SOURCE_DIR);  // the policy's encoder path
+  const std::string policy = "models/tac2motion_hybrid_cylinder.pt";
+  const std::string dir = Dir();
+  constexpr double kRate = 60, kSeconds = 2.5;
+
+  Process eval({T2M_BINARY, "eval", "--policy", policy, "--lid", "cylinder",
+                "--agents", "4", "--steps", "150", "--threads", "1", "--trace",
+                dir + "/eval_trace.csv"},
+               dir + "/eval.log");
+  ASSERT_EQ(eval.Wait(120), 0) << "see " << dir << "/eval.log";
+  // Eval's mean rotation after each policy step.
+  std::map<int, std::vector<double>> by_step;
+  const auto trace = ReadCsv(dir + "/eval_trace.csv");
+  ASSERT_GT(trace.size(), 150u);
+  const int step_col = Column(trace[0], "step");
+  const int rot_col = Column(trace[0], "lid_rotation");
+  for (size_t i = 1; i < trace.size(); ++i)
+    by_step[std::stoi(trace[i][step_col])].push_back(
+        std::stod(trace[i][rot_col]));
+
+  const int domain = Domain(7);
+  std::vector<std::string> hwsim = Hwsim(domain, 40);
+  for (const char* a : {"--policy", policy.c_str(), "--lid", "cylinder",
+                        "--reality", "configs/reality/nominal.yaml"})
+    hwsim.push_back(a);
+  Process hand(hwsim, dir + "/trace_hwsim.log");
+  std::vector<std::string> deploy =
+      Deploy(domain,
+             {"--policy", policy, "--lid", "cylinder", "--rate", "60", "--log",
+              dir + "/deploy_trace.csv"},
+             kSeconds);
+  Process run(deploy, dir + "/trace_deploy.log");
+  ASSERT_EQ(run.Wait(90), 0) << "see " << dir << "/trace_deploy.log";
+
+  // Deploy's log: one row per cycle, the lid angle the hand last published.
+  const auto log = ReadCsv(dir + "/deploy_trace.csv");
+  ASSERT_GT(log.size(), 100u);
+  const int mode_col = Column(log[0], "hand_mode");
+  const int lid_col = Column(log[0], "lid_angle");
+  std::vector<double> dds;  // rotation after each running cycle
+  double start = 0;
+  for (size_t i = 1; i < log.size(); ++i) {
+    if (log[i][mode_col] != "running") continue;
+    const double angle = std::stod(log[i][lid_col]);
+    if (dds.empty()) start = angle;
+    dds.push_back(angle - start);
+  }
+  ASSERT_GT(dds.size(), 120u) << "the hand ran too few cycles";
+  for (double t : {0.5, 1.0, 1.5, 2.0}) {
+    const int step = static_cast<int>(t * kRate);
+    const std::vector<double>& agents = by_step[step];
+    ASSERT_FALSE(agents.empty());
+    double mean = 0;
+    for (double r : agents) mean += r / agents.size();
+    const double tolerance = std::max(0.6, 0.1 * mean);
+    EXPECT_NEAR(dds[step - 1], mean, tolerance) << "at " << t << " s";
+    EXPECT_GT(dds[step - 1], 0.5 * t) << "the lid turns, counter-clockwise";
+  }
+}
+
+}  // namespace
+}  // namespace t2m::hw
