@@ -104,5 +104,45 @@ TEST(Sim2Sim, DeployIntoTheNominalRealityTracesWhatEvalTraces) {
   }
 }
 
+// The real hand's command path end to end: a policy trained coupled sends
+// J0 = J1 + J2 (`--hand real`, which it may without --any-actuation), the
+// coupled hwsim's tendon splits it, and the lid turns as in eval (measured
+// 3.69 rad/s over DDS; 1.37 rad/s for the independent policy).
+TEST(Sim2Sim, ACoupledPolicyTurnsTheLidOnTheCoupledHandThroughJ0) {
+  std::filesystem::current_path(T2M_SOURCE_DIR);
+  const std::string policy = "models/tac2motion_hybrid_coupled_cylinder.pt";
+  const std::string dir = Dir();
+  const int domain = Domain(8);
+  std::vector<std::string> hwsim = Hwsim(domain, 40);
+  const std::vector<std::string> options = {
+      "--policy", policy,      "--lid",
+      "cylinder", "--reality", "configs/reality/coupled.yaml"};
+  hwsim.insert(hwsim.end(), options.begin(), options.end());
+  Process hand(hwsim, dir + "/coupled_hwsim.log");
+  Process run(Deploy(domain,
+                     {"--policy", policy, "--lid", "cylinder", "--rate", "60",
+                      "--hand", "real", "--log", dir + "/coupled_deploy.csv"},
+                     2.5),
+              dir + "/coupled_deploy.log");
+  ASSERT_EQ(run.Wait(90), 0) << "see " << dir << "/coupled_deploy.log";
+  const auto log = ReadCsv(dir + "/coupled_deploy.csv");
+  ASSERT_GT(log.size(), 100u);
+  const int mode_col = Column(log[0], "hand_mode");
+  const int lid_col = Column(log[0], "lid_angle");
+  double first = 0, last = 0;
+  bool started = false;
+  for (size_t i = 1; i < log.size(); ++i) {
+    if (log[i][mode_col] != "running") continue;
+    last = std::stod(log[i][lid_col]);
+    if (!started) first = last;
+    started = true;
+  }
+  EXPECT_GT(last - first, 7.0) << "rad in 2.5 s (the independent policy: 5.2)";
+  std::ifstream summary(dir + "/coupled_deploy.log");
+  const std::string text((std::istreambuf_iterator<char>(summary)), {});
+  EXPECT_NE(text.find("0 commands rejected by the hand"), std::string::npos)
+      << text;
+}
+
 }  // namespace
 }  // namespace t2m::hw
