@@ -33,7 +33,8 @@ void ReadLink(const YAML::Node& node, const std::string& file,
     throw std::invalid_argument(file + ": link: expected a map");
   for (const auto& kv : node) {
     const std::string key = kv.first.as<std::string>();
-    const std::string where = file + ": link." + key;
+    std::string where = file;
+    where += ": link." + key;
     if (key == "command_latency_ms") {
       link.command_latency_ms = ReadNumber(kv.second, where);
     } else if (key == "state_latency_ms") {
@@ -111,8 +112,9 @@ Reality LoadReality(const std::string& path) {
     } else if (key == "link") {
       ReadLink(kv.second, path, r.link);
     } else {
-      throw std::invalid_argument(path + ": " + key +
-                                  ": unknown key (description, set, link)");
+      std::string message = path;
+      message += ": " + key + ": unknown key (description, set, link)";
+      throw std::invalid_argument(message);
     }
   }
   if (r.description.empty())
