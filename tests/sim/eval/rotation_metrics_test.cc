@@ -125,6 +125,20 @@ TEST(RotationMetrics, PaperTableShowsCountsAndDashes) {
       << csv;
 }
 
+TEST(RotationMetrics, TraceCsvHasARowPerAgentAndStep) {
+  EvalResult r;
+  r.label = "hexagon";
+  r.policy_dt = 0.1;
+  r.agents.resize(2);
+  r.agents[0].lid_rotation = {0.05, 0.125};
+  r.agents[1].lid_rotation = {-0.01};  // stopped after one step
+  EXPECT_EQ(FormatTraceCsv({r}),
+            "shape,agent,step,time_s,lid_rotation\n"
+            "hexagon,0,1,0.1000,0.050000\n"
+            "hexagon,0,2,0.2000,0.125000\n"
+            "hexagon,1,1,0.1000,-0.010000\n");
+}
+
 TEST(RotationMetrics, CellsAndErrors) {
   MetricSummary rt = Summarize({1.5, 1.7});
   rt.of = 100;
