@@ -15,6 +15,7 @@
 #include "apps/controller_choice.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
+#include "common/input_file.h"
 #include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
 #include "sim/eval/paper_results.h"
@@ -40,7 +41,7 @@ struct Method {
 };
 
 struct CompareOptions {
-  std::string lids = sim::AllLidShapesList();
+  std::string lids;                  // "" = every shape (or --set lid.shape's)
   std::vector<std::string> methods;  // "name=policy.pt" or "name=gait"
   std::string config = sim::LidShapeRegistry().front().default_config;
   std::vector<std::string> overrides;
@@ -66,7 +67,10 @@ bool IsRegisteredController(const std::string& name) {
   return false;
 }
 
-std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
+// `defaults`: the built-in line-up, whose untrained policies are skipped;
+// a method the user names must exist.
+std::vector<Method> ParseMethods(const std::vector<std::string>& specs,
+                                 bool defaults) {
   std::vector<Method> methods;
   for (const std::string& spec : specs) {
     const auto eq = spec.find('=');
@@ -76,15 +80,32 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
           ControllerChoices(kUseEval) + "> or name=policy.pt@config.yaml");
     Method m;
     m.name = spec.substr(0, eq);
+    // The name is a CSV cell and a table cell: no separators in it.
+    if (m.name.find_first_of(",\"\n\r|") != std::string::npos)
+      throw std::invalid_argument("--method '" + spec +
+                                  "': a name cannot hold , \" | or a newline");
+    for (const Method& seen : methods)
+      if (seen.name == m.name)
+        throw std::invalid_argument("--method: the name '" + m.name +
+                                    "' is given twice");
     std::string what = spec.substr(eq + 1);
     // "name=policy.pt@config.yaml": the env the method was trained in (a
     // baseline policy runs without the Tac2Motion variants' virtual torque).
     if (const auto at = what.rfind('@'); at != std::string::npos) {
       m.config = what.substr(at + 1);
       what = what.substr(0, at);
+      if (m.config.empty())
+        throw std::invalid_argument("--method '" + spec +
+                                    "': nothing after '@' (name a config, or "
+                                    "drop the '@')");
     }
     if (IsRegisteredController(what)) {
       m.choice.controller = what;
+    } else if (!defaults && !fs::exists(what)) {
+      throw std::invalid_argument("--method '" + spec + "': '" + what +
+                                  "' is neither a policy file nor a "
+                                  "controller (" +
+                                  ControllerChoices(kUseEval) + ")");
     } else if (!fs::exists(what)) {
       std::printf(
           "skipping %s: %s not found (train it, e.g. with "
@@ -94,9 +115,7 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs) {
     } else {
       m.choice.policy = what;
     }
-    if (!m.config.empty() && !fs::is_regular_file(m.config))
-      throw std::invalid_argument("--method '" + spec + "': config '" +
-                                  m.config + "' not found");
+    if (!m.config.empty()) common::RequireRegularFile(m.config, "config");
     methods.push_back(m);
   }
   return methods;
@@ -143,14 +162,16 @@ std::string Curves(const std::vector<Method>& methods) {
 }
 
 void RunCompare(const CompareOptions& o) {
-  const std::vector<Method> methods =
-      ParseMethods(o.methods.empty() ? DefaultMethods() : o.methods);
+  const std::vector<Method> methods = o.methods.empty()
+                                          ? ParseMethods(DefaultMethods(), true)
+                                          : ParseMethods(o.methods, false);
   if (methods.empty()) throw std::invalid_argument("compare: no method to run");
   // Read before the first evaluation: a bad file fails in a second.
   const std::vector<sim::PaperResult> paper =
       sim::ReadPaperResults(ResolvePaperResults(o.paper));
   std::vector<std::string> shapes;  // all checked before the first runs
-  for (sim::LidShape shape : sim::ParseLidShapeList(o.lids, "--lid"))
+  for (sim::LidShape shape :
+       sim::ParseLidShapeList(LidListFor(o.lids, o.overrides), "--lid"))
     shapes.push_back(sim::LidShapeName(shape));
   CheckWritableFolder(o.out);
   std::vector<std::string> names;

@@ -25,11 +25,27 @@ void AddControllerOptions(CLI::App& command, ControllerChoice& choice,
                    "(keeping its control rate and tactile input)");
 }
 
+std::string LidListFor(const std::string& lid_option,
+                       const std::vector<std::string>& overrides) {
+  if (!lid_option.empty()) return lid_option;
+  std::string from_set;
+  for (const std::string& o : overrides)
+    if (o.rfind("lid.shape=", 0) == 0) from_set = o.substr(10);
+  return from_set.empty() ? sim::AllLidShapesList() : from_set;
+}
+
 sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
                             const std::string& config,
                             std::vector<std::string> overrides,
                             const std::string& lid_shape) {
-  if (!lid_shape.empty()) overrides.push_back("lid.shape=" + lid_shape);
+  if (!lid_shape.empty()) {
+    // Two answers to "which lid" would let the last one win silently.
+    for (const std::string& o : overrides)
+      if (o.rfind("lid.shape=", 0) == 0 && o.substr(10) != lid_shape)
+        throw std::invalid_argument("--lid " + lid_shape + " and --set " + o +
+                                    " name different lids: give one");
+    overrides.push_back("lid.shape=" + lid_shape);
+  }
   auto from_file = [&] {
     return config.empty() ? sim::ParseEnvConfig("", overrides)
                           : sim::LoadEnvConfig(config, overrides);

@@ -40,6 +40,11 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
                                              ControllerUse use,
                                              uint64_t seed = 1);
 
+// The shapes to evaluate: --lid's list, or when --lid is not given the
+// shape a --set lid.shape=X names, else every registered shape.
+std::string LidListFor(const std::string& lid_option,
+                       const std::vector<std::string>& overrides);
+
 // The env a command runs `choice` in. A self-describing policy runs in its
 // own training config (its embedded tactile encoder included); a `config`
 // given as well must agree with it on the policy's interface

@@ -21,7 +21,7 @@ struct EvalOptions {
   ControllerChoice choice;
   std::string config;
   std::vector<std::string> overrides;
-  std::string lids = sim::AllLidShapesList();
+  std::string lids;  // "" = every shape (or --set lid.shape's)
   std::string csv;
   std::string trace;  // per-step lid rotation CSV
   std::string suite;  // a bands file, or "robustness" (the shipped one)
@@ -84,7 +84,8 @@ void RunEval(const EvalOptions& o) {
   CheckWritableFile(o.trace);
   // Every shape is checked before the first is evaluated.
   std::vector<std::string> shapes;
-  for (sim::LidShape shape : sim::ParseLidShapeList(o.lids, "--lid"))
+  for (sim::LidShape shape :
+       sim::ParseLidShapeList(LidListFor(o.lids, o.overrides), "--lid"))
     shapes.push_back(sim::LidShapeName(shape));
   if (!o.suite.empty() && !o.trace.empty())
     throw std::invalid_argument("--trace: one evaluation only, not a --suite");
@@ -130,7 +131,8 @@ void RegisterEvalCommands(CLI::App& app) {
                    "env config (default: a policy's own training config)");
   eval->add_option("--set", o->overrides, "env override key=value");
   eval->add_option("--lid", o->lids,
-                   "comma-separated shapes from " + sim::LidShapeChoices());
+                   "comma-separated shapes from " + sim::LidShapeChoices() +
+                       " (default: all, or the one --set lid.shape= names)");
   eval->add_option("--agents", o->eval.agents, "agents per shape")
       ->check(CLI::Range(1, 100000));
   eval->add_option("--steps", o->eval.steps, "policy steps per agent")

@@ -47,6 +47,7 @@ void RunGait(const GaitOptions& o) {
       o.gait_file.empty() ? optimization::DefaultGait()
                           : optimization::LoadGaitSchedule(o.gait_file);
   optimization::ValidateGaitParams(o.nlp);
+  sim::ValidateDemoParams(o.demo);
   const sim::EnvAssembly assembly(env);
   const sim::Scene& scene = assembly.scene();
 
@@ -84,10 +85,6 @@ void RunGait(const GaitOptions& o) {
       optimization::CheckGait(scene, solved.trajectory);
   std::printf("independent check: %s\n", check.Describe().c_str());
 
-  std::filesystem::create_directories(o.out);
-  const std::string trajectory_path = o.out + "/trajectory.csv";
-  optimization::WriteTrajectoryCsv(trajectory_path, solved.trajectory);
-
   const sim::JointValues& pregrasp = assembly.pregrasp();
   std::unique_ptr<sim::Controller> controller;
   if (o.controller == "mpc") {
@@ -101,6 +98,11 @@ void RunGait(const GaitOptions& o) {
   }
   const sim::DemoSummary demos =
       sim::RecordDemos(assembly, *controller, o.demo);
+  // The folder is written as a set, after all the work: a failure above
+  // leaves an earlier run's three files as they were.
+  std::filesystem::create_directories(o.out);
+  const std::string trajectory_path = o.out + "/trajectory.csv";
+  optimization::WriteTrajectoryCsv(trajectory_path, solved.trajectory);
   common::WriteFileAtomically(o.out + "/demos.csv", demos.demos_csv);
   common::WriteFileAtomically(o.out + "/lid_angle.csv", demos.lid_csv);
   const double seconds = o.demo.steps * env.PolicyDt();

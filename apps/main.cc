@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -38,6 +39,10 @@ int Run(int argc, char** argv) {
   // (README, training throughput).
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // Over a file-size limit (ulimit -f) a write fails with EFBIG and the
+  // same one-line error and cleanup as a full disk, instead of the default
+  // SIGXFSZ that kills the process and leaves its temporaries behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   t2m::sim::InstallMujocoHandlers();
   // Pretrained and embedded tactile encoders are rl/'s (libtorch).
   t2m::rl::ProvideLearnedTactileEncoders();
@@ -55,19 +60,28 @@ int Run(int argc, char** argv) {
   t2m::apps::RegisterRenderCommands(app);
   t2m::apps::RegisterPolicyCommands(app);
   t2m::apps::RegisterConfigCommands(app);
-  // An unknown command is named (CLI11 would only say one is required).
-  if (argc > 1 && argv[1][0] != '-') {
+  // An unknown command or subcommand is named (CLI11 would only say one is
+  // required): `tac2motion frobnicate`, `tac2motion policy frobnicate`.
+  const CLI::App* level = &app;
+  std::string prefix;  // the commands named so far, "policy "
+  for (int i = 1; i < argc && argv[i][0] != '-'; ++i) {
+    const auto subs = level->get_subcommands({});
+    if (subs.empty()) break;  // a positional argument of a leaf command
     std::string known;
-    bool found = false;
-    for (const CLI::App* sub : app.get_subcommands({})) {
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : subs) {
       known += (known.empty() ? "" : ", ") + sub->get_name();
-      found = found || sub->get_name() == argv[1];
+      if (sub->get_name() == argv[i]) next = sub;
     }
-    if (!found) {
-      std::cerr << "tac2motion: error: unknown command '" << argv[1]
-                << "' (commands: " << known << ")\n";
+    if (next == nullptr) {
+      std::cerr << "tac2motion: error: unknown command '" << prefix << argv[i]
+                << "' (commands" << (prefix.empty() ? "" : " of '")
+                << prefix.substr(0, prefix.empty() ? 0 : prefix.size() - 1)
+                << (prefix.empty() ? "" : "'") << ": " << known << ")\n";
       return 1;
     }
+    prefix += next->get_name() + " ";
+    level = next;
   }
   try {
     app.parse(argc, argv);

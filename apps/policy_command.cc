@@ -3,6 +3,7 @@
 // `policy convert FILE --config C` embeds the config of an older policy
 // file, so that it runs without --config from then on.
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "apps/commands.h"
 #include "apps/run_folder.h"
 #include "common/atomic_file.h"
+#include "common/input_file.h"
 #include "rl/policy_file.h"
 #include "sim/scene/scene_params.h"
 #include "sim/task/env_config.h"
@@ -88,15 +90,59 @@ void RunInfo(const std::string& path) {
     std::printf("    %s\n", line.c_str());
 }
 
+// The first task setting two configs disagree on ("" if none): the task
+// version, reward variant, lid, hand and the policy interface.
+std::string TaskDifference(const sim::EnvParams& a, const sim::EnvParams& b) {
+  auto differ = [](const std::string& key, const std::string& x,
+                   const std::string& y) {
+    return x == y ? std::string() : key + ": " + x + " -> " + y;
+  };
+  auto lids = [](const sim::EnvParams& e) {
+    std::string names;
+    for (const auto& lid : sim::LidVariants(e)) names += lid.Name() + ";";
+    return names;
+  };
+  for (const std::string& d :
+       {differ("task.version", std::to_string(a.task_version),
+               std::to_string(b.task_version)),
+        differ("reward.variant", sim::RewardVariantName(a.reward.variant),
+               sim::RewardVariantName(b.reward.variant)),
+        differ("lid", lids(a), lids(b)),
+        differ("hand.actuation", sim::HandActuationName(a.scene.hand.actuation),
+               sim::HandActuationName(b.scene.hand.actuation)),
+        sim::FirstInterfaceDifference(a, b)})
+    if (!d.empty()) return d;
+  return "";
+}
+
 void RunConvert(const std::string& in, const std::string& config,
-                const std::vector<std::string>& overrides, std::string out) {
-  sim::RequireConfigFile(config);
-  std::ifstream file(config);
-  std::stringstream text;
-  text << file.rdbuf();
-  sim::ParseEnvConfig(text.str(), overrides, config);  // a bad one: its error
+                const std::vector<std::string>& overrides, std::string out,
+                bool relabel) {
+  const std::string text = common::ReadInputFile(config, "config");
+  const sim::EnvParams now = sim::ParseEnvConfig(text, overrides, config);
   if (out.empty()) out = in;
-  rl::EmbedPolicyConfig(in, ConfigWithOverrides(text.str(), overrides), out);
+  // A checkpoint converted in place would lose the optimizer state that
+  // the next --resume needs (policy files are written without it).
+  const rl::PolicyFileInfo info = rl::ReadPolicyFile(in);
+  std::error_code ec;
+  if (std::filesystem::equivalent(in, out, ec) && info.has_optimizer)
+    throw std::runtime_error(
+        "'" + in +
+        "' is a training checkpoint: converting it in place would strip the "
+        "optimizer state --resume needs; give --out <policy.pt>");
+  // Embedding another task's config would make the policy lie about what it
+  // was trained on.
+  const rl::PolicyMetadata& old = info.metadata;
+  if (!old.empty() && !relabel) {
+    const std::string diff = TaskDifference(
+        sim::ParseEnvConfig(old.env_config, {}, in + " (its embedded config)"),
+        now);
+    if (!diff.empty())
+      throw std::runtime_error("'" + in + "' was trained on another task (" +
+                               diff + "); give --relabel to embed " + config +
+                               " anyway");
+  }
+  rl::EmbedPolicyConfig(in, ConfigWithOverrides(text, overrides), out);
   std::printf("wrote %s: %s's config embedded; it runs without --config\n",
               out.c_str(), config.c_str());
 }
@@ -110,26 +156,27 @@ void RegisterPolicyCommands(CLI::App& app) {
   auto info_path = std::make_shared<std::string>();
   CLI::App* info = policy->add_subcommand("info", "what a policy file holds");
   info->add_option("file", *info_path, "policy.pt or checkpoint.pt")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();  // checked as a regular file when read (a FIFO blocks)
   info->callback([info_path] { RunInfo(*info_path); });
   struct ConvertOptions {
     std::string in, config, out;
     std::vector<std::string> overrides;
+    bool relabel = false;
   };
   auto c = std::make_shared<ConvertOptions>();
   CLI::App* convert = policy->add_subcommand(
       "convert", "embed the training config in an older policy file");
-  convert->add_option("file", c->in, "policy.pt")
-      ->required()
-      ->check(CLI::ExistingFile);
+  convert->add_option("file", c->in, "policy.pt")->required();
   convert->add_option("--config", c->config, "the config it was trained with")
       ->required();
   convert->add_option("--set", c->overrides,
                       "an override it was trained with, key=value");
   convert->add_option("--out", c->out, "output (default: in place)");
+  convert->add_flag("--relabel", c->relabel,
+                    "embed the config even if the file already carries one "
+                    "for another task (variant, lid, hand, interface)");
   convert->callback(
-      [c] { RunConvert(c->in, c->config, c->overrides, c->out); });
+      [c] { RunConvert(c->in, c->config, c->overrides, c->out, c->relabel); });
 }
 
 }  // namespace t2m::apps

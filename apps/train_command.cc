@@ -20,6 +20,8 @@
 #include "apps/stop_signal.h"
 #include "apps/training_log.h"
 #include "common/atomic_file.h"
+#include "common/input_file.h"
+#include "common/memory_check.h"
 #include "rl/blas_library.h"
 #include "rl/distributed/launch_settings.h"
 #include "rl/distributed/process_group.h"
@@ -43,19 +45,6 @@ struct TrainOptions {
   int nproc = 1;               // ranks to start on this machine
 };
 
-// About 0.8 MB of MuJoCo and buffers per env, with headroom (measured:
-// 1024 envs 1.05 GB resident, 256 slots x 12 lid variants 2.56 GB).
-constexpr double kBytesPerEnv = 1.0e6;
-
-double AvailableMemoryBytes() {
-  std::ifstream in("/proc/meminfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("MemAvailable:", 0) == 0)
-      return std::stod(line.substr(13)) * 1024;  // "MemAvailable:  N kB"
-  return 0;                                      // unknown: no bound
-}
-
 int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
              rl::distributed::ProcessGroup* group);
 
@@ -69,6 +58,28 @@ int RunTrainAsRank(const TrainOptions& o) {
       rl::distributed::ReadLaunchSettings();
   if (!launch.distributed()) return RunTrain(o, config, nullptr);
   rl::distributed::ProcessGroup group(launch);
+  // Every rank trains the same experiment: a rank started by hand with
+  // another ppo.num_envs would otherwise abort inside Gloo's threads at the
+  // first collective whose size differs. Each rank throws the same error.
+  const std::vector<std::string> experiments = group.Exchange(
+      "experiment", ConfigWithOverrides(config.source_text, o.overrides));
+  for (int r = 1; r < group.world_size(); ++r) {
+    std::string diff =
+        FirstExperimentDifference(experiments[0], experiments[r]);
+    const long steps_r =
+        rl::ParseTrainConfig(experiments[r], {}, "rank config").ppo.total_steps;
+    const long steps_0 =
+        rl::ParseTrainConfig(experiments[0], {}, "rank config").ppo.total_steps;
+    if (diff.empty() && steps_r != steps_0)
+      diff = "ppo.total_steps: " + std::to_string(steps_0) + " -> " +
+             std::to_string(steps_r);
+    if (!diff.empty())
+      throw std::runtime_error(
+          launch.Describe() + ": rank " + std::to_string(r) +
+          " trains another experiment than rank 0 (" + diff +
+          "): start every rank with the same --config "
+          "and --set");
+  }
   if (group.rank() == 0)
     std::printf("distributed: %d ranks, rendezvous at %s:%d\n",
                 group.world_size(), launch.master_addr.c_str(),
@@ -87,16 +98,11 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
              rl::distributed::ProcessGroup* group) {
   // Rank 0 alone owns the run folder and writes to the terminal.
   const bool lead = group == nullptr || group->rank() == 0;
-  const double memory = AvailableMemoryBytes();
   // An env per lid variant in every slot when the lid varies.
-  const double needed =
-      config.ppo.num_envs * kBytesPerEnv * sim::LidVariants(config.env).size();
-  if (memory > 0 && needed > 0.8 * memory)
-    throw std::runtime_error(
-        "ppo.num_envs = " + std::to_string(config.ppo.num_envs) +
-        " needs about " + std::to_string(int(needed / 1e9)) +
-        " GB, more than this machine has free (" +
-        std::to_string(int(memory / 1e9)) + " GB)");
+  common::RequireMemory(
+      config.ppo.num_envs * common::kBytesPerEnv *
+          sim::LidVariants(config.env).size(),
+      "ppo.num_envs = " + std::to_string(config.ppo.num_envs));
   std::unique_ptr<RunFolder> run;
   if (lead) run = std::make_unique<RunFolder>(o.out, o.resume, o.force);
   auto file = [&](const char* name) { return lead ? run->File(name) : ""; };
@@ -105,17 +111,33 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
                     saved_config = file("config.yaml");
   const std::string effective =
       ConfigWithOverrides(config.source_text, o.overrides);
-  if (lead && o.resume && std::filesystem::exists(saved_config)) {
-    std::ifstream in(saved_config);
-    std::stringstream saved;
-    saved << in.rdbuf();
-    const std::string diff = FirstExperimentDifference(saved.str(), effective);
+  // Every warm-start path exists, resumed or not (a typo is not ignored).
+  std::stringstream warm_paths(o.warm_start);
+  for (std::string p; std::getline(warm_paths, p, ',');)
+    if (!p.empty() && !std::filesystem::exists(p))
+      throw std::runtime_error("--warm-start '" + p +
+                               "': no such file or folder");
+  if (lead && o.resume) {
+    // The experiment of the run: its config.yaml, or, if that was deleted,
+    // the config embedded in its checkpoint.
+    std::string saved, source = saved_config;
+    if (std::filesystem::exists(saved_config)) {
+      saved = common::ReadInputFile(saved_config, "the run's config");
+    } else if (std::filesystem::exists(checkpoint)) {
+      saved = rl::ReadPolicyFile(checkpoint).metadata.env_config;
+      source = checkpoint + " (its embedded config; config.yaml is missing)";
+    }
+    if (saved.empty())
+      throw std::runtime_error(
+          "--resume: " + saved_config +
+          " is missing and the checkpoint carries no config: cannot tell "
+          "whether this is the same experiment");
+    const std::string diff = FirstExperimentDifference(saved, effective);
     if (!diff.empty())
       throw std::runtime_error("--resume with a different experiment (" + diff +
-                               ") than " + saved_config +
+                               ") than " + source +
                                "; only the budget may change");
   }
-  if (lead) common::WriteFileAtomically(saved_config, effective);
   const sim::EnvAssembly assembly(config.env);
   // Each rank's envs draw their own randomization (seed offset by rank).
   const unsigned long env_seed =
@@ -155,6 +177,10 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
   if (o.resume) {
     if (lead) trainer.LoadCheckpoint(checkpoint);
     trainer.SyncFromRankZero();  // every rank continues from rank 0's file
+    if (!o.warm_start.empty())
+      trainer.KeepDemosForBc(rl::LoadDemos(
+          o.warm_start, env.obs_dim(), env.state_dim(), env.action_dim(),
+          config.ppo.gamma, config.ppo.reward_scale));
     if (lead) {
       const KeptRows kept = KeepRowsUpTo(metrics, trainer.iteration());
       rows = kept.rows;
@@ -171,6 +197,9 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
             "not bit-identical to an uninterrupted run\n");
     }
   }
+  // Only now, with every input read and the checkpoint loaded: a failing
+  // --resume leaves the run's config.yaml as it was.
+  if (lead) common::WriteFileAtomically(saved_config, effective);
   const std::atomic<bool>& interrupted = StopOnSignal();
   const long total = config.ppo.total_steps;
   const long start_steps = trainer.env_steps();

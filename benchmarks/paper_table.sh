@@ -101,19 +101,20 @@ train() {  # method shape seed
     fi
     if [ -f "$dir/checkpoint.pt" ]; then
       extra+=(--resume)
-    else
+    elif [ -d "$dir" ]; then
       # A folder without a checkpoint was stopped before its first one:
       # nothing to continue, so it starts over.
-      if [ -d "$dir" ]; then extra+=(--force); fi
-      case $method in
-        hybrid)
-          demos "$shape"
-          extra+=(--warm-start "$out/demos/$shape") ;;
-        all_lids)
-          for s in $shapes; do demos "$s"; done
-          extra+=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon") ;;
-      esac
+      extra+=(--force)
     fi
+    # On --resume the demos feed the BC term only (no second cloning).
+    case $method in
+      hybrid)
+        demos "$shape"
+        extra+=(--warm-start "$out/demos/$shape") ;;
+      all_lids)
+        for s in $shapes; do demos "$s"; done
+        extra+=(--warm-start "$out/demos/cylinder,$out/demos/square,$out/demos/hexagon") ;;
+    esac
     mkdir -p "$(dirname "$dir")"
     echo "$(date +%H:%M) $method/$shape/s$seed: training to $steps steps ${extra[*]}"
     "$bin" train --config "$config" --out "$dir" "${extra[@]}" \

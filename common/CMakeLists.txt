@@ -3,6 +3,8 @@
 # thread pool, fingertip geometry and constants.
 add_library(t2m_common
   atomic_file.cc
+  input_file.cc
+  memory_check.cc
   config_bindings.cc
   config_fields.cc
   thread_pool.cc

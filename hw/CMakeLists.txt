@@ -35,6 +35,7 @@ add_library(t2m_hw
   qos.cc
   reality.cc
   ros/driver_naming.cc
+  ros/master_uri.cc
   sim_hand_node.cc
 )
 add_library(tac2motion::hw ALIAS t2m_hw)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/config_bindings.h"
+#include "common/input_file.h"
 #include "hw/bridge_fields.h"
 
 namespace t2m::hw {
@@ -66,12 +67,7 @@ BridgeConfig ParseBridgeConfig(const std::string& text,
 }
 
 BridgeConfig LoadBridgeConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw std::invalid_argument("bridge config: cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseBridgeConfig(text.str(),
+  return ParseBridgeConfig(common::ReadInputFile(path, "bridge config"),
                            std::filesystem::path(path).parent_path().string());
 }
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/input_file.h"
+
 namespace t2m::hw {
 namespace {
 
@@ -87,11 +89,10 @@ void ValidateLink(const LinkParams& link, double hand_rate) {
 }
 
 Reality LoadReality(const std::string& path) {
+  const std::string text = common::ReadInputFile(path, "reality");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::invalid_argument("reality '" + path + "': cannot read the file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument("reality '" + path + "': " + e.what());
   }

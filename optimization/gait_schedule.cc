@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/config_bindings.h"
+#include "common/input_file.h"
 
 namespace t2m::optimization {
 namespace {
@@ -125,11 +126,7 @@ GaitSchedule ParseGaitSchedule(const std::string& yaml_text) {
 }
 
 GaitSchedule LoadGaitSchedule(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("gait: cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseGaitSchedule(text.str());
+  return ParseGaitSchedule(common::ReadInputFile(path, "gait schedule"));
 }
 
 KnotSchedule ResolveKnots(const GaitSchedule& gait, int knots) {

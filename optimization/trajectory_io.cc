@@ -1,6 +1,7 @@
 #include "optimization/trajectory_io.h"
 #include "optimization/gait_trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,11 +9,45 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/input_file.h"
 
 namespace t2m::optimization {
 namespace {
 constexpr const char* kMagic = "# tac2motion gait trajectory v1";
 constexpr int kFixedColumns = 4 + sim::kNumFingers;  // knot,time,phase,lid,...
+// The gait a trajectory was optimized with, rebuilt from its knots (the
+// file keeps each knot's phase and holding fingers): phase i lasts as many
+// knots as carry its index, so resolving it on the same K gives the same
+// knots, and the MPC can re-solve from a file `gait` wrote. Empty when the
+// phase indices are not consecutive runs from 0 (a hand-edited file).
+GaitSchedule ScheduleFromKnots(const std::string& name,
+                               const KnotSchedule& knots) {
+  GaitSchedule gait;
+  gait.name = name;
+  for (size_t k = 0; k < knots.phase.size(); ++k) {
+    const int p = knots.phase[k];
+    if (p == static_cast<int>(gait.phases.size()) - 1) {
+      if (gait.phases.back().contact != knots.contact[k]) return {};
+      gait.phases.back().duration += 1;
+    } else if (p == static_cast<int>(gait.phases.size())) {
+      GaitPhase phase;
+      phase.name = "phase " + std::to_string(p);
+      phase.contact = knots.contact[k];
+      gait.phases.push_back(phase);
+    } else {
+      return {};
+    }
+  }
+  int fewest = sim::kNumFingers;
+  for (const GaitPhase& phase : gait.phases) {
+    int holding = 0;
+    for (bool c : phase.contact) holding += c;
+    fewest = std::min(fewest, holding);
+  }
+  gait.min_holding = std::min(gait.min_holding, fewest);
+  return gait;
+}
+
 }  // namespace
 
 std::string FormatTrajectoryCsv(const GaitTrajectory& g) {
@@ -45,8 +80,7 @@ void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait) {
 }
 
 GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("trajectory: cannot read '" + path + "'");
+  std::ifstream in = common::OpenInputFile(path, "trajectory");
   return ParseTrajectoryCsv(in, path);
 }
 
@@ -146,6 +180,7 @@ GaitTrajectory ParseTrajectoryCsv(std::istream& in, const std::string& path) {
     fail(line, "metadata says " + std::to_string(g.params.knots) +
                    " knots, file has " + std::to_string(g.knots()));
   g.schedule.knots = g.knots();
+  g.gait = ScheduleFromKnots(g.gait.name, g.schedule);
   return g;
 }
 

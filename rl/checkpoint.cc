@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.h"
+#include "common/input_file.h"
 #include "rl/checkpoint_header.h"
 
 namespace t2m::rl {
@@ -45,6 +46,44 @@ int64_t Digest(ActorCritic& model, const Normalizers& norms) {
   return static_cast<int64_t>(h);
 }
 
+// FNV-1a over everything else that changes behaviour: the interface
+// (shape header), the training progress, and the embedded config, version
+// and tactile encoder (a flipped digit in the config would silently turn
+// a 40 mm lid into a 30 mm one). Files written before it have none.
+int64_t MetadataDigest(const torch::Tensor& shape,
+                       const torch::Tensor& progress, const PolicyMetadata& m) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](const void* data, size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  };
+  for (const torch::Tensor* t : {&shape, &progress}) {
+    const auto c = t->contiguous().to(torch::kFloat64);
+    mix(c.data_ptr<double>(), sizeof(double) * c.numel());
+  }
+  for (const std::string* s :
+       {&m.env_config, &m.toolkit_version, &m.encoder_bytes}) {
+    const uint64_t n = s->size();  // lengths too: "ab"+"c" != "a"+"bc"
+    mix(&n, sizeof(n));
+    mix(s->data(), s->size());
+  }
+  return static_cast<int64_t>(h);
+}
+
+// Throws when the file carries a metadata digest that does not match.
+void CheckMetadataDigest(torch::serialize::InputArchive& archive,
+                         const std::string& path, const PolicyMetadata& m) {
+  torch::Tensor digest, shape, progress;
+  if (!archive.try_read("meta_digest", digest)) return;  // an older file
+  if (!archive.try_read("shape", shape) ||
+      !archive.try_read("progress", progress) ||
+      digest.item<int64_t>() != MetadataDigest(shape, progress, m))
+    throw std::runtime_error("'" + path +
+                             "' is corrupt: its embedded config, interface "
+                             "or progress does not match the digest stored "
+                             "with them");
+}
+
 bool NormalizersFinite(const Normalizers& norms) {
   for (const RunningMeanStd* r : {&norms.obs, &norms.state, &norms.value}) {
     for (double v : r->mean())
@@ -60,7 +99,28 @@ TrainingState LoadFromArchive(torch::serialize::InputArchive& archive,
                               torch::optim::Adam* optimizer,
                               Normalizers& norms);
 
+// The embedded config, version and encoder, checked against the digest.
+PolicyMetadata MetadataFrom(torch::serialize::InputArchive& archive,
+                            const std::string& path) {
+  PolicyMetadata m;
+  c10::IValue value;
+  if (archive.try_read("t2m_env_config", value) && value.isString())
+    m.env_config = value.toStringRef();
+  if (archive.try_read("t2m_version", value) && value.isString())
+    m.toolkit_version = value.toStringRef();
+  torch::Tensor bytes;
+  if (archive.try_read("t2m_tactile_encoder", bytes)) {
+    bytes = bytes.contiguous();
+    m.encoder_bytes.assign(
+        reinterpret_cast<const char*>(bytes.data_ptr<uint8_t>()),
+        static_cast<size_t>(bytes.numel()));
+  }
+  CheckMetadataDigest(archive, path, m);
+  return m;
+}
+
 torch::serialize::InputArchive OpenArchive(const std::string& path) {
+  common::RequireRegularFile(path, "checkpoint");  // a FIFO would block
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
@@ -86,7 +146,8 @@ std::string SerializeCheckpoint(ActorCritic& model,
                                 const TrainingState& state,
                                 const PolicyMetadata* metadata) {
   torch::serialize::OutputArchive archive;
-  archive.write("shape", EncodeShapeHeader(model->shape()));
+  const torch::Tensor shape = EncodeShapeHeader(model->shape());
+  archive.write("shape", shape);
   torch::serialize::OutputArchive model_archive;
   model->save(model_archive);
   archive.write("model", model_archive);
@@ -104,12 +165,12 @@ std::string SerializeCheckpoint(ActorCritic& model,
                   torch::tensor({stats[i]->count()}, torch::kFloat64));
   }
   archive.write("obs_clip", torch::tensor({norms.obs_clip}, torch::kFloat64));
-  archive.write(
-      "progress",
+  const torch::Tensor progress =
       torch::tensor({static_cast<double>(state.iteration),
                      static_cast<double>(state.env_steps), state.learning_rate,
                      state.episode_return, state.have_return ? 1.0 : 0.0},
-                    torch::kFloat64));
+                    torch::kFloat64);
+  archive.write("progress", progress);
   archive.write("digest", torch::tensor({Digest(model, norms)}, torch::kInt64));
   if (metadata && !metadata->empty()) {
     archive.write("t2m_env_config", c10::IValue(metadata->env_config));
@@ -123,6 +184,11 @@ std::string SerializeCheckpoint(ActorCritic& model,
       archive.write("t2m_tactile_encoder", bytes);
     }
   }
+  archive.write(
+      "meta_digest",
+      torch::tensor({MetadataDigest(shape, progress,
+                                    metadata ? *metadata : PolicyMetadata{})},
+                    torch::kInt64));
   // Serialized in memory first: libtorch's file writer cannot fail cleanly
   // (a short write ends in std::terminate from its destructor).
   std::ostringstream buffer;
@@ -141,29 +207,16 @@ void SaveCheckpoint(const std::string& path, ActorCritic& model,
       SerializeCheckpoint(model, optimizer, norms, state, metadata);
   try {
     common::WriteFileAtomically(path, bytes);
-  } catch (const std::runtime_error&) {
-    throw std::runtime_error("cannot write checkpoint '" + path +
-                             "' (disk full or not writable?); the previous "
-                             "one is kept");
+  } catch (const std::runtime_error& e) {
+    // e.g. "cannot write 'X': No space left on device (nothing replaced)"
+    throw std::runtime_error(std::string(e.what()) +
+                             "; the previous checkpoint is kept");
   }
 }
 
 PolicyMetadata ReadPolicyMetadata(const std::string& path) {
   auto archive = OpenArchive(path);
-  PolicyMetadata m;
-  c10::IValue value;
-  if (archive.try_read("t2m_env_config", value) && value.isString())
-    m.env_config = value.toStringRef();
-  if (archive.try_read("t2m_version", value) && value.isString())
-    m.toolkit_version = value.toStringRef();
-  torch::Tensor bytes;
-  if (archive.try_read("t2m_tactile_encoder", bytes)) {
-    bytes = bytes.contiguous();
-    m.encoder_bytes.assign(
-        reinterpret_cast<const char*>(bytes.data_ptr<uint8_t>()),
-        static_cast<size_t>(bytes.numel()));
-  }
-  return m;
+  return MetadataFrom(archive, path);
 }
 
 ActorCriticShape ReadCheckpointShape(const std::string& path) {
@@ -172,6 +225,12 @@ ActorCriticShape ReadCheckpointShape(const std::string& path) {
   if (!archive.try_read("shape", shape))
     throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
   return ParseShapeHeader(shape, path);
+}
+
+bool HasOptimizerState(const std::string& path) {
+  auto archive = OpenArchive(path);
+  torch::serialize::InputArchive optimizer;
+  return archive.try_read("optimizer", optimizer);
 }
 
 TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
@@ -206,6 +265,7 @@ TrainingState LoadFromArchive(torch::serialize::InputArchive& archive,
   if (!archive.try_read("shape", shape_tensor))
     throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
   const ActorCriticShape stored = ParseShapeHeader(shape_tensor, path);
+  MetadataFrom(archive, path);  // throws on a digest mismatch
   const ActorCriticShape& want = model->shape();
   if (stored.obs_dim != want.obs_dim || stored.state_dim != want.state_dim ||
       stored.action_dim != want.action_dim ||

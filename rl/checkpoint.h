@@ -69,6 +69,10 @@ TrainingState LoadCheckpointBytes(const std::string& bytes,
 // Reads only the shape stored in a checkpoint (to build the model first).
 ActorCriticShape ReadCheckpointShape(const std::string& path);
 
+// True for a training checkpoint (it holds the optimizer state --resume
+// needs), false for a policy file.
+bool HasOptimizerState(const std::string& path);
+
 }  // namespace t2m::rl
 
 #endif  // T2M_RL_CHECKPOINT_H_

@@ -1,4 +1,5 @@
 #include "rl/demo_dataset.h"
+#include "common/input_file.h"
 
 #include <cmath>
 #include <filesystem>
@@ -21,8 +22,7 @@ DemoDataset LoadDemoFile(const std::string& where, int obs_dim, int state_dim,
                          int action_dim, double gamma, double reward_scale) {
   std::string path = where;
   if (std::filesystem::is_directory(path)) path += "/demos.csv";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("demos: cannot read '" + path + "'");
+  std::ifstream in = common::OpenInputFile(path, "demos");
   auto fail = [&](long line, const std::string& what) {
     throw std::runtime_error("demos " + path + ":" + std::to_string(line) +
                              ": " + what);

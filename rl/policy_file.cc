@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/input_file.h"
 #include "rl/checkpoint.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
@@ -41,7 +42,8 @@ PolicyMetadata MakePolicyMetadata(const std::string& config_yaml) {
   const std::string& encoder = env.tactile.encoder;
   if (encoder.size() > 3 &&
       encoder.compare(encoder.size() - 3, 3, ".pt") == 0) {
-    std::ifstream in(encoder, std::ios::binary);
+    std::ifstream in =
+        common::OpenInputFile(encoder, "tactile encoder", /*binary=*/true);
     std::stringstream bytes;
     bytes << in.rdbuf();
     if (!in || bytes.str().empty())
@@ -66,6 +68,7 @@ PolicyFileInfo ReadPolicyFile(const std::string& path) {
   info.obs_clip = p.norms.obs_clip;
   info.normalizer_samples = p.norms.obs.count();
   info.metadata = ReadPolicyMetadata(path);
+  info.has_optimizer = HasOptimizerState(path);
   return info;
 }
 

@@ -27,6 +27,7 @@ struct PolicyFileInfo {
   long iteration = 0, env_steps = 0;
   double obs_clip = 0, normalizer_samples = 0;
   PolicyMetadata metadata;
+  bool has_optimizer = false;  // a training checkpoint (--resume needs it)
   bool self_describing() const { return !metadata.empty(); }
 };
 

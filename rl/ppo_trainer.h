@@ -86,6 +86,13 @@ class PpoTrainer {
   // decaying BC term when params.bc_weight > 0. ppo_warm_start.cc.
   WarmStartStats WarmStart(const DemoDataset& demos);
 
+  // On --resume of a warm-started run: keeps the demos for the BC term only
+  // (the cloning passes happened in the first session), so the continuation
+  // optimizes the same loss.
+  void KeepDemosForBc(const DemoDataset& demos) {
+    if (params_.bc_weight > 0) demos_ = demos;
+  }
+
   // Every file saved from now on carries `metadata` (rl/policy_file.h).
   void set_policy_metadata(PolicyMetadata metadata) {
     metadata_ = std::move(metadata);

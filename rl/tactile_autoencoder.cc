@@ -1,12 +1,14 @@
 #include "rl/tactile_autoencoder.h"
 
 #include <torch/torch.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+
+#include "common/atomic_file.h"
+#include "common/input_file.h"
 
 namespace t2m::rl {
 namespace {
@@ -45,12 +47,11 @@ void SaveTactileAutoencoder(const std::string& path, TactileAutoencoder& model,
   torch::serialize::OutputArchive weights;
   model->save(weights);
   archive.write("model", weights);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  archive.save_to(tmp);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write '" + path + "'");
-  }
+  // In memory first: libtorch's file writer cannot fail cleanly (a short
+  // write under a full disk or a file-size limit ends in std::terminate).
+  std::ostringstream buffer;
+  archive.save_to(buffer);
+  common::WriteFileAtomically(path, buffer.str());
 }
 
 namespace {
@@ -85,6 +86,7 @@ TactileAutoencoder FromArchive(torch::serialize::InputArchive& archive,
 }  // namespace
 
 TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
+  common::RequireRegularFile(path, "tactile encoder");
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "common/config_bindings.h"
+#include "common/input_file.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::rl {
@@ -50,12 +51,8 @@ TrainConfig ParseTrainConfig(const std::string& text,
 
 TrainConfig LoadTrainConfig(const std::string& path,
                             const std::vector<std::string>& overrides) {
-  sim::RequireConfigFile(path);
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read config '" + path + "'");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return ParseTrainConfig(buffer.str(), overrides, path);
+  return ParseTrainConfig(common::ReadInputFile(path, "config"), overrides,
+                          path);
 }
 
 }  // namespace t2m::rl

@@ -58,6 +58,11 @@ sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request) {
     const auto given = optimization::ReadTrajectoryCsv(request.trajectory);
     nlp = given.params;
     schedule = given.gait;
+    if (schedule.phases.empty())
+      throw std::invalid_argument(
+          "--trajectory " + request.trajectory +
+          ": its knots do not spell a gait (phase indices must run 0, 1, "
+          "... in order) so the MPC cannot re-solve it");
   }
   optimization::GaitSolver solver(env.scene(), schedule, nlp);
   const auto solved = solver.Solve();

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 #include <trajectory_msgs/JointTrajectory.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "hw/dds_participant.h"
 #include "hw/hand_endpoint.h"
 #include "hw/ros/driver_naming.h"
+#include "hw/ros/master_uri.h"
 
 namespace t2m::hw {
 namespace {
@@ -84,9 +86,10 @@ class DriverListener {
 // ros::init once per process; ros::shutdown unregisters the node from the
 // master on every way out.
 struct RosNode {
-  explicit RosNode(const RosParams& p) {
+  // `master`: validated by ResolveMasterUri (roscpp aborts on a bad one).
+  RosNode(const RosParams& p, const MasterAddress& master) {
     ros::M_string remappings;
-    if (!p.master_uri.empty()) remappings["__master"] = p.master_uri;
+    remappings["__master"] = master.uri;
     ros::init(remappings, p.node_name, ros::init_options::NoSigintHandler);
   }
   ~RosNode() { ros::shutdown(); }
@@ -130,12 +133,25 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
                                 const std::atomic<bool>& stop) {
   ValidateBridgeConfig(config);
   const RosParams& rp = config.ros;
-  RosNode node(rp);
-  const std::string timeout = std::to_string(options.driver_timeout) + " s";
+  const MasterAddress master = ResolveMasterUri(rp.master_uri);
+  char timeout[32];
+  std::snprintf(timeout, sizeof(timeout), "%g s", options.driver_timeout);
+  const std::string no_master =
+      "no ROS master at " + master.uri + " within " + timeout +
+      " (is roscore or the driver's launch running? set ros.master_uri or "
+      "ROS_MASTER_URI)";
+  // Our own connect first, against the deadline: roscpp's would block for
+  // minutes on an unroutable host.
+  const auto begin = Clock::now();
+  WaitFor(
+      [&] {
+        const double left = options.driver_timeout - SecondsSince(begin);
+        return left > 0 && MasterReachable(master, std::min(left, 0.5));
+      },
+      options.driver_timeout, stop, no_master);
+  RosNode node(rp, master);
   WaitFor([] { return ros::master::check(); }, options.driver_timeout, stop,
-          "no ROS master at " + ros::master::getURI() + " within " + timeout +
-              " (is roscore or the driver's launch running? set "
-              "ros.master_uri or ROS_MASTER_URI)");
+          no_master);
 
   ros::NodeHandle nh;
   DriverListener listener(rp.joint_states_topic, rp.joint_prefix);

@@ -1,5 +1,6 @@
 #include "rl/distributed/launch_settings.h"
 
+#include <net/if.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -90,8 +91,23 @@ LaunchSettings ReadLaunchSettings(
                                   " is out of range: expected 1-65535");
     s.master_port = static_cast<int>(port);
   }
-  if (const char* v = First(get, {"GLOO_SOCKET_IFNAME"}, name))
+  if (const char* v = First(get, {"GLOO_SOCKET_IFNAME"}, name)) {
+    // Checked here, on every rank: Gloo's own failure reaches the other
+    // ranks only as a "Broken pipe".
+    if (if_nametoindex(v) == 0) {
+      std::string have;
+      if (struct if_nameindex* list = if_nameindex()) {
+        for (auto* i = list; i->if_index != 0; ++i)
+          have += (have.empty() ? "" : ", ") + std::string(i->if_name);
+        if_freenameindex(list);
+      }
+      throw std::invalid_argument(std::string("GLOO_SOCKET_IFNAME=") + v +
+                                  ": no such network interface here (this "
+                                  "machine has: " +
+                                  have + ")");
+    }
     s.socket_interface = v;
+  }
   if (const char* v = First(get, {"T2M_DIST_TIMEOUT"}, name)) {
     char* end = nullptr;
     const double t = std::strtod(v, &end);

@@ -131,8 +131,10 @@ ProcessGroup::ProcessGroup(const LaunchSettings& s)
     else
       options->devices.push_back(c10d::ProcessGroupGloo::createDefaultDevice());
   } catch (const std::exception& e) {
-    throw std::runtime_error(me + ": no network device for Gloo (" +
-                             FirstLine(e) + "); set GLOO_SOCKET_IFNAME");
+    const std::string error = me + ": no network device for Gloo (" +
+                              FirstLine(e) + "); set GLOO_SOCKET_IFNAME";
+    ReportFailure(error);  // the others then say why, not "Broken pipe"
+    throw std::runtime_error(error);
   }
   options->threads = 1;  // one collective at a time: the learner's
   try {
@@ -141,8 +143,17 @@ ProcessGroup::ProcessGroup(const LaunchSettings& s)
         s.world_size, options);
     handles_->beats = Connect(s, false);
   } catch (const std::exception& e) {
+    // A rank that failed first left its reason in the store.
+    std::string first;
+    try {
+      for (int r = 0; r < s.world_size && first.empty(); ++r)
+        if (r != s.rank && store.check({Key("error", r)}))
+          first = "; rank " + std::to_string(r) +
+                  " failed first: " + ReadString(store, Key("error", r));
+    } catch (const std::exception&) {  // the store went with rank 0
+    }
     throw std::runtime_error(me + ": Gloo could not connect the ranks (" +
-                             FirstLine(e) + ")");
+                             FirstLine(e) + ")" + first);
   }
   heartbeat_ = std::thread([this] { Heartbeat(); });
 }
@@ -163,6 +174,28 @@ void ProcessGroup::Heartbeat() {
       return;
     }
   }
+}
+
+std::vector<std::string> ProcessGroup::Exchange(const std::string& key,
+                                                const std::string& value) {
+  c10d::TCPStore& store = *handles_->store;
+  store.set("t2m/exchange/" + key + "/" + std::to_string(settings_.rank),
+            Bytes(value));
+  std::vector<std::string> values(settings_.world_size);
+  for (int r = 0; r < settings_.world_size; ++r) {
+    const std::string k = "t2m/exchange/" + key + "/" + std::to_string(r);
+    try {
+      store.wait({k}, Milliseconds(settings_.timeout_s));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(settings_.Describe() + ": rank " +
+                               std::to_string(r) + " did not give its " + key +
+                               " within " +
+                               std::to_string(int(settings_.timeout_s)) +
+                               " s (" + FirstLine(e) + ")");
+    }
+    values[r] = ReadString(store, k);
+  }
+  return values;
 }
 
 void ProcessGroup::ReportFailure(const std::string& message) {

@@ -17,6 +17,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "rl/distributed/launch_settings.h"
 
@@ -47,6 +48,12 @@ class ProcessGroup {
   void Barrier(const char* what);
   // True on every rank when `flag` is true on any (e.g. a stop signal).
   bool AnyRank(bool flag);
+
+  // Every rank's `value` for `key`, indexed by rank (through the store, not
+  // Gloo: it works before any collective, e.g. to compare the configs that
+  // size the collectives; a mismatch there aborts inside Gloo's threads).
+  std::vector<std::string> Exchange(const std::string& key,
+                                    const std::string& value);
 
   // Tells the other ranks why this one is about to exit (their failed
   // collective then quotes it); best effort.

@@ -11,14 +11,18 @@
 
 namespace t2m::sim {
 
-DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
-                        const DemoParams& demo) {
-  const EnvParams& params = assembly.params();
+void ValidateDemoParams(const DemoParams& demo) {
   if (demo.keep_best > demo.episodes)
     throw std::invalid_argument(
         "keeping the best " + std::to_string(demo.keep_best) + " of " +
         std::to_string(demo.episodes) +
         " demo episodes: record at least as many as are kept");
+}
+
+DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
+                        const DemoParams& demo) {
+  const EnvParams& params = assembly.params();
+  ValidateDemoParams(demo);
   const Scene& scene = assembly.scene();
   const std::unique_ptr<LidEnv> owned = assembly.MakeEnv();
   LidEnv& env = *owned;

@@ -38,6 +38,10 @@ struct DemoSummary {
 };
 
 // Records and returns both CSV texts (write them with WriteFileAtomically).
+// Throws std::invalid_argument for settings that cannot be recorded
+// (keep_best > episodes): called before any optimization or output.
+void ValidateDemoParams(const DemoParams& demo);
+
 DemoSummary RecordDemos(const EnvAssembly& env, Controller& controller,
                         const DemoParams& demo);
 

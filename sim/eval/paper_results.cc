@@ -1,4 +1,5 @@
 #include "sim/eval/paper_results.h"
+#include "common/input_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -66,11 +67,7 @@ std::vector<PaperResult> ParsePaperResults(const std::string& text,
 }
 
 std::vector<PaperResult> ReadPaperResults(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw std::invalid_argument("cannot read '" + path + "'");
-  std::stringstream text;
-  text << file.rdbuf();
-  return ParsePaperResults(text.str(), path);
+  return ParsePaperResults(common::ReadInputFile(path, "paper results"), path);
 }
 
 std::string FormatPaperResults(const std::vector<PaperResult>& results) {

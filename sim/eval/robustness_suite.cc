@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/config_bindings.h"
+#include "common/input_file.h"
 #include "sim/task/env_config.h"
 
 namespace t2m::sim {
@@ -63,12 +64,7 @@ std::vector<RobustnessBand> ParseRobustnessSuite(const std::string& yaml,
 }
 
 std::vector<RobustnessBand> LoadRobustnessSuite(const std::string& path) {
-  RequireConfigFile(path);
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument("cannot read suite '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseRobustnessSuite(text.str(), path);
+  return ParseRobustnessSuite(common::ReadInputFile(path, "suite"), path);
 }
 
 double FractionAtLeast(const std::vector<BandResult>& results,

@@ -77,7 +77,8 @@ Fields MakeSceneFields() {
       Range::Closed(1, 10000), "", "MuJoCo njmax (per-step buffer)");
   f.Number(
       "scene.timestep", [](SceneParams& p) -> double& { return p.timestep; },
-      Range::OpenClosed(0, 0.02), "s", "physics step");
+      // Below 0.1 ms an episode spans microseconds: the lid cannot turn.
+      Range::Closed(1e-4, 0.02), "s", "physics step");
   f.Number(
       "scene.fingertip_friction",
       [](SceneParams& p) -> double& { return p.fingertip_friction; },

@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "common/memory_check.h"
 #include "sim/sensing/tactile_encoder_registry.h"
+#include "sim/task/lid_variants.h"
 
 namespace t2m::sim {
 
@@ -31,6 +33,14 @@ std::unique_ptr<LidEnv> EnvAssembly::MakeEnv(
 std::unique_ptr<BatchedEnv> EnvAssembly::MakeBatch(int num_envs,
                                                    int num_threads,
                                                    uint64_t seed) const {
+  // Every batch, whoever asks for it (train, env rollout, the Python API),
+  // passes the same free-memory check before allocating.
+  const size_t variants = LidVariants(params_).size();
+  common::RequireMemory(
+      double(num_envs) * double(variants) * common::kBytesPerEnv,
+      std::to_string(num_envs) + " envs" +
+          (variants > 1 ? " x " + std::to_string(variants) + " lid variants"
+                        : std::string()));
   return std::make_unique<BatchedEnv>(scene_, params_, num_envs, num_threads,
                                       seed, encoder_);
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/config_bindings.h"
+#include "common/input_file.h"
 #include "sim/task/env_fields.h"
 #include "sim/task/task_version.h"
 
@@ -75,11 +76,7 @@ EnvParams ParseEnvConfigNode(const YAML::Node& root,
 }
 
 void RequireConfigFile(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path))
-    throw std::invalid_argument("cannot read config '" + path + "': " +
-                                (std::filesystem::exists(path)
-                                     ? "not a regular file"
-                                     : "no such file"));
+  common::RequireRegularFile(path, "config");
 }
 
 EnvParams LoadEnvConfig(const std::string& path,

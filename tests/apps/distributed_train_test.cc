@@ -96,6 +96,36 @@ TEST(DistributedTrain, AKilledRankEndsTheOtherWithAnErrorNamingIt) {
   EXPECT_NE(r.output.find("resumed"), std::string::npos) << r.output;
 }
 
+// Was: rank 0 aborted with an uncaught gloo::EnforceNotMet at the first
+// collective whose size differed.
+TEST(DistributedTrain, RanksStartedWithDifferentConfigsNameTheDifference) {
+  const std::string out = Dir() + "/dist_mismatch";
+  const int port = rl::distributed::FreeLoopbackPort();
+  auto env = [&](int rank) {
+    return std::vector<std::string>{
+        "MASTER_ADDR=127.0.0.1", "MASTER_PORT=" + std::to_string(port),
+        "WORLD_SIZE=2", "RANK=" + std::to_string(rank), "T2M_DIST_TIMEOUT=20"};
+  };
+  std::vector<std::string> zero_args = TinyTrain(out, 128);
+  zero_args.insert(zero_args.begin(), T2M_BINARY);
+  std::vector<std::string> one_args = TinyTrain(out + "_1", 128);
+  one_args.insert(one_args.begin(), T2M_BINARY);
+  one_args.insert(one_args.end(), {"--set", "ppo.num_envs=8"});
+  testing::Process zero(zero_args, Dir() + "/mismatch0.log", env(0));
+  testing::Process one(one_args, Dir() + "/mismatch1.log", env(1));
+  EXPECT_EQ(zero.Wait(60), 1);
+  EXPECT_EQ(one.Wait(60), 1);
+  for (const char* log : {"/mismatch0.log", "/mismatch1.log"}) {
+    const std::string text = Slurp(Dir() + log);
+    EXPECT_NE(text.find("rank 1 trains another experiment than rank 0 "
+                        "(ppo.num_envs: 4 -> 8)"),
+              std::string::npos)
+        << text;
+    EXPECT_EQ(Lines(text), 1) << text;
+  }
+  EXPECT_FALSE(fs::exists(out + "/checkpoint.pt"));
+}
+
 TEST(DistributedTrain, BadRendezvousSettingsAreOneLineEach) {
   const std::string out = Dir() + "/dist_bad";
   const std::string free_port =
@@ -116,6 +146,9 @@ TEST(DistributedTrain, BadRendezvousSettingsAreOneLineEach) {
       {{"MASTER_ADDR=127.0.0.1", "MASTER_PORT=" + free_port, "WORLD_SIZE=2",
         "RANK=0", "T2M_DIST_TIMEOUT=1"},
        "rank 1 did not join within 1 s"},
+      {{"MASTER_ADDR=127.0.0.1", "WORLD_SIZE=2", "RANK=1",
+        "GLOO_SOCKET_IFNAME=nosuchif0"},
+       "GLOO_SOCKET_IFNAME=nosuchif0: no such network interface"},
   };
   for (const Case& c : cases) {
     const Result r = RunCli(TinyTrain(out), 60, c.env);

@@ -68,8 +68,12 @@ TEST(PolicyCli, APolicyRunsWithoutItsConfigAndRefusesAContradictingOne) {
   const std::string policy = out + "/policy.pt";
   Result r = RunCli(Eval(policy));
   EXPECT_EQ(r.rc, 0) << r.output;
-  r = RunCli(Eval(policy, {"--set", "lid.shape=square"}));
+  // Another lid by --set alone (no --lid): it runs on that lid only.
+  r = RunCli({"eval", "--policy", policy, "--set", "lid.shape=square",
+              "--agents", "2", "--steps", "20"});
   EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("evaluated square"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("evaluated cylinder"), std::string::npos) << r.output;
   r = RunCli(Eval(policy, {"--set", "control.action_scale=0.2"}));
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.output.find("control.action_scale: 0.1 in training, 0.2 now"),

@@ -267,7 +267,8 @@ TEST(Checkpoint, AFullDiskKeepsThePreviousCheckpoint) {
     error = e.what();
   }
   setrlimit(RLIMIT_FSIZE, &old_limit);
-  EXPECT_NE(error.find("the previous one is kept"), std::string::npos) << error;
+  EXPECT_NE(error.find("the previous checkpoint is kept"), std::string::npos)
+      << error;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(entry.path().filename().string(), "checkpoint.pt")
         << "temporary left behind";
