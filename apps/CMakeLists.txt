@@ -18,6 +18,7 @@ add_executable(tac2motion
   bridge_options.cc
   cli_checks.h
   compare_command.cc
+  method_spec.cc
   config_command.cc
   env_command.cc
   eval_command.cc

@@ -13,6 +13,7 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
+#include "apps/method_spec.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
 #include "common/input_file.h"
@@ -73,32 +74,15 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs,
                                  bool defaults) {
   std::vector<Method> methods;
   for (const std::string& spec : specs) {
-    const auto eq = spec.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-      throw std::invalid_argument(
-          "--method '" + spec + "': expected name=policy.pt, name=<" +
-          ControllerChoices(kUseEval) + "> or name=policy.pt@config.yaml");
+    const MethodSpec parsed = ParseMethodSpec(spec);
     Method m;
-    m.name = spec.substr(0, eq);
-    // The name is a CSV cell and a table cell: no separators in it.
-    if (m.name.find_first_of(",\"\n\r|") != std::string::npos)
-      throw std::invalid_argument("--method '" + spec +
-                                  "': a name cannot hold , \" | or a newline");
+    m.name = parsed.name;
+    m.config = parsed.config;
+    const std::string& what = parsed.target;
     for (const Method& seen : methods)
       if (seen.name == m.name)
         throw std::invalid_argument("--method: the name '" + m.name +
                                     "' is given twice");
-    std::string what = spec.substr(eq + 1);
-    // "name=policy.pt@config.yaml": the env the method was trained in (a
-    // baseline policy runs without the Tac2Motion variants' virtual torque).
-    if (const auto at = what.rfind('@'); at != std::string::npos) {
-      m.config = what.substr(at + 1);
-      what = what.substr(0, at);
-      if (m.config.empty())
-        throw std::invalid_argument("--method '" + spec +
-                                    "': nothing after '@' (name a config, or "
-                                    "drop the '@')");
-    }
     if (IsRegisteredController(what)) {
       m.choice.controller = what;
     } else if (!defaults && !fs::exists(what)) {

@@ -10,12 +10,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-600}
 out=${2:-runs/fuzz}
-targets=${3:-env_config,train_config,bridge_config,gait_schedule,trajectory_csv,hand_safety,demos_csv,checkpoint}
+targets=${3:-env_config,train_config,bridge_config,gait_schedule,trajectory_csv,hand_safety,demos_csv,checkpoint,policy_file,reality,robustness_suite,method_spec}
 cxx=${CXX_FUZZ:-clang++}
 command -v "$cxx" > /dev/null || { echo "fuzz: $cxx not found (apt-get install clang libclang-rt-dev)"; exit 2; }
 mkdir -p "$out"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-       -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3)
+       -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3
+       -DT2M_TOOLKIT_VERSION=\"fuzz\")
 # The env config and what its declared fields pull in (the lid-shape
 # registry with its geometry, the encoder registry, the reward weights).
 sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/task/env_fields.cc
@@ -25,21 +26,27 @@ sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/task/env_fields.cc
             sim/scene/lid_shape.cc sim/scene/lid_shapes/*.cc
             sim/scene/lid_profile.cc sim/scene/xml_element.cc
             sim/sensing/tactile_encoder_registry.cc sim/sensing/tactile_encoder.cc
-            common/config_bindings.cc common/config_fields.cc)
+            common/config_bindings.cc common/config_fields.cc common/input_file.cc)
 hand=(hw/hand_safety.cc hw/joint_map.cc sim/scene/shadow_hand_spec.cc)
 declare -A sources=(
   [env_config]="${sim_params[*]}"
   [train_config]="rl/train_config.cc rl/ppo_params.cc ${sim_params[*]}"
-  [bridge_config]="hw/bridge_config.cc hw/bridge_fields.cc common/config_bindings.cc common/config_fields.cc ${hand[*]}"
-  [gait_schedule]="optimization/gait_schedule.cc common/config_bindings.cc sim/scene/shadow_hand_spec.cc"
-  [trajectory_csv]="optimization/trajectory_io.cc common/atomic_file.cc sim/scene/shadow_hand_spec.cc"
+  [bridge_config]="hw/bridge_config.cc hw/bridge_fields.cc common/config_bindings.cc common/config_fields.cc common/input_file.cc ${hand[*]}"
+  [gait_schedule]="optimization/gait_schedule.cc common/config_bindings.cc common/input_file.cc sim/scene/shadow_hand_spec.cc"
+  [trajectory_csv]="optimization/trajectory_io.cc common/atomic_file.cc common/input_file.cc sim/scene/shadow_hand_spec.cc"
   [hand_safety]="${hand[*]}"
-  [demos_csv]="rl/demo_dataset.cc"
-  [checkpoint]="rl/policy_controller.cc rl/checkpoint.cc rl/checkpoint_header.cc rl/actor_critic.cc rl/running_stats.cc common/atomic_file.cc"
+  [demos_csv]="rl/demo_dataset.cc common/input_file.cc"
+  [checkpoint]="rl/zip_integrity.cc rl/policy_controller.cc rl/checkpoint.cc rl/checkpoint_header.cc rl/actor_critic.cc rl/running_stats.cc common/atomic_file.cc common/input_file.cc"
+  [policy_file]="rl/zip_integrity.cc rl/policy_file.cc rl/checkpoint.cc rl/checkpoint_header.cc rl/actor_critic.cc rl/running_stats.cc common/atomic_file.cc sim/task/observation_layout.cc ${sim_params[*]}"
+  [reality]="hw/reality.cc ${sim_params[*]}"
+  [robustness_suite]="sim/eval/robustness_suite.cc sim/eval/rotation_metrics.cc ${sim_params[*]}"
+  [method_spec]="apps/method_spec.cc"
 )
 # libtorch (not instrumented; its own allocations are not ours to leak-check)
-torch_flags=(-I/usr/include/torch/csrc/api/include -ltorch -ltorch_cpu -lc10)
-declare -A uses_torch=([demos_csv]=1 [checkpoint]=1)
+torch_flags=(-I/usr/include/torch/csrc/api/include -ltorch -ltorch_cpu -lc10 -lz)
+declare -A uses_torch=([demos_csv]=1 [checkpoint]=1 [policy_file]=1)
+# Inputs larger than the default 4 KB (a real policy file is ~23 KB).
+declare -A max_len=([policy_file]=65536)
 declare -A seeds=(
   [env_config]="configs/*.yaml"
   [train_config]="configs/*.yaml"
@@ -49,6 +56,10 @@ declare -A seeds=(
   [hand_safety]=""
   [demos_csv]=""
   [checkpoint]=""
+  [policy_file]="tests/fuzz/seeds/tiny_policy.pt"
+  [reality]="configs/reality/*.yaml"
+  [robustness_suite]="configs/robustness/*.yaml"
+  [method_spec]=""
 )
 failed=0
 printf "%-16s %10s %8s %8s  %s\n" target execs corpus seconds result
@@ -67,7 +78,7 @@ for t in ${targets//,/ }; do
   log="$out/$t.log"
   rc=0
   ASAN_OPTIONS=detect_leaks=$leaks:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "$bin" "$corpus" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
+    "$bin" "$corpus" -max_total_time="$seconds" -max_len="${max_len[$t]:-4096}" -timeout=10 \
     -artifact_prefix="$out/${t}_" -print_final_stats=1 > "$log" 2>&1 || rc=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   files=$(find "$corpus" -type f | wc -l)

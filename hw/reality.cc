@@ -34,7 +34,9 @@ void ReadLink(const YAML::Node& node, const std::string& file,
   if (!node.IsMap())
     throw std::invalid_argument(file + ": link: expected a map");
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar())
+      throw std::invalid_argument(file + ": link: expected names as keys");
+    const std::string key = kv.first.Scalar();
     std::string where = file;
     where += ": link." + key;
     if (key == "command_latency_ms") {
@@ -46,7 +48,12 @@ void ReadLink(const YAML::Node& node, const std::string& file,
     } else if (key == "command_drop") {
       link.command_drop = ReadNumber(kv.second, where);
     } else if (key == "seed") {
-      link.seed = static_cast<uint64_t>(ReadNumber(kv.second, where));
+      const double seed = ReadNumber(kv.second, where);
+      // A cast of a negative or huge double is undefined behaviour.
+      if (!(seed >= 0 && seed <= 9.0e15) || seed != std::floor(seed))
+        throw std::invalid_argument(where +
+                                    ": expected an integer in [0, 9e15]");
+      link.seed = static_cast<uint64_t>(seed);
     } else {
       throw std::invalid_argument(
           where +
@@ -89,7 +96,10 @@ void ValidateLink(const LinkParams& link, double hand_rate) {
 }
 
 Reality LoadReality(const std::string& path) {
-  const std::string text = common::ReadInputFile(path, "reality");
+  return ParseReality(common::ReadInputFile(path, "reality"), path);
+}
+
+Reality ParseReality(const std::string& text, const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -100,16 +110,24 @@ Reality LoadReality(const std::string& path) {
     throw std::invalid_argument("reality '" + path + "': expected a map");
   Reality r;
   r.name = std::filesystem::path(path).stem().string();
+  // Scalars only: yaml-cpp's own conversion error names no key.
+  auto scalar = [&](const YAML::Node& node, const std::string& key) {
+    if (!node.IsScalar())
+      throw std::invalid_argument(path + ": " + key + ": expected a value");
+    return node.Scalar();
+  };
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = scalar(kv.first, "a key");
     if (key == "description") {
-      r.description = kv.second.as<std::string>();
+      r.description = scalar(kv.second, key);
     } else if (key == "set") {
       if (!kv.second.IsMap())
         throw std::invalid_argument(path + ": set: expected a map key: value");
-      for (const auto& s : kv.second)
-        r.env_overrides.push_back(s.first.as<std::string>() + "=" +
-                                  s.second.as<std::string>());
+      for (const auto& s : kv.second) {
+        const std::string name = scalar(s.first, "set: a key");
+        r.env_overrides.push_back(name + "=" +
+                                  scalar(s.second, "set: " + name));
+      }
     } else if (key == "link") {
       ReadLink(kv.second, path, r.link);
     } else {

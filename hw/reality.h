@@ -38,6 +38,8 @@ struct Reality {
 // Reads and checks a reality YAML (keys: description, set, link); throws
 // std::invalid_argument with the file and the key on anything wrong.
 Reality LoadReality(const std::string& path);
+// The same from YAML text; `path` names it in errors (and gives its name).
+Reality ParseReality(const std::string& text, const std::string& path);
 // Throws std::invalid_argument if a value is out of range for `hand_rate`.
 void ValidateLink(const LinkParams& link, double hand_rate);
 

@@ -25,10 +25,14 @@ add_library(t2m_rl
   tactile_encoder_factory.cc
   train_config.cc
   vector_env.cc
+  zip_integrity.cc
 )
 add_library(tac2motion::rl ALIAS t2m_rl)
 target_include_directories(t2m_rl PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(t2m_rl PUBLIC tac2motion::sim ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+# zlib: the CRC-32 of the policy files' zip entries (rl/zip_integrity.h).
+find_package(ZLIB REQUIRED)
+target_link_libraries(t2m_rl PUBLIC tac2motion::sim ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS}
+  PRIVATE ZLIB::ZLIB)
 # libtorch's headers trip -Wextra (unused parameters); keep our code strict.
 target_include_directories(t2m_rl SYSTEM PUBLIC ${TORCH_INCLUDE_DIRS})
 

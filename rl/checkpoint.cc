@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/input_file.h"
 #include "rl/checkpoint_header.h"
+#include "rl/zip_integrity.h"
 
 namespace t2m::rl {
 namespace {
@@ -119,16 +120,32 @@ PolicyMetadata MetadataFrom(torch::serialize::InputArchive& archive,
   return m;
 }
 
-torch::serialize::InputArchive OpenArchive(const std::string& path) {
-  common::RequireRegularFile(path, "checkpoint");  // a FIFO would block
+// libtorch's reader checks no CRC, and a damaged pickle can crash its
+// TorchScript type parser: the zip's CRCs are checked first.
+torch::serialize::InputArchive ArchiveFromBytes(const std::string& bytes,
+                                                const std::string& name) {
+  if (const std::string error = ZipIntegrityError(bytes); !error.empty())
+    throw std::runtime_error("cannot read checkpoint '" + name +
+                             "': truncated or corrupt (" + error + ")");
   torch::serialize::InputArchive archive;
   try {
-    archive.load_from(path);
+    std::istringstream in(bytes);
+    archive.load_from(in);
   } catch (const std::exception&) {  // c10::Error, or TorchScript's parser
-    throw std::runtime_error("cannot read checkpoint '" + path +
-                             "': missing, truncated or corrupt");
+    throw std::runtime_error("cannot read checkpoint '" + name +
+                             "': truncated or corrupt");
   }
   return archive;
+}
+
+torch::serialize::InputArchive OpenArchive(const std::string& path) {
+  std::string bytes;
+  try {
+    bytes = common::ReadInputFile(path, "checkpoint");
+  } catch (const std::invalid_argument& e) {  // loaders throw runtime_error
+    throw std::runtime_error(e.what());
+  }
+  return ArchiveFromBytes(bytes, path);
 }
 
 }  // namespace
@@ -244,14 +261,7 @@ TrainingState LoadCheckpointBytes(const std::string& bytes,
                                   const std::string& name, ActorCritic& model,
                                   torch::optim::Adam* optimizer,
                                   Normalizers& norms) {
-  torch::serialize::InputArchive archive;
-  try {
-    std::istringstream in(bytes);
-    archive.load_from(in);
-  } catch (const std::exception&) {
-    throw std::runtime_error("cannot read checkpoint '" + name +
-                             "': truncated or corrupt");
-  }
+  torch::serialize::InputArchive archive = ArchiveFromBytes(bytes, name);
   return LoadFromArchive(archive, name, model, optimizer, norms);
 }
 

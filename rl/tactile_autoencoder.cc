@@ -9,6 +9,7 @@
 
 #include "common/atomic_file.h"
 #include "common/input_file.h"
+#include "rl/zip_integrity.h"
 
 namespace t2m::rl {
 namespace {
@@ -86,25 +87,27 @@ TactileAutoencoder FromArchive(torch::serialize::InputArchive& archive,
 }  // namespace
 
 TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
-  common::RequireRegularFile(path, "tactile encoder");
-  torch::serialize::InputArchive archive;
+  std::string bytes;
   try {
-    archive.load_from(path);
-  } catch (const c10::Error&) {
-    throw std::runtime_error("cannot read tactile encoder '" + path +
-                             "': missing, truncated or corrupt");
+    bytes = common::ReadInputFile(path, "tactile encoder");
+  } catch (const std::invalid_argument& e) {  // loaders throw runtime_error
+    throw std::runtime_error(e.what());
   }
-  return FromArchive(archive, path, k);
+  return LoadTactileAutoencoderFromBytes(bytes, path, k);
 }
 
 TactileAutoencoder LoadTactileAutoencoderFromBytes(const std::string& bytes,
                                                    const std::string& name,
                                                    int k) {
+  // libtorch checks no CRC; a damaged pickle can crash its parser.
+  if (const std::string error = ZipIntegrityError(bytes); !error.empty())
+    throw std::runtime_error("cannot read tactile encoder '" + name +
+                             "': truncated or corrupt (" + error + ")");
   torch::serialize::InputArchive archive;
   try {
     std::istringstream in(bytes);
     archive.load_from(in);
-  } catch (const c10::Error&) {
+  } catch (const std::exception&) {
     throw std::runtime_error("cannot read tactile encoder '" + name +
                              "': truncated or corrupt");
   }

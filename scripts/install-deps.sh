@@ -13,6 +13,7 @@ packages=(
   libnlopt-cxx-dev                            # optimization/: derivative-free tuning
   libceres-dev                                # optimization/: grasp IK least squares
   libtorch-dev libopenblas0-pthread           # rl/: PPO (OpenBLAS is 3-4x faster than ATLAS)
+  zlib1g-dev                                  # rl/: CRC-32 of the policy files' zip entries
   libgloo-dev                                 # rl/distributed/: headers of libtorch's c10d Gloo
     libfastrtps-dev fastddsgen                  # hw/: DDS bridge
     openssl                                     # hw/: test PKI for DDS Security

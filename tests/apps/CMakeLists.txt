@@ -33,7 +33,9 @@ t2m_add_test(apps_controller_registry_test controller_registry_test.cc
   LIBS t2m_apps_controllers)
 
 # The second hostile list (issue 37): each defect as found, now one line.
-t2m_add_test(apps_hardening_test hardening_test.cc LIBS tac2motion::common)
+find_package(ZLIB REQUIRED)
+t2m_add_test(apps_hardening_test hardening_test.cc
+  LIBS tac2motion::common ZLIB::ZLIB)
 add_dependencies(apps_hardening_test tac2motion)
 target_compile_definitions(apps_hardening_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,9 @@
 // right behaviour. Real processes of the real binary.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <zlib.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -121,8 +123,34 @@ TEST(Hardening, PolicyConvertKeepsCheckpointsAndRefusesRelabels) {
   EXPECT_EQ(r.rc, 0) << r.output;
 }
 
+// Recomputes the CRC-32 of every stored entry of a zip (in its local
+// header and its directory entry), as a deliberate forger would.
+void FixZipCrcs(std::string& zip) {
+  auto u16 = [&](size_t at) {
+    return uint32_t(uint8_t(zip[at])) | uint32_t(uint8_t(zip[at + 1])) << 8;
+  };
+  auto u32 = [&](size_t at) { return u16(at) | u16(at + 2) << 16; };
+  auto put32 = [&](size_t at, uint32_t v) {
+    for (int i = 0; i < 4; ++i) zip[at + i] = char((v >> (8 * i)) & 0xff);
+  };
+  const size_t end = zip.rfind(std::string("PK\x05\x06", 4));
+  ASSERT_NE(end, std::string::npos);
+  size_t at = u32(end + 16);
+  for (uint32_t i = 0; i < u16(end + 10); ++i) {
+    const size_t local = u32(at + 42), size = u32(at + 20);
+    const size_t data = local + 30 + u16(local + 26) + u16(local + 28);
+    const auto crc = static_cast<uint32_t>(
+        crc32(0L, reinterpret_cast<const Bytef*>(zip.data() + data),
+              static_cast<uInt>(size)));
+    put32(at + 16, crc);
+    put32(local + 14, crc);
+    at += 46 + u16(at + 28) + u16(at + 30) + u16(at + 32);
+  }
+}
+
 // Was: one flipped digit in the embedded config (lid radius 40 -> 30 mm)
-// loaded, and eval ran on the other lid.
+// loaded, and eval ran on the other lid. Now the zip's CRCs catch it, and
+// the digest catches it when the CRCs are forged too.
 TEST(Hardening, TheDigestCoversTheEmbeddedConfig) {
   const std::string run = TinyRun();
   std::string bytes = Slurp(run + "/policy.pt");
@@ -131,11 +159,18 @@ TEST(Hardening, TheDigestCoversTheEmbeddedConfig) {
   bytes[at + 11] = '3';
   const std::string tampered = Dir() + "/tampered.pt";
   std::ofstream(tampered, std::ios::binary) << bytes;
-  const Result r = RunCli(
+  Result r = RunCli(
       {"eval", "--policy", tampered, "--agents", "1", "--steps", "2"}, 60);
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("fails its CRC"), std::string::npos) << r.output;
+  FixZipCrcs(bytes);
+  std::ofstream(tampered, std::ios::binary | std::ios::trunc) << bytes;
+  r = RunCli({"eval", "--policy", tampered, "--agents", "1", "--steps", "2"},
+             60);
   EXPECT_EQ(r.rc, 1) << r.output;
   EXPECT_NE(r.output.find("is corrupt: its embedded config"), std::string::npos)
       << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
 }
 
 // Was: a failing --resume rewrote config.yaml first; --resume with

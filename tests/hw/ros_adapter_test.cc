@@ -8,11 +8,14 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/hw/dds_client.h"
 #include "tests/hw/process.h"
@@ -233,6 +236,40 @@ TEST(RosAdapter, NoMasterIsOneLine) {
   const std::string text = ReadFile(log);
   EXPECT_NE(text.find("no ROS master at http://127.0.0.1:1"), std::string::npos)
       << text;
+}
+
+// Was: roscpp's FATAL and SIGTRAP for a URI it cannot parse, and minutes
+// of blocking past --driver-timeout for an unroutable master.
+TEST(RosAdapter, ABadOrUnroutableMasterIsOneLineWithinTheTimeout) {
+  const std::string log =
+      ::testing::TempDir() + "/t2m_ros_baduri_" + std::to_string(getpid());
+  for (const std::vector<std::string>& how :
+       {std::vector<std::string>{"--master", "localhost:11311"},
+        std::vector<std::string>{}}) {
+    std::vector<std::string> args = {T2M_BINARY, "ros-adapter"};
+    args.insert(args.end(), how.begin(), how.end());
+    Process adapter(
+        args, log,
+        {"ROS_HOME=" + ::testing::TempDir(), "ROS_MASTER_URI=http//no-colon"});
+    EXPECT_EQ(adapter.Wait(30), 1);
+    const std::string text = ReadFile(log);
+    EXPECT_NE(text.find("expected http://host:port"), std::string::npos)
+        << text;
+    EXPECT_EQ(text.find("FATAL"), std::string::npos) << text;
+  }
+  const auto begin = std::chrono::steady_clock::now();
+  Process adapter({T2M_BINARY, "ros-adapter", "--master",
+                   "http://192.0.2.1:11311", "--driver-timeout", "1"},
+                  log, {"ROS_HOME=" + ::testing::TempDir()});
+  EXPECT_EQ(adapter.Wait(30), 1);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+          .count();
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_NE(ReadFile(log).find("no ROS master at http://192.0.2.1:11311 "
+                               "within 1 s"),
+            std::string::npos)
+      << ReadFile(log);
 }
 
 #endif  // T2M_HAVE_ROS
