@@ -86,10 +86,10 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs,
     if (IsRegisteredController(what)) {
       m.choice.controller = what;
     } else if (!defaults && !fs::exists(what)) {
-      throw std::invalid_argument("--method '" + spec + "': '" + what +
-                                  "' is neither a policy file nor a "
-                                  "controller (" +
-                                  ControllerChoices(kUseEval) + ")");
+      std::string error = "--method '" + spec;
+      error += "': '" + what;
+      error += "' is neither a policy file nor a controller (";
+      throw std::invalid_argument(error + ControllerChoices(kUseEval) + ")");
     } else if (!fs::exists(what)) {
       std::printf(
           "skipping %s: %s not found (train it, e.g. with "

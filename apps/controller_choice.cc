@@ -41,9 +41,11 @@ sim::EnvParams EnvParamsFor(const ControllerChoice& choice,
   if (!lid_shape.empty()) {
     // Two answers to "which lid" would let the last one win silently.
     for (const std::string& o : overrides)
-      if (o.rfind("lid.shape=", 0) == 0 && o.substr(10) != lid_shape)
-        throw std::invalid_argument("--lid " + lid_shape + " and --set " + o +
-                                    " name different lids: give one");
+      if (o.rfind("lid.shape=", 0) == 0 && o.substr(10) != lid_shape) {
+        std::string error = "--lid " + lid_shape;
+        error += " and --set " + o;
+        throw std::invalid_argument(error + " name different lids: give one");
+      }
     overrides.push_back("lid.shape=" + lid_shape);
   }
   auto from_file = [&] {

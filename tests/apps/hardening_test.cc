@@ -33,7 +33,7 @@ bool HasTemporaries(const std::string& dir) {
 // A tiny run trained once and shared by the cases below.
 const std::string& TinyRun() {
   static const std::string out = [] {
-    const std::string dir = Dir() + "/tiny_run";
+    std::string dir = Dir() + "/tiny_run";
     const Result r = RunCli(TinyTrain(dir, 64), 120);
     EXPECT_EQ(r.rc, 0) << r.output;
     return dir;
@@ -99,7 +99,7 @@ TEST(Hardening, EveryBatchPassesTheMemoryCheck) {
 // Was: converting a checkpoint in place stripped its optimizer state (the
 // next --resume failed), and --config relabelled another task silently.
 TEST(Hardening, PolicyConvertKeepsCheckpointsAndRefusesRelabels) {
-  const std::string run = TinyRun();
+  const std::string& run = TinyRun();
   const std::string checkpoint = run + "/checkpoint.pt";
   Result r = RunCli({"policy", "convert", checkpoint, "--config",
                      Source("configs/tac2motion_cylinder.yaml"), "--set",
@@ -152,7 +152,7 @@ void FixZipCrcs(std::string& zip) {
 // loaded, and eval ran on the other lid. Now the zip's CRCs catch it, and
 // the digest catches it when the CRCs are forged too.
 TEST(Hardening, TheDigestCoversTheEmbeddedConfig) {
-  const std::string run = TinyRun();
+  const std::string& run = TinyRun();
   std::string bytes = Slurp(run + "/policy.pt");
   const size_t at = bytes.find("radius: 0.040");
   ASSERT_NE(at, std::string::npos) << "the config is stored uncompressed";
