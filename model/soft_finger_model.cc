@@ -126,11 +126,26 @@ void SoftFingerModel::Jacobian(const double* z, double* jac) const {
   for (int k = 0; k < n; ++k) jac[k * n + k] = elements_[k].RateJacobian();
 }
 
-double SoftFingerModel::Step(const std::vector<FingerContactInput>& inputs,
-                             double dt, StepReport* report) {
-  SetInputs(inputs);
+bool SoftFingerModel::IntegrateExactly(double dt, double* z) const {
+  for (int k = 0; k < 2 * fingers_; ++k) {
+    const LuGreElement& e = elements_[k];
+    const double rate = -e.RateJacobian();  // λ = σ0|v|/g ≥ 0
+    // A NaN input (physics blew up) is a failure, as CVODE's would be.
+    if (!std::isfinite(e.g) || !std::isfinite(e.v) || !std::isfinite(rate))
+      return false;
+    if (e.g <= 0) {
+      z[k] = 0;  // no load, no bristle
+    } else if (rate > 0) {
+      // z(dt) = z_ss + (z0 − z_ss)·e^{−λ dt}, z_ss = v/λ (= ±g/σ0)
+      const double steady = e.v / rate;
+      z[k] = steady + (z[k] - steady) * std::exp(-rate * dt);
+    }  // v = 0: ż = 0, z holds
+  }
+  return true;
+}
+
+bool SoftFingerModel::IntegrateWithCvode(double dt, StepReport* report) {
   void* cv = sundials_->cvode.get();
-  double* z = sundials_->y.data();
   // Restart from the current states: the inputs (and the ODE) change at
   // every step, so CVODE's history must not carry over.
   CVodeReInit(cv, 0.0, sundials_->y.get());
@@ -142,7 +157,22 @@ double SoftFingerModel::Step(const std::vector<FingerContactInput>& inputs,
   long steps = 0;
   CVodeGetNumSteps(cv, &steps);
   if (report) *report = {flag >= 0, flag, steps};
-  if (flag < 0 || !std::isfinite(z[0])) {
+  return flag >= 0;
+}
+
+double SoftFingerModel::Step(const std::vector<FingerContactInput>& inputs,
+                             double dt, StepReport* report) {
+  SetInputs(inputs);
+  double* z = sundials_->y.data();
+  bool ok = true;
+  if (params_.integrator == SoftFingerIntegrator::kExact) {
+    ok = IntegrateExactly(dt, z);
+    if (report) *report = {ok, ok ? 0 : -1, 0};
+  } else {
+    ok = IntegrateWithCvode(dt, report);
+  }
+  for (int k = 0; ok && k < 2 * fingers_; ++k) ok = std::isfinite(z[k]);
+  if (!ok) {
     ++failures_;
     Reset();
     return 0.0;

@@ -27,7 +27,15 @@
 
 namespace t2m::model {
 
+// How Step() integrates the bristle states over a step. With the inputs
+// held over the step every state obeys ż = v − λz, λ = σ0|v|/g: linear,
+// scalar and decoupled, so its exact solution is one exponential
+// (kExact, ~0.1 µs per finger). CVODE (kCvode, BDF with error control) is
+// the reference it is tested against: the same ODE to its tolerance.
+enum class SoftFingerIntegrator { kExact, kCvode };
+
 struct SoftFingerParams {
+  SoftFingerIntegrator integrator = SoftFingerIntegrator::kExact;
   HertzParams hertz;
   LuGreParams tangential;
   LuGreParams torsional{1.0e3, 3.0, 1e-4, 1.0, 1.3, 0.1};  // per N·m of load
@@ -66,8 +74,9 @@ class SoftFingerModel {
   ~SoftFingerModel();
 
   // Integrates the bristle states over dt with the given inputs and returns
-  // the virtual torque on the lid (N·m). On a CVODE failure the states are
-  // reset to zero, the torque is 0 and report->ok is false.
+  // the virtual torque on the lid (N·m), with params().integrator. On a
+  // CVODE failure the states are reset to zero, the torque is 0 and
+  // report->ok is false (the exact path cannot fail; internal_steps 0).
   double Step(const std::vector<FingerContactInput>& inputs, double dt,
               StepReport* report = nullptr);
   void Reset();
@@ -85,6 +94,10 @@ class SoftFingerModel {
   void SetInputs(const std::vector<FingerContactInput>& inputs);
 
  private:
+  // z over dt: the closed form, or CVODE; false on a CVODE failure.
+  bool IntegrateExactly(double dt, double* z) const;
+  bool IntegrateWithCvode(double dt, StepReport* report);
+
   struct Sundials;
   int fingers_;
   SoftFingerParams params_;

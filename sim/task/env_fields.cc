@@ -272,6 +272,29 @@ void AddInitTactileAndTorque(Fields& f) {
       "auto | on | off",
       "the soft-finger virtual torque (auto: on but for the baseline)");
   f.Alias("virtual_torque", mode);
+  f.Custom(
+      "virtual_torque.integrator", "name",
+      [](EnvParams& p, const YAML::Node& n) {
+        const std::string v = n.as<std::string>();
+        if (v == "exact")
+          p.virtual_torque.model.integrator =
+              model::SoftFingerIntegrator::kExact;
+        else if (v == "cvode")
+          p.virtual_torque.model.integrator =
+              model::SoftFingerIntegrator::kCvode;
+        else
+          throw std::invalid_argument("virtual_torque.integrator '" + v +
+                                      "': expected exact or cvode");
+      },
+      [](const EnvParams& p) {
+        return std::string(p.virtual_torque.model.integrator ==
+                                   model::SoftFingerIntegrator::kCvode
+                               ? "cvode"
+                               : "exact");
+      },
+      "exact | cvode",
+      "the bristle states' integration: closed form, or CVODE (the "
+      "reference)");
   f.Number(
       "virtual_torque.max_torque",
       [](EnvParams& p) -> double& { return p.virtual_torque.max_torque; },

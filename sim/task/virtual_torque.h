@@ -47,6 +47,10 @@ class VirtualTorque {
   // loaded pads' speed within the step (explicit coupling stays stable).
   double Compute(const mjModel* model, const mjData* data, double dt);
   const model::SoftFingerModel& soft_finger() const { return model_; }
+  // The soft-finger inputs of the last Compute (to replay a grasp).
+  const std::vector<model::FingerContactInput>& inputs() const {
+    return inputs_;
+  }
   // N·m, the patches' torque on the lid before the stability limit.
   double patch_torque() const { return patch_torque_; }
   // N, per finger, from the last MeasureNormalForces.

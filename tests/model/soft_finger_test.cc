@@ -1,6 +1,7 @@
 // Soft-finger contact laws and their CVODE integration.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -120,6 +121,7 @@ TEST(SoftFingerModel, AnalyticJacobianMatchesFiniteDifferences) {
 TEST(SoftFingerModel, CvodeAgreesWithTheClosedForm) {
   for (const double rtol : {1e-6, 1e-10}) {
     SoftFingerParams params;
+    params.integrator = SoftFingerIntegrator::kCvode;
     params.relative_tolerance = rtol;
     params.absolute_tolerance = rtol * 1e-4;
     SoftFingerModel model(1, params);
@@ -140,7 +142,9 @@ TEST(SoftFingerModel, CvodeAgreesWithTheClosedForm) {
 }
 
 TEST(SoftFingerModel, ExplicitEulerDivergesWhereCvodeStaysStable) {
-  SoftFingerModel model(1);
+  SoftFingerParams cvode;
+  cvode.integrator = SoftFingerIntegrator::kCvode;
+  SoftFingerModel model(1, cvode);
   const FingerContactInput in = Sliding(1e-3, 0.1);
   const double dt = 1.0 / 120;
   model.SetInputs({in});
@@ -163,6 +167,40 @@ TEST(SoftFingerModel, ExplicitEulerDivergesWhereCvodeStaysStable) {
   EXPECT_EQ(model.failures(), 0);
 }
 
+// The default path is the exact solution of the same ODE: one step of any
+// length lands on the closed form, and it agrees with a tight CVODE run
+// step by step over a varying slip history.
+TEST(SoftFingerModel, TheExactPathIsTheClosedFormAndMatchesTightCvode) {
+  SoftFingerModel exact(1);
+  ASSERT_EQ(exact.params().integrator, SoftFingerIntegrator::kExact);
+  const FingerContactInput in = Sliding(1e-3, 0.01);
+  exact.Step({in}, 1e-3);
+  const double fn = exact.contacts()[0].normal_force;
+  const LuGreElement e = MakeLuGre(exact.params().tangential,
+                                   exact.params().tangential.mu * fn, 0.01);
+  const double lambda = e.sigma0 * 0.01 / e.g;
+  EXPECT_NEAR(exact.contacts()[0].bristle,
+              e.SteadyDeflection() * (1 - std::exp(-lambda * 1e-3)), 1e-15);
+  SoftFingerParams tight;
+  tight.integrator = SoftFingerIntegrator::kCvode;
+  tight.relative_tolerance = 1e-10;
+  tight.absolute_tolerance = 1e-14;
+  SoftFingerModel fast(2), reference(2, tight);
+  double worst = 0, scale = 0;
+  for (int i = 0; i < 600; ++i) {
+    const double t = i / 120.0;
+    const std::vector<FingerContactInput> inputs = {
+        Sliding(1e-3 * (1 + 0.5 * std::sin(t)), 0.02 * std::sin(3 * t)),
+        Sliding(i % 100 < 50 ? 8e-4 : 0, 0.005 * std::cos(7 * t))};
+    const double a = fast.Step(inputs, 1.0 / 120);
+    const double b = reference.Step(inputs, 1.0 / 120);
+    worst = std::max(worst, std::abs(a - b));
+    scale = std::max(scale, std::abs(b));
+  }
+  EXPECT_GT(scale, 1e-3);
+  EXPECT_LT(worst, 1e-6 * scale) << "max torque difference " << worst;
+}
+
 TEST(SoftFingerModel, BadInputIsAClearError) {
   SoftFingerModel model(2);
   EXPECT_THROW(model.Step({Sliding(1e-3, 0.1)}, 0.01), std::invalid_argument);
@@ -176,6 +214,12 @@ TEST(SoftFingerModel, BadInputIsAClearError) {
   EXPECT_TRUE(model.Step({Sliding(1e-3, 0.1), Sliding(0, 0)}, 0.01, &report) >
               0);
   EXPECT_TRUE(report.ok);
+  SoftFingerParams cvode;
+  cvode.integrator = SoftFingerIntegrator::kCvode;
+  SoftFingerModel reference(2, cvode);
+  EXPECT_EQ(reference.Step({nan, nan}, 0.01, &report), 0.0);
+  EXPECT_FALSE(report.ok);
+  EXPECT_EQ(reference.failures(), 1);
 }
 
 }  // namespace

@@ -4,12 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "model/soft_finger_model.h"
 #include "sim/control/scripted_twist.h"
 #include "sim/kinematics/grasp_pose.h"
 #include "sim/sensing/tactile_encoder.h"
@@ -49,6 +51,58 @@ TwistRun RunScriptedTwist(bool virtual_torque, double squeeze) {
   }
   run.rotation = env.metrics().lid_rotation;
   return run;
+}
+
+// The fast path against the integrator of record on a recorded grasp: the
+// scripted twist's soft-finger inputs at every physics step (one substep
+// per policy step), replayed into the exact model and into CVODE at a tight
+// tolerance. Stated tolerance: torque within 1e-5 of the trace's peak.
+TEST(VirtualTorque, TheExactPathMatchesTightCvodeOnARecordedGrasp) {
+  EnvParams p = QuietParams();
+  p.randomization.lid_friction = false;
+  p.init.lid_angle_range = 0;
+  p.control.substeps = 1;
+  p.virtual_torque.mode = VirtualTorqueMode::kOn;
+  const Scene scene(p.scene);
+  LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
+  env.Reset(4);
+  ScriptedTwistController controller(scene, env.pregrasp(), {});
+  std::vector<double> obs(env.layout().obs_dim);
+  double action[kNumHandJoints];
+  std::vector<std::vector<model::FingerContactInput>> grasp;
+  std::vector<double> env_torque;
+  for (int t = 0; t < 520; ++t) {
+    env.ObservationDouble(obs.data());
+    controller.Act(env.layout(), obs.data(), action);
+    env.Step(action);
+    grasp.push_back(env.virtual_torque()->inputs());
+    env_torque.push_back(env.virtual_torque()->patch_torque());
+  }
+  model::SoftFingerParams tight = p.virtual_torque.model;
+  tight.integrator = model::SoftFingerIntegrator::kCvode;
+  tight.relative_tolerance = 1e-10;
+  tight.absolute_tolerance = 1e-14;
+  model::SoftFingerModel exact(kNumFingers, p.virtual_torque.model),
+      reference(kNumFingers, tight);
+  double peak = 0, worst = 0, replay = 0;
+  int loaded = 0;
+  for (size_t i = 0; i < grasp.size(); ++i) {
+    const double a = exact.Step(grasp[i], p.scene.timestep);
+    const double b = reference.Step(grasp[i], p.scene.timestep);
+    peak = std::max(peak, std::abs(b));
+    worst = std::max(worst, std::abs(a - b));
+    replay = std::max(replay, std::abs(a - env_torque[i]));
+    loaded += std::abs(b) > 1e-4;
+  }
+  EXPECT_GT(loaded, 100) << "the grasp loads the pads";
+  EXPECT_GT(peak, 1e-3);
+  EXPECT_LT(worst, 1e-5 * peak) << "peak " << peak;
+  // The replay is the env's own computation (up to the bristle states the
+  // env's settling steps left before the first recorded step).
+  EXPECT_LT(replay, 1e-6 * peak);
+  std::printf("recorded grasp: peak %.4g N·m, exact vs CVODE 1e-10: %.3g\n",
+              peak, worst);
+  EXPECT_EQ(exact.failures() + reference.failures(), 0);
 }
 
 TEST(VirtualTorque, TurnsTheLidFurther) {
