@@ -222,10 +222,11 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
     // This session's header: a superset of an older run's (new columns
     // come last), so its shorter rows still read by name.
     if (header.empty()) header = CsvHeader(stats);
-    rows += CsvRow(stats, wall_before + elapsed);
+    rows += CsvRow(stats, wall_before + elapsed, config.env.PolicyDt());
     common::WriteFileAtomically(metrics, header + rows);
     success.Add(stats);
-    PrintProgress(stats, success.Rate(), start_steps, total, elapsed);
+    PrintProgress(stats, success.Rate(), start_steps, total, elapsed,
+                  config.env.PolicyDt());
     if (stats.iteration % config.ppo.checkpoint_every == 0) {
       save();
       if (o.keep_policies) {

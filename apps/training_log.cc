@@ -37,10 +37,11 @@ std::string CsvHeader(const rl::IterationStats& s) {
   // Added 2026-12 at the end, so rows of older runs stay aligned on resume.
   return h +
          ",t_forward,t_backward,t_optimizer,t_wait,policy_lag,wall_s,"
-         "t_allreduce\n";
+         "t_allreduce,sim_s_per_s\n";
 }
 
-std::string CsvRow(const rl::IterationStats& s, double wall_seconds) {
+std::string CsvRow(const rl::IterationStats& s, double wall_seconds,
+                   double policy_dt) {
   char buffer[512];
   std::snprintf(
       buffer, sizeof(buffer),
@@ -55,10 +56,11 @@ std::string CsvRow(const rl::IterationStats& s, double wall_seconds) {
     std::snprintf(buffer, sizeof(buffer), ",%.6g", value);
     row += buffer;
   }
-  std::snprintf(buffer, sizeof(buffer), ",%.4f,%.4f,%.4f,%.4f,%ld,%.1f,%.4f\n",
-                s.seconds_forward, s.seconds_backward, s.seconds_optimizer,
-                s.seconds_wait, s.policy_lag, wall_seconds,
-                s.seconds_allreduce);
+  std::snprintf(buffer, sizeof(buffer),
+                ",%.4f,%.4f,%.4f,%.4f,%ld,%.1f,%.4f,%.1f\n", s.seconds_forward,
+                s.seconds_backward, s.seconds_optimizer, s.seconds_wait,
+                s.policy_lag, wall_seconds, s.seconds_allreduce,
+                s.steps_per_second * policy_dt);
   return row + buffer;
 }
 
@@ -108,7 +110,8 @@ double SuccessWindow::Rate() const {
 }
 
 void PrintProgress(const rl::IterationStats& s, double success,
-                   long start_steps, long total, double elapsed) {
+                   long start_steps, long total, double elapsed,
+                   double policy_dt) {
   const double fraction = std::min(1.0, double(s.env_steps) / total);
   const int width = 24, filled = static_cast<int>(fraction * width);
   const double done = double(s.env_steps - start_steps);
@@ -120,13 +123,13 @@ void PrintProgress(const rl::IterationStats& s, double success,
     std::snprintf(success_text, sizeof(success_text), "success %.2f", success);
   const bool terminal = isatty(1);
   std::printf(
-      "%s[%s%s] %3.0f%% it %ld | %.2fM/%.2fM steps | %.0f steps/s | ETA "
-      "%02d:%02d | return %.1f | RS %.4f | %s%s",
+      "%s[%s%s] %3.0f%% it %ld | %.2fM/%.2fM steps | %.0f steps/s (%.0f "
+      "sim-s/s) | ETA %02d:%02d | return %.1f | RS %.4f | %s%s",
       terminal ? "\r" : "", std::string(filled, '#').c_str(),
       std::string(width - filled, '.').c_str(), 100 * fraction, s.iteration,
-      s.env_steps / 1e6, total / 1e6, s.steps_per_second, int(eta) / 60,
-      int(eta) % 60, s.episode_return, Metric(s, "rs"), success_text,
-      terminal ? "" : "\n");
+      s.env_steps / 1e6, total / 1e6, s.steps_per_second,
+      s.steps_per_second * policy_dt, int(eta) / 60, int(eta) % 60,
+      s.episode_return, Metric(s, "rs"), success_text, terminal ? "" : "\n");
   std::fflush(stdout);
 }
 

@@ -15,7 +15,10 @@ namespace t2m::apps {
 std::string CsvHeader(const rl::IterationStats& s);
 // `wall_seconds`: training wall-clock since the run's first iteration,
 // summed over resumed sessions (time-to-solve is read from it).
-std::string CsvRow(const rl::IterationStats& s, double wall_seconds);
+// sim_s_per_s: simulated seconds per wall second over all envs (policy
+// steps/s × the policy step `policy_dt`), comparable across control rates.
+std::string CsvRow(const rl::IterationStats& s, double wall_seconds,
+                   double policy_dt);
 
 struct KeptRows {
   std::string rows;        // data rows up to the checkpoint's iteration
@@ -42,7 +45,8 @@ class SuccessWindow {
 // `elapsed` s since this session started at `start_steps` (a resumed run's
 // ETA is from its own rate, not from steps done before).
 void PrintProgress(const rl::IterationStats& s, double success,
-                   long start_steps, long total, double elapsed);
+                   long start_steps, long total, double elapsed,
+                   double policy_dt);
 
 }  // namespace t2m::apps
 

@@ -138,6 +138,34 @@ TEST(Cli, ASecondTrainerOnTheSameFolderNamesTheFirst) {
       << resumed.output;
 }
 
+// Throughput in simulated seconds per wall second (comparable across
+// control rates): steps/s × the policy step, in metrics.csv and progress.
+TEST(Cli, TrainingReportsSimulatedSecondsPerWallSecond) {
+  const std::string out = Dir() + "/run_sim_s";
+  std::vector<std::string> args = TinyTrain(out, 64);
+  args.insert(args.end(), {"--set", "control.policy_rate=10", "--force"});
+  const Result r = RunCli(args);
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find(" sim-s/s)"), std::string::npos) << r.output;
+  std::stringstream csv(Slurp(out + "/metrics.csv"));
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> v;
+    std::stringstream in(line);
+    for (std::string c; std::getline(in, c, ',');) v.push_back(c);
+    return v;
+  };
+  const auto names = cells(header), values = cells(row);
+  ASSERT_EQ(names.size(), values.size());
+  ASSERT_EQ(names.back(), "sim_s_per_s");
+  EXPECT_EQ(names[2], "steps_per_s");
+  // 10 Hz policy: a tenth of a simulated second per policy step.
+  EXPECT_NEAR(std::stod(values.back()), std::stod(values[2]) / 10, 0.06);
+  EXPECT_GT(std::stod(values.back()), 0);
+}
+
 TEST(Cli, NonFiniteConfigValuesAreOneLineErrors) {
   for (const std::string set :
        {"ppo.init_log_std=.nan", "ppo.entropy_coef=.nan", "lid.friction=.inf",
