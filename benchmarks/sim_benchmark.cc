@@ -108,9 +108,14 @@ BENCHMARK(BM_BatchedEnvStep)
     ->UseRealTime();
 
 // The soft-finger model per physics step with five sliding finger contacts
-// (compare with BM_MjStepGrasping in the same run).
+// (compare with BM_MjStepGrasping in the same run): arg 0 the exact
+// integrator (the default), 1 CVODE (the reference).
 void BM_SoftFingerModelStep(benchmark::State& state) {
-  model::SoftFingerModel soft(kNumFingers);
+  model::SoftFingerParams params;
+  params.integrator = state.range(0) == 0 ? model::SoftFingerIntegrator::kExact
+                                          : model::SoftFingerIntegrator::kCvode;
+  state.SetLabel(state.range(0) == 0 ? "exact" : "cvode");
+  model::SoftFingerModel soft(kNumFingers, params);
   std::vector<model::FingerContactInput> inputs(kNumFingers);
   for (int f = 0; f < kNumFingers; ++f) {
     inputs[f].depth = 0.0008 + 0.0001 * f;
@@ -126,7 +131,10 @@ void BM_SoftFingerModelStep(benchmark::State& state) {
   }
   state.counters["cvode_steps"] = double(internal) / n;
 }
-BENCHMARK(BM_SoftFingerModelStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SoftFingerModelStep)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace t2m::sim
