@@ -24,10 +24,11 @@ demo: build
 # sample) into runs/notebooks/ (executed copies and figures).
 NOTEBOOK_DATA ?= $(CURDIR)/notebooks/sample
 NOTEBOOK_OUT ?= $(CURDIR)/runs/notebooks
+NOTEBOOKS ?= notebooks/*.ipynb
 notebooks: deps
 	mkdir -p $(NOTEBOOK_OUT)
 	T2M_DATA=$(NOTEBOOK_DATA) T2M_FIGURES=$(NOTEBOOK_OUT) PYDEVD_DISABLE_FILE_VALIDATION=1 \
-	  jupyter-nbconvert --to notebook --execute --output-dir $(NOTEBOOK_OUT) notebooks/*.ipynb
+	  jupyter-nbconvert --to notebook --execute --output-dir $(NOTEBOOK_OUT) $(NOTEBOOKS)
 	@echo "executed notebooks and figures: $(NOTEBOOK_OUT)/"
 
 bench: build
