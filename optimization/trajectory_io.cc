@@ -80,7 +80,12 @@ void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait) {
 }
 
 GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
-  std::ifstream in = common::OpenInputFile(path, "trajectory");
+  std::ifstream in;
+  try {
+    in = common::OpenInputFile(path, "trajectory");
+  } catch (const std::invalid_argument& e) {  // its parser's type
+    throw std::runtime_error(e.what());
+  }
   return ParseTrajectoryCsv(in, path);
 }
 

@@ -22,7 +22,12 @@ DemoDataset LoadDemoFile(const std::string& where, int obs_dim, int state_dim,
                          int action_dim, double gamma, double reward_scale) {
   std::string path = where;
   if (std::filesystem::is_directory(path)) path += "/demos.csv";
-  std::ifstream in = common::OpenInputFile(path, "demos");
+  std::ifstream in;
+  try {
+    in = common::OpenInputFile(path, "demos");
+  } catch (const std::invalid_argument& e) {  // loaders throw runtime_error
+    throw std::runtime_error(e.what());
+  }
   auto fail = [&](long line, const std::string& what) {
     throw std::runtime_error("demos " + path + ":" + std::to_string(line) +
                              ": " + what);
