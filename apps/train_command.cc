@@ -144,6 +144,23 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
       config.ppo.seed + (group ? 1000003ul * group->rank() : 0ul);
   rl::BatchedLidEnv env(
       assembly.MakeBatch(config.ppo.num_envs, config.ppo.threads, env_seed));
+  // The networks too: weights, gradients and Adam's two moments (4 floats
+  // per parameter), plus a minibatch of activations forward and backward.
+  auto network_bytes = [&](const std::vector<int>& hidden, int in, int out) {
+    double params = 0, activations = 0;
+    int width = in;
+    for (int h : hidden) {
+      params += double(width) * h + h;
+      activations += h;
+      width = h;
+    }
+    params += double(width) * out + out;
+    return 16 * params + 8 * activations * config.ppo.minibatch_size;
+  };
+  common::RequireMemory(
+      network_bytes(config.ppo.actor_hidden, env.obs_dim(), env.action_dim()) +
+          network_bytes(config.ppo.critic_hidden, env.state_dim(), 1),
+      "the networks (ppo.actor_hidden, ppo.critic_hidden)");
   rl::PpoTrainer trainer(env, config.ppo, group);
   // The policy files describe themselves: no --config to run them.
   trainer.set_policy_metadata(rl::MakePolicyMetadata(effective));

@@ -8,6 +8,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "common/input_file.h"
+
 namespace t2m::sim {
 namespace {
 
@@ -59,6 +61,7 @@ ModelPtr LoadModelFromXml(const std::string& xml) {
 }
 
 ModelPtr LoadModelFromFile(const std::string& path) {
+  common::RequireRegularFile(path, "MJCF");
   InstallMujocoHandlers();
   char error[1024] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));

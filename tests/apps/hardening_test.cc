@@ -96,6 +96,25 @@ TEST(Hardening, EveryBatchPassesTheMemoryCheck) {
       << r.output;
 }
 
+// The networks' size passes the same check (two nets of 16 layers of 8192
+// units: ~32 GB of weights, gradients and Adam moments).
+TEST(Hardening, TheNetworksPassTheMemoryCheckToo) {
+  if (common::AvailableMemoryBytes() > 35e9)
+    GTEST_SKIP() << "this machine could hold the networks";
+  std::string layers = "[8192";
+  for (int i = 1; i < 16; ++i) layers += ",8192";
+  layers += "]";
+  std::vector<std::string> args = TinyTrain(Dir() + "/huge_net", 64);
+  args.insert(args.end(), {"--set", "ppo.actor_hidden=" + layers, "--set",
+                           "ppo.critic_hidden=" + layers, "--force"});
+  const Result r = RunCli(args, 60);
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("the networks (ppo.actor_hidden, ppo.critic_hidden) "
+                          "needs about"),
+            std::string::npos)
+      << r.output;
+}
+
 // Was: converting a checkpoint in place stripped its optimizer state (the
 // next --resume failed), and --config relabelled another task silently.
 TEST(Hardening, PolicyConvertKeepsCheckpointsAndRefusesRelabels) {
