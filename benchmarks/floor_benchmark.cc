@@ -4,13 +4,17 @@
 // qpos, qvel, act, ctrl, warm start, ...) and the policy's action there are
 // recorded. Then, from each recorded state:
 //   Floor    mj_step alone, as many physics steps as one policy step takes;
-//   EnvNoVt  the env's own policy step (the recorded action), virtual
-//            torque off;
-//   Env      the env's own policy step as trained (virtual torque on).
-// Counters: simulated seconds per wall second (sim_s_per_s) on one thread.
-// Shares: soft finger = 1 − Env/EnvNoVt, the rest of the env's overhead
-// (tactile, encoder, reward, observation, bookkeeping) = 1 − EnvNoVt/Floor,
-// read from the rates. Run: build/benchmarks/floor_benchmark.
+//   EnvNoVirtualTorquePooledEncoder  the env's own policy step (the recorded
+//            action) and observation, virtual torque off, the built-in
+//            pooled tactile encoder instead of the learned one;
+//   EnvNoVirtualTorque  the same with the policy's learned encoder;
+//   Env      the env as trained (virtual torque on).
+// Counters: simulated seconds per CPU second (sim_s_per_s), one thread.
+// Shares of the env's step, from the rates: soft finger = 1 − Env/NoVt,
+// learned encoder = NoVt⁻¹ − Pooled⁻¹ over Env⁻¹, the rest (tactile
+// distances, reward, observation, joint loop, bookkeeping) = Pooled⁻¹ −
+// Floor⁻¹ over Env⁻¹, physics = Floor⁻¹ over Env⁻¹. Run:
+// build/benchmarks/floor_benchmark.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -36,6 +40,7 @@ const char* const kShapes[] = {"cylinder", "square", "hexagon"};
 struct Recorded {
   std::unique_ptr<sim::EnvAssembly> env;     // as trained
   std::unique_ptr<sim::EnvAssembly> no_vt;   // virtual torque off
+  std::unique_ptr<sim::EnvAssembly> pooled;  // off, and the pooled encoder
   std::vector<sim::DataPtr> states;          // full MuJoCo states
   std::vector<std::vector<double>> actions;  // the policy's, at each state
   int physics_steps = 0;                     // per policy step
@@ -59,6 +64,8 @@ const Recorded& Record(int shape) {
   r.env = std::make_unique<sim::EnvAssembly>(params);
   params.virtual_torque.mode = sim::VirtualTorqueMode::kOff;
   r.no_vt = std::make_unique<sim::EnvAssembly>(params);
+  params.tactile.encoder = "pooled";
+  r.pooled = std::make_unique<sim::EnvAssembly>(params);
   r.policy_dt = params.PolicyDt();
   r.physics_steps =
       static_cast<int>(std::lround(r.policy_dt / params.scene.timestep));
@@ -106,28 +113,38 @@ void BM_Floor(benchmark::State& state) {
   Report(state, r, steps);
 }
 
-void EnvFromStates(benchmark::State& state, bool virtual_torque) {
+// The env's policy step and its observation, from each recorded state.
+void EnvFromStates(benchmark::State& state, const sim::EnvAssembly& assembly) {
   const Recorded& r = Record(state.range(0));
-  const std::unique_ptr<sim::LidEnv> env =
-      (virtual_torque ? r.env : r.no_vt)->MakeEnv();
+  const std::unique_ptr<sim::LidEnv> env = assembly.MakeEnv();
   env->Reset(1);
+  std::vector<double> obs(env->layout().obs_dim);
   long steps = 0;
   for (auto _ : state) {
     for (size_t i = 0; i < r.states.size(); ++i) {
       mj_copyData(env->mutable_data(), env->model(), r.states[i].get());
       env->Step(r.actions[i].data());
+      env->ObservationDouble(obs.data());
       ++steps;
     }
   }
   Report(state, r, steps);
 }
 
-void BM_Env(benchmark::State& state) { EnvFromStates(state, true); }
+void BM_Env(benchmark::State& state) {
+  EnvFromStates(state, *Record(state.range(0)).env);
+}
 void BM_EnvNoVirtualTorque(benchmark::State& state) {
-  EnvFromStates(state, false);
+  EnvFromStates(state, *Record(state.range(0)).no_vt);
+}
+void BM_EnvNoVirtualTorquePooledEncoder(benchmark::State& state) {
+  EnvFromStates(state, *Record(state.range(0)).pooled);
 }
 
 BENCHMARK(BM_Floor)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EnvNoVirtualTorquePooledEncoder)
+    ->DenseRange(0, 2)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EnvNoVirtualTorque)
     ->DenseRange(0, 2)
     ->Unit(benchmark::kMillisecond);
