@@ -142,8 +142,9 @@ TEST(Hardening, PolicyConvertKeepsCheckpointsAndRefusesRelabels) {
   EXPECT_EQ(r.rc, 0) << r.output;
 }
 
-// Recomputes the CRC-32 of every stored entry of a zip (in its local
-// header and its directory entry), as a deliberate forger would.
+// Recomputes the CRC-32 of every stored entry of a zip (in its directory
+// entry; libtorch's local headers defer theirs to a data descriptor), as
+// a deliberate forger would.
 void FixZipCrcs(std::string& zip) {
   auto u16 = [&](size_t at) {
     return uint32_t(uint8_t(zip[at])) | uint32_t(uint8_t(zip[at + 1])) << 8;
@@ -158,11 +159,13 @@ void FixZipCrcs(std::string& zip) {
   for (uint32_t i = 0; i < u16(end + 10); ++i) {
     const size_t local = u32(at + 42), size = u32(at + 20);
     const size_t data = local + 30 + u16(local + 26) + u16(local + 28);
-    const auto crc = static_cast<uint32_t>(
-        crc32(0L, reinterpret_cast<const Bytef*>(zip.data() + data),
-              static_cast<uInt>(size)));
-    put32(at + 16, crc);
-    put32(local + 14, crc);
+    if (u16(at + 10) == 0) {  // stored (the deflated code files are intact)
+      const auto crc = static_cast<uint32_t>(
+          crc32(0L, reinterpret_cast<const Bytef*>(zip.data() + data),
+                static_cast<uInt>(size)));
+      put32(at + 16, crc);
+      put32(local + 14, crc);
+    }
     at += 46 + u16(at + 28) + u16(at + 30) + u16(at + 32);
   }
 }
