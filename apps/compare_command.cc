@@ -182,9 +182,10 @@ void RunCompare(const CompareOptions& o) {
   fs::create_directories(o.out);
   char setup[300];
   std::snprintf(setup, sizeof(setup),
-                "%d agents per shape, %d steps (%.0f s), seed %llu, config %s "
+                // Seconds depend on each method's own policy rate.
+                "%d agents per shape, %d policy steps, seed %llu, config %s "
                 "(training randomization)",
-                o.eval.agents, o.eval.steps, o.eval.steps / 60.0,
+                o.eval.agents, o.eval.steps,
                 static_cast<unsigned long long>(o.eval.seed), o.config.c_str());
   const std::string table = sim::FormatPaperTable(names, results);
   const std::string markdown =
