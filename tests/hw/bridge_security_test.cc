@@ -61,9 +61,15 @@ TEST(Bridge, SharedMemoryLeftoversOfAKilledHandDoNotBreakTheNextStart) {
   const int domain = Domain(5);
   {
     Process first(Hwsim(domain, 30), Dir() + "/hwsim_first.log");
-    Client client(domain);
-    msg::JointState state;
-    ASSERT_TRUE(client.State(&state, kStartup));
+    {
+      // This participant leaves before the hand is killed: Fast DDS 2.9 can
+      // fault in a live participant reading a killed peer's segment (the
+      // upstream SHM defect eProsima/Fast-DDS#6501; seen once in CI under
+      // load). What is tested is the next start over the leftovers.
+      Client client(domain);
+      msg::JointState state;
+      ASSERT_TRUE(client.State(&state, kStartup));
+    }
     first.Kill(SIGKILL);  // no clean-up of its shared-memory segments
     first.Wait(5);
   }
