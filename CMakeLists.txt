@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (python/) as well.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -37,6 +39,7 @@ add_subdirectory(optimization)
 add_subdirectory(hw)
 add_subdirectory(rl)
 add_subdirectory(apps)
+add_subdirectory(python)  # `import tac2motion` when pybind11 is found
 
 include(CTest)
 if(BUILD_TESTING)

@@ -12,6 +12,14 @@ target_include_directories(t2m_apps_controllers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(t2m_apps_controllers PUBLIC tac2motion::sim
   tac2motion::rl tac2motion::optimization CLI11::CLI11)
 
+# The run report (HTML page of a run folder): a library for its test.
+add_library(t2m_apps_report
+  report/run_report.cc
+  report/svg_chart.cc
+)
+target_include_directories(t2m_apps_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_apps_report PUBLIC tac2motion::common)
+
 # The `tac2motion` command-line program: one file per command family, each
 # parsing its options and calling the libraries.
 add_executable(tac2motion
@@ -27,6 +35,7 @@ add_executable(tac2motion
   main.cc
   output_paths.cc
   render_command.cc
+  report_command.cc
   run_folder.cc
   scene_command.cc
   stop_signal.cc
@@ -38,7 +47,7 @@ add_executable(tac2motion
   training_log.cc
   video_encoder.cc
 )
-target_link_libraries(tac2motion PRIVATE t2m_apps_controllers
+target_link_libraries(tac2motion PRIVATE t2m_apps_controllers t2m_apps_report
   tac2motion::sim tac2motion::rl
   tac2motion::optimization tac2motion::hw CLI11::CLI11)
 # Where `compare` finds benchmarks/paper_results.csv when run from elsewhere.

@@ -30,6 +30,8 @@ void RegisterRosCommands(CLI::App& app);
 void RegisterPolicyCommands(CLI::App& app);
 // config docs (the generated key reference)
 void RegisterConfigCommands(CLI::App& app);
+// report RUN (the run's HTML page)
+void RegisterReportCommands(CLI::App& app);
 
 }  // namespace t2m::apps
 

@@ -16,6 +16,7 @@
 #include "apps/method_spec.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
+#include "common/csv_table.h"
 #include "common/input_file.h"
 #include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
@@ -62,6 +63,17 @@ std::vector<std::string> DefaultMethods() {
           "Tac2Motion + gait warm start=models/tac2motion_warm_cylinder.pt"};
 }
 
+// `{lid}` in a method's policy or config stands for the shape evaluated:
+// "Hybrid=models/tac2motion_hybrid_{lid}.pt" runs each shape's own policy.
+constexpr char kLidPlaceholder[] = "{lid}";
+
+std::string ForLid(std::string text, const std::string& shape) {
+  for (size_t at = text.find(kLidPlaceholder); at != std::string::npos;
+       at = text.find(kLidPlaceholder, at + shape.size()))
+    text.replace(at, sizeof(kLidPlaceholder) - 1, shape);
+  return text;
+}
+
 bool IsRegisteredController(const std::string& name) {
   for (const ControllerEntry& e : ControllerRegistry())
     if (e.name == name && (e.uses & kUseEval)) return true;
@@ -71,7 +83,8 @@ bool IsRegisteredController(const std::string& name) {
 // `defaults`: the built-in line-up, whose untrained policies are skipped;
 // a method the user names must exist.
 std::vector<Method> ParseMethods(const std::vector<std::string>& specs,
-                                 bool defaults) {
+                                 bool defaults,
+                                 const std::vector<std::string>& shapes) {
   std::vector<Method> methods;
   for (const std::string& spec : specs) {
     const MethodSpec parsed = ParseMethodSpec(spec);
@@ -83,80 +96,75 @@ std::vector<Method> ParseMethods(const std::vector<std::string>& specs,
       if (seen.name == m.name)
         throw std::invalid_argument("--method: the name '" + m.name +
                                     "' is given twice");
+    // The first shape whose file is missing ("" when all are there).
+    std::string missing;
+    for (const std::string& shape : shapes)
+      if (missing.empty() && !fs::exists(ForLid(what, shape)))
+        missing = ForLid(what, shape);
     if (IsRegisteredController(what)) {
       m.choice.controller = what;
-    } else if (!defaults && !fs::exists(what)) {
+    } else if (!defaults && !missing.empty()) {
       std::string error = "--method '" + spec;
-      error += "': '" + what;
+      error += "': '" + missing;
       error += "' is neither a policy file nor a controller (";
       throw std::invalid_argument(error + ControllerChoices(kUseEval) + ")");
-    } else if (!fs::exists(what)) {
+    } else if (!missing.empty()) {
       std::printf(
           "skipping %s: %s not found (train it, e.g. with "
           "benchmarks/train_compare.sh)\n",
-          m.name.c_str(), what.c_str());
+          m.name.c_str(), missing.c_str());
       continue;
     } else {
       m.choice.policy = what;
     }
-    if (!m.config.empty()) common::RequireRegularFile(m.config, "config");
+    for (const std::string& shape : shapes)
+      if (!m.config.empty())
+        common::RequireRegularFile(ForLid(m.config, shape), "config");
     methods.push_back(m);
   }
   return methods;
 }
 
-// env_steps, rs and success of each policy's run (its metrics.csv).
-std::string Curves(const std::vector<Method>& methods) {
+// env_steps, rs and success of each policy's run (its metrics.csv; of the
+// first shape's policy for a per-shape method). Rows of a resumed run's
+// older sessions (fewer columns) are kept.
+std::string Curves(const std::vector<Method>& methods,
+                   const std::string& first_shape) {
   std::string out = "method,env_steps,rs,episodes_done,episodes_revolved\n";
   for (const Method& m : methods) {
     if (m.choice.policy.empty()) continue;
+    const fs::path policy = ForLid(m.choice.policy, first_shape);
     // A committed policy keeps its curve beside it (models/x.metrics.csv);
     // a run folder has runs/x/metrics.csv.
-    fs::path metrics =
-        fs::path(m.choice.policy).replace_extension(".metrics.csv");
-    if (!fs::exists(metrics))
-      metrics = fs::path(m.choice.policy).parent_path() / "metrics.csv";
-    std::ifstream in(metrics);
-    if (!in) continue;
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> columns;
-    std::stringstream header(line);
-    for (std::string c; std::getline(header, c, ',');) columns.push_back(c);
-    auto column = [&](const std::string& name) {
-      for (size_t i = 0; i < columns.size(); ++i)
-        if (columns[i] == name) return static_cast<int>(i);
-      return -1;
-    };
-    const int steps = column("env_steps"), rs = column("rs"),
-              done = column("episodes_done"),
-              revolved = column("episodes_revolved");
+    fs::path metrics = fs::path(policy).replace_extension(".metrics.csv");
+    if (!fs::exists(metrics)) metrics = policy.parent_path() / "metrics.csv";
+    if (!fs::is_regular_file(metrics)) continue;
+    const common::CsvTable t =
+        common::ReadCsvFile(metrics.string(), "training log");
+    const int steps = t.Column("env_steps"), rs = t.Column("rs"),
+              done = t.Column("episodes_done"),
+              revolved = t.Column("episodes_revolved");
     if (steps < 0 || rs < 0) continue;
-    while (std::getline(in, line)) {
-      std::vector<std::string> cells;
-      std::stringstream row(line);
-      for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
-      if (cells.size() != columns.size()) continue;
+    for (const auto& cells : t.rows)
       out += m.name + "," + cells[steps] + "," + cells[rs] + "," +
              (done >= 0 ? cells[done] : "") + "," +
              (revolved >= 0 ? cells[revolved] : "") + "\n";
-    }
   }
   return out;
 }
 
 void RunCompare(const CompareOptions& o) {
-  const std::vector<Method> methods = o.methods.empty()
-                                          ? ParseMethods(DefaultMethods(), true)
-                                          : ParseMethods(o.methods, false);
-  if (methods.empty()) throw std::invalid_argument("compare: no method to run");
-  // Read before the first evaluation: a bad file fails in a second.
-  const std::vector<sim::PaperResult> paper =
-      sim::ReadPaperResults(ResolvePaperResults(o.paper));
   std::vector<std::string> shapes;  // all checked before the first runs
   for (sim::LidShape shape :
        sim::ParseLidShapeList(LidListFor(o.lids, o.overrides), "--lid"))
     shapes.push_back(sim::LidShapeName(shape));
+  const std::vector<Method> methods =
+      o.methods.empty() ? ParseMethods(DefaultMethods(), true, shapes)
+                        : ParseMethods(o.methods, false, shapes);
+  if (methods.empty()) throw std::invalid_argument("compare: no method to run");
+  // Read before the first evaluation: a bad file fails in a second.
+  const std::vector<sim::PaperResult> paper =
+      sim::ReadPaperResults(ResolvePaperResults(o.paper));
   CheckWritableFolder(o.out);
   std::vector<std::string> names;
   std::vector<std::vector<sim::EvalResult>> results;
@@ -167,13 +175,15 @@ void RunCompare(const CompareOptions& o) {
       // A policy runs in its own training config unless @config names one;
       // the model-based methods in --config.
       const std::string config =
-          !m.config.empty() ? m.config
+          !m.config.empty() ? ForLid(m.config, shape)
                             : (m.choice.policy.empty() ? o.config : "");
+      ControllerChoice choice = m.choice;
+      choice.policy = ForLid(choice.policy, shape);
       const sim::EnvAssembly env(
-          EnvParamsFor(m.choice, config, o.overrides, shape));
+          EnvParamsFor(choice, config, o.overrides, shape));
       const double rate = 1.0 / env.params().PolicyDt();
       results.back().push_back(sim::Evaluate(
-          env, MakeControllerFactory(m.choice, env, rate, kUseEval), o.eval));
+          env, MakeControllerFactory(choice, env, rate, kUseEval), o.eval));
       std::printf("  %s on %s: RS %.4f, SR %.2f\n", m.name.c_str(),
                   shape.c_str(), results.back().back().rs.mean,
                   results.back().back().sr.mean);
@@ -194,7 +204,8 @@ void RunCompare(const CompareOptions& o) {
   common::WriteFileAtomically(o.out + "/compare.md", markdown);
   common::WriteFileAtomically(o.out + "/compare.csv",
                               sim::FormatEvalCsv(names, results));
-  common::WriteFileAtomically(o.out + "/curves.csv", Curves(methods));
+  common::WriteFileAtomically(o.out + "/curves.csv",
+                              Curves(methods, shapes.front()));
   std::printf("\n%s\nwrote %s/compare.md, %s/compare.csv, %s/curves.csv\n",
               table.c_str(), o.out.c_str(), o.out.c_str(), o.out.c_str());
 }
@@ -211,6 +222,7 @@ void RegisterCompareCommands(CLI::App& app) {
       "--method", o->methods,
       "name=policy.pt[@config.yaml] or name=<" + ControllerChoices(kUseEval) +
           "> (repeatable; @config evaluates that method in its own env; "
+          "{lid} in either stands for the shape evaluated; "
           "default: gait, mpc, baseline, CPR+RR, CRR+RR, Tac2Motion, "
           "warm-started from models/)");
   cmd->add_option("--config", o->config, "env config for every method");

@@ -60,6 +60,7 @@ int Run(int argc, char** argv) {
   t2m::apps::RegisterRenderCommands(app);
   t2m::apps::RegisterPolicyCommands(app);
   t2m::apps::RegisterConfigCommands(app);
+  t2m::apps::RegisterReportCommands(app);
   // An unknown command or subcommand is named (CLI11 would only say one is
   // required): `tac2motion frobnicate`, `tac2motion policy frobnicate`.
   const CLI::App* level = &app;

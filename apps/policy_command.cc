@@ -1,7 +1,8 @@
 // `tac2motion policy info FILE` prints what a policy file holds (network,
 // progress, normalizers, the training config it carries, its interface);
 // `policy convert FILE --config C` embeds the config of an older policy
-// file, so that it runs without --config from then on.
+// file, so that it runs without --config from then on; `policy export FILE
+// --out M.pt` writes it as TorchScript for Python (rl/torchscript_export.h).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "common/atomic_file.h"
 #include "common/input_file.h"
 #include "rl/policy_file.h"
+#include "rl/torchscript_export.h"
 #include "sim/scene/scene_params.h"
 #include "sim/task/env_config.h"
 #include "sim/task/lid_variants.h"
@@ -151,7 +153,7 @@ void RunConvert(const std::string& in, const std::string& config,
 
 void RegisterPolicyCommands(CLI::App& app) {
   CLI::App* policy =
-      app.add_subcommand("policy", "inspect or convert a policy file");
+      app.add_subcommand("policy", "inspect, convert or export a policy file");
   policy->require_subcommand(1);
   auto info_path = std::make_shared<std::string>();
   CLI::App* info = policy->add_subcommand("info", "what a policy file holds");
@@ -177,6 +179,20 @@ void RegisterPolicyCommands(CLI::App& app) {
                     "for another task (variant, lid, hand, interface)");
   convert->callback(
       [c] { RunConvert(c->in, c->config, c->overrides, c->out, c->relabel); });
+  auto e = std::make_shared<std::pair<std::string, std::string>>();
+  CLI::App* exporter = policy->add_subcommand(
+      "export", "write a TorchScript module for torch.jit.load in Python");
+  exporter->add_option("file", e->first, "policy.pt or checkpoint.pt")
+      ->required();
+  exporter->add_option("--out", e->second, "the TorchScript file to write")
+      ->required();
+  exporter->callback([e] {
+    const rl::ExportSummary s = rl::ExportTorchScript(e->first, e->second);
+    std::printf(
+        "wrote %s: TorchScript, forward(obs[..., %d]) -> actions[..., %d] "
+        "(normalizer, clip, %d-layer actor mean)\n",
+        e->second.c_str(), s.obs_dim, s.action_dim, s.layers);
+  });
 }
 
 }  // namespace t2m::apps

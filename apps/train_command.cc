@@ -216,7 +216,10 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
   }
   // Only now, with every input read and the checkpoint loaded: a failing
   // --resume leaves the run's config.yaml as it was.
-  if (lead) common::WriteFileAtomically(saved_config, effective);
+  if (lead) {
+    common::WriteFileAtomically(saved_config, effective);
+    RecordMachine(file("machine.txt"), trainer.env_steps());
+  }
   const std::atomic<bool>& interrupted = StopOnSignal();
   const long total = config.ppo.total_steps;
   const long start_steps = trainer.env_steps();

@@ -4,10 +4,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "apps/report/run_report.h"
+#include "common/atomic_file.h"
+#include "common/input_file.h"
 
 namespace t2m::apps {
 namespace {
@@ -131,6 +137,18 @@ void PrintProgress(const rl::IterationStats& s, double success,
       s.steps_per_second * policy_dt, int(eta) / 60, int(eta) % 60,
       s.episode_return, Metric(s, "rs"), success_text, terminal ? "" : "\n");
   std::fflush(stdout);
+}
+
+void RecordMachine(const std::string& path, long env_steps) {
+  std::string text;
+  if (std::filesystem::exists(path))
+    text = common::ReadInputFile(path, "the run's machine record");
+  const std::time_t now = std::time(nullptr);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  text += std::string("session: ") + stamp + " at env step " +
+          std::to_string(env_steps) + "\n" + DescribeMachine();
+  common::WriteFileAtomically(path, text);
 }
 
 }  // namespace t2m::apps

@@ -1,6 +1,7 @@
 // What `tac2motion train` writes while it runs: metrics.csv (one row per
-// iteration, kept across --resume) and a progress line a person can read
-// (a bar on a terminal, one plain line per iteration in a pipe or a file).
+// iteration, kept across --resume), machine.txt and a progress line a person
+// can read (a bar on a terminal, one plain line per iteration in a pipe or a
+// file).
 #ifndef T2M_APPS_TRAINING_LOG_H_
 #define T2M_APPS_TRAINING_LOG_H_
 
@@ -27,6 +28,11 @@ struct KeptRows {
 // Rows of an existing metrics.csv up to `iteration` (for --resume); a row
 // that does not start with an iteration number is an error naming the file.
 KeptRows KeepRowsUpTo(const std::string& path, long iteration);
+
+// Appends this session's machine (DescribeMachine in apps/report) to the
+// run's machine.txt (atomically): when it started, at which env step, the
+// CPU it ran on. A resumed run lists each session's machine.
+void RecordMachine(const std::string& path, long env_steps);
 
 // Success of the episodes that finished in the last `window` iterations
 // (the evaluator's SR criterion, with exploration noise).

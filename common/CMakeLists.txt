@@ -3,6 +3,7 @@
 # thread pool, fingertip geometry and constants.
 add_library(t2m_common
   atomic_file.cc
+  csv_table.cc
   input_file.cc
   memory_check.cc
   config_bindings.cc

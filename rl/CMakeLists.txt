@@ -8,6 +8,7 @@ add_library(t2m_rl
   learned_tactile_encoder.cc
   policy_controller.cc
   policy_file.cc
+  torchscript_export.cc
   ppo_loss.cc
   ppo_params.cc
   ppo_trainer.cc

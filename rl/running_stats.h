@@ -36,6 +36,7 @@ class RunningMeanStd {
   double count() const { return count_; }
   const std::vector<double>& mean() const { return mean_; }
   const std::vector<double>& var() const { return var_; }
+  double epsilon() const { return epsilon_; }  // added to var before sqrt
   void Set(const std::vector<double>& mean, const std::vector<double>& var,
            double count);
 

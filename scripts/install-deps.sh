@@ -21,6 +21,9 @@ packages=(
     ros-core python3-sensor-msgs python3-trajectory-msgs  # tests/hw: roscore, rostopic echo
   jupyter-nbconvert python3-ipykernel python3-nbformat  # notebooks/ (make notebooks)
     python3-matplotlib python3-pandas           # notebooks/: plots and tables
+  python3-dev pybind11-dev python3-numpy      # python/: `import tac2motion`
+    python3-torch                             # tests/python, examples/: torch.jit.load, PPO
+    chromium                                  # tests/apps: the report rendered headless
   libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg  # render: headless EGL + video
   libyaml-cpp-dev                             # configs
   libspdlog-dev                               # logging

@@ -24,7 +24,7 @@ log="$build/clang-tidy.log"
 root="$(pwd)"
 # Only our sources (generated DDS code in the build dir is not ours).
 run-clang-tidy -p "$build" -quiet -j "$jobs" \
-  "$root/(common|model|sim|optimization|rl|hw|apps|tests|benchmarks)/" > "$log" 2>&1 || true
+  "$root/(common|model|sim|optimization|rl|hw|apps|python|tests|benchmarks)/" > "$log" 2>&1 || true
 if sed 's/\x1b\[[0-9;]*m//g' "$log" | grep -E "(warning|error): " ; then
   echo "lint: clang-tidy found the problems above (full log: $log)" >&2
   exit 1

@@ -33,6 +33,22 @@ else()
   message(WARNING "jupyter-nbconvert not found: the notebooks test is skipped (scripts/install-deps.sh installs it)")
 endif()
 
+# The Python API (python/), the TorchScript export and the examples, with
+# Debian's interpreter (its numpy, torch and matplotlib).
+if(T2M_PYTHON_MODULE_DIR)
+  foreach(suite test_vector_env test_policy_and_evaluate test_examples)
+    add_test(NAME python_${suite}
+      COMMAND ${CMAKE_COMMAND} -E env
+              PYTHONPATH=${T2M_PYTHON_MODULE_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/python
+              T2M_BIN=$<TARGET_FILE:tac2motion> T2M_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+              /usr/bin/python3 -m unittest -v ${suite}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_${suite} PROPERTIES TIMEOUT 600)
+  endforeach()
+else()
+  message(WARNING "the Python module is not built: its tests are skipped (scripts/install-deps.sh installs pybind11-dev and python3-dev)")
+endif()
+
 # docs/config.md is generated from the field declarations: fails when stale
 # (regenerate with `tac2motion config docs --out docs/config.md`).
 add_test(NAME config_docs_current

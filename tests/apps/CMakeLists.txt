@@ -40,3 +40,17 @@ add_dependencies(apps_hardening_test tac2motion)
 target_compile_definitions(apps_hardening_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(apps_hardening_test PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The run report: its page (GoogleTest) and the page rendered by headless
+# Chromium from a real run folder.
+t2m_add_test(apps_report_test report_test.cc LIBS t2m_apps_report)
+add_test(NAME apps_report_render
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_render_test.sh
+          $<TARGET_FILE:tac2motion> ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps_report_render PROPERTIES TIMEOUT 300)
+
+# `make demo`'s steps on a tiny budget (scripts/demo.sh with its knobs).
+add_test(NAME apps_demo_steps
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.sh ${PROJECT_BINARY_DIR}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps_demo_steps PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

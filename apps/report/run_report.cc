@@ -1,0 +1,203 @@
+#include "apps/report/run_report.h"
+
+#include <sys/utsname.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "apps/report/svg_chart.h"
+#include "common/csv_table.h"
+#include "common/input_file.h"
+
+namespace t2m::apps {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kStyle =
+    "body{font-family:sans-serif;margin:24px;max-width:1480px;color:#222}"
+    "h1{font-size:22px}h2{font-size:18px;margin-top:28px}"
+    ".charts{display:flex;flex-wrap:wrap;gap:10px}"
+    "svg.chart{border:1px solid #ddd;background:#fff}"
+    ".title{font-size:13px;font-weight:bold}.tick{font-size:10px;fill:#555}"
+    ".axis{font-size:11px}.legend{font-size:11px}"
+    "table{border-collapse:collapse;font-size:12px;margin-bottom:14px}"
+    "td,th{border:1px solid #ccc;padding:2px 6px;text-align:right}"
+    "pre{background:#f6f6f6;padding:8px;font-size:12px;overflow:auto}";
+
+std::string FirstLineOf(const std::string& path, const std::string& key) {
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind(key, 0) == 0) {
+      const size_t colon = line.find(':');
+      std::string value = line.substr(colon + 1);
+      value.erase(0, value.find_first_not_of(" \t"));
+      return value;
+    }
+  return "";
+}
+
+// The curves of metrics.csv against env_steps.
+struct Curves {
+  const common::CsvTable& t;
+  std::vector<double> x;
+  explicit Curves(const common::CsvTable& table) : t(table) {
+    const int c = t.Column("env_steps");
+    x = c >= 0 ? t.Numbers(c) : std::vector<double>();
+    if (c < 0)
+      for (size_t i = 0; i < t.rows.size(); ++i) x.push_back(double(i + 1));
+  }
+  std::vector<double> Get(const std::string& name) const {
+    const int c = t.Column(name);
+    return c >= 0 ? t.Numbers(c) : std::vector<double>();
+  }
+  bool Any(const std::vector<double>& y) const {
+    return std::any_of(y.begin(), y.end(),
+                       [](double v) { return std::isfinite(v) && v != 0; });
+  }
+  std::string Chart(const std::string& title, const std::string& y_label,
+                    const std::vector<std::string>& columns) const {
+    ChartSpec spec{title, "env steps", y_label, {}};
+    for (const std::string& c : columns)
+      if (std::vector<double> y = Get(c); Any(y))
+        spec.series.push_back({c, x, std::move(y)});
+    return spec.series.empty() ? "" : SvgLineChart(spec);
+  }
+};
+
+std::string TableHtml(const common::CsvTable& t) {
+  std::string html = "<table><tr>";
+  for (const std::string& h : t.header)
+    html += "<th>" + HtmlEscape(h) + "</th>";
+  html += "</tr>";
+  for (const auto& row : t.rows) {
+    html += "<tr>";
+    for (const std::string& cell : row)
+      html += "<td>" + HtmlEscape(cell) + "</td>";
+    html += "</tr>";
+  }
+  return html + "</table>";
+}
+
+}  // namespace
+
+std::string DescribeMachine() {
+  std::string cpu = FirstLineOf("/proc/cpuinfo", "model name");
+  std::string memory = FirstLineOf("/proc/meminfo", "MemTotal");
+  utsname name{};
+  uname(&name);
+  return "cpu: " + (cpu.empty() ? std::string("unknown") : cpu) +
+         "\ncores: " + std::to_string(std::thread::hardware_concurrency()) +
+         "\nmemory: " + memory + "\nkernel: " + name.sysname + " " +
+         name.release + " " + name.machine + "\n";
+}
+
+std::string BuildRunReport(const std::string& run_folder,
+                           ReportSummary* summary) {
+  std::error_code ec;
+  if (!fs::is_directory(run_folder, ec))
+    throw std::invalid_argument("report: '" + run_folder +
+                                "' is not a run folder");
+  const fs::path folder(run_folder);
+  const std::string metrics_path = (folder / "metrics.csv").string();
+  if (!fs::exists(metrics_path, ec))
+    throw std::invalid_argument("report: '" + run_folder +
+                                "' holds no metrics.csv (not a training run)");
+  const common::CsvTable metrics =
+      common::ReadCsvFile(metrics_path, "training log");
+  ReportSummary counts;
+  const Curves curves(metrics);
+  std::vector<double> success;  // finished episodes that revolved, share
+  const std::vector<double> done = curves.Get("episodes_done"),
+                            revolved = curves.Get("episodes_revolved");
+  for (size_t i = 0; i < done.size() && i < revolved.size(); ++i)
+    success.push_back(done[i] > 0 ? revolved[i] / done[i] : NAN);
+
+  std::vector<std::string> figures = {
+      curves.Chart("Episode return", "return (EMA)", {"episode_return"}),
+      curves.Chart("Mean reward per step", "reward", {"mean_reward"}),
+      curves.Chart("Rotation speed (batch)", "RS rad/step", {"rs"})};
+  if (!success.empty() && curves.Any(success))
+    figures.push_back(SvgLineChart({"Success (finished episodes that revolved)",
+                                    "env steps",
+                                    "share",
+                                    {{"success", curves.x, success}}}));
+  for (const std::string& h : metrics.header)
+    if (h.rfind("r_", 0) == 0)
+      figures.push_back(curves.Chart("Reward term " + h.substr(2),
+                                     "weighted, per step", {h}));
+  figures.push_back(
+      curves.Chart("Losses", "loss", {"actor_loss", "critic_loss", "bc_loss"}));
+  figures.push_back(curves.Chart("Entropy and KL", "nats", {"entropy", "kl"}));
+  figures.push_back(
+      curves.Chart("Throughput", "per second", {"steps_per_s", "sim_s_per_s"}));
+
+  std::string html =
+      "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>tac2motion "
+      "run " +
+      HtmlEscape(folder.filename().string()) + "</title><style>" + kStyle +
+      "</style></head><body><h1>tac2motion run: " +
+      HtmlEscape(fs::absolute(folder).string()) + "</h1>";
+
+  // Summary: progress, wall-clock, machine.
+  html += "<h2>Run</h2><table>";
+  auto row = [&](const std::string& k, const std::string& v) {
+    html += "<tr><th>" + HtmlEscape(k) + "</th><td style=\"text-align:left\">" +
+            HtmlEscape(v) + "</td></tr>";
+  };
+  if (!metrics.rows.empty()) {
+    const auto& last = metrics.rows.back();
+    for (const char* key : {"iteration", "env_steps", "wall_s"})
+      if (int c = metrics.Column(key); c >= 0) row(key, last[c]);
+  }
+  row("iterations logged", std::to_string(metrics.rows.size()));
+  const std::string machine_path = (folder / "machine.txt").string();
+  row("machine", fs::exists(machine_path, ec)
+                     ? common::ReadInputFile(machine_path, "machine record")
+                     : "not recorded (a run from before machine.txt)");
+  html += "</table>";
+
+  html += "<h2>Training curves</h2><div class=\"charts\">";
+  for (const std::string& f : figures)
+    if (!f.empty()) {
+      html += f;
+      ++counts.charts;
+    }
+  html += "</div>";
+
+  // Every other CSV: the eval, robustness and sim2sim tables.
+  std::vector<fs::path> csvs;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (entry.is_regular_file() && entry.path().extension() == ".csv" &&
+        entry.path().filename() != "metrics.csv")
+      csvs.push_back(entry.path());
+  std::sort(csvs.begin(), csvs.end());
+  if (!csvs.empty()) html += "<h2>Evaluations</h2>";
+  for (const fs::path& p : csvs) {
+    html += "<h3>" + HtmlEscape(p.filename().string()) + "</h3>";
+    html += TableHtml(common::ReadCsvFile(p.string(), "table"));
+    ++counts.tables;
+  }
+
+  const std::string config_path = (folder / "config.yaml").string();
+  if (fs::exists(config_path, ec))
+    html += "<h2>Config</h2><pre>" +
+            HtmlEscape(common::ReadInputFile(config_path, "config")) + "</pre>";
+  // For headless checks (tests/apps/report_render_test.sh): the browser
+  // marks how many figures it laid out with a drawn line; reading the page
+  // does not need it.
+  html +=
+      "<script>window.addEventListener('load',()=>{const c=[...document."
+      "querySelectorAll('svg.chart')];const d=c.filter(s=>s.getBoundingClient"
+      "Rect().width>0&&[...s.querySelectorAll('polyline')].some(p=>p."
+      "getTotalLength()>0));document.body.setAttribute('data-drawn',d.length+"
+      "'/'+c.length);});</script>";
+  html += "</body></html>\n";
+  if (summary) *summary = counts;
+  return html;
+}
+
+}  // namespace t2m::apps

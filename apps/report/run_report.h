@@ -1,0 +1,30 @@
+// `tac2motion report RUN`: one self-contained HTML page per run folder
+// (inline SVG and CSS, no script needed to read it, viewable offline):
+// the training curves of metrics.csv (return, RS, success, each reward
+// term, losses, throughput), every other CSV of the folder as a table
+// (eval.csv, robustness.csv, sim2sim.csv, ...), config.yaml, and the machine
+// and wall-clock of the run.
+#ifndef T2M_APPS_REPORT_RUN_REPORT_H_
+#define T2M_APPS_REPORT_RUN_REPORT_H_
+
+#include <string>
+
+namespace t2m::apps {
+
+struct ReportSummary {
+  int charts = 0;  // SVG figures on the page
+  int tables = 0;  // CSV tables on the page
+};
+
+// Throws std::invalid_argument naming the folder when it is not a folder
+// or holds no metrics.csv, and naming the file for an unreadable CSV.
+std::string BuildRunReport(const std::string& run_folder,
+                           ReportSummary* summary = nullptr);
+
+// What train records of the machine (machine.txt): CPU model, cores,
+// memory, kernel, from /proc and uname.
+std::string DescribeMachine();
+
+}  // namespace t2m::apps
+
+#endif  // T2M_APPS_REPORT_RUN_REPORT_H_

@@ -1,0 +1,90 @@
+// tac2motion._core.Policy: a policy file's deterministic action (the C++
+// inference every command runs: normalizer, clip, actor mean, [-1, 1]) on
+// numpy observations, one row or a batch.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "python/bindings/array_views.h"
+#include "rl/policy_controller.h"
+#include "rl/policy_file.h"
+#include "sim/task/observation_layout.h"
+
+namespace t2m::python {
+namespace {
+
+class PyPolicy {
+ public:
+  explicit PyPolicy(const std::string& path)
+      : info_(rl::ReadPolicyFile(path)),
+        controller_(std::make_unique<rl::PolicyController>(path)) {
+    layout_.obs_dim = controller_->obs_dim();
+  }
+
+  // obs: [obs_dim] or [N × obs_dim] → float32 actions of the same rank.
+  py::array_t<float> Act(FloatArray obs) {
+    const bool single = obs.ndim() == 1;
+    const int n = single ? 1 : static_cast<int>(obs.shape(0));
+    const FloatArray rows =
+        single ? FloatArray::ensure(
+                     obs.reshape(std::vector<py::ssize_t>{1, obs.shape(0)}))
+               : obs;
+    RequireMatrix(rows, n, layout_.obs_dim, "obs");
+    const int a = info_.action_dim;
+    py::array_t<float> actions(std::vector<py::ssize_t>{n, a});
+    float* out = actions.mutable_data();
+    const float* in = rows.data();
+    {
+      py::gil_scoped_release release;
+      std::vector<double> o(layout_.obs_dim), act(a);
+      for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < layout_.obs_dim; ++j)
+          o[j] = in[i * layout_.obs_dim + j];
+        controller_->Act(layout_, o.data(), act.data());
+        for (int j = 0; j < a; ++j) out[i * a + j] = static_cast<float>(act[j]);
+      }
+    }
+    if (single) return actions.reshape({static_cast<py::ssize_t>(a)});
+    return actions;
+  }
+
+  const rl::PolicyFileInfo& info() const { return info_; }
+
+ private:
+  rl::PolicyFileInfo info_;
+  std::unique_ptr<rl::PolicyController> controller_;
+  sim::ObservationLayout layout_;
+};
+
+}  // namespace
+
+void BindPolicy(py::module_& m) {
+  py::class_<PyPolicy>(m, "Policy",
+                       "a trained policy file (policy.pt or checkpoint.pt)")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def("act", &PyPolicy::Act, py::arg("obs"),
+           "deterministic actions in [-1, 1] for [obs_dim] or [N, obs_dim]")
+      .def("__call__", &PyPolicy::Act, py::arg("obs"))
+      .def_property_readonly("obs_dim",
+                             [](const PyPolicy& p) { return p.info().obs_dim; })
+      .def_property_readonly(
+          "action_dim", [](const PyPolicy& p) { return p.info().action_dim; })
+      .def_property_readonly(
+          "iteration", [](const PyPolicy& p) { return p.info().iteration; })
+      .def_property_readonly(
+          "env_steps", [](const PyPolicy& p) { return p.info().env_steps; })
+      .def_property_readonly(
+          "obs_clip", [](const PyPolicy& p) { return p.info().obs_clip; })
+      .def_property_readonly(
+          "config_yaml",
+          [](const PyPolicy& p) { return p.info().metadata.env_config; })
+      .def_property_readonly("toolkit_version", [](const PyPolicy& p) {
+        return p.info().metadata.toolkit_version;
+      });
+}
+
+}  // namespace t2m::python
