@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "apps/commands.h"
 #include "apps/report/run_report.h"
@@ -13,13 +14,16 @@ namespace t2m::apps {
 void RegisterReportCommands(CLI::App& app) {
   auto folder = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
+  auto tables = std::make_shared<std::vector<std::string>>();
   CLI::App* report = app.add_subcommand(
       "report", "one self-contained HTML page of a training run");
   report->add_option("run", *folder, "run folder (train --out)")->required();
   report->add_option("--out", *out, "HTML file (default: RUN/report.html)");
-  report->callback([folder, out] {
+  report->add_option("--table", *tables,
+                     "another CSV to show, e.g. a sim2sim.csv (repeatable)");
+  report->callback([folder, out, tables] {
     ReportSummary summary;
-    const std::string html = BuildRunReport(*folder, &summary);
+    const std::string html = BuildRunReport(*folder, *tables, &summary);
     const std::string path = out->empty() ? *folder + "/report.html" : *out;
     common::WriteFileAtomically(path, html);
     std::printf("wrote %s: %d figures, %d tables (open it in a browser)\n",

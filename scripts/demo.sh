@@ -51,11 +51,11 @@ step="4 (compare)"
 echo "== 4. model-based vs learned, per shape ($agents agents x $steps steps)"
 "$bin" compare --config "$config" --lid cylinder,square,hexagon --agents "$agents" \
   --steps "$steps" --out "$out" \
-  --method "Gait (model-based, open loop)=gait" \
-  --method "MPC (model-based, closed loop)=mpc" \
+  --method "Gait (model-based open loop)=gait" \
+  --method "MPC (model-based closed loop)=mpc" \
   --method "Baseline (cylinder-trained)=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml" \
-  --method "Tac2Motion hybrid (each shape's own)=models/tac2motion_hybrid_{lid}.pt" \
-  | sed -n '/^| Metric/,/^$/p'
+  --method "Tac2Motion hybrid (per shape)=models/tac2motion_hybrid_{lid}.pt" \
+  | sed -n '/^| method/,/^$/p'
 
 step="5 (DDS deploy)"
 rate=$("$bin" policy info "$hybrid" | sed -n 's/^  rate *\([0-9.]*\) Hz.*/\1/p')

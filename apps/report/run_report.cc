@@ -96,6 +96,7 @@ std::string DescribeMachine() {
 }
 
 std::string BuildRunReport(const std::string& run_folder,
+                           const std::vector<std::string>& extra_tables,
                            ReportSummary* summary) {
   std::error_code ec;
   if (!fs::is_directory(run_folder, ec))
@@ -175,9 +176,12 @@ std::string BuildRunReport(const std::string& run_folder,
         entry.path().filename() != "metrics.csv")
       csvs.push_back(entry.path());
   std::sort(csvs.begin(), csvs.end());
+  for (const std::string& extra : extra_tables) csvs.emplace_back(extra);
   if (!csvs.empty()) html += "<h2>Evaluations</h2>";
   for (const fs::path& p : csvs) {
-    html += "<h3>" + HtmlEscape(p.filename().string()) + "</h3>";
+    const bool own = p.parent_path() == folder;
+    html +=
+        "<h3>" + HtmlEscape(own ? p.filename().string() : p.string()) + "</h3>";
     html += TableHtml(common::ReadCsvFile(p.string(), "table"));
     ++counts.tables;
   }

@@ -8,6 +8,7 @@
 #define T2M_APPS_REPORT_RUN_REPORT_H_
 
 #include <string>
+#include <vector>
 
 namespace t2m::apps {
 
@@ -18,7 +19,10 @@ struct ReportSummary {
 
 // Throws std::invalid_argument naming the folder when it is not a folder
 // or holds no metrics.csv, and naming the file for an unreadable CSV.
+// `extra_tables`: CSVs kept elsewhere (a sim2sim.csv of
+// benchmarks/sim2sim.sh) shown after the folder's own.
 std::string BuildRunReport(const std::string& run_folder,
+                           const std::vector<std::string>& extra_tables = {},
                            ReportSummary* summary = nullptr);
 
 // What train records of the machine (machine.txt): CPU model, cores,

@@ -53,8 +53,12 @@ TEST_F(RunReportTest, EveryCurveEvalTableConfigAndMachineIsOnThePage) {
   Write(dir_ / "robustness.csv", "band,sr\nlid_damping_0.15,0.68\n");
   Write(dir_ / "config.yaml", "lid:\n  shape: cylinder  # <not a tag>\n");
   Write(dir_ / "machine.txt", "cpu: AMD EPYC\n");
+  const fs::path elsewhere = dir_ / "elsewhere";
+  fs::create_directories(elsewhere);
+  Write(elsewhere / "sim2sim.csv", "reality,sr\ncoupled,0.00\n");
   ReportSummary summary;
-  const std::string html = BuildRunReport(dir_.string(), &summary);
+  const std::string html = BuildRunReport(
+      dir_.string(), {(elsewhere / "sim2sim.csv").string()}, &summary);
   // return, mean reward, RS, success, r_cpr, r_rr (r_work is all zero and
   // has no chart): six figures, each with a drawn line.
   EXPECT_EQ(summary.charts, 6);
@@ -62,7 +66,8 @@ TEST_F(RunReportTest, EveryCurveEvalTableConfigAndMachineIsOnThePage) {
   EXPECT_EQ(Count(html, "<polyline"), 6);
   EXPECT_NE(html.find("Reward term cpr"), std::string::npos);
   EXPECT_EQ(html.find("Reward term work"), std::string::npos);
-  EXPECT_EQ(summary.tables, 2);
+  EXPECT_EQ(summary.tables, 3);
+  EXPECT_NE(html.find("<td>coupled</td>"), std::string::npos);
   EXPECT_NE(html.find("<td>0.0714</td>"), std::string::npos);
   EXPECT_NE(html.find("lid_damping_0.15"), std::string::npos);
   EXPECT_NE(html.find("# &lt;not a tag&gt;"), std::string::npos);

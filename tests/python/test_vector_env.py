@@ -2,6 +2,8 @@
 reproducibility, auto-reset and timeouts, zero-copy views, errors."""
 
 import re
+import threading
+import time
 import unittest
 
 import numpy as np
@@ -96,6 +98,34 @@ class VectorEnvTest(unittest.TestCase):
         copied = self.make(copy=True)
         o, _ = copied.reset(seed=1)
         self.assertTrue(o.flags.writeable)
+
+    def test_the_gil_is_released_while_stepping(self):
+        # Another Python thread runs inside step(): its clock readings fall
+        # in the middle of a step's interval, which a held GIL forbids.
+        env = tac2motion.VectorEnv(CONFIG, num_envs=128, num_threads=1)
+        env.reset(seed=1)
+        actions = np.zeros((128, 22), np.float32)
+        stamps, stop = [], threading.Event()
+
+        def tick():
+            while not stop.is_set():
+                stamps.append(time.perf_counter())
+                time.sleep(0.0005)
+        ticker = threading.Thread(target=tick)
+        ticker.start()
+        try:
+            inside = 0
+            for _ in range(5):
+                t0 = time.perf_counter()
+                env.step(actions)
+                t1 = time.perf_counter()
+                self.assertGreater(t1 - t0, 0.01)  # long enough to tell
+                lo, hi = t0 + 0.25 * (t1 - t0), t0 + 0.75 * (t1 - t0)
+                inside += sum(lo < t < hi for t in stamps)
+        finally:
+            stop.set()
+            ticker.join()
+        self.assertGreater(inside, 0)
 
     def test_bad_actions_are_value_errors_naming_the_problem(self):
         env = self.make()
