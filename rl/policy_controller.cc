@@ -38,6 +38,23 @@ PolicyController::~PolicyController() = default;
 
 int PolicyController::obs_dim() const { return impl_->model->shape().obs_dim; }
 
+int PolicyController::action_dim() const {
+  return impl_->model->shape().action_dim;
+}
+
+void PolicyController::ActBatch(const float* obs, int rows, float* actions) {
+  const int n = obs_dim(), a = action_dim();
+  std::vector<float> input(obs, obs + static_cast<size_t>(rows) * n);
+  impl_->norms.obs.Normalize(input.data(), rows,
+                             static_cast<float>(impl_->norms.obs_clip));
+  torch::NoGradGuard no_grad;
+  const torch::Tensor mean =
+      impl_->model->Mean(torch::from_blob(input.data(), {rows, n}))
+          .clamp(-1.0, 1.0)
+          .contiguous();
+  std::copy_n(mean.data_ptr<float>(), static_cast<size_t>(rows) * a, actions);
+}
+
 double PolicyController::obs_clip() const { return impl_->norms.obs_clip; }
 
 void PolicyController::Act(const sim::ObservationLayout& layout,

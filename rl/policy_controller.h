@@ -18,7 +18,11 @@ class PolicyController : public sim::Controller {
   ~PolicyController() override;
   void Act(const sim::ObservationLayout& layout, const double* obs,
            double* action) override;
+  // The same for `rows` observations at once ([rows × obs_dim] floats in,
+  // [rows × action_dim] out): one forward pass (the Python API's batches).
+  void ActBatch(const float* obs, int rows, float* actions);
   int obs_dim() const;
+  int action_dim() const;
   double obs_clip() const;  // the training clip on normalized observations
 
  private:

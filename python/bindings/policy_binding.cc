@@ -1,6 +1,6 @@
 // tac2motion._core.Policy: a policy file's deterministic action (the C++
 // inference every command runs: normalizer, clip, actor mean, [-1, 1]) on
-// numpy observations, one row or a batch.
+// numpy observations, one row or a batch (one forward pass).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,7 +12,6 @@
 #include "python/bindings/array_views.h"
 #include "rl/policy_controller.h"
 #include "rl/policy_file.h"
-#include "sim/task/observation_layout.h"
 
 namespace t2m::python {
 namespace {
@@ -21,9 +20,7 @@ class PyPolicy {
  public:
   explicit PyPolicy(const std::string& path)
       : info_(rl::ReadPolicyFile(path)),
-        controller_(std::make_unique<rl::PolicyController>(path)) {
-    layout_.obs_dim = controller_->obs_dim();
-  }
+        controller_(std::make_unique<rl::PolicyController>(path)) {}
 
   // obs: [obs_dim] or [N × obs_dim] → float32 actions of the same rank.
   py::array_t<float> Act(FloatArray obs) {
@@ -33,20 +30,13 @@ class PyPolicy {
         single ? FloatArray::ensure(
                      obs.reshape(std::vector<py::ssize_t>{1, obs.shape(0)}))
                : obs;
-    RequireMatrix(rows, n, layout_.obs_dim, "obs");
+    RequireMatrix(rows, n, controller_->obs_dim(), "obs");
     const int a = info_.action_dim;
     py::array_t<float> actions(std::vector<py::ssize_t>{n, a});
     float* out = actions.mutable_data();
-    const float* in = rows.data();
-    {
+    if (n > 0) {
       py::gil_scoped_release release;
-      std::vector<double> o(layout_.obs_dim), act(a);
-      for (int i = 0; i < n; ++i) {
-        for (int j = 0; j < layout_.obs_dim; ++j)
-          o[j] = in[i * layout_.obs_dim + j];
-        controller_->Act(layout_, o.data(), act.data());
-        for (int j = 0; j < a; ++j) out[i * a + j] = static_cast<float>(act[j]);
-      }
+      controller_->ActBatch(rows.data(), n, out);
     }
     if (single) return actions.reshape({static_cast<py::ssize_t>(a)});
     return actions;
@@ -57,7 +47,6 @@ class PyPolicy {
  private:
   rl::PolicyFileInfo info_;
   std::unique_ptr<rl::PolicyController> controller_;
-  sim::ObservationLayout layout_;
 };
 
 }  // namespace

@@ -53,7 +53,8 @@ class PolicyTest(unittest.TestCase):
         batch = policy.act(obs)
         self.assertEqual(batch.shape, (3, 22))
         self.assertTrue(np.all(np.abs(batch) <= 1.0))
-        np.testing.assert_array_equal(policy(obs[1]), batch[1])
+        # One row alone and in a batch agree (to BLAS rounding).
+        np.testing.assert_allclose(policy(obs[1]), batch[1], atol=1e-6)
         self.assertIn("lid", policy.config_yaml)
         with self.assertRaisesRegex(ValueError, "obs: expected shape"):
             policy.act(np.zeros((2, 7), np.float32))
