@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,30 @@ class PyBatchedEnv {
   std::vector<sim::RewardTerm> terms_;
 };
 
+enum class Buffer { kObs, kState, kFinalObs, kFinalState, kReward, kLidDelta };
+
+// A read-only view of one of the batch's float buffers, owned by `self`.
+py::array View(const py::object& self, Buffer which) {
+  const PyBatchedEnv& e = self.cast<const PyBatchedEnv&>();
+  const sim::BatchBuffers& b = e.buffers();
+  const int obs = e.layout().obs_dim, state = e.layout().state_dim;
+  switch (which) {
+    case Buffer::kObs:
+      return FloatView(b.obs.data(), e.size(), obs, self);
+    case Buffer::kState:
+      return FloatView(b.state.data(), e.size(), state, self);
+    case Buffer::kFinalObs:
+      return FloatView(b.final_obs.data(), e.size(), obs, self);
+    case Buffer::kFinalState:
+      return FloatView(b.final_state.data(), e.size(), state, self);
+    case Buffer::kReward:
+      return FloatView(b.reward.data(), e.size(), 0, self);
+    case Buffer::kLidDelta:
+      return FloatView(b.lid_delta.data(), e.size(), 0, self);
+  }
+  throw std::logic_error("unknown buffer");
+}
+
 }  // namespace
 
 void BindBatchedEnv(py::module_& m) {
@@ -129,49 +154,25 @@ void BindBatchedEnv(py::module_& m) {
           [](const Env& e) { return e.batch().info().physics_resets; })
       .def_property_readonly(
           "episodes", [](const Env& e) { return e.batch().info().episodes; })
-      .def("obs",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FloatView(e.buffers().obs.data(), e.size(),
-                              e.layout().obs_dim, self);
-           })
-      .def("state",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FloatView(e.buffers().state.data(), e.size(),
-                              e.layout().state_dim, self);
-           })
+      .def("obs", [](const py::object& s) { return View(s, Buffer::kObs); })
+      .def("state", [](const py::object& s) { return View(s, Buffer::kState); })
       .def("final_obs",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FloatView(e.buffers().final_obs.data(), e.size(),
-                              e.layout().obs_dim, self);
-           })
+           [](const py::object& s) { return View(s, Buffer::kFinalObs); })
       .def("final_state",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FloatView(e.buffers().final_state.data(), e.size(),
-                              e.layout().state_dim, self);
-           })
+           [](const py::object& s) { return View(s, Buffer::kFinalState); })
       .def("reward",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FloatView(e.buffers().reward.data(), e.size(), 0, self);
-           })
+           [](const py::object& s) { return View(s, Buffer::kReward); })
       .def("lid_delta",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FloatView(e.buffers().lid_delta.data(), e.size(), 0, self);
-           })
+           [](const py::object& s) { return View(s, Buffer::kLidDelta); })
       .def("terminated",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FlagView(e.buffers().terminated.data(), e.size(), self);
+           [](const py::object& s) {
+             const Env& e = s.cast<const Env&>();
+             return FlagView(e.buffers().terminated.data(), e.size(), s);
            })
       .def("truncated",
-           [](py::object self) {
-             const Env& e = self.cast<const Env&>();
-             return FlagView(e.buffers().truncated.data(), e.size(), self);
+           [](const py::object& s) {
+             const Env& e = s.cast<const Env&>();
+             return FlagView(e.buffers().truncated.data(), e.size(), s);
            })
       .def("reward_terms", &Env::RewardTerms)
       .def("finished_episode", &Env::FinishedEpisode, py::arg("env"));
