@@ -19,6 +19,16 @@ std::string KindOf(const struct stat& s) {
   return "not a file";
 }
 
+// `read()`, with its std::invalid_argument rethrown as std::runtime_error.
+template <typename Read>
+auto AsRuntimeError(Read read) {
+  try {
+    return read();
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
 }  // namespace
 
 void RequireRegularFile(const std::string& path, const std::string& what) {
@@ -52,6 +62,16 @@ std::string ReadInputFile(const std::string& path, const std::string& what) {
     throw std::invalid_argument("cannot read " + what + " '" + path +
                                 "': read error");
   return text.str();
+}
+
+std::string ReadInputFileOrRuntimeError(const std::string& path,
+                                        const std::string& what) {
+  return AsRuntimeError([&] { return ReadInputFile(path, what); });
+}
+
+std::ifstream OpenInputFileOrRuntimeError(const std::string& path,
+                                          const std::string& what) {
+  return AsRuntimeError([&] { return OpenInputFile(path, what); });
 }
 
 }  // namespace t2m::common

@@ -20,6 +20,13 @@ std::string ReadInputFile(const std::string& path, const std::string& what);
 std::ifstream OpenInputFile(const std::string& path, const std::string& what,
                             bool binary = false);
 
+// The same two for loaders whose errors are std::runtime_error (checkpoints,
+// encoders, demos, trajectories): the same checks and line, their type.
+std::string ReadInputFileOrRuntimeError(const std::string& path,
+                                        const std::string& what);
+std::ifstream OpenInputFileOrRuntimeError(const std::string& path,
+                                          const std::string& what);
+
 }  // namespace t2m::common
 
 #endif  // T2M_COMMON_INPUT_FILE_H_

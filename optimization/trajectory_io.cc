@@ -80,12 +80,7 @@ void WriteTrajectoryCsv(const std::string& path, const GaitTrajectory& gait) {
 }
 
 GaitTrajectory ReadTrajectoryCsv(const std::string& path) {
-  std::ifstream in;
-  try {
-    in = common::OpenInputFile(path, "trajectory");
-  } catch (const std::invalid_argument& e) {  // its parser's type
-    throw std::runtime_error(e.what());
-  }
+  std::ifstream in = common::OpenInputFileOrRuntimeError(path, "trajectory");
   return ParseTrajectoryCsv(in, path);
 }
 

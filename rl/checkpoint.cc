@@ -139,13 +139,8 @@ torch::serialize::InputArchive ArchiveFromBytes(const std::string& bytes,
 }
 
 torch::serialize::InputArchive OpenArchive(const std::string& path) {
-  std::string bytes;
-  try {
-    bytes = common::ReadInputFile(path, "checkpoint");
-  } catch (const std::invalid_argument& e) {  // loaders throw runtime_error
-    throw std::runtime_error(e.what());
-  }
-  return ArchiveFromBytes(bytes, path);
+  return ArchiveFromBytes(
+      common::ReadInputFileOrRuntimeError(path, "checkpoint"), path);
 }
 
 }  // namespace
@@ -255,6 +250,23 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
                              Normalizers& norms) {
   auto archive = OpenArchive(path);
   return LoadFromArchive(archive, path, model, optimizer, norms);
+}
+
+CheckpointFile ReadCheckpointFile(const std::string& path) {
+  auto archive = OpenArchive(path);
+  torch::Tensor shape_tensor;
+  if (!archive.try_read("shape", shape_tensor))
+    throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
+  const ActorCriticShape shape = ParseShapeHeader(shape_tensor, path);
+  CheckpointFile file;
+  file.model = ActorCritic(shape, 0.0);
+  file.norms = {RunningMeanStd(shape.obs_dim), RunningMeanStd(shape.state_dim),
+                RunningMeanStd(1)};
+  file.state = LoadFromArchive(archive, path, file.model, nullptr, file.norms);
+  file.metadata = MetadataFrom(archive, path);
+  torch::serialize::InputArchive optimizer;
+  file.has_optimizer = archive.try_read("optimizer", optimizer);
+  return file;
 }
 
 TrainingState LoadCheckpointBytes(const std::string& bytes,

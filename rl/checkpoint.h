@@ -66,6 +66,19 @@ TrainingState LoadCheckpointBytes(const std::string& bytes,
                                   torch::optim::Adam* optimizer,
                                   Normalizers& norms);
 
+// Everything a checkpoint or policy file holds, from one read of the file
+// (the model is built from the stored shape): what `policy info`, the
+// conversions, the export and inference need.
+struct CheckpointFile {
+  ActorCritic model{nullptr};
+  Normalizers norms;
+  TrainingState state;
+  PolicyMetadata metadata;
+  bool has_optimizer = false;  // a training checkpoint, not a policy file
+};
+// Throws std::runtime_error as LoadCheckpoint does.
+CheckpointFile ReadCheckpointFile(const std::string& path);
+
 // Reads only the shape stored in a checkpoint (to build the model first).
 ActorCriticShape ReadCheckpointShape(const std::string& path);
 

@@ -22,12 +22,7 @@ DemoDataset LoadDemoFile(const std::string& where, int obs_dim, int state_dim,
                          int action_dim, double gamma, double reward_scale) {
   std::string path = where;
   if (std::filesystem::is_directory(path)) path += "/demos.csv";
-  std::ifstream in;
-  try {
-    in = common::OpenInputFile(path, "demos");
-  } catch (const std::invalid_argument& e) {  // loaders throw runtime_error
-    throw std::runtime_error(e.what());
-  }
+  std::ifstream in = common::OpenInputFileOrRuntimeError(path, "demos");
   auto fail = [&](long line, const std::string& what) {
     throw std::runtime_error("demos " + path + ":" + std::to_string(line) +
                              ": " + what);

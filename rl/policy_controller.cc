@@ -19,19 +19,18 @@ struct PolicyController::Impl {
 PolicyController::PolicyController(const std::string& path,
                                    int expected_obs_dim)
     : impl_(std::make_unique<Impl>()) {
-  const ActorCriticShape shape = ReadCheckpointShape(path);
+  CheckpointFile file = ReadCheckpointFile(path);
+  const ActorCriticShape& shape = file.model->shape();
   if (expected_obs_dim > 0 && shape.obs_dim != expected_obs_dim)
     throw std::runtime_error("policy '" + path + "' expects observations of " +
                              std::to_string(shape.obs_dim) +
                              " values, the env gives " +
                              std::to_string(expected_obs_dim) +
                              " (different tactile encoder or taxel count?)");
-  impl_->model = ActorCritic(shape, 0.0);
-  impl_->norms = {RunningMeanStd(shape.obs_dim),
-                  RunningMeanStd(shape.state_dim), RunningMeanStd(1)};
-  LoadCheckpoint(path, impl_->model, nullptr, impl_->norms);
+  impl_->model = file.model;
+  impl_->norms = std::move(file.norms);
   impl_->model->eval();
-  impl_->buffer.resize(shape.obs_dim);
+  impl_->buffer.resize(impl_->model->shape().obs_dim);
 }
 
 PolicyController::~PolicyController() = default;

@@ -11,25 +11,6 @@
 #include "sim/task/observation_layout.h"
 
 namespace t2m::rl {
-namespace {
-
-struct LoadedPolicy {
-  ActorCritic model{nullptr};
-  Normalizers norms;
-  TrainingState state;
-};
-
-LoadedPolicy Load(const std::string& path) {
-  const ActorCriticShape shape = ReadCheckpointShape(path);
-  LoadedPolicy p;
-  p.model = ActorCritic(shape, 0.0);
-  p.norms = {RunningMeanStd(shape.obs_dim), RunningMeanStd(shape.state_dim),
-             RunningMeanStd(1), 10.0};
-  p.state = LoadCheckpoint(path, p.model, nullptr, p.norms);
-  return p;
-}
-
-}  // namespace
 
 std::string ToolkitVersion() { return T2M_TOOLKIT_VERSION; }
 
@@ -55,26 +36,26 @@ PolicyMetadata MakePolicyMetadata(const std::string& config_yaml) {
 }
 
 PolicyFileInfo ReadPolicyFile(const std::string& path) {
-  LoadedPolicy p = Load(path);
+  CheckpointFile file = ReadCheckpointFile(path);
   PolicyFileInfo info;
-  const ActorCriticShape& s = p.model->shape();
+  const ActorCriticShape& s = file.model->shape();
   info.obs_dim = s.obs_dim;
   info.state_dim = s.state_dim;
   info.action_dim = s.action_dim;
   info.actor_hidden = s.actor_hidden;
   info.critic_hidden = s.critic_hidden;
-  info.iteration = p.state.iteration;
-  info.env_steps = p.state.env_steps;
-  info.obs_clip = p.norms.obs_clip;
-  info.normalizer_samples = p.norms.obs.count();
-  info.metadata = ReadPolicyMetadata(path);
-  info.has_optimizer = HasOptimizerState(path);
+  info.iteration = file.state.iteration;
+  info.env_steps = file.state.env_steps;
+  info.obs_clip = file.norms.obs_clip;
+  info.normalizer_samples = file.norms.obs.count();
+  info.metadata = std::move(file.metadata);
+  info.has_optimizer = file.has_optimizer;
   return info;
 }
 
 void EmbedPolicyConfig(const std::string& in, const std::string& config_yaml,
                        const std::string& out) {
-  LoadedPolicy p = Load(in);
+  CheckpointFile p = ReadCheckpointFile(in);
   const PolicyMetadata metadata = MakePolicyMetadata(config_yaml);
   // The config must describe this policy's observation.
   const sim::EnvParams env = sim::ParseEnvConfig(config_yaml, {}, "--config");

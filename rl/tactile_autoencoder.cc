@@ -87,13 +87,8 @@ TactileAutoencoder FromArchive(torch::serialize::InputArchive& archive,
 }  // namespace
 
 TactileAutoencoder LoadTactileAutoencoder(const std::string& path, int k) {
-  std::string bytes;
-  try {
-    bytes = common::ReadInputFile(path, "tactile encoder");
-  } catch (const std::invalid_argument& e) {  // loaders throw runtime_error
-    throw std::runtime_error(e.what());
-  }
-  return LoadTactileAutoencoderFromBytes(bytes, path, k);
+  return LoadTactileAutoencoderFromBytes(
+      common::ReadInputFileOrRuntimeError(path, "tactile encoder"), path, k);
 }
 
 TactileAutoencoder LoadTactileAutoencoderFromBytes(const std::string& bytes,

@@ -43,12 +43,10 @@ std::string ForwardSource(int layers) {
 
 ExportSummary ExportTorchScript(const std::string& policy_path,
                                 const std::string& out_path) {
-  const PolicyFileInfo info = ReadPolicyFile(policy_path);
-  const ActorCriticShape shape = ReadCheckpointShape(policy_path);
-  ActorCritic model(shape, 0.0);
-  Normalizers norms{RunningMeanStd(shape.obs_dim),
-                    RunningMeanStd(shape.state_dim), RunningMeanStd(1)};
-  LoadCheckpoint(policy_path, model, nullptr, norms);
+  CheckpointFile file = ReadCheckpointFile(policy_path);
+  ActorCritic& model = file.model;
+  const Normalizers& norms = file.norms;
+  const ActorCriticShape& shape = model->shape();
 
   torch::jit::Module module("Tac2MotionPolicy");
   std::vector<double> inv_std(shape.obs_dim);
@@ -62,7 +60,7 @@ ExportSummary ExportTorchScript(const std::string& policy_path,
   module.register_attribute("action_dim", c10::IntType::get(),
                             int64_t{shape.action_dim});
   module.register_attribute("config_yaml", c10::StringType::get(),
-                            info.metadata.env_config);
+                            file.metadata.env_config);
   module.register_attribute("toolkit_version", c10::StringType::get(),
                             ToolkitVersion());
 

@@ -292,7 +292,7 @@ TEST(Hardening, ConflictsAndMalformedNamesAreRefused) {
        "scene.timestep"},
       {{"policy", "frobnicate"},
        "unknown command 'policy frobnicate' (commands of 'policy': info, "
-       "convert)"},
+       "convert, export)"},
   };
   for (const Case& c : cases) {
     const Result r = RunCli(c.args, 60);
