@@ -20,6 +20,10 @@ void AddControllerOptions(CLI::App& command, ControllerChoice& choice,
   command.add_option("--trajectory", choice.trajectory,
                      "gait trajectory.csv for --controller gait (default: "
                      "solve the gait NLP)");
+  command.add_option("--planner-set", choice.planner_settings,
+                     "key=value for --controller sampling (rollouts, horizon, "
+                     "iterations, threads, noise_std, nominal, ...; "
+                     "docs/config.md)");
   command.add_flag("--any-task", choice.any_task,
                    "run --policy on a task version it was not trained on "
                    "(keeping its control rate and tactile input)");
@@ -113,12 +117,18 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
     };
   }
   const ControllerEntry& entry = FindController(choice.controller, use);
+  if (!choice.planner_settings.empty() && entry.make != MakeSamplingControllers)
+    throw std::invalid_argument(
+        "--planner-set is for --controller sampling, "
+        "not " +
+        choice.controller);
   ControllerRequest request;
   request.env = &env;
   request.control_rate = control_rate;
   request.seed = seed;
   request.trajectory = choice.trajectory;
   request.real_time = choice.real_time;
+  request.planner_settings = choice.planner_settings;
   return entry.make(request);
 }
 

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "apps/controllers/controller_registry.h"
 #include "sim/eval/evaluator.h"
@@ -18,6 +19,8 @@ struct ControllerChoice {
   std::string policy;      // a trained policy (.pt)
   std::string controller;  // a name from apps/controllers/controller_registry
   std::string trajectory;  // gait: a trajectory.csv instead of solving
+  // --planner-set key=value: the sampling MPC's settings.
+  std::vector<std::string> planner_settings;
   // Act() runs against a clock (deploy): the MPC never waits for a plan.
   bool real_time = false;
   // Run a policy on another task version than it trained on (--any-task):

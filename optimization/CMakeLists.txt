@@ -43,6 +43,9 @@ add_library(t2m_optimization
   mpc_controller.cc
   plan_worker.cc
   rim_geometry.cc
+  sampling_controller.cc
+  sampling_params.cc
+  sampling_planner.cc
   trajectory_io.cc
 )
 add_library(tac2motion::optimization ALIAS t2m_optimization)

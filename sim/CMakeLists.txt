@@ -54,6 +54,7 @@ add_library(t2m_sim_task
   task/joint_target_loop.cc
   task/env_params.cc
   task/lid_env.cc
+  task/lid_env_state.cc
   task/lid_variants.cc
   task/observation_layout.cc
   task/policy_interface.cc

@@ -15,6 +15,10 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
        kUseEverywhere | kUseDemos, true, MakeGaitControllers},
       {"mpc", "the gait NLP re-solved from the measured lid angle",
        kUseEverywhere | kUseDemos, true, MakeMpcControllers},
+      {"sampling",
+       "predictive sampling on the env's MuJoCo model around the gait "
+       "(--planner-set)",
+       kUseEverywhere | kUseDemos, true, MakeSamplingControllers},
       {"zero", "no motion: holds the pre-grasp", kUseEverywhere, false,
        MakeZeroControllers},
       {"random", "uniform random actions in [-1, 1]", kUseEverywhere, false,

@@ -35,6 +35,8 @@ struct ControllerRequest {
   uint64_t seed = 1;         // for stochastic controllers
   std::string trajectory;    // a gait trajectory.csv instead of solving
   bool real_time = false;    // Act() runs against a clock (deploy)
+  // --planner-set key=value (the sampling MPC's settings).
+  std::vector<std::string> planner_settings;
 };
 
 struct ControllerEntry {
@@ -62,6 +64,8 @@ sim::ControllerFactory MakeScriptedControllers(
     const ControllerRequest& request);
 sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request);
 sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request);
+sim::ControllerFactory MakeSamplingControllers(
+    const ControllerRequest& request);
 
 }  // namespace t2m::apps
 

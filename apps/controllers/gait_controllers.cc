@@ -1,10 +1,12 @@
-// Factories of the Ipopt gait's controllers: the open-loop gait and the MPC.
+// Factories of the Ipopt gait's controllers: the open-loop gait, the MPC
+// and the sampling MPC around the gait.
 // Each solves the gait NLP once (or reads a --trajectory) per command and
 // lid; the controllers it makes share the solution.
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "apps/controllers/controller_registry.h"
@@ -12,31 +14,41 @@
 #include "optimization/gait_nlp.h"
 #include "optimization/gait_trajectory.h"
 #include "optimization/mpc_controller.h"
+#include "optimization/sampling_controller.h"
 #include "optimization/trajectory_io.h"
 
 namespace t2m::apps {
 
-sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request) {
+namespace {
+
+// The gait a controller plays or perturbs: the --trajectory, or the gait NLP
+// solved for this lid.
+optimization::GaitTrajectory GaitFor(const ControllerRequest& request,
+                                     const char* who) {
   const sim::EnvAssembly& env = *request.env;
   const std::string shape = sim::LidShapeName(env.params().scene.lid.shape);
-  optimization::GaitTrajectory gait;
   if (!request.trajectory.empty()) {
-    gait = optimization::ReadTrajectoryCsv(request.trajectory);
+    optimization::GaitTrajectory gait =
+        optimization::ReadTrajectoryCsv(request.trajectory);
     if (gait.lid_shape != shape)
       spdlog::warn("trajectory {} was optimized for a {} lid, running on a {}",
                    request.trajectory, gait.lid_shape, shape);
-  } else {
-    const auto solved =
-        optimization::SolveGait(env.scene(), optimization::DefaultGait(),
-                                optimization::GaitNlpParams{});
-    std::printf("  %s: gait NLP %s, %d iterations, %.2f s\n", shape.c_str(),
-                solved.solver_message.c_str(), solved.iterations,
-                solved.seconds);
-    if (!solved.ok())
-      throw std::runtime_error("gait NLP failed (" + solved.solver_message +
-                               ")");
-    gait = solved.trajectory;
+    return gait;
   }
+  const auto solved = optimization::SolveGait(
+      env.scene(), optimization::DefaultGait(), optimization::GaitNlpParams{});
+  std::printf("  %s: %s NLP %s, %d iterations, %.2f s\n", shape.c_str(), who,
+              solved.solver_message.c_str(), solved.iterations, solved.seconds);
+  if (!solved.ok())
+    throw std::runtime_error("gait NLP failed (" + solved.solver_message + ")");
+  return solved.trajectory;
+}
+
+}  // namespace
+
+sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request) {
+  const sim::EnvAssembly& env = *request.env;
+  const optimization::GaitTrajectory gait = GaitFor(request, "gait");
   const double time_scale = optimization::TimeScaleFor(
       gait, sim::ControlContextFor(env.params(), request.control_rate));
   if (time_scale > 1)
@@ -45,6 +57,26 @@ sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request) {
   return [gait, pregrasp = env.pregrasp()] {
     return std::make_unique<optimization::GaitController>(gait, pregrasp);
   };
+}
+
+// The planner's settings are checked here, once; its nominal gait solved
+// once and shared; every controller has its own planning envs.
+sim::ControllerFactory MakeSamplingControllers(
+    const ControllerRequest& request) {
+  const sim::EnvAssembly& env = *request.env;
+  const optimization::SamplingParams params =
+      optimization::ParseSamplingSettings(request.planner_settings);
+  std::optional<optimization::GaitController> gait;
+  if (params.nominal == optimization::SamplingNominal::kGait)
+    gait.emplace(GaitFor(request, "sampling's nominal gait"), env.pregrasp());
+  const sim::EnvParams planning =
+      optimization::PlanningEnvParams(env.params(), request.control_rate);
+  return
+      [scene = env.shared_scene(), planning, encoder = env.encoder(),
+       pregrasp = env.pregrasp(), gait, params, real_time = request.real_time] {
+        return std::make_unique<optimization::SamplingController>(
+            scene, planning, encoder, pregrasp, gait, params, real_time);
+      };
 }
 
 // One cold solve here (the open-loop gait and its primal-dual solution),

@@ -22,7 +22,14 @@ class ActionFilter {
   // env's action noise; non-finite actions count as 0.
   const JointValues& Apply(const double* action, const double* noise = nullptr);
 
+  // Puts the filter where a controller that mirrors it knows it is (the
+  // targets it observed, the ā it computed): for planning from a state.
+  void Restore(const JointValues& target, const JointValues& smoothed) {
+    target_ = target;
+    smoothed_ = smoothed;
+  }
   const JointValues& targets() const { return target_; }
+  const JointValues& smoothed() const { return smoothed_; }
   const JointValues& clipped() const { return clipped_; }  // before noise
 
  private:

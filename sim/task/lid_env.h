@@ -43,6 +43,20 @@ struct StepResult {
   double virtual_torque = 0;   // N·m, mean over the substeps (0 when off)
 };
 
+// What a controller knows of the system when it plans from a measurement:
+// the hand's joints, the lid's hinge and the action pipeline it drives (the
+// filter's targets and ā, the joint loop's command). The rest (contact
+// forces, the soft finger's bristles) starts from rest.
+struct MeasuredState {
+  JointValues joint_position{};   // rad
+  JointValues joint_velocity{};   // rad/s
+  JointValues target{};           // rad, the filter's held targets
+  JointValues smoothed_action{};  // ā, the filter's EMA state
+  JointValues command{};          // rad, the joint loop's last command
+  double lid_angle = 0;           // rad
+  double lid_velocity = 0;        // rad/s
+};
+
 class LidEnv {
  public:
   // `scene` must outlive the env; the pre-grasp pose is computed here.
@@ -57,6 +71,11 @@ class LidEnv {
 
   // Starts an episode from a seed; deterministic given the seed.
   void Reset(uint64_t seed);
+  // Puts the env in `state` (the episode's draws kept, metrics cleared), so
+  // that a planner can roll out from what it measured. Does not allocate.
+  void SetMeasuredState(const MeasuredState& state);
+  // The state as a planner would measure it without noise (its inverse).
+  MeasuredState CurrentState() const;
   // Applies one policy step (action in [-1,1]^22); read the new
   // observation with ObservationDouble or WriteObservationAndState.
   StepResult Step(const double* action);

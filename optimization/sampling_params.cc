@@ -1,0 +1,110 @@
+#include "optimization/sampling_params.h"
+
+#include <stdexcept>
+
+namespace t2m::optimization {
+namespace {
+
+using common::Range;
+using Fields = common::ConfigFields<SamplingParams>;
+
+Fields MakeFields() {
+  Fields f;
+  f.Custom(
+      "nominal", "name",
+      [](SamplingParams& p, const YAML::Node& n) {
+        const std::string name = n.as<std::string>();
+        if (name == "gait")
+          p.nominal = SamplingNominal::kGait;
+        else if (name == "previous")
+          p.nominal = SamplingNominal::kPrevious;
+        else
+          throw std::invalid_argument("nominal '" + name +
+                                      "': expected gait or previous");
+      },
+      [](const SamplingParams& p) {
+        return std::string(p.nominal == SamplingNominal::kGait ? "gait"
+                                                               : "previous");
+      },
+      "gait | previous",
+      "what is perturbed: the Ipopt gait's actions, or the last plan alone");
+  f.Number(
+      "rollouts", [](SamplingParams& p) -> int& { return p.rollouts; },
+      Range::Closed(2, 4096), "", "candidates per iteration (plan included)");
+  f.Number(
+      "horizon", [](SamplingParams& p) -> int& { return p.horizon; },
+      Range::Closed(1, 200), "policy steps", "rollout length");
+  f.Number(
+      "iterations", [](SamplingParams& p) -> int& { return p.iterations; },
+      Range::Closed(1, 100), "", "1: predictive sampling; > 1: CEM refits");
+  f.Number(
+      "elites", [](SamplingParams& p) -> int& { return p.elites; },
+      Range::Closed(1, 4096), "", "CEM: candidates the refit uses");
+  f.Number(
+      "noise_std", [](SamplingParams& p) -> double& { return p.noise_std; },
+      Range::Closed(0, 2), "action units", "sampling std per step and joint");
+  f.Number(
+      "min_std", [](SamplingParams& p) -> double& { return p.min_std; },
+      Range::Closed(0, 2), "action units", "CEM: floor of the refit std");
+  f.Number(
+      "threads", [](SamplingParams& p) -> int& { return p.threads; },
+      Range::Closed(1, 256), "", "rollout threads (1: the caller's)");
+  f.Number(
+      "budget_ms", [](SamplingParams& p) -> double& { return p.budget_ms; },
+      Range::Closed(0, 1e5), "ms",
+      "real time: a plan's budget (0: 0.8 of the control period)");
+  f.Number(
+      "rotation_weight",
+      [](SamplingParams& p) -> double& { return p.rotation_weight; },
+      Range::Closed(0, 1e6), "per rad", "cost of lid rotation (negative)");
+  f.Number(
+      "reward_weight",
+      [](SamplingParams& p) -> double& { return p.reward_weight; },
+      Range::Closed(0, 1e6), "",
+      "cost per unit of the env's reward (negative)");
+  f.Number(
+      "termination_cost",
+      [](SamplingParams& p) -> double& { return p.termination_cost; },
+      Range::Closed(0, 1e9), "", "added when a rollout loses the lid");
+  f.Number(
+      "joint_gain", [](SamplingParams& p) -> double& { return p.joint_gain; },
+      Range::OpenClosed(0, 1), "",
+      "blend of measured into predicted joint positions (1: measured)");
+  f.Number(
+      "seed", [](SamplingParams& p) -> uint64_t& { return p.seed; },
+      Range::AtLeast(0), "", "sampling seed (eval is deterministic given it)");
+  return f;
+}
+
+}  // namespace
+
+const common::ConfigFields<SamplingParams>& SamplingFields() {
+  static const Fields fields = MakeFields();
+  return fields;
+}
+
+SamplingParams ParseSamplingSettings(const std::vector<std::string>& settings) {
+  SamplingParams p;
+  const Fields& fields = SamplingFields();
+  for (const std::string& s : settings) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--planner-set '" + s +
+                                  "': expected key=value");
+    fields.bindings().Apply(p, s.substr(0, eq),
+                            common::LoadYaml(s.substr(eq + 1), "--planner-set"),
+                            "--planner-set");
+  }
+  try {
+    fields.Validate(p);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--planner-set: ") + e.what());
+  }
+  if (p.elites > p.rollouts)
+    throw std::invalid_argument(
+        "--planner-set: elites (" + std::to_string(p.elites) +
+        ") must not exceed rollouts (" + std::to_string(p.rollouts) + ")");
+  return p;
+}
+
+}  // namespace t2m::optimization

@@ -1,0 +1,51 @@
+// The sampling MPC's settings (`--planner-set key=value`), declared once as
+// config fields: their ranges, units and help come from the same table the
+// reference in docs/config.md is generated from.
+#ifndef T2M_OPTIMIZATION_SAMPLING_PARAMS_H_
+#define T2M_OPTIMIZATION_SAMPLING_PARAMS_H_
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/config_fields.h"
+
+namespace t2m::optimization {
+
+// What the rollouts perturb: the Ipopt gait's actions (the plan is a
+// residual on them) or the previous plan alone (pure predictive sampling).
+enum class SamplingNominal { kGait, kPrevious };
+
+struct SamplingParams {
+  SamplingNominal nominal = SamplingNominal::kGait;
+  int rollouts = 12;   // candidates per iteration, the current plan included
+  int horizon = 6;     // policy steps per rollout
+  int iterations = 1;  // 1: predictive sampling; > 1: CEM refits
+  int elites = 3;      // CEM: the best candidates the mean and std refit to
+  double noise_std = 0.3;  // action units, per step and joint
+  double min_std = 0.05;   // CEM: the refit std's floor (action units)
+  int threads = 1;         // rollout threads (1: on the caller's)
+  // Real time: ms a plan may take (0: 0.8 of the control period); a
+  // rollout still running then is dropped and the plan is counted late.
+  double budget_ms = 0;
+  // Cost = −(rotation_weight·Δθ + reward_weight·Σ reward) over the horizon,
+  // + termination_cost if a rollout loses the lid (the env's termination).
+  double rotation_weight = 10;  // per rad
+  double reward_weight = 1;     // per unit of the env's reward
+  double termination_cost = 100;
+  // Blend of the measured joint positions into the predicted ones
+  // (1: the measurement; smaller filters joint noise such as v2's 0.4 rad).
+  double joint_gain = 1;
+  uint64_t seed = 1;
+};
+
+const common::ConfigFields<SamplingParams>& SamplingFields();
+
+// Defaults, then each "key=value" of `settings` (`--planner-set`); throws
+// std::invalid_argument naming the setting for an unknown key or a value
+// out of its range.
+SamplingParams ParseSamplingSettings(const std::vector<std::string>& settings);
+
+}  // namespace t2m::optimization
+
+#endif  // T2M_OPTIMIZATION_SAMPLING_PARAMS_H_
