@@ -47,6 +47,7 @@ struct CompareOptions {
   std::vector<std::string> methods;  // "name=policy.pt" or "name=gait"
   std::string config = sim::LidShapeRegistry().front().default_config;
   std::vector<std::string> overrides;
+  std::vector<std::string> planner_settings;  // for the sampling methods
   std::string out = "runs/compare";
   std::string paper = "benchmarks/paper_results.csv";
   sim::EvalParams eval;
@@ -56,6 +57,7 @@ struct CompareOptions {
 std::vector<std::string> DefaultMethods() {
   return {"Gait (model-based)=gait",
           "MPC (model-based, closed loop)=mpc",
+          "Sampling MPC (model-based on MuJoCo)=sampling",
           "Baseline=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml",
           "CPR+RR=models/cpr_rr_cylinder.pt",
           "CRR+RR=models/crr_rr_cylinder.pt",
@@ -179,6 +181,8 @@ void RunCompare(const CompareOptions& o) {
                             : (m.choice.policy.empty() ? o.config : "");
       ControllerChoice choice = m.choice;
       choice.policy = ForLid(choice.policy, shape);
+      if (choice.controller == "sampling")
+        choice.planner_settings = o.planner_settings;
       const sim::EnvAssembly env(
           EnvParamsFor(choice, config, o.overrides, shape));
       const double rate = 1.0 / env.params().PolicyDt();
@@ -236,6 +240,8 @@ void RegisterCompareCommands(CLI::App& app) {
   cmd->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--out", o->out, "output folder");
+  cmd->add_option("--planner-set", o->planner_settings,
+                  "key=value for the sampling MPC's methods (docs/config.md)");
   cmd->add_option("--paper", o->paper,
                   "the paper's results (CSV: method,shape,rs,rt,sr)");
   cmd->callback([o] { RunCompare(*o); });

@@ -17,6 +17,7 @@
 #include "optimization/gait_nlp.h"
 #include "optimization/gait_tuner.h"
 #include "optimization/mpc_controller.h"
+#include "optimization/sampling_controller.h"
 #include "optimization/trajectory_io.h"
 #include "sim/eval/demo_recorder.h"
 #include "sim/task/env_assembly.h"
@@ -36,6 +37,7 @@ struct GaitOptions {
   std::string tune_algorithm = "bobyqa";
   std::string controller = "gait";  // gait (open loop) | mpc (replanning)
   std::string hessian = "exact";    // exact | lbfgs
+  std::vector<std::string> planner_settings;  // sampling: --planner-set
   sim::DemoParams demo;
 };
 
@@ -47,6 +49,11 @@ void RunGait(const GaitOptions& o) {
       o.gait_file.empty() ? optimization::DefaultGait()
                           : optimization::LoadGaitSchedule(o.gait_file);
   optimization::ValidateGaitParams(o.nlp);
+  if (!o.planner_settings.empty() && o.controller != "sampling")
+    throw std::invalid_argument(
+        "--planner-set is for --controller sampling, not " + o.controller);
+  if (o.controller == "sampling")  // its one-line errors before the solve
+    optimization::ParseSamplingSettings(o.planner_settings);
   sim::ValidateDemoParams(o.demo);
   const sim::EnvAssembly assembly(env);
   const sim::Scene& scene = assembly.scene();
@@ -92,6 +99,18 @@ void RunGait(const GaitOptions& o) {
     mpc.time_scale = 1;  // as the open-loop demos: the optimized speed
     controller = std::make_unique<optimization::MpcController>(
         scene_ptr, solved.trajectory, solver.last_solution(), pregrasp, mpc);
+  } else if (o.controller == "sampling") {
+    const optimization::SamplingParams sampling =
+        optimization::ParseSamplingSettings(o.planner_settings);
+    optimization::GaitControllerParams playing;  // the optimized speed, ×
+    playing.time_scale = 1 / sampling.nominal_speed;
+    const sim::EnvParams planning =
+        optimization::PlanningEnvParams(env, 0, sampling.physics_substeps);
+    controller = std::make_unique<optimization::SamplingController>(
+        optimization::PlanningScene(scene_ptr, planning), planning,
+        assembly.encoder(), pregrasp,
+        optimization::GaitController(solved.trajectory, pregrasp, playing),
+        sampling, false);
   } else {
     controller = std::make_unique<optimization::GaitController>(
         solved.trajectory, pregrasp, optimization::AtOptimizedSpeed());
@@ -160,8 +179,11 @@ void RegisterGaitCommands(CLI::App& app) {
                   ControllerChoices(kUseDemos) +
                       ": the demo source (gait: the optimized cycle, open "
                       "loop; mpc: replanned every cycle from the lid's "
-                      "angle); tracks, tunes, records")
+                      "angle; sampling: rollouts on MuJoCo around it); "
+                      "tracks, tunes, records")
       ->check(CLI::IsMember(sources));
+  cmd->add_option("--planner-set", o->planner_settings,
+                  "key=value for --controller sampling (docs/config.md)");
   cmd->add_option("--keep-best", o->demo.keep_best,
                   "keep only the K recorded episodes that turned the lid "
                   "furthest (0: keep all)")

@@ -31,10 +31,12 @@ struct RenderOptions {
 };
 
 // A registered controller's name or a policy file; --trajectory goes to the
-// controllers that take one.
+// controllers that take one, --planner-set to the sampling MPC.
 ControllerChoice ChoiceFromSpec(const std::string& spec,
-                                const std::string& trajectory) {
+                                const ControllerChoice& given) {
+  const std::string& trajectory = given.trajectory;
   ControllerChoice c;
+  if (spec == "sampling") c.planner_settings = given.planner_settings;
   const bool policy =
       spec.size() > 3 && spec.compare(spec.size() - 3, 3, ".pt") == 0;
   (policy ? c.policy : c.controller) = spec;
@@ -113,8 +115,8 @@ void RunRender(const RenderOptions& o) {
       throw std::invalid_argument(
           "--compare names both controllers: drop --policy/--controller");
     for (const std::string& spec : o.compare)
-      rollouts.push_back(std::make_unique<RenderedRollout>(
-          ChoiceFromSpec(spec, o.choice.trajectory), o));
+      rollouts.push_back(
+          std::make_unique<RenderedRollout>(ChoiceFromSpec(spec, o.choice), o));
   } else {
     rollouts.push_back(std::make_unique<RenderedRollout>(o.choice, o));
   }

@@ -13,9 +13,9 @@ GaitController::GaitController(GaitTrajectory gait,
     : gait_(std::move(gait)), pregrasp_(pregrasp), params_(params) {
   if (gait_.knots() < 2)
     throw std::invalid_argument("gait controller: trajectory has < 2 knots");
-  if (!(params_.time_scale == 0 || params_.time_scale >= 1))
+  if (!(params_.time_scale >= 0 && std::isfinite(params_.time_scale)))
     throw std::invalid_argument(
-        "gait controller: time_scale must be 0 (fit the control rate) or >= 1");
+        "gait controller: time_scale must be 0 (fit the control rate) or > 0");
 }
 
 double TimeScaleFor(const GaitTrajectory& gait,

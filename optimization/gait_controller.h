@@ -17,8 +17,9 @@ namespace t2m::optimization {
 // at every Reset (the env's, or the hand bridge's at its rate).
 struct GaitControllerParams {
   double approach_time = 0.3;  // s from the pre-grasp to the first knot
-  // >= 1 plays the gait this many times slower; 0 (default) picks the
-  // slow-down the control rate needs (TimeScaleFor), e.g. at 10 Hz.
+  // > 1 plays the gait this many times slower, < 1 faster (joints that
+  // cannot keep up lag: the sampling MPC's nominal may be played so); 0
+  // (default) picks the slow-down the control rate needs (TimeScaleFor).
   double time_scale = 0;
 };
 

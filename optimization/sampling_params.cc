@@ -29,11 +29,20 @@ Fields MakeFields() {
       "gait | previous",
       "what is perturbed: the Ipopt gait's actions, or the last plan alone");
   f.Number(
+      "nominal_speed",
+      [](SamplingParams& p) -> double& { return p.nominal_speed; },
+      Range::Closed(0.25, 4), "",
+      "the gait played this many times faster than the rate allows");
+  f.Number(
       "rollouts", [](SamplingParams& p) -> int& { return p.rollouts; },
       Range::Closed(2, 4096), "", "candidates per iteration (plan included)");
   f.Number(
       "horizon", [](SamplingParams& p) -> int& { return p.horizon; },
       Range::Closed(1, 200), "policy steps", "rollout length");
+  f.Number(
+      "knots", [](SamplingParams& p) -> int& { return p.knots; },
+      Range::Closed(0, 200), "",
+      "spline knots over the horizon, linear between (0: one per step)");
   f.Number(
       "iterations", [](SamplingParams& p) -> int& { return p.iterations; },
       Range::Closed(1, 100), "", "1: predictive sampling; > 1: CEM refits");
@@ -49,6 +58,11 @@ Fields MakeFields() {
   f.Number(
       "threads", [](SamplingParams& p) -> int& { return p.threads; },
       Range::Closed(1, 256), "", "rollout threads (1: the caller's)");
+  f.Number(
+      "physics_substeps",
+      [](SamplingParams& p) -> int& { return p.physics_substeps; },
+      Range::Closed(0, 20), "",
+      "planning model's physics steps per joint-loop tick (0: the env's)");
   f.Number(
       "budget_ms", [](SamplingParams& p) -> double& { return p.budget_ms; },
       Range::Closed(0, 1e5), "ms",
@@ -100,6 +114,10 @@ SamplingParams ParseSamplingSettings(const std::vector<std::string>& settings) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--planner-set: ") + e.what());
   }
+  if (p.knots == 1 || p.knots > p.horizon)
+    throw std::invalid_argument(
+        "--planner-set: knots (" + std::to_string(p.knots) +
+        ") must be 0 or in [2, horizon = " + std::to_string(p.horizon) + "]");
   if (p.elites > p.rollouts)
     throw std::invalid_argument(
         "--planner-set: elites (" + std::to_string(p.elites) +

@@ -18,13 +18,23 @@ enum class SamplingNominal { kGait, kPrevious };
 
 struct SamplingParams {
   SamplingNominal nominal = SamplingNominal::kGait;
-  int rollouts = 12;   // candidates per iteration, the current plan included
-  int horizon = 6;     // policy steps per rollout
-  int iterations = 1;  // 1: predictive sampling; > 1: CEM refits
-  int elites = 3;      // CEM: the best candidates the mean and std refit to
+  // The nominal gait played this many times faster than the control rate
+  // allows it (TimeScaleFor): joints that cannot keep up lag, the rollouts
+  // correct them.
+  double nominal_speed = 1;
+  int rollouts = 12;  // candidates per iteration, the current plan included
+  int horizon = 6;    // policy steps per rollout
+  // Spline knots over the horizon, linearly interpolated between (0: one
+  // per step). Fewer knots sample smoother motions in fewer dimensions.
+  int knots = 0;
+  int iterations = 1;      // 1: predictive sampling; > 1: CEM refits
+  int elites = 3;          // CEM: the best candidates the mean and std refit to
   double noise_std = 0.3;  // action units, per step and joint
   double min_std = 0.05;   // CEM: the refit std's floor (action units)
   int threads = 1;         // rollout threads (1: on the caller's)
+  // Physics steps per 1/60 s joint-loop tick in the planning model (0: the
+  // env's, 2): 1 halves a rollout's cost at twice the timestep.
+  int physics_substeps = 0;
   // Real time: ms a plan may take (0: 0.8 of the control period); a
   // rollout still running then is dropped and the plan is counted late.
   double budget_ms = 0;

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "common/stopwatch.h"
+#include "sim/scene/scene_fields.h"
 
 namespace t2m::optimization {
 namespace {
@@ -24,9 +25,14 @@ void ToMiddle(std::array<double, 2>& range) {
 
 }  // namespace
 
-sim::EnvParams PlanningEnvParams(const sim::EnvParams& env,
-                                 double control_rate) {
+sim::EnvParams PlanningEnvParams(const sim::EnvParams& env, double control_rate,
+                                 int physics_substeps) {
   sim::EnvParams p = env;
+  if (physics_substeps > 0 && physics_substeps != env.control.substeps) {
+    const double tick = env.scene.timestep * env.control.substeps;  // s
+    p.control.substeps = physics_substeps;
+    p.scene.timestep = tick / physics_substeps;
+  }
   sim::RandomizationParams& r = p.randomization;
   r.action_noise = r.joint_noise = false;
   if (r.lid_friction) {
@@ -49,11 +55,21 @@ sim::EnvParams PlanningEnvParams(const sim::EnvParams& env,
   return p;
 }
 
+std::shared_ptr<const sim::Scene> PlanningScene(
+    std::shared_ptr<const sim::Scene> scene, const sim::EnvParams& planning) {
+  if (sim::FirstSceneDifference(scene->params(), planning.scene).empty())
+    return scene;
+  return std::make_shared<const sim::Scene>(planning.scene);
+}
+
 SamplingPlanner::SamplingPlanner(
     const sim::Scene& scene, const sim::EnvParams& planning,
     std::shared_ptr<const sim::TactileEncoder> encoder,
     const sim::JointValues& pregrasp, const SamplingParams& params)
-    : params_(params), horizon_(params.horizon), pool_(params.threads) {
+    : params_(params),
+      horizon_(params.horizon),
+      knots_(params.knots > 0 ? params.knots : params.horizon),
+      pool_(params.threads) {
   for (int t = 0; t < params.threads; ++t)
     envs_.push_back(
         std::make_unique<sim::LidEnv>(scene, planning, encoder, pregrasp));
@@ -85,12 +101,13 @@ double SamplingPlanner::Rollout(sim::LidEnv& env,
   double base[kJoints] = {};
   double action[kJoints];
   double cost = 0;
+  double u[kJoints];
   for (int t = 0; t < horizon_; ++t) {
     if (nominal) {
       env.ObservationDouble(obs);
       nominal->Act(env.layout(), obs, base);
     }
-    const double* u = steps + t * kJoints;
+    StepAt(steps, t, u);
     for (int j = 0; j < kJoints; ++j)
       action[j] = std::clamp(base[j] + u[j], -clip, clip);
     const sim::StepResult r = env.Step(action);
@@ -197,12 +214,50 @@ PlanReport SamplingPlanner::Plan(const sim::MeasuredState& state,
   return report;
 }
 
+void SamplingPlanner::StepAt(const double* knots, int t, double* out) const {
+  if (knots_ == horizon_) {  // one knot per step
+    std::copy(knots + t * kJoints, knots + (t + 1) * kJoints, out);
+    return;
+  }
+  const double u = static_cast<double>(t) * (knots_ - 1) / (horizon_ - 1);
+  const int k = std::min(static_cast<int>(u), knots_ - 2);
+  const double s = u - k;
+  const double* a = knots + k * kJoints;
+  const double* b = a + kJoints;
+  for (int j = 0; j < kJoints; ++j) out[j] = a[j] + s * (b[j] - a[j]);
+}
+
 void SamplingPlanner::Shift() {
   const bool residual = params_.nominal == SamplingNominal::kGait;
-  std::copy(plan_.begin() + kJoints, plan_.end(), plan_.begin());
-  auto last = plan_.end() - kJoints;
-  if (residual) std::fill(last, plan_.end(), 0.0);
-  // (nominal previous: the last step stays as it was, i.e. repeated)
+  const std::vector<double> old = plan_;
+  // Knot k moves to where the plan is one step later; the step after the
+  // horizon's end is the held last knot, or zero for a residual.
+  const double spacing =
+      knots_ > 1 ? static_cast<double>(horizon_ - 1) / (knots_ - 1) : 1;
+  for (int k = 0; k < knots_; ++k) {
+    const double t = k * spacing + 1;  // in steps
+    double* out = plan_.data() + k * kJoints;
+    if (t <= horizon_ - 1) {
+      if (knots_ == horizon_) {
+        std::copy(old.begin() + (k + 1) * kJoints,
+                  old.begin() + (k + 2) * kJoints, out);
+        continue;
+      }
+      const double u = t / spacing;
+      const int i = std::min(static_cast<int>(u), knots_ - 2);
+      const double s = u - i;
+      for (int j = 0; j < kJoints; ++j)
+        out[j] = old[i * kJoints + j] +
+                 s * (old[(i + 1) * kJoints + j] - old[i * kJoints + j]);
+    } else {  // beyond the last knot: between it and what follows the end
+      const double s = (t - (horizon_ - 1)) / spacing;  // in (0, 1]
+      for (int j = 0; j < kJoints; ++j) {
+        const double last = old[(knots_ - 1) * kJoints + j];
+        const double after = residual ? 0.0 : last;
+        out[j] = last + std::min(1.0, s) * (after - last);
+      }
+    }
+  }
 }
 
 }  // namespace t2m::optimization

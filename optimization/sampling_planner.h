@@ -32,9 +32,15 @@ struct PlanReport {
 
 // The env a planner rolls out in: `env`'s parameters at `control_rate` (Hz,
 // 0: the env's own), every randomized physics scale at the middle of its
-// range, no noise, latency or drops.
-sim::EnvParams PlanningEnvParams(const sim::EnvParams& env,
-                                 double control_rate);
+// range, no noise, latency or drops; with `physics_substeps` > 0 that many
+// physics steps per joint-loop tick (a coarser planning model: cheaper
+// rollouts, more of them per plan).
+sim::EnvParams PlanningEnvParams(const sim::EnvParams& env, double control_rate,
+                                 int physics_substeps = 0);
+// The scene the planning envs step: `scene` itself when `planning` has its
+// parameters, else one compiled for `planning` (its own timestep).
+std::shared_ptr<const sim::Scene> PlanningScene(
+    std::shared_ptr<const sim::Scene> scene, const sim::EnvParams& planning);
 
 class SamplingPlanner {
  public:
@@ -54,14 +60,19 @@ class SamplingPlanner {
                   double budget_seconds);
   // The plan's first step: an offset on the gait's action, or the action.
   const double* first_step() const { return plan_.data(); }
+  // The plan at policy step t of the horizon (spline between the knots).
+  void StepAt(const double* knots, int t, double* out) const;
   // The best rollout's state after its first step (the model's prediction
   // of the next measurement).
   const sim::MeasuredState& predicted() const { return predicted_; }
-  // Drops the step just applied: the plan moves one step on, its last step
-  // repeated (nominal: previous) or zero (a gait residual).
+  // Drops the step just applied: the plan moves one step on (its knots
+  // resampled a step later); past its end it holds its last value
+  // (nominal: previous) or goes to zero (a gait residual).
   void Shift();
   const SamplingParams& params() const { return params_; }
-  int action_size() const { return horizon_ * sim::kNumHandJoints; }
+  // Values a plan has: knots × 22.
+  int action_size() const { return knots_ * sim::kNumHandJoints; }
+  int knots() const { return knots_; }
 
  private:
   // Cost of one candidate from `state`; fills `first` with the state after
@@ -76,11 +87,12 @@ class SamplingPlanner {
 
   SamplingParams params_;
   int horizon_;
+  int knots_;  // knot k at step k·(horizon − 1)/(knots − 1)
   std::vector<std::unique_ptr<sim::LidEnv>> envs_;  // one per thread
   common::ThreadPool pool_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
-  std::vector<double> plan_;        // horizon × 22
+  std::vector<double> plan_;        // knots × 22
   std::vector<double> candidates_;  // rollouts × horizon × 22
   std::vector<double> costs_;
   std::vector<double> mean_, std_;          // CEM's sampling distribution

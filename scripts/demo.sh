@@ -3,7 +3,7 @@
 #  1. scenes for the three lid shapes;
 #  2. optimize a finger gait for the cylinder (Ipopt) and record demos;
 #  3. warm-start PPO from the demos briefly (40k steps) and write its report;
-#  4. one table per shape: the model-based controllers (gait, MPC), the
+#  4. one table per shape: the model-based controllers (gait, MPC, sampling), the
 #     baseline and the committed hybrid policies (each shape's own), same
 #     evaluator and seeds;
 #  5. deploy the cylinder's hybrid policy over DDS to the simulated hand (two
@@ -53,6 +53,7 @@ echo "== 4. model-based vs learned, per shape ($agents agents x $steps steps)"
   --steps "$steps" --out "$out" \
   --method "Gait (model-based open loop)=gait" \
   --method "MPC (model-based closed loop)=mpc" \
+  --method "Sampling MPC (model-based on MuJoCo)=sampling" \
   --method "Baseline (cylinder-trained)=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml" \
   --method "Tac2Motion hybrid (per shape)=models/tac2motion_hybrid_{lid}.pt" \
   | sed -n '/^| method/,/^$/p'
@@ -103,7 +104,7 @@ fi
 cat <<EOF2
 
 demo done; outputs in $out/:
-  compare.md, compare.csv        the per-shape table (gait, MPC, baseline, hybrids) beside the paper's
+  compare.md, compare.csv        the per-shape table (gait, MPC, sampling MPC, baseline, hybrids) beside the paper's
   gait/trajectory.csv, demos.csv the optimized gait and the demonstrations it recorded
   warm/report.html               the warm-started run's page (curves, config, machine)
   deploy.txt, deploy_cycles.csv  the DDS run at $rate Hz (lid rotation over DDS), per-cycle log

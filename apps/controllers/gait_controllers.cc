@@ -67,16 +67,24 @@ sim::ControllerFactory MakeSamplingControllers(
   const optimization::SamplingParams params =
       optimization::ParseSamplingSettings(request.planner_settings);
   std::optional<optimization::GaitController> gait;
-  if (params.nominal == optimization::SamplingNominal::kGait)
-    gait.emplace(GaitFor(request, "sampling's nominal gait"), env.pregrasp());
-  const sim::EnvParams planning =
-      optimization::PlanningEnvParams(env.params(), request.control_rate);
-  return
-      [scene = env.shared_scene(), planning, encoder = env.encoder(),
-       pregrasp = env.pregrasp(), gait, params, real_time = request.real_time] {
-        return std::make_unique<optimization::SamplingController>(
-            scene, planning, encoder, pregrasp, gait, params, real_time);
-      };
+  if (params.nominal == optimization::SamplingNominal::kGait) {
+    optimization::GaitTrajectory nominal =
+        GaitFor(request, "sampling's nominal gait");
+    optimization::GaitControllerParams playing;
+    playing.time_scale = optimization::TimeScaleFor(
+                             nominal, sim::ControlContextFor(
+                                          env.params(), request.control_rate)) /
+                         params.nominal_speed;
+    gait.emplace(std::move(nominal), env.pregrasp(), playing);
+  }
+  const sim::EnvParams planning = optimization::PlanningEnvParams(
+      env.params(), request.control_rate, params.physics_substeps);
+  return [scene = optimization::PlanningScene(env.shared_scene(), planning),
+          planning, encoder = env.encoder(), pregrasp = env.pregrasp(), gait,
+          params, real_time = request.real_time] {
+    return std::make_unique<optimization::SamplingController>(
+        scene, planning, encoder, pregrasp, gait, params, real_time);
+  };
 }
 
 // One cold solve here (the open-loop gait and its primal-dual solution),

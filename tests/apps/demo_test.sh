@@ -18,7 +18,8 @@ for f in compare.md compare.csv gait/trajectory.csv warm/report.html deploy.txt 
   [ -s "$out/$f" ] || fail "missing $f"
 done
 # Four methods on three shapes, the hybrid row from each shape's own policy.
-[ "$(grep -c ',cylinder,\|,square,\|,hexagon,' "$out/compare.csv")" -eq 12 ] || fail "compare.csv rows"
+[ "$(grep -c ',cylinder,\|,square,\|,hexagon,' "$out/compare.csv")" -eq 15 ] || fail "compare.csv rows"
 grep -q "Tac2Motion hybrid (per shape),hexagon" "$out/compare.csv" || fail "hybrid row"
+grep -q "Sampling MPC (model-based on MuJoCo),square" "$out/compare.csv" || fail "sampling row"
 grep -q "at its own rate (60 Hz)" <<< "$log" || fail "deploy rate is not the policy's"
 echo "demo steps passed on a tiny budget"

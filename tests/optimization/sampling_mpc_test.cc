@@ -4,6 +4,7 @@
 // reproducibly.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -165,6 +166,68 @@ TEST_F(SamplingMpcTest, TheHorizonShiftsByOneStep) {
   for (int i = 2 * n; i < 3 * n; ++i) EXPECT_EQ(after[i], 0) << "residual";
 }
 
+TEST_F(SamplingMpcTest, KnotsInterpolateAndShiftAlongTheSpline) {
+  GaitController gait(*gait_, assembly_->pregrasp());
+  const auto source = EnvIntoTheGait(gait);
+  SamplingParams p;
+  p.rollouts = 6;
+  p.horizon = 5;
+  p.knots = 3;  // at steps 0, 2, 4
+  p.noise_std = 0.8;
+  SamplingPlanner planner = MakePlanner(p);
+  ASSERT_EQ(planner.action_size(), 3 * sim::kNumHandJoints);
+  constexpr int n = sim::kNumHandJoints;
+  std::vector<double> knots(3 * n);
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < n; ++j) knots[k * n + j] = k + 0.01 * j;
+  double out[n];
+  planner.StepAt(knots.data(), 1, out);
+  EXPECT_DOUBLE_EQ(out[0], 0.5);
+  planner.StepAt(knots.data(), 3, out);
+  EXPECT_DOUBLE_EQ(out[5], 1.5 + 0.05);
+  planner.StepAt(knots.data(), 4, out);
+  EXPECT_DOUBLE_EQ(out[0], 2.0);
+  planner.Plan(source->CurrentState(), &gait, 0);
+  const std::vector<double> before(planner.first_step(),
+                                   planner.first_step() + 3 * n);
+  double step1[n], step3[n];
+  planner.StepAt(before.data(), 1, step1);
+  planner.StepAt(before.data(), 3, step3);
+  planner.Shift();
+  const double* after = planner.first_step();
+  for (int j = 0; j < n; ++j) {
+    EXPECT_NEAR(after[j], step1[j], 1e-12);      // knot 0: old step 1
+    EXPECT_NEAR(after[n + j], step3[j], 1e-12);  // knot 1: old step 3
+    // knot 2 (step 4 → old step 5): half way from the last knot to zero
+    EXPECT_NEAR(after[2 * n + j], 0.5 * before[2 * n + j], 1e-12);
+  }
+}
+
+TEST_F(SamplingMpcTest, ACoarserPlanningModelHasItsOwnSceneAndTimestep) {
+  const sim::EnvParams coarse = PlanningEnvParams(*env_, 0, 1);
+  EXPECT_EQ(coarse.control.substeps, 1);
+  EXPECT_DOUBLE_EQ(coarse.scene.timestep,
+                   env_->scene.timestep * env_->control.substeps);
+  EXPECT_DOUBLE_EQ(coarse.PolicyDt(), env_->PolicyDt());
+  const auto same =
+      PlanningScene(assembly_->shared_scene(), PlanningEnvParams(*env_, 0));
+  EXPECT_EQ(same.get(), &assembly_->scene());
+  const auto own = PlanningScene(assembly_->shared_scene(), coarse);
+  EXPECT_NE(own.get(), &assembly_->scene());
+  EXPECT_NEAR(own->model()->opt.timestep, coarse.scene.timestep, 1e-9);
+  GaitController gait(*gait_, assembly_->pregrasp());
+  const auto source = EnvIntoTheGait(gait);
+  SamplingParams p;
+  p.rollouts = 4;
+  SamplingPlanner planner(*own, coarse, assembly_->encoder(),
+                          assembly_->pregrasp(), p);
+  const PlanReport r = planner.Plan(source->CurrentState(), &gait, 0);
+  EXPECT_EQ(r.rollouts, 4);
+  EXPECT_TRUE(std::isfinite(r.best_cost.back()));
+  // The prediction moved the lid on as the gait does (opening direction).
+  EXPECT_GT(planner.predicted().lid_angle, source->CurrentState().lid_angle);
+}
+
 TEST_F(SamplingMpcTest, ABudgetDropsTheRolloutsItCannotStart) {
   GaitController gait(*gait_, assembly_->pregrasp());
   const auto source = EnvIntoTheGait(gait);
@@ -198,6 +261,9 @@ TEST(SamplingSettings, BadSettingsAreOneLineErrors) {
             std::string::npos);
   EXPECT_NE(message({"noise_std=.nan"}).find("not a finite number"),
             std::string::npos);
+  EXPECT_NE(message({"horizon=4", "knots=6"}).find("knots (6) must be 0 or"),
+            std::string::npos);
+  EXPECT_NE(message({"knots=1"}).find("knots (1)"), std::string::npos);
 }
 
 TEST_F(SamplingMpcTest, ClosedLoopBeatsItsGaitAndIsReproducible) {
