@@ -72,6 +72,11 @@ Fields MakeFields() {
       [](SamplingParams& p) -> double& { return p.rotation_weight; },
       Range::Closed(0, 1e6), "per rad", "cost of lid rotation (negative)");
   f.Number(
+      "velocity_weight",
+      [](SamplingParams& p) -> double& { return p.velocity_weight; },
+      Range::Closed(0, 1e6), "per rad/s",
+      "terminal cost of the lid's speed at the horizon's end (negative)");
+  f.Number(
       "reward_weight",
       [](SamplingParams& p) -> double& { return p.reward_weight; },
       Range::Closed(0, 1e6), "",
@@ -114,10 +119,9 @@ SamplingParams ParseSamplingSettings(const std::vector<std::string>& settings) {
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("--planner-set: ") + e.what());
   }
-  if (p.knots == 1 || p.knots > p.horizon)
+  if (p.knots == 1)
     throw std::invalid_argument(
-        "--planner-set: knots (" + std::to_string(p.knots) +
-        ") must be 0 or in [2, horizon = " + std::to_string(p.horizon) + "]");
+        "--planner-set: knots (1) must be 0 (one per step) or >= 2");
   if (p.elites > p.rollouts)
     throw std::invalid_argument(
         "--planner-set: elites (" + std::to_string(p.elites) +

@@ -16,32 +16,37 @@ namespace t2m::optimization {
 // residual on them) or the previous plan alone (pure predictive sampling).
 enum class SamplingNominal { kGait, kPrevious };
 
+// The defaults are the best of a sweep on the v1 task at 60 Hz within one
+// core's real-time budget (docs/results/sampling_mpc.md).
 struct SamplingParams {
   SamplingNominal nominal = SamplingNominal::kGait;
   // The nominal gait played this many times faster than the control rate
   // allows it (TimeScaleFor): joints that cannot keep up lag, the rollouts
   // correct them.
-  double nominal_speed = 1;
-  int rollouts = 12;  // candidates per iteration, the current plan included
-  int horizon = 6;    // policy steps per rollout
-  // Spline knots over the horizon, linearly interpolated between (0: one
-  // per step). Fewer knots sample smoother motions in fewer dimensions.
-  int knots = 0;
-  int iterations = 1;      // 1: predictive sampling; > 1: CEM refits
+  double nominal_speed = 2;
+  int rollouts = 10;  // candidates per iteration, the current plan included
+  int horizon = 9;    // policy steps per rollout
+  // Spline knots over the horizon, linearly interpolated between (0 or
+  // >= horizon: one per step). Fewer knots: smoother motions, fewer dims.
+  int knots = 4;
+  int iterations = 2;      // 1: predictive sampling; > 1: CEM refits
   int elites = 3;          // CEM: the best candidates the mean and std refit to
-  double noise_std = 0.3;  // action units, per step and joint
+  double noise_std = 1.0;  // action units, per step and joint
   double min_std = 0.05;   // CEM: the refit std's floor (action units)
   int threads = 1;         // rollout threads (1: on the caller's)
   // Physics steps per 1/60 s joint-loop tick in the planning model (0: the
   // env's, 2): 1 halves a rollout's cost at twice the timestep.
-  int physics_substeps = 0;
+  int physics_substeps = 1;
   // Real time: ms a plan may take (0: 0.8 of the control period); a
   // rollout still running then is dropped and the plan is counted late.
   double budget_ms = 0;
   // Cost = −(rotation_weight·Δθ + reward_weight·Σ reward) over the horizon,
   // + termination_cost if a rollout loses the lid (the env's termination).
-  double rotation_weight = 10;  // per rad
-  double reward_weight = 1;     // per unit of the env's reward
+  double rotation_weight = 100;  // per rad
+  // A terminal term: − velocity_weight · (the lid's speed at the horizon's
+  // end), so that short rollouts value leaving the lid turning.
+  double velocity_weight = 0;  // per rad/s
+  double reward_weight = 0;    // per unit of the env's reward
   double termination_cost = 100;
   // Blend of the measured joint positions into the predicted ones
   // (1: the measurement; smaller filters joint noise such as v2's 0.4 rad).

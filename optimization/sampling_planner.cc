@@ -68,7 +68,9 @@ SamplingPlanner::SamplingPlanner(
     const sim::JointValues& pregrasp, const SamplingParams& params)
     : params_(params),
       horizon_(params.horizon),
-      knots_(params.knots > 0 ? params.knots : params.horizon),
+      knots_(params.knots > 1 && params.knots < params.horizon
+                 ? params.knots
+                 : params.horizon),
       pool_(params.threads) {
   for (int t = 0; t < params.threads; ++t)
     envs_.push_back(
@@ -115,11 +117,10 @@ double SamplingPlanner::Rollout(sim::LidEnv& env,
             params_.reward_weight * r.reward.total;
     if (t == 0 && first) *first = env.CurrentState();
     if (r.terminated) {  // lost the lid (or the physics failed)
-      cost += params_.termination_cost;
-      break;
+      return cost + params_.termination_cost;
     }
   }
-  return cost;
+  return cost - params_.velocity_weight * env.scene().LidVelocity(env.data());
 }
 
 void SamplingPlanner::RolloutAll(int n, const sim::MeasuredState& state,

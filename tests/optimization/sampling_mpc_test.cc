@@ -219,6 +219,7 @@ TEST_F(SamplingMpcTest, ACoarserPlanningModelHasItsOwnSceneAndTimestep) {
   const auto source = EnvIntoTheGait(gait);
   SamplingParams p;
   p.rollouts = 4;
+  p.iterations = 1;
   SamplingPlanner planner(*own, coarse, assembly_->encoder(),
                           assembly_->pregrasp(), p);
   const PlanReport r = planner.Plan(source->CurrentState(), &gait, 0);
@@ -261,15 +262,16 @@ TEST(SamplingSettings, BadSettingsAreOneLineErrors) {
             std::string::npos);
   EXPECT_NE(message({"noise_std=.nan"}).find("not a finite number"),
             std::string::npos);
-  EXPECT_NE(message({"horizon=4", "knots=6"}).find("knots (6) must be 0 or"),
+  EXPECT_NE(message({"knots=1"}).find("knots (1) must be 0"),
             std::string::npos);
-  EXPECT_NE(message({"knots=1"}).find("knots (1)"), std::string::npos);
+  EXPECT_EQ(message({"horizon=3", "knots=6"}), "no error");  // one per step
 }
 
 TEST_F(SamplingMpcTest, ClosedLoopBeatsItsGaitAndIsReproducible) {
   SamplingParams p;
   p.rollouts = 8;
   p.horizon = 4;
+  p.iterations = 1;
   p.noise_std = 0.6;
   const sim::EnvParams planning = PlanningEnvParams(*env_, 0);
   auto factory = [&](bool sampling) -> sim::ControllerFactory {
