@@ -1,6 +1,6 @@
 # tac2motion::common — helpers with no MuJoCo in them, used by every layer:
 # atomic file writes, parameter checks, config bindings (yaml-cpp), the
-# thread pool, fingertip geometry and constants.
+# thread pool, XML escaping, fingertip geometry and constants.
 add_library(t2m_common
   atomic_file.cc
   csv_table.cc
@@ -9,6 +9,7 @@ add_library(t2m_common
   config_bindings.cc
   config_fields.cc
   thread_pool.cc
+  xml_escape.cc
 )
 add_library(tac2motion::common ALIAS t2m_common)
 target_include_directories(t2m_common PUBLIC ${PROJECT_SOURCE_DIR})

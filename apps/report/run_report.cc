@@ -12,6 +12,7 @@
 #include "apps/report/svg_chart.h"
 #include "common/csv_table.h"
 #include "common/input_file.h"
+#include "common/xml_escape.h"
 
 namespace t2m::apps {
 namespace fs = std::filesystem;
@@ -71,12 +72,12 @@ struct Curves {
 std::string TableHtml(const common::CsvTable& t) {
   std::string html = "<table><tr>";
   for (const std::string& h : t.header)
-    html += "<th>" + HtmlEscape(h) + "</th>";
+    html += "<th>" + common::XmlEscape(h) + "</th>";
   html += "</tr>";
   for (const auto& row : t.rows) {
     html += "<tr>";
     for (const std::string& cell : row)
-      html += "<td>" + HtmlEscape(cell) + "</td>";
+      html += "<td>" + common::XmlEscape(cell) + "</td>";
     html += "</tr>";
   }
   return html + "</table>";
@@ -139,15 +140,16 @@ std::string BuildRunReport(const std::string& run_folder,
   std::string html =
       "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>tac2motion "
       "run " +
-      HtmlEscape(folder.filename().string()) + "</title><style>" + kStyle +
-      "</style></head><body><h1>tac2motion run: " +
-      HtmlEscape(fs::absolute(folder).string()) + "</h1>";
+      common::XmlEscape(folder.filename().string()) + "</title><style>" +
+      kStyle + "</style></head><body><h1>tac2motion run: " +
+      common::XmlEscape(fs::absolute(folder).string()) + "</h1>";
 
   // Summary: progress, wall-clock, machine.
   html += "<h2>Run</h2><table>";
   auto row = [&](const std::string& k, const std::string& v) {
-    html += "<tr><th>" + HtmlEscape(k) + "</th><td style=\"text-align:left\">" +
-            HtmlEscape(v) + "</td></tr>";
+    html += "<tr><th>" + common::XmlEscape(k) +
+            "</th><td style=\"text-align:left\">" + common::XmlEscape(v) +
+            "</td></tr>";
   };
   if (!metrics.rows.empty()) {
     const auto& last = metrics.rows.back();
@@ -180,8 +182,9 @@ std::string BuildRunReport(const std::string& run_folder,
   if (!csvs.empty()) html += "<h2>Evaluations</h2>";
   for (const fs::path& p : csvs) {
     const bool own = p.parent_path() == folder;
-    html +=
-        "<h3>" + HtmlEscape(own ? p.filename().string() : p.string()) + "</h3>";
+    html += "<h3>" +
+            common::XmlEscape(own ? p.filename().string() : p.string()) +
+            "</h3>";
     html += TableHtml(common::ReadCsvFile(p.string(), "table"));
     ++counts.tables;
   }
@@ -189,7 +192,8 @@ std::string BuildRunReport(const std::string& run_folder,
   const std::string config_path = (folder / "config.yaml").string();
   if (fs::exists(config_path, ec))
     html += "<h2>Config</h2><pre>" +
-            HtmlEscape(common::ReadInputFile(config_path, "config")) + "</pre>";
+            common::XmlEscape(common::ReadInputFile(config_path, "config")) +
+            "</pre>";
   // For headless checks (tests/apps/report_render_test.sh): the browser
   // marks how many figures it laid out with a drawn line; reading the page
   // does not need it.

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include "common/xml_escape.h"
+
 namespace t2m::apps {
 namespace {
 
@@ -46,29 +48,6 @@ struct Range {
 
 }  // namespace
 
-std::string HtmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string SvgLineChart(const ChartSpec& chart) {
   Range xr, yr;
   for (const ChartSeries& s : chart.series)
@@ -86,7 +65,7 @@ std::string SvgLineChart(const ChartSpec& chart) {
       "\" viewBox=\"0 0 " + std::to_string(w) + " " + std::to_string(h) + "\">";
   svg += "<text x=\"" + std::to_string(w / 2) +
          "\" y=\"16\" text-anchor=\"middle\" class=\"title\">" +
-         HtmlEscape(chart.title) + "</text>";
+         common::XmlEscape(chart.title) + "</text>";
   svg += "<rect x=\"" + std::to_string(kLeft) + "\" y=\"" +
          std::to_string(kTop) + "\" width=\"" + Number(pw) + "\" height=\"" +
          Number(ph) + "\" fill=\"none\" stroke=\"#999\"/>";
@@ -115,10 +94,10 @@ std::string SvgLineChart(const ChartSpec& chart) {
   }
   svg += "<text x=\"" + Number(kLeft + pw / 2) + "\" y=\"" + Number(h - 6) +
          "\" text-anchor=\"middle\" class=\"axis\">" +
-         HtmlEscape(chart.x_label) + "</text>";
+         common::XmlEscape(chart.x_label) + "</text>";
   svg += "<text transform=\"translate(12," + Number(kTop + ph / 2) +
          ") rotate(-90)\" text-anchor=\"middle\" class=\"axis\">" +
-         HtmlEscape(chart.y_label) + "</text>";
+         common::XmlEscape(chart.y_label) + "</text>";
   int color = 0;
   for (const ChartSeries& s : chart.series) {
     std::string points;
@@ -129,12 +108,12 @@ std::string SvgLineChart(const ChartSpec& chart) {
     const char* c = kColors[color % 8];
     svg += "<polyline fill=\"none\" stroke-width=\"1.5\" stroke=\"" +
            std::string(c) + "\" points=\"" + points + "\"><title>" +
-           HtmlEscape(s.label) + "</title></polyline>";
+           common::XmlEscape(s.label) + "</title></polyline>";
     if (chart.series.size() > 1)
       svg += "<text x=\"" + Number(kLeft + pw - 4) + "\" y=\"" +
              Number(kTop + 12 + 12 * color) +
              "\" text-anchor=\"end\" class=\"legend\" fill=\"" + c + "\">" +
-             HtmlEscape(s.label) + "</text>";
+             common::XmlEscape(s.label) + "</text>";
     ++color;
   }
   return svg + "</svg>";

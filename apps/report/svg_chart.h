@@ -24,9 +24,6 @@ struct ChartSpec {
 // finite point says so in its plot area.
 std::string SvgLineChart(const ChartSpec& chart);
 
-// &, <, >, " escaped for HTML text and attributes.
-std::string HtmlEscape(const std::string& text);
-
 }  // namespace t2m::apps
 
 #endif  // T2M_APPS_REPORT_SVG_CHART_H_

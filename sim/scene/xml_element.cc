@@ -2,35 +2,9 @@
 
 #include <cstdio>
 
+#include "common/xml_escape.h"
+
 namespace t2m::sim {
-namespace {
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
 std::string FormatNumber(double value) {
   if (value == 0.0) return "0";  // also folds -0
   char buffer[32];
@@ -91,7 +65,7 @@ void XmlElement::Write(std::string& out, int depth) const {
   out.append(2 * depth, ' ');
   out += '<' + tag_;
   for (const auto& [k, v] : attributes_)
-    out += ' ' + k + "=\"" + Escape(v) + '"';
+    out += ' ' + k + "=\"" + common::XmlEscape(v) + '"';
   if (children_.empty()) {
     out += "/>\n";
     return;

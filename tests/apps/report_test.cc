@@ -10,6 +10,7 @@
 #include "apps/report/run_report.h"
 #include "apps/report/svg_chart.h"
 #include "common/csv_table.h"
+#include "common/xml_escape.h"
 
 namespace t2m::apps {
 namespace {
@@ -114,7 +115,8 @@ TEST(SvgLineChart, PointsSpanThePlotBoxAndNaNsAreSkipped) {
   EXPECT_NE(svg.find("points=\"58,220 440,26 \""), std::string::npos) << svg;
   spec.series[0].y = {NAN, NAN, NAN};
   EXPECT_NE(SvgLineChart(spec).find("no finite values"), std::string::npos);
-  EXPECT_EQ(HtmlEscape("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+  EXPECT_EQ(common::XmlEscape("a<b & \"c\">"),
+            "a&lt;b &amp; &quot;c&quot;&gt;");
 }
 
 }  // namespace
