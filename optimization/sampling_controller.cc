@@ -1,6 +1,7 @@
 #include "optimization/sampling_controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace t2m::optimization {
@@ -71,9 +72,32 @@ sim::MeasuredState SamplingController::Estimate(
   return s;
 }
 
+namespace {
+
+// Whether every value the planner starts from is a number.
+bool Finite(const sim::MeasuredState& s) {
+  auto all = [](const sim::JointValues& v) {
+    return std::all_of(v.begin(), v.end(),
+                       [](double x) { return std::isfinite(x); });
+  };
+  return all(s.joint_position) && all(s.joint_velocity) && all(s.target) &&
+         std::isfinite(s.lid_angle) && std::isfinite(s.lid_velocity);
+}
+
+}  // namespace
+
 void SamplingController::Act(const sim::ObservationLayout& layout,
                              const double* obs, double* action) {
   const sim::MeasuredState state = Estimate(layout, obs);
+  if (!Finite(state)) {
+    // A broken reading: no plan from it. The action 0 lets the targets
+    // settle (ā decays); the replica and the plan stay as they were.
+    ++stats_.skipped;
+    std::fill(action, action + sim::kNumHandJoints, 0.0);
+    filter_.Apply(action);
+    ++step_;
+    return;
+  }
   const SamplingParams& p = planner_.params();
   const double budget =
       real_time_
@@ -85,6 +109,7 @@ void SamplingController::Act(const sim::ObservationLayout& layout,
   stats_.rollouts += last_.rollouts;
   stats_.dropped += last_.dropped;
   stats_.improvement += last_.start_cost - last_.best_cost.back();
+  stats_.physics_resets += last_.physics_resets;
   stats_.plan_seconds.push_back(last_.seconds);
 
   double base[sim::kNumHandJoints] = {};
@@ -107,14 +132,16 @@ std::string SamplingController::Summary() const {
     return t.empty() ? 0.0 : t[static_cast<size_t>(q * (t.size() - 1))];
   };
   const double plans = std::max<long long>(1, stats_.plans);
-  char text[256];
+  char text[384];
   std::snprintf(text, sizeof(text),
                 "sampling: %lld plans (%lld late), %.1f rollouts/plan, %lld "
                 "dropped; plan p50 %.1f ms, p95 %.1f ms; cost %.3f per plan "
-                "below the shifted plan",
+                "below the shifted plan; %lld skipped (non-finite "
+                "measurement), %lld rollout physics resets",
                 stats_.plans, stats_.late, stats_.rollouts / plans,
                 stats_.dropped, 1e3 * at(0.5), 1e3 * at(0.95),
-                stats_.improvement / plans);
+                stats_.improvement / plans, stats_.skipped,
+                stats_.physics_resets);
   return text;
 }
 

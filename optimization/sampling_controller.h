@@ -23,7 +23,9 @@ namespace t2m::optimization {
 
 struct SamplingStats {
   long long plans = 0, late = 0, rollouts = 0, dropped = 0;
-  double improvement = 0;  // Σ (start cost − best cost) over plans
+  long long skipped = 0;         // steps whose measurement was not finite
+  long long physics_resets = 0;  // rollouts whose physics failed
+  double improvement = 0;        // Σ (start cost − best cost) over plans
   std::vector<double> plan_seconds;
 };
 

@@ -116,6 +116,7 @@ double SamplingPlanner::Rollout(sim::LidEnv& env,
     cost -= params_.rotation_weight * r.lid_delta +
             params_.reward_weight * r.reward.total;
     if (t == 0 && first) *first = env.CurrentState();
+    if (r.physics_reset) physics_resets_.fetch_add(1);
     if (r.terminated) {  // lost the lid (or the physics failed)
       return cost + params_.termination_cost;
     }
@@ -145,6 +146,7 @@ void SamplingPlanner::RolloutAll(int n, const sim::MeasuredState& state,
   });
   const int rolled = static_cast<int>(std::count(done.begin(), done.end(), 1));
   report.rollouts += rolled;
+  report.physics_resets += physics_resets_.exchange(0);
   report.dropped += n - rolled;
   if (rolled < n) report.late = true;
 }

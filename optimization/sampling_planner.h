@@ -9,6 +9,7 @@
 #ifndef T2M_OPTIMIZATION_SAMPLING_PLANNER_H_
 #define T2M_OPTIMIZATION_SAMPLING_PLANNER_H_
 
+#include <atomic>
 #include <memory>
 #include <random>
 #include <vector>
@@ -26,6 +27,7 @@ struct PlanReport {
   std::vector<double> best_cost;  // per iteration, best so far
   int rollouts = 0;               // rolled out
   int dropped = 0;                // skipped at the deadline
+  int physics_resets = 0;         // rollouts whose physics failed
   bool late = false;              // the budget ran out before the end
   double seconds = 0;             // wall time of the plan
 };
@@ -98,6 +100,7 @@ class SamplingPlanner {
   std::vector<double> mean_, std_;          // CEM's sampling distribution
   std::vector<sim::MeasuredState> firsts_;  // per candidate
   sim::MeasuredState predicted_;
+  mutable std::atomic<int> physics_resets_{0};  // counted by the rollouts
 };
 
 }  // namespace t2m::optimization

@@ -317,6 +317,20 @@ TEST_F(SamplingMpcTest, ClosedLoopBeatsItsGaitAndIsReproducible) {
   EXPECT_GE(probe.stats().improvement, 0);
   EXPECT_NE(probe.Summary().find("20 plans (0 late)"), std::string::npos)
       << probe.Summary();
+  // A broken reading plans nothing and moves nothing; the next one plans.
+  env->ObservationDouble(obs.data());
+  obs[env->layout().joint_position.offset + 3] = std::nan("");
+  probe.Act(env->layout(), obs.data(), action);
+  for (double v : action) EXPECT_EQ(v, 0.0);
+  EXPECT_EQ(probe.stats().skipped, 1);
+  EXPECT_EQ(probe.stats().plans, 20);
+  env->ObservationDouble(obs.data());
+  probe.Act(env->layout(), obs.data(), action);
+  EXPECT_EQ(probe.stats().plans, 21);
+  for (double v : action) EXPECT_TRUE(std::isfinite(v));
+  EXPECT_NE(probe.Summary().find("1 skipped (non-finite measurement)"),
+            std::string::npos)
+      << probe.Summary();
 }
 
 }  // namespace
