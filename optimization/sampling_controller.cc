@@ -8,12 +8,12 @@ namespace t2m::optimization {
 
 SamplingController::SamplingController(
     std::shared_ptr<const sim::Scene> scene, const sim::EnvParams& planning,
-    std::shared_ptr<const sim::TactileEncoder> encoder,
+    const std::shared_ptr<const sim::TactileEncoder>& encoder,
     const sim::JointValues& pregrasp, std::optional<GaitController> gait,
     const SamplingParams& params, bool real_time)
     : scene_(std::move(scene)),
       planning_(planning),
-      planner_(*scene_, planning, std::move(encoder), pregrasp, params),
+      planner_(*scene_, planning, encoder, pregrasp, params),
       gait_template_(std::move(gait)),
       real_time_(real_time),
       filter_(planning.control),

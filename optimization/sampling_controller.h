@@ -35,7 +35,7 @@ class SamplingController : public sim::Controller {
   // `gait` the nominal (absent for nominal: previous).
   SamplingController(std::shared_ptr<const sim::Scene> scene,
                      const sim::EnvParams& planning,
-                     std::shared_ptr<const sim::TactileEncoder> encoder,
+                     const std::shared_ptr<const sim::TactileEncoder>& encoder,
                      const sim::JointValues& pregrasp,
                      std::optional<GaitController> gait,
                      const SamplingParams& params, bool real_time);

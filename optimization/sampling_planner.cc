@@ -64,7 +64,7 @@ std::shared_ptr<const sim::Scene> PlanningScene(
 
 SamplingPlanner::SamplingPlanner(
     const sim::Scene& scene, const sim::EnvParams& planning,
-    std::shared_ptr<const sim::TactileEncoder> encoder,
+    const std::shared_ptr<const sim::TactileEncoder>& encoder,
     const sim::JointValues& pregrasp, const SamplingParams& params)
     : params_(params),
       horizon_(params.horizon),

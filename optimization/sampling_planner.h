@@ -48,7 +48,7 @@ class SamplingPlanner {
  public:
   // `planning` is from PlanningEnvParams; `scene` must outlive the planner.
   SamplingPlanner(const sim::Scene& scene, const sim::EnvParams& planning,
-                  std::shared_ptr<const sim::TactileEncoder> encoder,
+                  const std::shared_ptr<const sim::TactileEncoder>& encoder,
                   const sim::JointValues& pregrasp,
                   const SamplingParams& params);
 

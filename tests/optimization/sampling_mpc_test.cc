@@ -245,7 +245,7 @@ TEST_F(SamplingMpcTest, ABudgetDropsTheRolloutsItCannotStart) {
 TEST(SamplingSettings, BadSettingsAreOneLineErrors) {
   EXPECT_EQ(ParseSamplingSettings({"rollouts=32", "nominal=previous"}).rollouts,
             32);
-  auto message = [](std::vector<std::string> s) {
+  auto message = [](const std::vector<std::string>& s) {
     try {
       ParseSamplingSettings(s);
     } catch (const std::invalid_argument& e) {
