@@ -26,7 +26,8 @@ sim_params=(sim/task/env_config.cc sim/task/env_params.cc sim/task/env_fields.cc
             sim/scene/lid_shape.cc sim/scene/lid_shapes/*.cc
             sim/scene/lid_profile.cc sim/scene/xml_element.cc
             sim/sensing/tactile_encoder_registry.cc sim/sensing/tactile_encoder.cc
-            common/config_bindings.cc common/config_fields.cc common/input_file.cc)
+            common/config_bindings.cc common/config_fields.cc common/input_file.cc
+            common/xml_escape.cc)
 hand=(hw/hand_safety.cc hw/joint_map.cc sim/scene/shadow_hand_spec.cc)
 declare -A sources=(
   [env_config]="${sim_params[*]}"
