@@ -22,8 +22,9 @@ void AddControllerOptions(CLI::App& command, ControllerChoice& choice,
                      "solve the gait NLP)");
   command.add_option("--planner-set", choice.planner_settings,
                      "key=value for --controller sampling (rollouts, horizon, "
-                     "iterations, threads, noise_std, nominal, ...; "
-                     "docs/config.md)");
+                     "iterations, threads, noise_std, nominal, ...) or "
+                     "receding (replan_knots, terminal_weight, "
+                     "hand_velocity_limits, ...); docs/config.md");
   command.add_flag("--any-task", choice.any_task,
                    "run --policy on a task version it was not trained on "
                    "(keeping its control rate and tactile input)");
@@ -117,10 +118,11 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
     };
   }
   const ControllerEntry& entry = FindController(choice.controller, use);
-  if (!choice.planner_settings.empty() && entry.make != MakeSamplingControllers)
+  if (!choice.planner_settings.empty() &&
+      entry.make != MakeSamplingControllers &&
+      entry.make != MakeRecedingMpcControllers)
     throw std::invalid_argument(
-        "--planner-set is for --controller sampling, "
-        "not " +
+        "--planner-set is for --controller sampling or receding, not " +
         choice.controller);
   ControllerRequest request;
   request.env = &env;

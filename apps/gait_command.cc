@@ -17,6 +17,7 @@
 #include "optimization/gait_nlp.h"
 #include "optimization/gait_tuner.h"
 #include "optimization/mpc_controller.h"
+#include "optimization/receding_params.h"
 #include "optimization/sampling_controller.h"
 #include "optimization/trajectory_io.h"
 #include "sim/eval/demo_recorder.h"
@@ -49,11 +50,16 @@ void RunGait(const GaitOptions& o) {
       o.gait_file.empty() ? optimization::DefaultGait()
                           : optimization::LoadGaitSchedule(o.gait_file);
   optimization::ValidateGaitParams(o.nlp);
-  if (!o.planner_settings.empty() && o.controller != "sampling")
+  if (!o.planner_settings.empty() && o.controller != "sampling" &&
+      o.controller != "receding")
     throw std::invalid_argument(
-        "--planner-set is for --controller sampling, not " + o.controller);
-  if (o.controller == "sampling")  // its one-line errors before the solve
+        "--planner-set is for --controller sampling or receding, not " +
+        o.controller);
+  // Their one-line errors before the solve.
+  if (o.controller == "sampling")
     optimization::ParseSamplingSettings(o.planner_settings);
+  if (o.controller == "receding")
+    optimization::ParseRecedingSettings(o.planner_settings);
   sim::ValidateDemoParams(o.demo);
   const sim::EnvAssembly assembly(env);
   const sim::Scene& scene = assembly.scene();
@@ -179,11 +185,14 @@ void RegisterGaitCommands(CLI::App& app) {
                   ControllerChoices(kUseDemos) +
                       ": the demo source (gait: the optimized cycle, open "
                       "loop; mpc: replanned every cycle from the lid's "
-                      "angle; sampling: rollouts on MuJoCo around it); "
+                      "angle; receding: a non-periodic horizon re-solved "
+                      "every few knots; sampling: rollouts on MuJoCo around "
+                      "it); "
                       "tracks, tunes, records")
       ->check(CLI::IsMember(sources));
   cmd->add_option("--planner-set", o->planner_settings,
-                  "key=value for --controller sampling (docs/config.md)");
+                  "key=value for --controller sampling or receding "
+                  "(docs/config.md)");
   cmd->add_option("--keep-best", o->demo.keep_best,
                   "keep only the K recorded episodes that turned the lid "
                   "furthest (0: keep all)")

@@ -12,6 +12,8 @@ target_compile_definitions(allreduce_benchmark PRIVATE T2M_SOURCE_DIR="${PROJECT
 # The MPC's warm-started gait re-solves (README, issue 16).
 add_executable(mpc_resolve mpc_resolve.cc)
 target_link_libraries(mpc_resolve PRIVATE tac2motion::optimization)
+add_executable(receding_resolve receding_resolve.cc)
+target_link_libraries(receding_resolve PRIVATE tac2motion::optimization)
 # The MuJoCo floor against the env on recorded states (issue 34).
 add_executable(floor_benchmark floor_benchmark.cc)
 target_link_libraries(floor_benchmark PRIVATE tac2motion::rl benchmark::benchmark benchmark::benchmark_main)

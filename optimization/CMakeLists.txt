@@ -26,7 +26,9 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 add_library(t2m_optimization
   gait_check.cc
   gait_controller.cc
+  gait_ipopt.cc
   gait_nlp.cc
+  horizon_shift.cc
   ipopt_status.cc
   solve_status.cc
   gait_params.cc
@@ -38,10 +40,14 @@ add_library(t2m_optimization
   rate_constraints.cc
   gait_tuner.cc
   grasp_ik.cc
+  hold_locator.cc
   knot_kinematics.cc
   lid_angle_estimator.cc
   mpc_controller.cc
   plan_worker.cc
+  receding_mpc_controller.cc
+  receding_params.cc
+  receding_solver.cc
   rim_geometry.cc
   sampling_controller.cc
   sampling_params.cc

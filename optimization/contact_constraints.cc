@@ -12,7 +12,8 @@ HoldConstraint::HoldConstraint(const GaitContext& context, int knot, int finger)
       knot_(knot),
       finger_(finger),
       start_(context.schedule->hold_start[knot][finger]),
-      wraps_(context.schedule->hold_wraps[knot][finger]) {}
+      wraps_(context.schedule->periodic &&
+             context.schedule->hold_wraps[knot][finger]) {}
 
 void HoldConstraint::Sparsity(std::vector<int>& rows,
                               std::vector<int>& columns) const {

@@ -35,6 +35,9 @@ GaitSolveResult SolveGait(const sim::Scene& scene, const GaitSchedule& gait,
 
 // Where a re-solve starts: the state measured now.
 struct GaitStart {
+  // Receding horizons (RecedingGaitSolver): the cycle knot the horizon
+  // starts at; `hand` is then the joint command in effect there.
+  int phase = 0;
   double lid_angle = 0;  // rad, the lid now (holds land on its faces there)
   bool has_hand = false;
   sim::JointValues hand{};  // rad, measured joint positions
@@ -52,19 +55,28 @@ struct GaitWarmStart {
   bool empty() const { return x.empty(); }
 };
 
+// What a PlanWorker solves with: the cycle (GaitSolver) or a receding
+// horizon (RecedingGaitSolver). Not thread safe: one per worker.
+class GaitPlanner {
+ public:
+  virtual ~GaitPlanner() = default;
+  virtual GaitSolveResult Solve(const GaitStart& start) = 0;
+};
+
 // The gait NLP kept alive across solves, for the MPC: the first solve is
 // cold (IK guess); every later one is warm-started primal-dual from the
 // previous solution with its lid angles shifted to the new start, so a
 // re-solve costs a few iterations. Not thread safe: one per worker.
-class GaitSolver {
+class GaitSolver : public GaitPlanner {
  public:
   GaitSolver(const sim::Scene& scene, const GaitSchedule& gait,
              const GaitNlpParams& params);
-  ~GaitSolver();
+  ~GaitSolver() override;
   GaitSolver(const GaitSolver&) = delete;
   GaitSolver& operator=(const GaitSolver&) = delete;
 
-  GaitSolveResult Solve(const GaitStart& start = {});
+  GaitSolveResult Solve(const GaitStart& start) override;
+  GaitSolveResult Solve() { return Solve(GaitStart{}); }
   bool warm() const;      // the next solve is warm-started
   void ForgetSolution();  // the next solve is cold
   // The last converged solution (empty after a failure), and a start taken

@@ -33,6 +33,13 @@ void ValidateGaitParams(const GaitNlpParams& p) {
           "gait.initial_rotation", p.initial_rotation, "[0, max_rotation]");
 }
 
+double JointStepBound(const GaitNlpParams& p, int joint) {
+  double velocity = p.max_joint_velocity;  // rad/s
+  if (p.hand_velocity_limits)
+    velocity = std::min(velocity, sim::kHandJoints[joint].max_velocity);
+  return velocity * p.period / p.knots;
+}
+
 double RequiredClearance(const KnotSchedule& s, const GaitNlpParams& p, int k,
                          int f) {
   if (s.contact[k][f]) return p.squeeze;

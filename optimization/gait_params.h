@@ -28,6 +28,10 @@ struct GaitNlpParams {
   // within one knot.
   double lift_time = 0.05;
   double max_joint_velocity = 5.0;  // rad/s between knots
+  // Also bound each joint by the real hand's own velocity limit
+  // (sim::HandJointSpec::max_velocity: 2 rad/s on the fingers, 4 on four
+  // thumb joints, from Shadow's sr_description URDF), the smaller of the two.
+  bool hand_velocity_limits = false;
   double max_lid_velocity = 6.0;    // rad/s between knots
   double max_rotation = 1.2;        // rad, bound on the rotation per cycle
   // Objective: −rotation_weight·Δ + smoothness·Σ|Δ²q|² + effort·Σ|Δq|².
@@ -55,6 +59,10 @@ void ValidateGaitParams(const GaitNlpParams& params);
 // Least pad clearance (m, pad surface outside the rim; the squeeze depth
 // when holding) required of finger f at knot k: ramps from the squeeze at
 // a hold to swing_clearance over lift_time.
+// The most joint j may move between two knots (rad): the velocity bound
+// (max_joint_velocity, and the hand's limit with hand_velocity_limits) · dt.
+double JointStepBound(const GaitNlpParams& params, int joint);
+
 double RequiredClearance(const KnotSchedule& schedule,
                          const GaitNlpParams& params, int knot, int finger);
 

@@ -12,11 +12,16 @@
 namespace t2m::optimization {
 
 GaitProblem::GaitProblem(const sim::Scene& scene, const GaitSchedule& gait,
-                         const GaitNlpParams& params)
+                         const GaitNlpParams& params,
+                         const GaitHorizon& horizon)
     : scene_(scene),
       params_(params),
+      horizon_(horizon),
       gait_(gait),
-      schedule_(ResolveKnots(gait, params.knots)),
+      schedule_(horizon.receding
+                    ? RecedingKnots(ResolveKnots(gait, params.knots),
+                                    horizon.phase)
+                    : ResolveKnots(gait, params.knots)),
       kinematics_(scene, params.knots) {
   ValidateGaitParams(params);
   context_.profile = &scene.profile();
@@ -39,10 +44,12 @@ GaitProblem::GaitProblem(const sim::Scene& scene, const GaitSchedule& gait,
       else
         AddBlock(std::make_unique<SwingConstraint>(context_, k, f));
     }
-  for (int k = 0; k < knots; ++k) {
+  for (int k = 0; k < num_rate_pairs(); ++k) {
     AddBlock(std::make_unique<JointRateConstraint>(context_, k));
     AddBlock(std::make_unique<LidRateConstraint>(context_, k));
   }
+  if (horizon_.receding)
+    AddBlock(std::make_unique<HorizonRotationConstraint>(context_));
   BuildHessianStructure();
 }
 
@@ -67,7 +74,13 @@ void GaitProblem::SetStart(double lid_angle, const sim::JointValues* hand,
   if (held) context_.pinned_psi = held->psi;
   start_angle_ = lid_angle;
   hand_weight_ = hand ? hand_weight : 0;
+  has_start_hand_ = hand != nullptr;
   if (hand) start_hand_ = *hand;
+}
+
+void GaitProblem::SetTerminal(const sim::JointValues* pose, double weight) {
+  terminal_weight_ = pose ? weight : 0;
+  if (pose) terminal_pose_ = *pose;
 }
 
 void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
@@ -77,9 +90,26 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
       xl[QIndex(k, j)] = sim::kHandJoints[j].lower;
       xu[QIndex(k, j)] = sim::kHandJoints[j].upper;
     }
-    xl[ThetaIndex(k)] = start_angle_ + (k == 0 ? 0.0 : -params_.max_rotation);
+    if (k == 0 && horizon_.receding && has_start_hand_)
+      for (int j = 0; j < kJoints; ++j) {
+        // Reachable from the command in effect within one knot, inside the
+        // range (a command outside it is clamped first).
+        const double lo = sim::kHandJoints[j].lower,
+                     hi = sim::kHandJoints[j].upper;
+        const double from = std::clamp(start_hand_[j], lo, hi);
+        const double step = JointStepBound(params_, j);
+        xl[QIndex(0, j)] = std::max(lo, from - step);
+        xu[QIndex(0, j)] = std::min(hi, from + step);
+      }
+    // A cycle starts exactly at the lid's angle. A receding horizon lets
+    // θ_0 give a little (pulled back by kStartLidWeight): the holds kept
+    // from the measured pads fix the lid too, and measured joints and lid
+    // angle never agree exactly (a fixed θ_0 made re-solves infeasible by
+    // 0.1-0.4 mm at joint limits).
+    const double give = horizon_.receding ? kStartLidGive : 0.0;
+    xl[ThetaIndex(k)] = start_angle_ + (k == 0 ? -give : -params_.max_rotation);
     xu[ThetaIndex(k)] =
-        start_angle_ + (k == 0 ? 0.0 : 2 * params_.max_rotation);
+        start_angle_ + (k == 0 ? give : 2 * params_.max_rotation);
   }
   xl[DeltaIndex()] = 0;  // turn in the opening direction only
   xu[DeltaIndex()] = params_.max_rotation;
@@ -89,10 +119,14 @@ void GaitProblem::Bounds(double* xl, double* xu, double* gl, double* gu) const {
 
 double GaitProblem::Objective(const double* x) const {
   double f = -params_.rotation_weight * x[DeltaIndex()];
+  const int last = context_.layout.knots - 1;
   for (int j = 0; j < kJoints; ++j) {
     const double d = x[QIndex(0, j)] - start_hand_[j];
-    f += hand_weight_ * d * d;
+    const double e = x[QIndex(last, j)] - terminal_pose_[j];
+    f += hand_weight_ * d * d + terminal_weight_ * e * e;
   }
+  const double lid_offset = x[ThetaIndex(0)] - start_angle_;
+  f += StartLidWeight() * lid_offset * lid_offset;
   for (int k = 0; k < context_.layout.knots; ++k) {
     const int next = (k + 1) % context_.layout.knots,
               prev = (k + context_.layout.knots - 1) % context_.layout.knots;
@@ -100,7 +134,8 @@ double GaitProblem::Objective(const double* x) const {
       const double a =
           x[QIndex(next, j)] - 2 * x[QIndex(k, j)] + x[QIndex(prev, j)];
       const double b = x[QIndex(next, j)] - x[QIndex(k, j)];
-      f += params_.smoothness_weight * a * a + params_.effort_weight * b * b;
+      if (HasSecondDifference(k)) f += params_.smoothness_weight * a * a;
+      if (HasFirstDifference(k)) f += params_.effort_weight * b * b;
     }
   }
   return f;
@@ -109,9 +144,14 @@ double GaitProblem::Objective(const double* x) const {
 void GaitProblem::ObjectiveGradient(const double* x, double* grad) const {
   std::fill(grad, grad + num_variables(), 0.0);
   grad[DeltaIndex()] = -params_.rotation_weight;
-  for (int j = 0; j < kJoints; ++j)
+  const int last = context_.layout.knots - 1;
+  for (int j = 0; j < kJoints; ++j) {
     grad[QIndex(0, j)] += 2 * hand_weight_ * (x[QIndex(0, j)] - start_hand_[j]);
-  const double ws = params_.smoothness_weight, we = params_.effort_weight;
+    grad[QIndex(last, j)] +=
+        2 * terminal_weight_ * (x[QIndex(last, j)] - terminal_pose_[j]);
+  }
+  grad[ThetaIndex(0)] +=
+      2 * StartLidWeight() * (x[ThetaIndex(0)] - start_angle_);
   for (int k = 0; k < context_.layout.knots; ++k) {
     const int next = (k + 1) % context_.layout.knots,
               prev = (k + context_.layout.knots - 1) % context_.layout.knots;
@@ -119,6 +159,8 @@ void GaitProblem::ObjectiveGradient(const double* x, double* grad) const {
       const double a =
           x[QIndex(next, j)] - 2 * x[QIndex(k, j)] + x[QIndex(prev, j)];
       const double b = x[QIndex(next, j)] - x[QIndex(k, j)];
+      const double ws = HasSecondDifference(k) ? params_.smoothness_weight : 0;
+      const double we = HasFirstDifference(k) ? params_.effort_weight : 0;
       grad[QIndex(next, j)] += 2 * ws * a + 2 * we * b;
       grad[QIndex(k, j)] += -4 * ws * a - 2 * we * b;
       grad[QIndex(prev, j)] += 2 * ws * a;

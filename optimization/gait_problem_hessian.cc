@@ -22,7 +22,8 @@ void GaitProblem::BuildHessianStructure() {
     return it->second;
   };
   // Objective: Σ ws·|q_{k+1} − 2q_k + q_{k−1}|² + we·|q_{k+1} − q_k|² per
-  // joint (cyclic), and the pull hand_weight·|q_0 − hand|².
+  // joint (cyclic, or inside a receding horizon), the pull
+  // hand_weight·|q_0 − hand|² and the terminal pull on q_{K−1}.
   const int knots = context_.layout.knots;
   const double ws = params_.smoothness_weight, we = params_.effort_weight;
   std::map<int, double> objective;  // entry → value
@@ -39,15 +40,19 @@ void GaitProblem::BuildHessianStructure() {
       second[QIndex(next, j)] += 1;
       second[QIndex(k, j)] += -2;
       second[QIndex(prev, j)] += 1;
-      add_outer({second.begin(), second.end()}, ws);
+      if (HasSecondDifference(k)) add_outer({second.begin(), second.end()}, ws);
       std::map<int, double> first;
       first[QIndex(next, j)] += 1;
       first[QIndex(k, j)] += -1;
-      add_outer({first.begin(), first.end()}, we);
+      if (HasFirstDifference(k)) add_outer({first.begin(), first.end()}, we);
     }
   }
-  for (int j = 0; j < kJoints; ++j)
+  for (int j = 0; j < kJoints; ++j) {
     hand_hessian_entries_[j] = entry(QIndex(0, j), QIndex(0, j));
+    terminal_hessian_entries_[j] =
+        entry(QIndex(knots - 1, j), QIndex(knots - 1, j));
+  }
+  start_lid_hessian_entry_ = entry(ThetaIndex(0), ThetaIndex(0));
   objective_hessian_.assign(objective.begin(), objective.end());
   for (const Block& b : blocks_) {
     const std::vector<int> vars = b.constraint->HessianVariables();
@@ -65,6 +70,9 @@ void GaitProblem::HessianValues(const double* x, double sigma,
   std::fill(values, values + hess_rows_.size(), 0.0);
   for (const auto& [e, v] : objective_hessian_) values[e] += sigma * v;
   for (int e : hand_hessian_entries_) values[e] += sigma * 2 * hand_weight_;
+  for (int e : terminal_hessian_entries_)
+    values[e] += sigma * 2 * terminal_weight_;
+  values[start_lid_hessian_entry_] += sigma * 2 * StartLidWeight();
   kinematics_.Update(context_.layout, x);
   std::vector<double> dense;
   for (size_t i = 0; i < blocks_.size(); ++i) {

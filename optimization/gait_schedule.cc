@@ -176,4 +176,37 @@ KnotSchedule ResolveKnots(const GaitSchedule& gait, int knots) {
   return s;
 }
 
+KnotSchedule RecedingKnots(const KnotSchedule& cycle, int phase) {
+  const int knots = cycle.knots;
+  if (!cycle.periodic)
+    throw std::invalid_argument("gait: a receding horizon needs the cycle");
+  if (phase < 0 || phase >= knots)
+    throw std::invalid_argument("gait: horizon phase " + std::to_string(phase) +
+                                " outside [0, " + std::to_string(knots) + ")");
+  KnotSchedule s;
+  s.knots = knots;
+  s.periodic = false;
+  for (int k = 0; k < knots; ++k) {
+    s.contact.push_back(cycle.contact[(phase + k) % knots]);
+    s.phase.push_back(cycle.phase[(phase + k) % knots]);
+  }
+  const FingerSet& before = cycle.contact[(phase + knots - 1) % knots];
+  s.hold_start.assign(knots, {});
+  s.hold_wraps.assign(knots, {});
+  for (int f = 0; f < sim::kNumFingers; ++f) {
+    int start = 0;
+    bool from_before = before[f];  // the run at knot 0 began earlier
+    for (int k = 0; k < knots; ++k) {
+      if (!s.contact[k][f]) {
+        from_before = false;
+        continue;
+      }
+      if (k == 0 || !s.contact[k - 1][f]) start = k;
+      s.hold_start[k][f] = start;
+      s.hold_wraps[k][f] = from_before && start == 0;
+    }
+  }
+  return s;
+}
+
 }  // namespace t2m::optimization

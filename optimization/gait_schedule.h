@@ -50,10 +50,19 @@ struct KnotSchedule {
   std::vector<std::array<int, sim::kNumFingers>> hold_start;
   std::vector<std::array<bool, sim::kNumFingers>> hold_wraps;
   std::vector<int> phase;  // phase index of each knot
+  // false: a receding horizon (RecedingKnots), not a cycle. Its holds do not
+  // wrap past the end; hold_wraps[k][f] then means the hold began before
+  // the horizon (hold_start 0) and keeps a measured rim point.
+  bool periodic = true;
 };
 
 // Throws std::invalid_argument if K is too small to give every phase a knot.
 KnotSchedule ResolveKnots(const GaitSchedule& gait, int knots);
+
+// The cycle's K knots from cycle knot `phase` on (knot k of the horizon is
+// cycle knot (phase + k) mod K), as a horizon that does not close. Throws
+// std::invalid_argument unless 0 <= phase < K and `cycle` is periodic.
+KnotSchedule RecedingKnots(const KnotSchedule& cycle, int phase);
 
 }  // namespace t2m::optimization
 

@@ -110,22 +110,26 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
   ++stats_.requested;
 }
 
-std::string MpcController::Summary() const {
-  std::vector<double> t = stats_.solve_seconds;
+std::string FormatMpcStats(const char* who, const MpcStats& stats,
+                           bool lid_measured, double lid) {
+  std::vector<double> t = stats.solve_seconds;
   std::sort(t.begin(), t.end());
   auto at = [&](double p) {
     return t.empty() ? 0.0 : t[static_cast<size_t>(p * (t.size() - 1))];
   };
   char text[256];
   std::snprintf(text, sizeof(text),
-                "mpc: %lld re-solves used, %lld failed, %lld late; re-solve "
+                "%s: %lld re-solves used, %lld failed, %lld late; re-solve "
                 "p50 %.1f ms, p95 %.1f ms; lid %s %.3f rad",
-                static_cast<long long>(stats_.used),
-                static_cast<long long>(stats_.failed),
-                static_cast<long long>(stats_.late), 1e3 * at(0.5),
-                1e3 * at(0.95),
-                feedback_.lid_angle_known ? "measured" : "estimated", lid_);
+                who, static_cast<long long>(stats.used),
+                static_cast<long long>(stats.failed),
+                static_cast<long long>(stats.late), 1e3 * at(0.5),
+                1e3 * at(0.95), lid_measured ? "measured" : "estimated", lid);
   return text;
+}
+
+std::string MpcController::Summary() const {
+  return FormatMpcStats("mpc", stats_, feedback_.lid_angle_known, lid_);
 }
 
 void MpcController::Act(const sim::ObservationLayout& layout, const double* obs,

@@ -42,6 +42,11 @@ struct MpcStats {
   std::vector<double> solve_seconds;  // every finished re-solve
 };
 
+// "<who>: N re-solves used, F failed, L late; re-solve p50 … ms, p95 … ms;
+// lid measured|estimated X rad"
+std::string FormatMpcStats(const char* who, const MpcStats& stats,
+                           bool lid_measured, double lid);
+
 class MpcController : public sim::Controller {
  public:
   // `open_loop` is the cold-solved gait at lid angle 0 and `warm` its

@@ -4,15 +4,27 @@
 
 namespace t2m::optimization {
 
+namespace {
+std::unique_ptr<GaitPlanner> WarmSolver(const sim::Scene& scene,
+                                        const GaitSchedule& gait,
+                                        const GaitNlpParams& params,
+                                        const GaitWarmStart& warm) {
+  auto solver = std::make_unique<GaitSolver>(scene, gait, params);
+  solver->WarmStartFrom(warm);
+  return solver;
+}
+}  // namespace
+
 PlanWorker::PlanWorker(std::shared_ptr<const sim::Scene> scene,
                        const GaitSchedule& gait, const GaitNlpParams& params,
                        const GaitWarmStart& warm)
+    : PlanWorker(scene, WarmSolver(*scene, gait, params, warm)) {}
+
+PlanWorker::PlanWorker(std::shared_ptr<const sim::Scene> scene,
+                       std::unique_ptr<GaitPlanner> planner)
     : scene_(std::move(scene)),
-      solver_(*scene_, gait, params),
-      thread_([this] { Run(); }) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  solver_.WarmStartFrom(warm);  // before the worker can take a request
-}
+      solver_(std::move(planner)),
+      thread_([this] { Run(); }) {}
 
 PlanWorker::~PlanWorker() {
   {
@@ -56,7 +68,7 @@ void PlanWorker::Run() {
     PlanResult result;
     result.id = running_id_;
     try {
-      result.solve = solver_.Solve(start);
+      result.solve = solver_->Solve(start);
     } catch (const std::exception& e) {  // never out of the thread
       result.solve.status = SolveStatus::kFailed;
       result.solve.solver_message = e.what();

@@ -27,6 +27,10 @@ class PlanWorker {
   // `warm` (e.g. the open-loop gait's solution) when it is not empty.
   PlanWorker(std::shared_ptr<const sim::Scene> scene, const GaitSchedule& gait,
              const GaitNlpParams& params, const GaitWarmStart& warm);
+  // Any planner (e.g. a RecedingGaitSolver on `scene`, which it must not
+  // outlive: the worker keeps `scene` alive for it).
+  PlanWorker(std::shared_ptr<const sim::Scene> scene,
+             std::unique_ptr<GaitPlanner> planner);
   ~PlanWorker();  // finishes the solve in progress, then joins
   PlanWorker(const PlanWorker&) = delete;
   PlanWorker& operator=(const PlanWorker&) = delete;
@@ -41,7 +45,7 @@ class PlanWorker {
   void Run();
 
   std::shared_ptr<const sim::Scene> scene_;
-  GaitSolver solver_;
+  std::unique_ptr<GaitPlanner> solver_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::optional<GaitStart> pending_;

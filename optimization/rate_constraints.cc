@@ -1,5 +1,7 @@
 #include "optimization/rate_constraints.h"
 
+#include "sim/scene/shadow_hand_spec.h"
+
 namespace t2m::optimization {
 
 JointRateConstraint::JointRateConstraint(const GaitContext& context, int knot)
@@ -17,12 +19,9 @@ void JointRateConstraint::Sparsity(std::vector<int>& rows,
 }
 
 void JointRateConstraint::Bounds(double* lower, double* upper) const {
-  const GaitNlpParams& p = *context_.params;
-  const double dt = p.period / context_.layout.knots;
-  const double step = p.max_joint_velocity * dt;
   for (int j = 0; j < GaitLayout::kJoints; ++j) {
-    upper[j] = step;
-    lower[j] = -step;
+    upper[j] = JointStepBound(*context_.params, j);
+    lower[j] = -upper[j];
   }
 }
 
@@ -76,6 +75,32 @@ void LidRateConstraint::JacobianValues(const double*, const KnotKinematics&,
   values[0] = 1;
   values[1] = -1;
   if (next_ == 0) values[2] = 1;
+}
+
+void HorizonRotationConstraint::Sparsity(std::vector<int>& rows,
+                                         std::vector<int>& columns) const {
+  const GaitLayout& l = context_.layout;
+  rows.insert(rows.end(), {0, 0, 0});
+  columns.insert(columns.end(),
+                 {l.DeltaIndex(), l.ThetaIndex(l.knots - 1), l.ThetaIndex(0)});
+}
+
+void HorizonRotationConstraint::Bounds(double* lower, double* upper) const {
+  lower[0] = upper[0] = 0;
+}
+
+void HorizonRotationConstraint::Values(const double* x, const KnotKinematics&,
+                                       double* g) const {
+  const GaitLayout& l = context_.layout;
+  g[0] = x[l.DeltaIndex()] - x[l.ThetaIndex(l.knots - 1)] + x[l.ThetaIndex(0)];
+}
+
+void HorizonRotationConstraint::JacobianValues(const double*,
+                                               const KnotKinematics&,
+                                               double* values) const {
+  values[0] = 1;
+  values[1] = -1;
+  values[2] = 1;
 }
 
 }  // namespace t2m::optimization

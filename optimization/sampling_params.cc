@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "optimization/planner_settings.h"
+
 namespace t2m::optimization {
 namespace {
 
@@ -104,21 +106,7 @@ const common::ConfigFields<SamplingParams>& SamplingFields() {
 
 SamplingParams ParseSamplingSettings(const std::vector<std::string>& settings) {
   SamplingParams p;
-  const Fields& fields = SamplingFields();
-  for (const std::string& s : settings) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("--planner-set '" + s +
-                                  "': expected key=value");
-    fields.bindings().Apply(p, s.substr(0, eq),
-                            common::LoadYaml(s.substr(eq + 1), "--planner-set"),
-                            "--planner-set");
-  }
-  try {
-    fields.Validate(p);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("--planner-set: ") + e.what());
-  }
+  ApplyPlannerSettings(SamplingFields(), settings, p);
   if (p.knots == 1)
     throw std::invalid_argument(
         "--planner-set: knots (1) must be 0 (one per step) or >= 2");

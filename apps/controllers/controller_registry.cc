@@ -15,6 +15,10 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
        kUseEverywhere | kUseDemos, true, MakeGaitControllers},
       {"mpc", "the gait NLP re-solved from the measured lid angle",
        kUseEverywhere | kUseDemos, true, MakeMpcControllers},
+      {"receding",
+       "the gait NLP over a receding non-periodic horizon from the measured "
+       "state (--planner-set)",
+       kUseEverywhere | kUseDemos, true, MakeRecedingMpcControllers},
       {"sampling",
        "predictive sampling on the env's MuJoCo model around the gait "
        "(--planner-set)",

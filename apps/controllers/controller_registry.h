@@ -64,6 +64,8 @@ sim::ControllerFactory MakeScriptedControllers(
     const ControllerRequest& request);
 sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request);
 sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request);
+sim::ControllerFactory MakeRecedingMpcControllers(
+    const ControllerRequest& request);
 sim::ControllerFactory MakeSamplingControllers(
     const ControllerRequest& request);
 

@@ -1,5 +1,5 @@
-// Factories of the Ipopt gait's controllers: the open-loop gait, the MPC
-// and the sampling MPC around the gait.
+// Factories of the Ipopt gait's controllers: the open-loop gait, the cycle
+// MPC, the receding-horizon MPC and the sampling MPC around the gait.
 // Each solves the gait NLP once (or reads a --trajectory) per command and
 // lid; the controllers it makes share the solution.
 #include <spdlog/spdlog.h>
@@ -8,12 +8,15 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
 #include "apps/controllers/controller_registry.h"
 #include "optimization/gait_controller.h"
 #include "optimization/gait_nlp.h"
 #include "optimization/gait_trajectory.h"
 #include "optimization/mpc_controller.h"
+#include "optimization/receding_mpc_controller.h"
+#include "optimization/receding_params.h"
 #include "optimization/sampling_controller.h"
 #include "optimization/trajectory_io.h"
 
@@ -87,10 +90,20 @@ sim::ControllerFactory MakeSamplingControllers(
   };
 }
 
-// One cold solve here (the open-loop gait and its primal-dual solution),
-// shared by every controller as its first warm start. A --trajectory gives
-// the NLP parameters and schedule (e.g. a tuned gait).
-sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request) {
+namespace {
+
+// The MPCs' first gait NLP: one cold solve here (the open-loop gait and its
+// primal-dual solution), shared by every controller as its first warm
+// start. A --trajectory gives the NLP parameters and schedule (e.g. a tuned
+// gait).
+struct SolvedCycle {
+  optimization::GaitTrajectory gait;
+  optimization::GaitWarmStart solution;
+};
+
+SolvedCycle SolveFirstCycle(const ControllerRequest& request, const char* who,
+                            bool hand_velocity_limits,
+                            double max_joint_velocity = 0) {
   const sim::EnvAssembly& env = *request.env;
   optimization::GaitNlpParams nlp;  // as the open-loop gait's (K = 24)
   optimization::GaitSchedule schedule = optimization::DefaultGait();
@@ -104,19 +117,65 @@ sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request) {
           ": its knots do not spell a gait (phase indices must run 0, 1, "
           "... in order) so the MPC cannot re-solve it");
   }
+  nlp.hand_velocity_limits = hand_velocity_limits;
+  if (max_joint_velocity > 0) nlp.max_joint_velocity = max_joint_velocity;
   optimization::GaitSolver solver(env.scene(), schedule, nlp);
   const auto solved = solver.Solve();
-  std::printf("  %s: MPC's first gait NLP %s, %d iterations, %.2f s\n",
-              sim::LidShapeName(env.params().scene.lid.shape).c_str(),
+  std::printf("  %s: %s gait NLP %s, %d iterations, %.2f s\n",
+              sim::LidShapeName(env.params().scene.lid.shape).c_str(), who,
               solved.solver_message.c_str(), solved.iterations, solved.seconds);
   if (!solved.ok())
     throw std::runtime_error("gait NLP failed (" + solved.solver_message + ")");
+  return {solved.trajectory, solver.last_solution()};
+}
+
+}  // namespace
+
+sim::ControllerFactory MakeMpcControllers(const ControllerRequest& request) {
+  const SolvedCycle cycle = SolveFirstCycle(request, "MPC's first", false);
   optimization::MpcParams params;
   params.wait_for_plans = !request.real_time;
-  return [scene = env.shared_scene(), gait = solved.trajectory,
-          warm = solver.last_solution(), pregrasp = env.pregrasp(), params] {
+  return [scene = request.env->shared_scene(), gait = cycle.gait,
+          warm = cycle.solution, pregrasp = request.env->pregrasp(), params] {
     return std::make_unique<optimization::MpcController>(scene, gait, warm,
                                                          pregrasp, params);
+  };
+}
+
+// Settings checked here, once; in real time each re-solve is bounded by
+// most of the replanning interval.
+sim::ControllerFactory MakeRecedingMpcControllers(
+    const ControllerRequest& request) {
+  const optimization::RecedingSettings settings =
+      optimization::ParseRecedingSettings(request.planner_settings);
+  const SolvedCycle cycle =
+      SolveFirstCycle(request, "receding MPC's first",
+                      settings.hand_velocity_limits, settings.max_joint_velocity);
+  if (settings.replan_knots >= cycle.gait.knots())
+    throw std::invalid_argument(
+        "--planner-set: replan_knots (" +
+        std::to_string(settings.replan_knots) + ") must be below K (" +
+        std::to_string(cycle.gait.knots()) + ")");
+  optimization::RecedingMpcParams params;
+  params.replan_knots = settings.replan_knots;
+  params.hand_weight = settings.hand_weight;
+  params.wait_for_plans = !request.real_time;
+  params.solver.terminal_weight = settings.terminal_weight;
+  params.solver.warm_iterations = settings.warm_iterations;
+  if (request.real_time) {
+    const double knot_seconds =
+        cycle.gait.dt() *
+        optimization::TimeScaleFor(
+            cycle.gait,
+            sim::ControlContextFor(request.env->params(), request.control_rate));
+    params.solver.max_solve_seconds =
+        settings.max_solve_ms > 0 ? 1e-3 * settings.max_solve_ms
+                                  : 0.8 * settings.replan_knots * knot_seconds;
+  }
+  return [scene = request.env->shared_scene(), gait = cycle.gait,
+          warm = cycle.solution, pregrasp = request.env->pregrasp(), params] {
+    return std::make_unique<optimization::RecedingMpcController>(
+        scene, gait, warm, pregrasp, params);
   };
 }
 

@@ -25,6 +25,10 @@ struct HandJointSpec {
   double upper;        // rad
   double kp;           // position-actuator gain, N·m/rad
   double force_limit;  // N·m
+  // rad/s, the real hand's joint speed limit: the `<limit velocity>` of
+  // Shadow's URDF (shadow-robot/sr_common, sr_description/hand/xacro):
+  // 2.0 on every finger joint, LFJ5 and THJ2; 4.0 on THJ5, THJ4, THJ3, THJ1.
+  double max_velocity = 2.0;
 };
 
 // Order used everywhere in the toolkit (actions, observations, actuators):
@@ -49,11 +53,11 @@ inline constexpr std::array<HandJointSpec, kNumHandJoints> kHandJoints = {{
     {"rh_LFJ3", Finger::kLittle, -0.262, 1.571, 2.0, 1.0},
     {"rh_LFJ2", Finger::kLittle, 0.0, 1.571, 2.0, 1.0},
     {"rh_LFJ1", Finger::kLittle, 0.0, 1.571, 2.0, 1.0},
-    {"rh_THJ5", Finger::kThumb, -1.047, 1.047, 3.0, 3.0},
-    {"rh_THJ4", Finger::kThumb, 0.0, 1.222, 3.0, 2.0},
-    {"rh_THJ3", Finger::kThumb, -0.209, 0.209, 2.0, 1.0},
+    {"rh_THJ5", Finger::kThumb, -1.047, 1.047, 3.0, 3.0, 4.0},
+    {"rh_THJ4", Finger::kThumb, 0.0, 1.222, 3.0, 2.0, 4.0},
+    {"rh_THJ3", Finger::kThumb, -0.209, 0.209, 2.0, 1.0, 4.0},
     {"rh_THJ2", Finger::kThumb, -0.698, 0.698, 2.0, 1.0},
-    {"rh_THJ1", Finger::kThumb, -0.262, 1.571, 2.0, 1.0},
+    {"rh_THJ1", Finger::kThumb, -0.262, 1.571, 2.0, 1.0, 4.0},
 }};
 
 // Name of the tactile pad site of a finger ("rh_FF_pad") and of its taxel j

@@ -11,18 +11,27 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <tuple>
 
 namespace t2m::optimization {
 namespace {
 
-// A K = 12 problem on the shape under test, and a point off its guess so
+// A K = 12 problem on the shape under test, the cycle or a receding
+// horizon from knot 5 (its terminal pull on), and a point off its guess so
 // that every term (θ_k, θ_start, Δ) is non-trivial.
-class GaitProblemTest : public ::testing::TestWithParam<std::string> {
+class GaitProblemTest
+    : public ::testing::TestWithParam<std::tuple<std::string, bool>> {
  protected:
-  GaitProblemTest() : scene_(Params(GetParam())) {
+  GaitProblemTest() : scene_(Params(std::get<0>(GetParam()))) {
     GaitNlpParams params;
     params.knots = 12;
-    problem_ = std::make_unique<GaitProblem>(scene_, DefaultGait(), params);
+    GaitHorizon horizon;
+    horizon.receding = std::get<1>(GetParam());
+    horizon.phase = 5;
+    problem_ =
+        std::make_unique<GaitProblem>(scene_, DefaultGait(), params, horizon);
+    const sim::JointValues terminal = RestPose(scene_);
+    problem_->SetTerminal(&terminal, 3.0);
   }
   static sim::SceneParams Params(const std::string& shape) {
     sim::SceneParams sp;
@@ -143,8 +152,14 @@ TEST_P(GaitProblemTest, HessianOfTheLagrangianMatchesFiniteDifferences) {
   EXPECT_LT(worst, 1e-4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Shapes, GaitProblemTest,
-                         ::testing::ValuesIn(sim::LidShapeNames()));
+INSTANTIATE_TEST_SUITE_P(
+    ShapesAndHorizons, GaitProblemTest,
+    ::testing::Combine(::testing::ValuesIn(sim::LidShapeNames()),
+                       ::testing::Bool()),
+    [](const auto& info) {
+      return std::get<0>(info.param) +
+             (std::get<1>(info.param) ? "_receding" : "_cycle");
+    });
 
 TEST(GaitProblem, RejectsBadParameters) {
   const sim::Scene scene(sim::SceneParams{});
