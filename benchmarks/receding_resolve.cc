@@ -53,15 +53,15 @@ int main(int argc, char** argv) {
     const int knots = cold.trajectory.knots();
     std::mt19937 rng(1);
     const double joint_error = argc > 5 ? std::atof(argv[5]) : 0.005;  // rad
-  std::normal_distribution<double> noise(0, joint_error);
+    std::normal_distribution<double> noise(0, joint_error);
     std::vector<double> seconds, iterations;
     int failed = 0;
     optimization::GaitTrajectory plan = cold.trajectory;
     int plan_knot = 0;
     double lid_start = 0, turned = 0;
     for (int n = 0; n < solves; ++n) {
-      const int knot = (n + 1) * replan;   // the horizon's gait-clock knot
-      const int at = knot - plan_knot;     // in the current plan
+      const int knot = (n + 1) * replan;  // the horizon's gait-clock knot
+      const int at = knot - plan_knot;    // in the current plan
       auto plan_lid = [&](int u) {
         return plan.start_lid_angle + plan.lid_angle[u % knots] +
                (u / knots) * plan.rotation;
@@ -77,9 +77,9 @@ int main(int argc, char** argv) {
       sim::JointValues measured = start.hand;
       // A measured joint is never outside its range.
       for (int j = 0; j < sim::kNumHandJoints; ++j)
-        measured[j] = std::clamp(measured[j] + noise(rng),
-                                 sim::kHandJoints[j].lower,
-                                 sim::kHandJoints[j].upper);
+        measured[j] =
+            std::clamp(measured[j] + noise(rng), sim::kHandJoints[j].lower,
+                       sim::kHandJoints[j].upper);
       const auto& s = cold.trajectory.schedule;
       for (int f = 0; f < sim::kNumFingers; ++f) {
         start.held.held[f] = s.contact[start.phase][f] &&

@@ -138,8 +138,7 @@ class GaitTnlp : public Ipopt::TNLP {
 
 }  // namespace
 
-Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeGaitIpopt(
-    const GaitNlpParams& p) {
+Ipopt::SmartPtr<Ipopt::IpoptApplication> MakeGaitIpopt(const GaitNlpParams& p) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *app->Options();
   o.SetStringValue("hessian_approximation",

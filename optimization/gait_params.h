@@ -32,8 +32,8 @@ struct GaitNlpParams {
   // (sim::HandJointSpec::max_velocity: 2 rad/s on the fingers, 4 on four
   // thumb joints, from Shadow's sr_description URDF), the smaller of the two.
   bool hand_velocity_limits = false;
-  double max_lid_velocity = 6.0;    // rad/s between knots
-  double max_rotation = 1.2;        // rad, bound on the rotation per cycle
+  double max_lid_velocity = 6.0;  // rad/s between knots
+  double max_rotation = 1.2;      // rad, bound on the rotation per cycle
   // Objective: −rotation_weight·Δ + smoothness·Σ|Δ²q|² + effort·Σ|Δq|².
   double rotation_weight = 1.0;    // per rad of lid rotation per cycle
   double smoothness_weight = 1.0;  // per rad² of second difference

@@ -18,10 +18,10 @@ GaitProblem::GaitProblem(const sim::Scene& scene, const GaitSchedule& gait,
       params_(params),
       horizon_(horizon),
       gait_(gait),
-      schedule_(horizon.receding
-                    ? RecedingKnots(ResolveKnots(gait, params.knots),
-                                    horizon.phase)
-                    : ResolveKnots(gait, params.knots)),
+      schedule_(
+          horizon.receding
+              ? RecedingKnots(ResolveKnots(gait, params.knots), horizon.phase)
+              : ResolveKnots(gait, params.knots)),
       kinematics_(scene, params.knots) {
   ValidateGaitParams(params);
   context_.profile = &scene.profile();

@@ -156,9 +156,9 @@ class GaitProblem {
   // of each local (i, j) of its dense Hessian, −1 above the diagonal.
   std::vector<std::pair<int, double>> objective_hessian_;
   std::vector<std::vector<int>> block_hessian_entries_;
-  std::array<int, kJoints> hand_hessian_entries_{};  // the pull's diagonal
+  std::array<int, kJoints> hand_hessian_entries_{};      // the pull's diagonal
   std::array<int, kJoints> terminal_hessian_entries_{};  // q_{K−1}'s diagonal
-  int start_lid_hessian_entry_ = 0;                       // θ_0's diagonal
+  int start_lid_hessian_entry_ = 0;                      // θ_0's diagonal
 };
 
 }  // namespace t2m::optimization

@@ -8,8 +8,8 @@
 
 namespace t2m::optimization {
 namespace {
-constexpr int kIterations = 6;     // Gauss-Newton steps along the rim
-constexpr double kMaxStep = 0.3;   // rad per step: stay on the nearby face
+constexpr int kIterations = 6;    // Gauss-Newton steps along the rim
+constexpr double kMaxStep = 0.3;  // rad per step: stay on the nearby face
 }  // namespace
 
 HoldLocator::HoldLocator(const sim::Scene& scene, const GaitNlpParams& params)

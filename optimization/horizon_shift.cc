@@ -21,7 +21,8 @@ GaitWarmStart ShiftWarmStart(const GaitProblem& source,
   out.lid_angle = lid_angle;
   const int n = target.num_variables();
   out.x.assign(n, 0.0);
-  const bool dual = static_cast<int>(from.z_lower.size()) == source.num_variables();
+  const bool dual =
+      static_cast<int>(from.z_lower.size()) == source.num_variables();
   out.z_lower.assign(dual ? n : 0, 0.0);
   out.z_upper.assign(dual ? n : 0, 0.0);
   out.lambda.assign(target.num_constraints(), 0.0);

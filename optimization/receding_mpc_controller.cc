@@ -97,9 +97,8 @@ void RecedingMpcController::RequestHorizon(int64_t knot,
     for (int64_t k = now; k <= knot; ++k)
       holding_since_now = holding_since_now && cycle.contact[k % knots][f];
     start.held.psi[f] =
-        holding_since_now
-            ? locator_.Psi(q, lid_, f)
-            : locator_.Psi(plan_.q[at % knots], PlanLidAt(at), f);
+        holding_since_now ? locator_.Psi(q, lid_, f)
+                          : locator_.Psi(plan_.q[at % knots], PlanLidAt(at), f);
   }
   pending_ = worker_->Request(start);
   ++stats_.requested;
@@ -112,8 +111,9 @@ void RecedingMpcController::OnBoundary(const sim::JointValues& q) {
         worker_->Take(pending_, params_.wait_for_plans);
     if (!result) {
       if (stats_.late++ < kLoggedProblems)
-        spdlog::warn("receding mpc: plan not ready in time; the current plan "
-                     "continues");
+        spdlog::warn(
+            "receding mpc: plan not ready in time; the current plan "
+            "continues");
     } else {
       stats_.solve_seconds.push_back(result->solve.seconds);
       if (result->solve.ok()) {
@@ -121,9 +121,10 @@ void RecedingMpcController::OnBoundary(const sim::JointValues& q) {
         plan_knot_ = knot;
         ++stats_.used;
       } else if (stats_.failed++ < kLoggedProblems) {
-        spdlog::warn("receding mpc: re-solve failed ({}); the current plan "
-                     "continues",
-                     result->solve.solver_message);
+        spdlog::warn(
+            "receding mpc: re-solve failed ({}); the current plan "
+            "continues",
+            result->solve.solver_message);
       }
     }
     pending_ = -1;

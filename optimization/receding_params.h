@@ -23,9 +23,9 @@ struct RecedingSettings {
   // rad/s, the NLP's joint-rate bound (its default 5; the simulated hand's
   // position servos follow faster targets, the real hand's URDF says 2-4).
   double max_joint_velocity = 5;
-  int warm_iterations = 30;      // Ipopt iterations a warm re-solve may use
-  double max_solve_ms = 0;       // real time: wall time per re-solve (0: the
-                                 // replanning interval's 0.8)
+  int warm_iterations = 30;  // Ipopt iterations a warm re-solve may use
+  double max_solve_ms = 0;   // real time: wall time per re-solve (0: the
+                             // replanning interval's 0.8)
 };
 
 const common::ConfigFields<RecedingSettings>& RecedingFields();

@@ -24,9 +24,11 @@ RecedingGaitSolver::RecedingGaitSolver(const sim::Scene& scene,
     throw std::invalid_argument(
         "receding solver: needs a solved cycle with its gait schedule");
   if (!(params_.terminal_weight >= 0))
-    throw std::invalid_argument("receding solver: terminal_weight must be >= 0");
+    throw std::invalid_argument(
+        "receding solver: terminal_weight must be >= 0");
   if (params_.warm_iterations < 1)
-    throw std::invalid_argument("receding solver: warm_iterations must be >= 1");
+    throw std::invalid_argument(
+        "receding solver: warm_iterations must be >= 1");
   if (!(params_.max_solve_seconds >= 0))
     throw std::invalid_argument(
         "receding solver: max_solve_seconds must be >= 0");
@@ -35,8 +37,7 @@ RecedingGaitSolver::RecedingGaitSolver(const sim::Scene& scene,
   problems_.resize(cycle_.knots());
   ipopt_->app = MakeGaitIpopt(cycle_.params);
   if (!solution.empty()) {
-    if (static_cast<int>(solution.x.size()) !=
-        cycle_problem_->num_variables())
+    if (static_cast<int>(solution.x.size()) != cycle_problem_->num_variables())
       throw std::invalid_argument(
           "receding solver: the cycle's solution has another size");
     cycle_solution_ = solution;
@@ -110,9 +111,9 @@ GaitSolveResult RecedingGaitSolver::Solve(const GaitStart& start) {
   } else {
     ForgetSolution();
   }
-  spdlog::debug("receding gait NLP (phase {}): {} after {} iterations, {:.3f} s",
-                start.phase, result.solver_message, result.iterations,
-                result.seconds);
+  spdlog::debug(
+      "receding gait NLP (phase {}): {} after {} iterations, {:.3f} s",
+      start.phase, result.solver_message, result.iterations, result.seconds);
   return result;
 }
 

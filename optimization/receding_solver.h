@@ -54,12 +54,12 @@ class RecedingGaitSolver : public GaitPlanner {
   const sim::Scene& scene_;
   GaitTrajectory cycle_;
   RecedingSolverParams params_;
-  std::unique_ptr<GaitProblem> cycle_problem_;  // the solution's layout
+  std::unique_ptr<GaitProblem> cycle_problem_;          // the solution's layout
   std::vector<std::unique_ptr<GaitProblem>> problems_;  // [phase]
   struct Ipopt;
   std::unique_ptr<Ipopt> ipopt_;
-  GaitWarmStart cycle_solution_;          // the cycle's, to restart from
-  GaitWarmStart last_;                    // the last converged point
+  GaitWarmStart cycle_solution_;               // the cycle's, to restart from
+  GaitWarmStart last_;                         // the last converged point
   const GaitProblem* last_problem_ = nullptr;  // its problem
   int last_phase_ = 0;
 };

@@ -148,14 +148,14 @@ sim::ControllerFactory MakeRecedingMpcControllers(
     const ControllerRequest& request) {
   const optimization::RecedingSettings settings =
       optimization::ParseRecedingSettings(request.planner_settings);
-  const SolvedCycle cycle =
-      SolveFirstCycle(request, "receding MPC's first",
-                      settings.hand_velocity_limits, settings.max_joint_velocity);
+  const SolvedCycle cycle = SolveFirstCycle(request, "receding MPC's first",
+                                            settings.hand_velocity_limits,
+                                            settings.max_joint_velocity);
   if (settings.replan_knots >= cycle.gait.knots())
-    throw std::invalid_argument(
-        "--planner-set: replan_knots (" +
-        std::to_string(settings.replan_knots) + ") must be below K (" +
-        std::to_string(cycle.gait.knots()) + ")");
+    throw std::invalid_argument("--planner-set: replan_knots (" +
+                                std::to_string(settings.replan_knots) +
+                                ") must be below K (" +
+                                std::to_string(cycle.gait.knots()) + ")");
   optimization::RecedingMpcParams params;
   params.replan_knots = settings.replan_knots;
   params.hand_weight = settings.hand_weight;
@@ -166,8 +166,8 @@ sim::ControllerFactory MakeRecedingMpcControllers(
     const double knot_seconds =
         cycle.gait.dt() *
         optimization::TimeScaleFor(
-            cycle.gait,
-            sim::ControlContextFor(request.env->params(), request.control_rate));
+            cycle.gait, sim::ControlContextFor(request.env->params(),
+                                               request.control_rate));
     params.solver.max_solve_seconds =
         settings.max_solve_ms > 0 ? 1e-3 * settings.max_solve_ms
                                   : 0.8 * settings.replan_knots * knot_seconds;

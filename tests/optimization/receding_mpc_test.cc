@@ -164,8 +164,7 @@ TEST_F(RecedingTest, TheCycleShiftedOntoAHorizonIsFeasibleOnTheCylinder) {
 
 TEST_F(RecedingTest, AWarmReSolveIsFasterThanAColdOneAndTheHorizonShifts) {
   ASSERT_TRUE(cold_->ok());
-  RecedingGaitSolver warm(*scene_, cold_->trajectory,
-                          solver_->last_solution());
+  RecedingGaitSolver warm(*scene_, cold_->trajectory, solver_->last_solution());
   RecedingGaitSolver cold(*scene_, cold_->trajectory, GaitWarmStart{});
   const GaitStart start = StartOnCycle(4);
   const GaitSolveResult w = warm.Solve(start), c = cold.Solve(start);
@@ -186,8 +185,8 @@ TEST_F(RecedingTest, AWarmReSolveIsFasterThanAColdOneAndTheHorizonShifts) {
   next.hand = plan.q[4];
   HoldLocator locator(*scene_, plan.params);
   for (int f = 0; f < sim::kNumFingers; ++f) {
-    next.held.held[f] = plan.schedule.contact[4][f] &&
-                        plan.schedule.contact[3][f];
+    next.held.held[f] =
+        plan.schedule.contact[4][f] && plan.schedule.contact[3][f];
     if (next.held.held[f])
       next.held.psi[f] = locator.Psi(plan.q[4], next.lid_angle, f);
   }
@@ -200,10 +199,10 @@ TEST_F(RecedingTest, AWarmReSolveIsFasterThanAColdOneAndTheHorizonShifts) {
   EXPECT_NEAR(n.trajectory.start_lid_angle + n.trajectory.lid_angle[0],
               next.lid_angle, GaitProblem::kStartLidGive);
   EXPECT_THROW(warm.Solve([] {
-                 GaitStart bad;
-                 bad.phase = 24;
-                 return bad;
-               }()),
+    GaitStart bad;
+    bad.phase = 24;
+    return bad;
+  }()),
                std::invalid_argument);
 }
 
@@ -211,7 +210,8 @@ TEST(HoldLocator, FindsTheRimPointTheNlpPutThePadOn) {
   sim::SceneParams sp;
   sp.lid.shape = sim::ParseLidShape("square");
   const sim::Scene scene(sp);
-  const GaitSolveResult cycle = SolveGait(scene, DefaultGait(), GaitNlpParams{});
+  const GaitSolveResult cycle =
+      SolveGait(scene, DefaultGait(), GaitNlpParams{});
   ASSERT_TRUE(cycle.ok());
   const GaitTrajectory& t = cycle.trajectory;
   HoldLocator locator(scene, t.params);
@@ -219,15 +219,14 @@ TEST(HoldLocator, FindsTheRimPointTheNlpPutThePadOn) {
   for (int k = 0; k < t.knots(); ++k)
     for (int f = 0; f < sim::kNumFingers; ++f) {
       if (!t.schedule.contact[k][f] || t.schedule.hold_wraps[k][f]) continue;
-      const double psi = t.contact_angles[f] -
-                         (t.start_lid_angle +
-                          t.lid_angle[t.schedule.hold_start[k][f]]);
-      EXPECT_NEAR(std::remainder(
-                      locator.Psi(t.q[k], t.start_lid_angle + t.lid_angle[k],
-                                  f) -
-                          psi,
-                      2 * M_PI),
-                  0, 2e-3)
+      const double psi =
+          t.contact_angles[f] -
+          (t.start_lid_angle + t.lid_angle[t.schedule.hold_start[k][f]]);
+      EXPECT_NEAR(
+          std::remainder(
+              locator.Psi(t.q[k], t.start_lid_angle + t.lid_angle[k], f) - psi,
+              2 * M_PI),
+          0, 2e-3)
           << "knot " << k << " finger " << f;
       ++checked;
     }
