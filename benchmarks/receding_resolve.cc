@@ -6,6 +6,7 @@
 // error as measured joints have. Warm-started as in the controller.
 // Usage: receding_resolve [solves=40] [replan=4] [hand_limits=0]
 //        [drift=0.1 of each step the lid lags] [joint_error=0.005 rad]
+//        [lid_start=0 rad, where the lid is at the first horizon]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -53,12 +54,23 @@ int main(int argc, char** argv) {
     const int knots = cold.trajectory.knots();
     std::mt19937 rng(1);
     const double joint_error = argc > 5 ? std::atof(argv[5]) : 0.005;  // rad
+    const double lid_start = argc > 6 ? std::atof(argv[6]) : 0.0;      // rad
     std::normal_distribution<double> noise(0, joint_error);
     std::vector<double> seconds, iterations;
     int failed = 0;
-    optimization::GaitTrajectory plan = cold.trajectory;
+    // The first horizon as the controller solves it: cold, where the lid is.
+    optimization::GaitStart first;
+    first.cold = true;
+    first.lid_angle = lid_start;
+    const optimization::GaitSolveResult initial = solver.Solve(first);
+    if (!initial.ok()) {
+      std::printf("%-8s first horizon at %.2f rad: %s\n", shape, lid_start,
+                  initial.solver_message.c_str());
+      continue;
+    }
+    optimization::GaitTrajectory plan = initial.trajectory;
     int plan_knot = 0;
-    double lid_start = 0, turned = 0;
+    double turned = 0;
     for (int n = 0; n < solves; ++n) {
       const int knot = (n + 1) * replan;  // the horizon's gait-clock knot
       const int at = knot - plan_knot;    // in the current plan

@@ -38,6 +38,9 @@ struct GaitStart {
   // Receding horizons (RecedingGaitSolver): the cycle knot the horizon
   // starts at; `hand` is then the joint command in effect there.
   int phase = 0;
+  // Receding: solve from the NLP's own guess, not the previous solution
+  // (the first horizon, on a lid not at the cycle's angle).
+  bool cold = false;
   double lid_angle = 0;  // rad, the lid now (holds land on its faces there)
   bool has_hand = false;
   sim::JointValues hand{};  // rad, measured joint positions

@@ -57,6 +57,7 @@ void RecedingMpcController::Reset(const sim::ControlContext& context) {
   plan_knot_ = 0;
   next_boundary_ = params_.replan_knots;
   pending_ = -1;
+  first_plan_ = false;
   feedback_ = {};
   lid_ = 0;
   smoothed_.fill(0);
@@ -96,12 +97,43 @@ void RecedingMpcController::RequestHorizon(int64_t knot,
     bool holding_since_now = true;
     for (int64_t k = now; k <= knot; ++k)
       holding_since_now = holding_since_now && cycle.contact[k % knots][f];
-    start.held.psi[f] =
-        holding_since_now ? locator_.Psi(q, lid_, f)
-                          : locator_.Psi(plan_.q[at % knots], PlanLidAt(at), f);
+    // The plan's rim point, moved toward the measured pad by at most
+    // held_correction per re-solve (the measured point as such made
+    // polygon re-solves infeasible: docs/results/receding_mpc.md).
+    const double planned = locator_.Psi(plan_.q[at % knots], PlanLidAt(at), f);
+    double correction = 0;
+    if (holding_since_now)
+      correction = std::clamp(
+          std::remainder(locator_.Psi(q, lid_, f) - planned, 2 * M_PI),
+          -params_.held_correction, params_.held_correction);
+    start.held.psi[f] = planned + correction;
   }
   pending_ = worker_->Request(start);
   ++stats_.requested;
+}
+
+void RecedingMpcController::TakeFirstPlan(bool approach_over) {
+  // Simulation waits for it at once (reproducible); real time takes it when
+  // it is ready, or goes on with the cycle when the approach is over.
+  std::optional<PlanResult> result =
+      worker_->Take(pending_, params_.wait_for_plans);
+  if (!result) {
+    if (!approach_over) return;
+    ++stats_.late;
+    spdlog::warn("receding mpc: first plan not ready after the approach");
+  } else {
+    stats_.solve_seconds.push_back(result->solve.seconds);
+    if (result->solve.ok()) {
+      plan_ = std::move(result->solve.trajectory);
+      first_plan_ = true;
+      ++stats_.used;
+    } else {
+      ++stats_.failed;
+      spdlog::warn("receding mpc: first plan failed ({}); tracking the cycle",
+                   result->solve.solver_message);
+    }
+  }
+  pending_ = -1;
 }
 
 void RecedingMpcController::OnBoundary(const sim::JointValues& q) {
@@ -122,9 +154,10 @@ void RecedingMpcController::OnBoundary(const sim::JointValues& q) {
         ++stats_.used;
       } else if (stats_.failed++ < kLoggedProblems) {
         spdlog::warn(
-            "receding mpc: re-solve failed ({}); the current plan "
-            "continues",
-            result->solve.solver_message);
+            "receding mpc: re-solve from cycle knot {} failed ({} after {} "
+            "iterations); the current plan continues",
+            knot % cycle_.knots(), result->solve.solver_message,
+            result->solve.iterations);
       }
     }
     pending_ = -1;
@@ -157,9 +190,20 @@ void RecedingMpcController::Act(const sim::ObservationLayout& layout,
   lid_ = feedback_.lid_angle_known ? feedback_.lid_angle
                                    : estimator_.Update(q, holding);
 
+  if (step_ == 1) {
+    // The first horizon, during the approach: solved cold where the lid is
+    // (the cycle was solved at angle 0; a polygon turned otherwise has its
+    // faces elsewhere), no command in effect yet, every hold fresh.
+    GaitStart first;
+    first.cold = true;
+    first.lid_angle = lid_;
+    pending_ = worker_->Request(first);
+    ++stats_.requested;
+  }
+  if (!in_gait_ && pending_ >= 0) TakeFirstPlan(t >= params_.approach_time);
   if (!in_gait_ && t >= params_.approach_time) {
     in_gait_ = true;
-    plan_.start_lid_angle = lid_;  // the cycle, placed where the lid is
+    if (!first_plan_) plan_.start_lid_angle = lid_;  // the cycle, placed
     RequestHorizon(next_boundary_, q);
   }
   sim::JointValues target;

@@ -33,6 +33,9 @@ struct RecedingMpcParams {
   // request, so a solve has that long in real time.
   int replan_knots = 4;
   double hand_weight = 0.1;  // per rad², q_0 toward the command in effect
+  // rad: a hold running on into the horizon keeps the plan's rim point moved
+  // toward where the measured pad is by at most this per re-solve.
+  double held_correction = 0.05;
   // true (simulation): wait for each plan, so results do not depend on the
   // machine; false (deploy): never wait, count late plans, and bound each
   // re-solve by max_solve_seconds of wall time.
@@ -62,6 +65,7 @@ class RecedingMpcController : public sim::Controller {
   int64_t plan_knot() const { return plan_knot_; }
 
  private:
+  void TakeFirstPlan(bool approach_over);
   void OnBoundary(const sim::JointValues& q);
   void RequestHorizon(int64_t knot, const sim::JointValues& q);
   // The plan's lid angle (rad, world) at its knot index u (past its end:
@@ -81,6 +85,7 @@ class RecedingMpcController : public sim::Controller {
   double time_scale_ = 1, knot_seconds_ = 0;
   int step_ = 0;
   bool in_gait_ = false;
+  bool first_plan_ = false;    // the first horizon replaced the cycle
   int64_t plan_knot_ = 0;      // gait-clock knot of the plan's knot 0
   int64_t next_boundary_ = 0;  // gait-clock knot of the next switch
   int64_t pending_ = -1;       // request id of the plan for next_boundary_

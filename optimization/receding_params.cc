@@ -25,6 +25,12 @@ Fields MakeFields() {
       [](RecedingSettings& p) -> double& { return p.terminal_weight; },
       Range::Closed(0, 1e4), "per rad²",
       "pull of the horizon's last knot toward the cycle's pose there");
+  f.Number(
+      "held_correction",
+      [](RecedingSettings& p) -> double& { return p.held_correction; },
+      Range::Closed(0, 10), "rad",
+      "most a kept hold moves from the plan's rim point toward the measured "
+      "pad per re-solve");
   f.Flag(
       "hand_velocity_limits",
       [](RecedingSettings& p) -> bool& { return p.hand_velocity_limits; },

@@ -15,6 +15,7 @@ struct RecedingSettings {
   int replan_knots = 4;        // knots between re-solves
   double hand_weight = 0.1;    // per rad², q_0 toward the command in effect
   double terminal_weight = 1;  // per rad², q_{K−1} toward the cycle's pose
+  double held_correction = 0.05;  // rad per re-solve, plan → measured pad
   // Bound each joint by the real hand's velocity limit (Shadow's URDF: 2
   // rad/s fingers, 4 rad/s thumb) as well as the NLP's 5 rad/s. Off by
   // default: the simulated hand (and every policy) is not limited so, and

@@ -83,7 +83,7 @@ GaitSolveResult RecedingGaitSolver::Solve(const GaitStart& start) {
   problem.SetTerminal(&terminal, params_.terminal_weight);
 
   GaitWarmStart begin;
-  const bool warm_start = warm();
+  const bool warm_start = warm() && !start.cold;
   if (warm_start) {
     const int shift = ((start.phase - last_phase_) % knots + knots) % knots;
     begin = ShiftWarmStart(*last_problem_, last_, problem, shift,
@@ -100,16 +100,17 @@ GaitSolveResult RecedingGaitSolver::Solve(const GaitStart& start) {
   GaitWarmStart solution;
   result = RunGaitIpopt(*ipopt_->app, problem, std::move(begin),
                         cycle_.params.exact_hessian, solution);
-  // After a failure the next horizon starts from the cycle's solution
-  // (measured: restarting from the last converged horizon, shifted ever
-  // further, failed again and again on the polygons).
+  // After a failure the next horizon is solved cold, from the NLP's guess
+  // where the lid is (measured: restarting from the last converged horizon,
+  // shifted ever further, or from the cycle's solution, whose faces are
+  // where the lid was at angle 0, failed again and again on the polygons).
   if (result.ok()) {
     last_ = std::move(solution);
     last_.lid_angle = start.lid_angle;
     last_problem_ = &problem;
     last_phase_ = start.phase;
   } else {
-    ForgetSolution();
+    last_ = {};
   }
   spdlog::debug(
       "receding gait NLP (phase {}): {} after {} iterations, {:.3f} s",

@@ -159,6 +159,7 @@ sim::ControllerFactory MakeRecedingMpcControllers(
   optimization::RecedingMpcParams params;
   params.replan_knots = settings.replan_knots;
   params.hand_weight = settings.hand_weight;
+  params.held_correction = settings.held_correction;
   params.wait_for_plans = !request.real_time;
   params.solver.terminal_weight = settings.terminal_weight;
   params.solver.warm_iterations = settings.warm_iterations;

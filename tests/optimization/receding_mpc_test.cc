@@ -170,8 +170,9 @@ TEST_F(RecedingTest, AWarmReSolveIsFasterThanAColdOneAndTheHorizonShifts) {
   const GaitSolveResult w = warm.Solve(start), c = cold.Solve(start);
   ASSERT_TRUE(w.ok()) << w.solver_message;
   ASSERT_TRUE(c.ok()) << c.solver_message;
+  // Faster in Newton iterations (each costs the same; wall time is for
+  // benchmarks/receding_resolve, not for a test on a shared machine).
   EXPECT_LT(w.iterations, c.iterations);
-  EXPECT_LT(w.seconds, c.seconds);
   // The horizon's schedule is the cycle's from knot 4 on.
   for (int k = 0; k < w.trajectory.knots(); ++k)
     EXPECT_EQ(w.trajectory.schedule.contact[k],
