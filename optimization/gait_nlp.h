@@ -38,8 +38,9 @@ struct GaitStart {
   // Receding horizons (RecedingGaitSolver): the cycle knot the horizon
   // starts at; `hand` is then the joint command in effect there.
   int phase = 0;
-  // Receding: solve from the NLP's own guess, not the previous solution
-  // (the first horizon, on a lid not at the cycle's angle).
+  // Receding: start over, not from the previous solution (the first plan,
+  // on a lid not at the cycle's angle: at phase 0 it is the cycle re-solved
+  // there).
   bool cold = false;
   double lid_angle = 0;  // rad, the lid now (holds land on its faces there)
   bool has_hand = false;

@@ -4,12 +4,21 @@
 
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 
 #include "optimization/gait_ipopt.h"
 #include "optimization/gait_problem.h"
 
 namespace t2m::optimization {
+
+namespace {
+GaitWarmStart ColdStart(const GaitProblem& problem) {
+  GaitWarmStart start;
+  start.x = problem.InitialGuess();
+  return start;
+}
+}  // namespace
 
 struct RecedingGaitSolver::Ipopt {
   ::Ipopt::SmartPtr<::Ipopt::IpoptApplication> app;
@@ -75,6 +84,7 @@ GaitSolveResult RecedingGaitSolver::Solve(const GaitStart& start) {
     return result;
   }
   const int knots = cycle_.knots();
+  double extra_seconds = 0;  // a restart's cycle solve
   GaitProblem& problem = Problem(start.phase);
   problem.SetStart(start.lid_angle, start.has_hand ? &start.hand : nullptr,
                    start.hand_weight, start.has_held ? &start.held : nullptr);
@@ -82,28 +92,60 @@ GaitSolveResult RecedingGaitSolver::Solve(const GaitStart& start) {
       cycle_.q[(start.phase + knots - 1) % knots];
   problem.SetTerminal(&terminal, params_.terminal_weight);
 
-  GaitWarmStart begin;
-  const bool warm_start = warm() && !start.cold;
-  if (warm_start) {
-    const int shift = ((start.phase - last_phase_) % knots + knots) % knots;
-    begin = ShiftWarmStart(*last_problem_, last_, problem, shift,
-                           start.lid_angle, &cycle_);
-  } else {
-    begin.x = problem.InitialGuess();
+  // One Ipopt run of `target` from `begin` (warm: with multipliers).
+  auto run = [&](GaitProblem& target, GaitWarmStart begin, bool warm_start) {
+    SetGaitWarmStart(*ipopt_->app, cycle_.params, warm_start,
+                     params_.warm_iterations);
+    const double budget = params_.max_solve_seconds > 0
+                              ? params_.max_solve_seconds
+                              : cycle_.params.max_seconds;
+    ipopt_->app->Options()->SetNumericValue("max_cpu_time", budget);
+    GaitWarmStart solution;
+    GaitSolveResult r = RunGaitIpopt(*ipopt_->app, target, std::move(begin),
+                                     cycle_.params.exact_hessian, solution);
+    return std::make_pair(std::move(r), std::move(solution));
+  };
+  const bool restart = start.cold || !warm();
+  if (restart && !cycle_solution_.empty()) {
+    // First the cycle where the lid is now (warm from its solution at angle
+    // 0, as the cycle MPC re-solves): measured, a horizon solved cold from
+    // the NLP's guess, or from the cycle's solution at angle 0, could fail
+    // (the hexagon's horizon from cycle knot 0 never converged).
+    cycle_problem_->SetStart(start.lid_angle, nullptr, 0, nullptr);
+    GaitWarmStart begin = cycle_solution_;
+    for (int k = 0; k < knots; ++k)
+      begin.x[cycle_problem_->ThetaIndex(k)] += start.lid_angle;
+    auto [cycle, cycle_point] = run(*cycle_problem_, std::move(begin), true);
+    if (cycle.ok() && start.cold && start.phase == 0) {
+      // The first plan: the cycle itself, placed on the lid.
+      last_ = std::move(cycle_point);
+      last_.lid_angle = start.lid_angle;
+      last_problem_ = cycle_problem_.get();
+      last_phase_ = 0;
+      return cycle;
+    }
+    if (cycle.ok()) {
+      last_ = std::move(cycle_point);
+      last_.lid_angle = start.lid_angle;
+      last_problem_ = cycle_problem_.get();
+      last_phase_ = 0;
+    }
+    extra_seconds = cycle.seconds;
   }
-  SetGaitWarmStart(*ipopt_->app, cycle_.params, warm_start,
-                   params_.warm_iterations);
-  ipopt_->app->Options()->SetNumericValue(
-      "max_cpu_time", warm_start && params_.max_solve_seconds > 0
-                          ? params_.max_solve_seconds
-                          : cycle_.params.max_seconds);
-  GaitWarmStart solution;
-  result = RunGaitIpopt(*ipopt_->app, problem, std::move(begin),
-                        cycle_.params.exact_hessian, solution);
-  // After a failure the next horizon is solved cold, from the NLP's guess
-  // where the lid is (measured: restarting from the last converged horizon,
-  // shifted ever further, or from the cycle's solution, whose faces are
-  // where the lid was at angle 0, failed again and again on the polygons).
+  auto [solved, solution] =
+      warm() ? run(problem,
+                   ShiftWarmStart(
+                       *last_problem_, last_, problem,
+                       ((start.phase - last_phase_) % knots + knots) % knots,
+                       start.lid_angle, &cycle_),
+                   true)
+             : run(problem, ColdStart(problem), false);
+  solved.seconds += extra_seconds;
+  result = std::move(solved);
+  // After a failure the next horizon restarts from the cycle (measured:
+  // restarting from the last converged horizon, shifted ever further, or
+  // from the cycle's solution at angle 0, whose faces are where the lid was
+  // then, failed again and again on the polygons).
   if (result.ok()) {
     last_ = std::move(solution);
     last_.lid_angle = start.lid_angle;
