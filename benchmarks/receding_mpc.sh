@@ -6,7 +6,8 @@
 # from predicted states on one core (build/benchmarks/receding_resolve).
 #   bash benchmarks/receding_mpc.sh [AGENTS] [BUILD] [OUT]
 # T2M_PLANNER_SET: the --planner-set line (default: the committed defaults);
-# T2M_CONFIG_DIR: configs (v1) or configs/v2; T2M_SHAPES; T2M_BIN.
+# T2M_CONFIG_DIR: configs (v1) or configs/v2; T2M_SHAPES; T2M_BIN;
+# T2M_CONTROLLERS (default: receding mpc).
 set -euo pipefail
 agents=${1:-100}
 build=${2:-build}
@@ -26,7 +27,7 @@ for shape in $shapes; do
   taskset -c 0 "$bin" env rollout --config "$config" --controller receding \
     "${set_args[@]}" --envs 1 --threads 1 --steps 600 2>/dev/null |
     grep -E "env 0: receding" | sed "s/^ *env 0:/$shape closed loop (one core):/"
-  for controller in receding mpc; do
+  for controller in ${T2M_CONTROLLERS:-receding mpc}; do
     csv=$out/${shape}_${controller}.csv
     extra=()
     [[ $controller == receding ]] && extra=("${set_args[@]}")

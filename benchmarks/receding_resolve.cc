@@ -75,8 +75,9 @@ int main(int argc, char** argv) {
       const int knot = (n + 1) * replan;  // the horizon's gait-clock knot
       const int at = knot - plan_knot;    // in the current plan
       auto plan_lid = [&](int u) {
+        const int cycles = u / knots;  // whole cycles past the plan's end
         return plan.start_lid_angle + plan.lid_angle[u % knots] +
-               (u / knots) * plan.rotation;
+               cycles * plan.rotation;
       };
       optimization::GaitStart start;
       start.phase = knot % knots;

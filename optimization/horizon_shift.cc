@@ -36,7 +36,8 @@ GaitWarmStart ShiftWarmStart(const GaitProblem& source,
   const double base = from.x[source.ThetaIndex(shift)];
   // The cycle's lid angle at cycle knot i, unwrapped over cycles.
   auto cycle_theta = [&](int i) {
-    return cycle->lid_angle[i % knots] + (i / knots) * cycle->rotation;
+    const int cycles = i / knots;  // whole cycles on
+    return cycle->lid_angle[i % knots] + cycles * cycle->rotation;
   };
   const int last = knots - 1;
   const int last_in_cycle = source.horizon().phase + last;  // cycle knot

@@ -15,7 +15,7 @@ std::unique_ptr<GaitPlanner> WarmSolver(const sim::Scene& scene,
 }
 }  // namespace
 
-PlanWorker::PlanWorker(std::shared_ptr<const sim::Scene> scene,
+PlanWorker::PlanWorker(const std::shared_ptr<const sim::Scene>& scene,
                        const GaitSchedule& gait, const GaitNlpParams& params,
                        const GaitWarmStart& warm)
     : PlanWorker(scene, WarmSolver(*scene, gait, params, warm)) {}

@@ -25,8 +25,9 @@ class PlanWorker {
  public:
   // `scene` is shared with the controller; the solver starts warm from
   // `warm` (e.g. the open-loop gait's solution) when it is not empty.
-  PlanWorker(std::shared_ptr<const sim::Scene> scene, const GaitSchedule& gait,
-             const GaitNlpParams& params, const GaitWarmStart& warm);
+  PlanWorker(const std::shared_ptr<const sim::Scene>& scene,
+             const GaitSchedule& gait, const GaitNlpParams& params,
+             const GaitWarmStart& warm);
   // Any planner (e.g. a RecedingGaitSolver on `scene`, which it must not
   // outlive: the worker keeps `scene` alive for it).
   PlanWorker(std::shared_ptr<const sim::Scene> scene,
