@@ -3,6 +3,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
@@ -52,6 +55,7 @@ void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
   const std::vector<sim::RobustnessBand> bands =
       sim::LoadRobustnessSuite(ResolveSuite(o.suite, task_version));
   std::vector<sim::BandResult> results;
+  std::vector<std::string> skipped;
   double policy_dt = 0;
   for (const std::string& shape : shapes)
     for (const sim::RobustnessBand& band : bands) {
@@ -61,8 +65,20 @@ void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
       const sim::EnvAssembly env(
           EnvParamsFor(o.choice, o.config, overrides, shape));
       policy_dt = env.params().PolicyDt();
-      const sim::ControllerFactory factory =
-          MakeControllerFactory(o.choice, env, 1.0 / policy_dt, kUseEval);
+      sim::ControllerFactory factory;
+      try {
+        factory =
+            MakeControllerFactory(o.choice, env, 1.0 / policy_dt, kUseEval);
+      } catch (const std::runtime_error& e) {
+        // A model-based controller whose gait NLP fails on this band's
+        // physics: the band is reported skipped, the others still run.
+        std::printf(
+            "  %s, %s: skipped, the controller could not be built "
+            "(%s)\n",
+            shape.c_str(), band.name.c_str(), e.what());
+        skipped.push_back(shape + ", " + band.name);
+        continue;
+      }
       results.push_back({band, sim::Evaluate(env, factory, o.eval)});
       const sim::EvalResult& r = results.back().result;
       std::printf("  %s, %s: SR %.2f, RS %.4f rad/step\n", shape.c_str(),
@@ -72,6 +88,11 @@ void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
               ControllerLabel(o.choice).c_str(), o.eval.agents, o.eval.steps,
               static_cast<unsigned long long>(o.eval.seed),
               sim::FormatRobustnessTable(results, policy_dt).c_str());
+  if (!skipped.empty()) {
+    std::printf("%zu band(s) skipped, not in the table:", skipped.size());
+    for (const std::string& s : skipped) std::printf(" [%s]", s.c_str());
+    std::printf("\n");
+  }
   if (!o.csv.empty()) {
     common::WriteFileAtomically(o.csv,
                                 sim::FormatRobustnessCsv(results, policy_dt));
