@@ -101,8 +101,9 @@ void RunRollout(const RolloutOptions& o) {
   for (int k = 0; k < sim::kNumRewardTerms; ++k)
     if (term_sums[k] != 0)
       std::printf(" %s %.4f", sim::RewardTermName(k), term_sums[k] / total);
-  std::printf("\n  %.0f policy steps/s on %d threads\n", total / seconds,
-              o.threads);
+  // Simulated seconds per wall second compare across policy rates.
+  std::printf("\n  %.0f policy steps/s (%.1f sim-s/s) on %d threads\n",
+              total / seconds, total * params.PolicyDt() / seconds, o.threads);
   if (const std::string said = controllers[0]->Summary(); !said.empty())
     std::printf("  env 0: %s\n", said.c_str());
   std::printf("  observation layout: %s\n", l.Describe().c_str());
