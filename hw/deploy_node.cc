@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +16,7 @@
 #include "sim/sensing/kinematic_tactile.h"
 #include "sim/sensing/tactile.h"
 #include "sim/task/action_filter.h"
+#include "sim/task/actor_tactile.h"
 #include "sim/task/observation_layout.h"
 
 namespace t2m::hw {
@@ -29,8 +32,12 @@ void ReadJointState(const msg::JointState& s, sim::JointValues* q,
     throw std::runtime_error("deploy: bad joint state from the hand: " + error);
 }
 
-void ReadTactile(const msg::TactileState& t, double epsilon,
+// A pressure policy reads only the pads' pressure: a hand may then send no
+// taxel distances (the real hand's PST through ros-adapter).
+void ReadTactile(const msg::TactileState& t, const sim::TactileParams& tactile,
                  sim::TactileReadings* readings) {
+  const bool pressure_only =
+      tactile.observation == sim::TactileObservation::kPressure;
   const int k = readings->taxels_per_finger;
   if (t.fingers().size() != sim::kNumFingers)
     throw std::runtime_error("deploy: tactile state has " +
@@ -42,15 +49,21 @@ void ReadTactile(const msg::TactileState& t, double epsilon,
       if (ft.finger() ==
           std::string(sim::FingerCode(static_cast<sim::Finger>(i))))
         f = i;
-    if (f < 0 || static_cast<int>(ft.distance().size()) != k)
+    const bool no_taxels = pressure_only && ft.distance().empty();
+    if (f < 0 || (!no_taxels && static_cast<int>(ft.distance().size()) != k))
       throw std::runtime_error(
           "deploy: tactile for finger '" + ft.finger().to_string() + "' has " +
           std::to_string(ft.distance().size()) +
           " taxels; the policy was trained with " + std::to_string(k));
     std::copy(ft.distance().begin(), ft.distance().end(),
               readings->distance.begin() + f * k);
+    if (!std::isfinite(ft.pressure()))
+      throw std::runtime_error("deploy: tactile for finger '" +
+                               ft.finger().to_string() +
+                               "' has a non-finite pressure");
+    readings->pressure[f] = std::clamp(ft.pressure(), 0.0, 1.0);
   }
-  sim::TactileFromDistances(epsilon, *readings);  // as the env's sensing
+  sim::TactileFromDistances(tactile.epsilon, *readings);  // as the env's
 }
 
 }  // namespace
@@ -110,6 +123,12 @@ DeploySummary RunDeploy(const BridgeConfig& config,
   msg::JointState state;
   msg::TactileState tactile_msg;
   const bool hand_tactile = config.deploy.tactile == TactileSource::kHand;
+  if (!hand_tactile &&
+      env.tactile.observation == sim::TactileObservation::kPressure)
+    throw std::runtime_error(
+        "deploy: the policy reads fingertip pressure, which --tactile "
+        "kinematic cannot estimate (no forces in a kinematic model); use "
+        "--tactile hand with a hand that sends pressure");
   const std::string timeout = std::to_string(config.deploy.state_timeout);
   if (!states.WaitForData(config.deploy.state_timeout))
     throw std::runtime_error(
@@ -165,7 +184,7 @@ DeploySummary RunDeploy(const BridgeConfig& config,
     if (!hand_tactile)
       kinematic.Estimate(q, 0.0, readings);
     else if (tactiles.TakeLatest(&tactile_msg))
-      ReadTactile(tactile_msg, env.tactile.epsilon, &readings);
+      ReadTactile(tactile_msg, env.tactile, &readings);
     if (state.header().seq() == last_state_seq) ++summary.stale_state_cycles;
     last_state_seq = state.header().seq();
     const double age = (static_cast<double>(NowNs()) -
@@ -185,6 +204,7 @@ DeploySummary RunDeploy(const BridgeConfig& config,
           status.rejected_estopped() + status.rejected_out_of_range();
     }
 
+    sim::ApplyActorTactileView(env.tactile, readings);  // as the env's actor
     encoder->Encode(readings, embedding.data());
     sim::ActorInputs in;
     in.joint_position = q.data();

@@ -2,8 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "common/math_constants.h"
 #include "hw/dds_participant.h"
@@ -11,6 +13,7 @@
 #include "hw/hand_endpoint.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
+#include "sim/sensing/fingertip_pressure.h"
 #include "sim/sensing/tactile.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_assembly.h"
@@ -133,6 +136,10 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   hand.Reset(measured);
   sim::TactileReadings tactile;
   tactile.Resize(scene.taxels_per_finger());
+  // The pressure sensors' noise (tactile.pressure_noise), reproducible.
+  std::mt19937_64 sensor_rng(0x5e75);
+  std::normal_distribution<double> sensor_noise(0.0, 1.0);
+  std::array<double, sim::kNumFingers> pad_force{};
 
   // What one tick measures; the link publishes it late and/or decimated.
   struct Snapshot {
@@ -187,6 +194,8 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       joint_loop.Reset(pregrasp);
       hand.safety().Fault(measured);  // a real hand would fault, too
     }
+    // After mj_step the contacts and their forces are the same step's.
+    sim::FingertipNormalForces(scene, m, data.get(), pad_force);
     measure();
     const double lid_now = scene.LidAngle(data.get());
     if (running) summary.running_rotation += lid_now - lid_before;
@@ -211,6 +220,9 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       ft.distance().assign(tactile.distance.begin() + f * k,
                            tactile.distance.begin() + (f + 1) * k);
       ft.grasp_quality(tactile.grasp_quality[f]);
+      const sim::PressureSensorParams& sensor = env.tactile.pressure;
+      ft.pressure(sim::PressureReading(
+          pad_force[f], sensor.noise_std * sensor_noise(sensor_rng), sensor));
     }
     now.lid_angle = scene.LidAngle(data.get());
     now.lid_velocity = scene.LidVelocity(data.get());

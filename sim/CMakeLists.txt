@@ -36,6 +36,7 @@ add_library(t2m_sim_kinematics
 target_link_libraries(t2m_sim_kinematics PUBLIC t2m_sim_scene)
 
 add_library(t2m_sim_sensing
+  sensing/fingertip_pressure.cc
   sensing/kinematic_tactile.cc
   sensing/tactile.cc
   sensing/tactile_encoder.cc
@@ -45,6 +46,7 @@ target_link_libraries(t2m_sim_sensing PUBLIC t2m_sim_scene)
 
 add_library(t2m_sim_task
   task/action_filter.cc
+  task/actor_tactile.cc
   task/batched_env.cc
   task/env_assembly.cc
   task/env_config.cc

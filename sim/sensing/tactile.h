@@ -23,6 +23,10 @@ struct TactileReadings {
   std::vector<double> penetration;  // [5·k] cd in [0, 1]
   std::array<double, kNumFingers> grasp_quality{};  // G_i in [0, 1]
   std::array<bool, kNumFingers> in_contact{};
+  // Per fingertip, the pressure sensor's calibrated reading in [0, 1]
+  // (sim/sensing/fingertip_pressure.h); filled for tactile.observation:
+  // pressure and by hwsim, 0 otherwise.
+  std::array<double, kNumFingers> pressure{};
 
   void Resize(int k);
   double MaxDistance() const;  // max over all taxels (termination test)

@@ -20,4 +20,9 @@ void PooledTactileEncoder::Encode(const TactileReadings& r, double* out) const {
   }
 }
 
+void PressureTactileEncoder::Encode(const TactileReadings& r,
+                                    double* out) const {
+  for (int f = 0; f < kNumFingers; ++f) out[f] = r.pressure[f];
+}
+
 }  // namespace t2m::sim

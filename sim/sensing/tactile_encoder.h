@@ -38,6 +38,14 @@ class PooledTactileEncoder : public TactileEncoder {
   void Encode(const TactileReadings& readings, double* out) const override;
 };
 
+// z = per fingertip the pressure sensor's reading in [0, 1]: 5 values (the
+// real hand's PST sensors; tactile.observation: pressure).
+class PressureTactileEncoder : public TactileEncoder {
+ public:
+  int dim() const override { return kNumFingers; }
+  void Encode(const TactileReadings& readings, double* out) const override;
+};
+
 // Encoders are made by name through sim/sensing/tactile_encoder_registry.h.
 
 }  // namespace t2m::sim

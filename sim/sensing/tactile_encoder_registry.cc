@@ -13,6 +13,7 @@ bool EndsWith(const std::string& s, const std::string& end) {
 
 bool IsPooled(const std::string& v) { return v == "pooled"; }
 bool IsIdentity(const std::string& v) { return v == "identity"; }
+bool IsPressure(const std::string& v) { return v == "pressure"; }
 bool IsPretrainedFile(const std::string& v) { return EndsWith(v, ".pt"); }
 bool IsEmbedded(const std::string& v) {
   return EndsWith(v, ".pt#tactile_encoder");
@@ -34,6 +35,13 @@ Registry& TheRegistry() {
         {"identity", "every taxel's cd: 5·k values", IsIdentity,
          [](const std::string&, int k) {
            return std::make_shared<const IdentityTactileEncoder>(k);
+         }},
+        {"pressure",
+         "per fingertip the pressure reading in [0, 1]: 5 values "
+         "(tactile.observation: pressure)",
+         IsPressure,
+         [](const std::string&, int) {
+           return std::make_shared<const PressureTactileEncoder>();
          }},
         {"pretrained", "a pretrained autoencoder file (*.pt), frozen",
          IsPretrainedFile, nullptr},
@@ -66,8 +74,8 @@ const TactileEncoderKind* FindTactileEncoderKind(const std::string& value) {
 void CheckTactileEncoderName(const std::string& value) {
   if (FindTactileEncoderKind(value)) return;
   throw std::invalid_argument("tactile.encoder '" + value +
-                              "' is unknown: expected pooled, identity or a "
-                              "pretrained encoder file (*.pt)");
+                              "' is unknown: expected pooled, identity, "
+                              "pressure or a pretrained encoder file (*.pt)");
 }
 
 void ProvideTactileEncoderMaker(const std::string& kind,

@@ -227,17 +227,34 @@ void AddInitTactileAndTorque(Fields& f) {
           p.tactile.observation = TactileObservation::kDistance;
         else if (v == "contact")
           p.tactile.observation = TactileObservation::kContact;
+        else if (v == "pressure")
+          p.tactile.observation = TactileObservation::kPressure;
         else
-          throw std::invalid_argument("tactile.observation '" + v +
-                                      "': expected distance or contact");
+          throw std::invalid_argument(
+              "tactile.observation '" + v +
+              "': expected distance, contact or pressure");
       },
       [](const EnvParams& p) {
-        return std::string(p.tactile.observation == TactileObservation::kContact
-                               ? "contact"
-                               : "distance");
+        return std::string(TactileObservationName(p.tactile.observation));
       },
-      "distance | contact",
-      "the actor's taxel input: distances, or contact only (clamped to ε)");
+      "distance | contact | pressure",
+      "the actor's tactile input: taxel distances, contact only (clamped to "
+      "ε), or one pressure reading per fingertip (the real hand's PST)");
+  f.Number(
+      "tactile.pressure_full_scale",
+      [](EnvParams& p) -> double& { return p.tactile.pressure.full_scale; },
+      Range::OpenClosed(0, 1000), "N",
+      "pad normal force at which the pressure reading saturates (1.0)");
+  f.Number(
+      "tactile.pressure_gain",
+      [](EnvParams& p) -> double& { return p.tactile.pressure.gain; },
+      Range::Closed(0, 100), "",
+      "pressure sensor calibration: reading = gain · (F + noise) / full scale");
+  f.Number(
+      "tactile.pressure_noise",
+      [](EnvParams& p) -> double& { return p.tactile.pressure.noise_std; },
+      Range::Closed(0, 100), "N",
+      "Gaussian noise std of each pressure reading");
   f.Number(
       "termination_distance",
       [](EnvParams& p) -> double& { return p.termination_distance; },

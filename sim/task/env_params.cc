@@ -48,6 +48,18 @@ bool RandomizationParams::DynamicsVary() const {
   return lid_position > 0;
 }
 
+const char* TactileObservationName(TactileObservation observation) {
+  switch (observation) {
+    case TactileObservation::kDistance:
+      return "distance";
+    case TactileObservation::kContact:
+      return "contact";
+    case TactileObservation::kPressure:
+      return "pressure";
+  }
+  return "?";
+}
+
 void EnvParams::Validate() const {
   scene.Validate();
   EnvFields().Validate(*this);  // every key's declared range
@@ -64,6 +76,17 @@ void EnvParams::Validate() const {
         throw std::invalid_argument("randomization.lid_shapes names " +
                                     LidShapeName(r.lid_shapes[i]) + " twice");
   CheckTactileEncoderName(tactile.encoder);
+  // The pressure encoder reads only the pressure sensors, and they feed
+  // nothing else: one without the other is a config mistake.
+  const bool pressure = tactile.observation == TactileObservation::kPressure;
+  if (pressure != (tactile.encoder == "pressure"))
+    throw std::invalid_argument(
+        pressure ? "tactile.observation pressure needs tactile.encoder: "
+                   "pressure (a taxel encoder cannot read pressure), not '" +
+                       tactile.encoder + "'"
+                 : std::string("tactile.encoder pressure needs "
+                               "tactile.observation: pressure, not ") +
+                       TactileObservationName(tactile.observation));
   if (control.policy_rate > 0) {
     // The policy acts on a tick: its period is a whole number of ticks.
     const double tick = scene.timestep * control.substeps;

@@ -9,6 +9,7 @@
 
 #include "common/math_constants.h"
 #include "sim/scene/scene_params.h"
+#include "sim/sensing/fingertip_pressure.h"
 #include "sim/task/virtual_torque.h"
 
 namespace t2m::sim {
@@ -111,13 +112,18 @@ struct InitParams {
 // 3 cm away without touching them). `contact`: distances clamped to ε, so
 // a taxel farther than ε reads exactly as "no contact" (the paper's cd is
 // zero beyond ε; no contact sensor sees farther). Rewards and the critic's
-// privileged state keep the true distances either way.
-enum class TactileObservation { kDistance, kContact };
+// privileged state keep the true distances either way. `pressure`: one
+// reading per fingertip from the pad's contact normal force, as the real
+// hand's PST sensors give (sim/sensing/fingertip_pressure.h; the encoder
+// must be "pressure"); rewards and critic keep the taxel geometry.
+enum class TactileObservation { kDistance, kContact, kPressure };
+const char* TactileObservationName(TactileObservation observation);
 
 struct TactileParams {
   double epsilon = 0.005;          // m, contact threshold ε
-  std::string encoder = "pooled";  // "pooled" | "identity" | *.pt
+  std::string encoder = "pooled";  // "pooled" | "identity" | "pressure" | *.pt
   TactileObservation observation = TactileObservation::kDistance;
+  PressureSensorParams pressure;  // tactile.observation: pressure
 };
 
 struct EnvParams {

@@ -7,6 +7,7 @@
 #include "common/math_constants.h"
 #include "sim/kinematics/grasp_pose.h"
 #include "sim/scene/scene_fields.h"
+#include "sim/task/actor_tactile.h"
 
 namespace t2m::sim {
 namespace {
@@ -102,6 +103,7 @@ void LidEnv::Reset(uint64_t seed) {
   joint_vel_.fill(0);
   torque_.fill(0);
   metrics_ = {};
+  MeasurePadForces();  // contacts and forces of mj_forward agree
   Sense();
   tip_previous_ = tip_position_;
   tip_velocity_ = {};
@@ -134,18 +136,32 @@ const char* LidEnv::PhysicsFailure() const {
   return nullptr;
 }
 
+void LidEnv::MeasurePadForces() {
+  if (params_.tactile.observation == TactileObservation::kPressure)
+    FingertipNormalForces(scene_, model_.get(), data_.get(), pad_force_);
+}
+
 void LidEnv::Sense() {
   const mjModel* m = model_.get();
   const mjData* d = data_.get();
   ComputeTactile(scene_, m, d, params_.tactile.epsilon, tactile_);
-  if (params_.tactile.observation == TactileObservation::kContact) {
-    // The actor's copy: nothing beyond ε (rewards and critic keep tactile_).
-    actor_tactile_ = tactile_;
-    for (double& distance : actor_tactile_.distance)
-      distance = std::min(distance, params_.tactile.epsilon);
-    encoder_->Encode(actor_tactile_, tactile_embedding_.data());
-  } else {
+  if (params_.tactile.observation == TactileObservation::kDistance) {
     encoder_->Encode(tactile_, tactile_embedding_.data());
+  } else {
+    // The actor's copy (rewards and critic keep tactile_).
+    actor_tactile_ = tactile_;
+    if (params_.tactile.observation == TactileObservation::kPressure) {
+      // One noisy, saturating reading per pad, as a PST sensor delivers.
+      const PressureSensorParams& sensor = params_.tactile.pressure;
+      for (int f = 0; f < kNumFingers; ++f) {
+        const double noise =
+            sensor.noise_std > 0 ? sensor.noise_std * Gaussian() : 0;
+        actor_tactile_.pressure[f] =
+            PressureReading(pad_force_[f], noise, sensor);
+      }
+    }
+    ApplyActorTactileView(params_.tactile, actor_tactile_);
+    encoder_->Encode(actor_tactile_, tactile_embedding_.data());
   }
   const double* center = d->xpos + 3 * scene_.index().lid_body;
   for (int f = 0; f < kNumFingers; ++f) {
@@ -210,6 +226,9 @@ StepResult LidEnv::Step(const double* action) {
     mj_step2(m, d);
     scene_.LimitLidSpeed(d);
     if (virtual_torque_) virtual_torque_->MeasureNormalForces(m, d);
+    // The pressure sensors read the policy step's last contact forces
+    // (after step1 the contacts are the next step's).
+    if (s == physics_steps - 1) MeasurePadForces();
     mj_step1(m, d);
     if (virtual_torque_) {
       // Held over the next physics step.

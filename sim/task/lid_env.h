@@ -89,11 +89,16 @@ class LidEnv {
   const EpisodeMetrics& metrics() const { return metrics_; }
   const TactileReadings& tactile() const { return tactile_; }
   // What the actor's encoder is given (tactile.observation: contact clamps
-  // the distances to ε).
+  // the distances to ε; pressure adds the fingertip pressure readings).
   const TactileReadings& actor_tactile() const {
-    return params_.tactile.observation == TactileObservation::kContact
-               ? actor_tactile_
-               : tactile_;
+    return params_.tactile.observation == TactileObservation::kDistance
+               ? tactile_
+               : actor_tactile_;
+  }
+  // Per fingertip, the pad's contact normal force (N) of the last physics
+  // step; measured only for tactile.observation: pressure (0 otherwise).
+  const std::array<double, kNumFingers>& pad_force() const {
+    return pad_force_;
   }
   // The workspace model (its lid friction is this env's only while it steps).
   const mjModel* model() const { return model_.get(); }
@@ -119,6 +124,8 @@ class LidEnv {
   void ApplyLidParams();
   // Tactile, tip positions, observation noise (the kinematics are current).
   void Sense();
+  // pad_force_ from the current contacts (tactile.observation: pressure).
+  void MeasurePadForces();
   // The actor observation from the current state (no latency, no noise).
   void ComposeObservation(double* out) const;
   // Null while the state is sound, else what broke.
@@ -148,7 +155,8 @@ class LidEnv {
   JointValues measured_q_{};
   FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};
   TactileReadings tactile_;
-  TactileReadings actor_tactile_;  // tactile.observation = contact: clamped
+  TactileReadings actor_tactile_;  // the actor's view (see actor_tactile())
+  std::array<double, kNumFingers> pad_force_{};  // N, for pressure sensing
   std::array<bool, kNumFingers> was_in_contact_{};
   std::vector<double> tactile_embedding_;
   EpisodeMetrics metrics_;

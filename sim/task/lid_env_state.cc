@@ -31,6 +31,7 @@ void LidEnv::SetMeasuredState(const MeasuredState& state) {
     joint_vel_[i] = state.joint_velocity[i];
   have_previous_action_ = have_frame_ = false;
   metrics_ = {};
+  MeasurePadForces();
   Sense();
   tip_previous_ = tip_position_;
   tip_velocity_ = {};

@@ -29,9 +29,8 @@ std::vector<std::pair<std::string, std::string>> PolicyInterface(
       {"scene.timestep", Number(env.scene.timestep)},
       {"tactile.encoder", env.tactile.encoder},
       {"tactile.epsilon", Number(env.tactile.epsilon)},
-      {"tactile.observation",
-       env.tactile.observation == TactileObservation::kContact ? "contact"
-                                                               : "distance"},
+      {"tactile.observation", TactileObservationName(env.tactile.observation)},
+      {"tactile.pressure_full_scale", Number(env.tactile.pressure.full_scale)},
   };
 }
 

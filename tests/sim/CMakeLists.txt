@@ -19,6 +19,7 @@ t2m_add_test(sim_task_test
   task/episode_dynamics_test.cc
   task/joint_target_loop_test.cc
   task/lid_env_test.cc
+  task/pressure_tactile_test.cc
   task/reward_test.cc
   task/task_version_test.cc
   task/virtual_torque_test.cc

@@ -40,7 +40,7 @@ TEST(TactileEncoderRegistry, UnknownNamesAreOneLine) {
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
                  "tactile.encoder 'pooledd' is unknown: expected pooled, "
-                 "identity or a pretrained encoder file (*.pt)");
+                 "identity, pressure or a pretrained encoder file (*.pt)");
   }
   EXPECT_THROW(ProvideTactileEncoderMaker("nope", nullptr), std::logic_error);
 }
