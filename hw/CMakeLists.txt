@@ -36,6 +36,7 @@ add_library(t2m_hw
   reality.cc
   ros/driver_naming.cc
   ros/master_uri.cc
+  ros/pst_calibration.cc
   sim_hand_node.cc
 )
 add_library(tac2motion::hw ALIAS t2m_hw)

@@ -31,6 +31,11 @@ void ValidateBridgeConfig(const BridgeConfig& c) {
     throw std::invalid_argument(
         "bridge config: ros.node_name, ros.joint_states_topic and "
         "ros.controller must not be empty");
+  if (!(c.ros.pst_full_scale > c.ros.pst_zero))
+    throw std::invalid_argument(
+        "bridge config: ros.pst_full_scale = " +
+        std::to_string(c.ros.pst_full_scale) +
+        " must be above ros.pst_zero = " + std::to_string(c.ros.pst_zero));
   const SecurityParams& s = c.dds.security;
   if (s.enabled) {
     for (const std::string* file :

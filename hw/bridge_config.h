@@ -60,6 +60,11 @@ struct RosParams {
   std::string joint_prefix = "rh_";  // the driver's; the bridge's is rh_
   double time_from_start = 0.05;     // s for the driver to reach each target
   double state_timeout = 0.25;  // s without /joint_states → fault and hold
+  // The fingertip PST sensors (sr_robot_msgs/ShadowPST), forwarded as the
+  // bridge's tactile pressure; "" = none (Shadow's driver: /rh/tactile).
+  std::string tactile_topic;
+  double pst_zero = 0;           // raw PST units read unloaded
+  double pst_full_scale = 1000;  // raw units at the pressure reading 1.0
 };
 
 struct BridgeConfig {

@@ -128,6 +128,19 @@ void AddRos(Fields& f) {
   f.Number(
       "ros.state_timeout", [](C& c) -> double& { return c.ros.state_timeout; },
       Range::Above(0), "s", "without /joint_states: fault and hold");
+  f.Text(
+      "ros.tactile_topic",
+      [](C& c) -> std::string& { return c.ros.tactile_topic; },
+      "the driver's sr_robot_msgs/ShadowPST (\"\" = none; Shadow's: "
+      "/rh/tactile), forwarded as tactile pressure");
+  f.Number(
+      "ros.pst_zero", [](C& c) -> double& { return c.ros.pst_zero; },
+      Range::Closed(-32768, 32767), "raw", "PST reading unloaded");
+  f.Number(
+      "ros.pst_full_scale",
+      [](C& c) -> double& { return c.ros.pst_full_scale; },
+      Range::Closed(-32768, 32767), "raw",
+      "PST reading at the pressure reading 1.0 (> ros.pst_zero)");
 }
 
 Fields MakeBridgeFields() {

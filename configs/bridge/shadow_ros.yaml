@@ -22,3 +22,9 @@ ros:
   joint_prefix: rh_     # lh_ for a left hand
   time_from_start: 0.05 # s for the driver to reach each target
   state_timeout: 0.25   # s without /joint_states -> e-stop, hold
+  # The fingertip PST sensors, for a policy trained with
+  # tactile.observation: pressure (deploy --tactile hand); calibrate per hand:
+  # pst_zero unloaded, pst_full_scale pressed with the policy's full scale.
+  tactile_topic: ""     # Shadow's driver: /rh/tactile (sr_robot_msgs/ShadowPST)
+  pst_zero: 0
+  pst_full_scale: 1000

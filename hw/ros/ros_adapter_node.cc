@@ -6,6 +6,7 @@
 #include <trajectory_msgs/JointTrajectory.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,8 @@
 #include "hw/hand_endpoint.h"
 #include "hw/ros/driver_naming.h"
 #include "hw/ros/master_uri.h"
+#include "hw/ros/pst_calibration.h"
+#include "hw/ros/shadow_pst_msg.h"
 
 namespace t2m::hw {
 namespace {
@@ -83,6 +86,64 @@ class DriverListener {
   int64_t received_ = 0, bad_ = 0;
 };
 
+// The driver's newest PST pressures, calibrated; same threading as above.
+class PstListener {
+ public:
+  PstListener(std::string topic, ros_bridge::PstCalibration calibration)
+      : topic_(std::move(topic)), calibration_(calibration) {}
+
+  void OnPst(const ros_bridge::ShadowPst::ConstPtr& m) noexcept {
+    try {
+      ++received_;
+      std::array<double, sim::kNumFingers> pressure{};
+      std::string error;
+      if (!ros_bridge::CalibratePst(m->pressure, calibration_, &pressure,
+                                    &error)) {
+        if (bad_++ < kLoggedBadStates)
+          spdlog::warn("ros-adapter: unusable {} message: {}", topic_, error);
+        return;
+      }
+      latest_ = pressure;
+      fresh_ = true;
+    } catch (...) {
+      ++bad_;
+    }
+  }
+
+  // The newest reading once (false when nothing arrived since the last).
+  bool Take(std::array<double, sim::kNumFingers>* pressure) {
+    if (!fresh_) return false;
+    *pressure = latest_;
+    fresh_ = false;
+    return true;
+  }
+  int64_t received() const { return received_; }
+  int64_t bad() const { return bad_; }
+
+ private:
+  std::string topic_;
+  ros_bridge::PstCalibration calibration_;
+  std::array<double, sim::kNumFingers> latest_{};
+  bool fresh_ = false;
+  int64_t received_ = 0, bad_ = 0;
+};
+
+// The pressures as the bridge's TactileState: no taxel distances (the real
+// hand has none; a pressure policy needs none).
+void FillPressureState(const std::array<double, sim::kNumFingers>& pressure,
+                       uint64_t seq, msg::TactileState* out) {
+  out->header().stamp_ns(NowNs());
+  out->header().seq(seq);
+  out->fingers().resize(sim::kNumFingers);
+  for (int f = 0; f < sim::kNumFingers; ++f) {
+    msg::FingerTactile& ft = out->fingers()[f];
+    ft.finger(sim::FingerCode(static_cast<sim::Finger>(f)));
+    ft.distance().clear();
+    ft.grasp_quality(0);
+    ft.pressure(pressure[f]);
+  }
+}
+
 // ros::init once per process; ros::shutdown unregisters the node from the
 // master on every way out.
 struct RosNode {
@@ -111,17 +172,20 @@ void WaitFor(const std::function<bool()>& ready, double timeout,
 }  // namespace
 
 std::string RosAdapterSummary::Describe() const {
-  char text[512];
+  char text[640];
   std::snprintf(
       text, sizeof(text),
       "%s; driver states %lld (%lld unusable), trajectories sent "
       "%lld, driver silences %d, driver state age p50 %.1f ms p99 %.1f ms; "
+      "pressure states forwarded %lld (%lld unusable); "
       "commands accepted %llu, rejected "
       "%llu, watchdog trips %llu; final mode %s",
       loop.Describe("ticks").c_str(), static_cast<long long>(driver_states),
       static_cast<long long>(bad_driver_states),
       static_cast<long long>(trajectories_sent), driver_silences,
       1e3 * driver_age_p50, 1e3 * driver_age_p99,
+      static_cast<long long>(pressure_states),
+      static_cast<long long>(bad_pressure_states),
       (unsigned long long)counters.accepted,
       (unsigned long long)counters.rejected(),
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode));
@@ -158,6 +222,11 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
   ros::Subscriber states =
       nh.subscribe(rp.joint_states_topic, 10, &DriverListener::OnJointState,
                    &listener, ros::TransportHints().tcpNoDelay());
+  PstListener pst(rp.tactile_topic, {rp.pst_zero, rp.pst_full_scale});
+  ros::Subscriber pst_subscriber;
+  if (!rp.tactile_topic.empty())
+    pst_subscriber = nh.subscribe(rp.tactile_topic, 10, &PstListener::OnPst,
+                                  &pst, ros::TransportHints().tcpNoDelay());
   const std::string command_topic = "/" + rp.controller + "/command";
   ros::Publisher commands =
       nh.advertise<trajectory_msgs::JointTrajectory>(command_topic, 10);
@@ -176,6 +245,13 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
   DdsParticipant participant(config.dds, "t2m_ros_adapter");
   HandEndpoint hand(participant, config, "ros-adapter");
   hand.Reset(listener.latest().position);
+  Writer<msg::TactileState, msg::TactileStatePubSubType> tactile_writer(
+      participant, kTactileTopic, TopicKind::kStream, config.hand.rate);
+  msg::TactileState tactile_msg;
+  std::array<double, sim::kNumFingers> pressure{};
+  if (!rp.tactile_topic.empty())
+    spdlog::info("ros-adapter: PST pressures on {} (zero {}, full scale {})",
+                 rp.tactile_topic, rp.pst_zero, rp.pst_full_scale);
 
   // The real hand's command naming: 14 joints and the coupled J0 targets.
   trajectory_msgs::JointTrajectory trajectory;
@@ -225,6 +301,11 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
     reading.target = applied;
     reading.wrist_position = driver.wrist_position;
     hand.Publish(reading);
+    if (pst.Take(&pressure)) {
+      FillPressureState(pressure, hand.state_seq(), &tactile_msg);
+      tactile_writer.Write(tactile_msg);
+      ++summary.pressure_states;
+    }
     timer.EndCycle();
   }
   summary.loop = timer.Stats();
@@ -234,6 +315,7 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
   summary.driver_age_p99 = Percentile(driver_ages, 99);
   summary.driver_states = listener.received();
   summary.bad_driver_states = listener.bad();
+  summary.bad_pressure_states = pst.bad();
   return summary;
 }
 

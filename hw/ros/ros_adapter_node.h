@@ -32,6 +32,9 @@ struct RosAdapterSummary {
   int driver_silences = 0;  // times /joint_states stopped → fault, hold
   // s since the driver measured the state in use, per tick (its stamp)
   double driver_age_p50 = 0, driver_age_p99 = 0;
+  // ros.tactile_topic: PST messages forwarded as tactile pressure, and
+  // those of the wrong size (logged, not used).
+  int64_t pressure_states = 0, bad_pressure_states = 0;
   std::string Describe() const;
 };
 

@@ -31,6 +31,7 @@ target_compile_definitions(hw_ros_test PRIVATE
 if(TARGET t2m_hw_ros)
   add_executable(fake_shadow_driver fake_shadow_driver.cc)
   target_link_libraries(fake_shadow_driver PRIVATE PkgConfig::ROS1)
+  target_include_directories(fake_shadow_driver PRIVATE ${PROJECT_SOURCE_DIR})
   add_dependencies(hw_ros_test fake_shadow_driver)
   target_compile_definitions(hw_ros_test PRIVATE T2M_HAVE_ROS=1
     T2M_FAKE_DRIVER="$<TARGET_FILE:fake_shadow_driver>")

@@ -25,6 +25,7 @@ class Client {
         states_(participant_, kJointStateTopic, TopicKind::kStream, 60),
         statuses_(participant_, kStatusTopic, TopicKind::kLatched, 10),
         lids_(participant_, kLidTopic, TopicKind::kStream, 60),
+        tactiles_(participant_, kTactileTopic, TopicKind::kStream, 60),
         commands_(participant_, kJointCommandTopic, TopicKind::kCommand, 10),
         estops_(participant_, kEStopTopic, TopicKind::kLatched, 10) {}
   explicit Client(int domain) : Client(Params(domain)) {}
@@ -39,6 +40,12 @@ class Client {
     const auto end = Clock::now() + std::chrono::duration<double>(timeout);
     while (Clock::now() < end)
       if (states_.WaitForData(0.1) && states_.TakeLatest(out)) return true;
+    return false;
+  }
+  bool Tactile(msg::TactileState* out, double timeout = 5) {
+    const auto end = Clock::now() + std::chrono::duration<double>(timeout);
+    while (Clock::now() < end)
+      if (tactiles_.WaitForData(0.1) && tactiles_.TakeLatest(out)) return true;
     return false;
   }
   bool Status(msg::HandStatus* out, double timeout = 2) {
@@ -89,6 +96,7 @@ class Client {
   Reader<msg::JointState, msg::JointStatePubSubType> states_;
   Reader<msg::HandStatus, msg::HandStatusPubSubType> statuses_;
   Reader<msg::LidState, msg::LidStatePubSubType> lids_;
+  Reader<msg::TactileState, msg::TactileStatePubSubType> tactiles_;
   Writer<msg::JointCommand, msg::JointCommandPubSubType> commands_;
   Writer<msg::EStop, msg::EStopPubSubType> estops_;
   uint64_t estop_seq_ = 0;

@@ -6,6 +6,7 @@
 
 #include "hw/joint_map.h"
 #include "hw/ros/driver_naming.h"
+#include "hw/ros/pst_calibration.h"
 
 namespace t2m::hw::ros_bridge {
 namespace {
@@ -68,6 +69,21 @@ TEST(DriverNaming, MissingJointsAndSizeMismatchesAreNamed) {
   EXPECT_NE(error.find("missing joint rh_MFJ3"), std::string::npos) << error;
   EXPECT_FALSE(ReadDriverJoints(names, q, {}, {}, "lh_", &out, &error))
       << "a wrong prefix must not read as a hand";
+}
+
+// Shadow's PST raw units to the [0, 1] the pressure policy trains on.
+TEST(PstCalibration, RawToCalibratedClampedAndSizeChecked) {
+  std::array<double, sim::kNumFingers> p{};
+  std::string error;
+  ASSERT_TRUE(CalibratePst({100, 350, 600, 50, 900}, {100, 600}, &p, &error));
+  EXPECT_DOUBLE_EQ(p[0], 0.0);
+  EXPECT_DOUBLE_EQ(p[1], 0.5);
+  EXPECT_DOUBLE_EQ(p[2], 1.0);
+  EXPECT_DOUBLE_EQ(p[3], 0.0);  // below the zero: no negative pressure
+  EXPECT_DOUBLE_EQ(p[4], 1.0);  // saturated
+  EXPECT_FALSE(CalibratePst({1, 2, 3}, {}, &p, &error));
+  EXPECT_EQ(error,
+            "ShadowPST has 3 pressures, expected 5 (FF, MF, RF, LF, TH)");
 }
 
 }  // namespace

@@ -4,11 +4,16 @@
 // and J2), moves each joint to the last point's position by its
 // time_from_start, and publishes /joint_states at 100 Hz, alphabetically
 // named as the real driver does. Private parameters: ~silence_after (s,
-// stop publishing then; 0 = never) and ~start (rad, every finger joint's
-// first position). Prints what it received when it shuts down (SIGINT).
+// stop publishing then; 0 = never), ~start (rad, every finger joint's
+// first position) and ~pst (publish sr_robot_msgs/ShadowPST on /rh/tactile
+// at 100 Hz, raw pressures 100, 200, 300, 400, 500 for FF, MF, RF, LF,
+// TH, as the real driver's PST sensors). Prints what it received when it
+// shuts down (SIGINT).
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <trajectory_msgs/JointTrajectory.h>
+
+#include "hw/ros/shadow_pst_msg.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -120,6 +125,16 @@ int main(int argc, char** argv) {
   double silence_after = 0, start = 0.2;
   private_nh.param("silence_after", silence_after, 0.0);
   private_nh.param("start", start, 0.2);
+  bool pst = false;
+  private_nh.param("pst", pst, false);
+  ros::Publisher pst_states;
+  t2m::hw::ros_bridge::ShadowPst pst_state;
+  if (pst) {
+    pst_states =
+        nh.advertise<t2m::hw::ros_bridge::ShadowPst>("/rh/tactile", 10);
+    pst_state.pressure = {100, 200, 300, 400, 500};
+    pst_state.temperature = {30, 30, 30, 30, 30};
+  }
   FakeDriver driver(start);
   ros::Subscriber commands =
       nh.subscribe("/rh_trajectory_controller/command", 10,
@@ -134,6 +149,10 @@ int main(int argc, char** argv) {
     driver.Step(now, 1 / kRate);
     if (silence_after <= 0 || now - begin < silence_after)
       states.publish(driver.State());
+    if (pst) {
+      pst_state.header.stamp = ros::Time::now();
+      pst_states.publish(pst_state);
+    }
     rate.sleep();
   }
   driver.Report();

@@ -110,13 +110,19 @@ class RosAdapterTest : public ::testing::Test {
     driver_ = std::make_unique<Process>(args, dir_ + "/driver.log", env_);
   }
   // `test` (0, 1, ...) keeps tests that run at once on their own domains.
-  void StartAdapter(int test) {
-    domain_ = 100 + 2 * (getpid() % 20) + test;
-    adapter_ = std::make_unique<Process>(
-        std::vector<std::string>{T2M_BINARY, "ros-adapter", "--domain",
-                                 std::to_string(domain_), "--driver-timeout",
-                                 std::to_string(kStartup)},
-        dir_ + "/adapter.log", env_);
+  // `bridge`: the text of a bridge config for the adapter ("" = defaults).
+  void StartAdapter(int test, const std::string& bridge = "") {
+    domain_ = 100 + 3 * (getpid() % 20) + test;
+    std::vector<std::string> args = {
+        T2M_BINARY,         "ros-adapter",
+        "--domain",         std::to_string(domain_),
+        "--driver-timeout", std::to_string(kStartup)};
+    if (!bridge.empty()) {
+      const std::string path = dir_ + "/bridge.yaml";
+      std::ofstream(path) << bridge;
+      args.insert(args.end(), {"--bridge", path});
+    }
+    adapter_ = std::make_unique<Process>(args, dir_ + "/adapter.log", env_);
   }
   std::unique_ptr<Process> StartDeploy(const std::string& log) {
     return std::make_unique<Process>(
@@ -224,6 +230,33 @@ TEST_F(RosAdapterTest, ASilentDriverEStopsTheHand) {
   const std::string log = ReadFile(dir_ + "/adapter.log");
   EXPECT_NE(log.find("no /joint_states for"), std::string::npos) << log;
   EXPECT_NE(log.find("driver silences 1"), std::string::npos) << log;
+}
+
+// The PST sensors' raw readings reach the bridge calibrated, per finger by
+// name, as `tactile.observation: pressure` reads them (and no taxels).
+TEST_F(RosAdapterTest, PstPressuresArriveCalibratedOverDds) {
+  StartDriver({"_pst:=true"});
+  StartAdapter(2,
+               "ros:\n  tactile_topic: /rh/tactile\n  pst_zero: 100\n"
+               "  pst_full_scale: 600\n");
+  Client client(domain_);
+  msg::TactileState tactile;
+  ASSERT_TRUE(client.Tactile(&tactile, kStartup))
+      << "no tactile over DDS, see " << dir_ << "/adapter.log";
+  ASSERT_EQ(tactile.fingers().size(), 5u);
+  const double expected[] = {0.0, 0.2, 0.4, 0.6, 0.8};  // (raw-100)/500
+  const char* names[] = {"FF", "MF", "RF", "LF", "TH"};
+  for (int f = 0; f < 5; ++f) {
+    EXPECT_EQ(tactile.fingers()[f].finger().to_string(), names[f]);
+    EXPECT_NEAR(tactile.fingers()[f].pressure(), expected[f], 1e-12);
+    EXPECT_TRUE(tactile.fingers()[f].distance().empty());
+  }
+  adapter_->Kill(SIGINT);
+  EXPECT_EQ(adapter_->Wait(15), 0);
+  const std::string log = ReadFile(dir_ + "/adapter.log");
+  EXPECT_NE(log.find("PST pressures on /rh/tactile"), std::string::npos) << log;
+  EXPECT_NE(log.find("pressure states forwarded"), std::string::npos) << log;
+  EXPECT_EQ(log.find("unusable /rh/tactile"), std::string::npos) << log;
 }
 
 TEST(RosAdapter, NoMasterIsOneLine) {
