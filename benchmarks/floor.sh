@@ -7,7 +7,8 @@
 # models/v2/tac2motion_hybrid_{shape}.pt). Writes runs/floor/<name>.json.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pattern=${1:-models/tac2motion_hybrid_{shape}.pt}
+default_pattern='models/tac2motion_hybrid_{shape}.pt'  # braces: not in ${:-}
+pattern=${1:-$default_pattern}
 reps=${2:-3}
 build=${3:-build}
 bin=$build/benchmarks/floor_benchmark

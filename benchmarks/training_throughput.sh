@@ -21,7 +21,8 @@ build=${2:-build}
 shift $(( $# < 2 ? $# : 2 ))  # the rest are train options, e.g. --set ppo.mini_epochs=2
 bin=$build/apps/tac2motion
 config=${T2M_CONFIG:-configs/tac2motion_cylinder.yaml}
-floor_policy=${T2M_FLOOR_POLICY:-models/tac2motion_hybrid_{shape}.pt}
+default_floor_policy='models/tac2motion_hybrid_{shape}.pt'  # braces: not in ${:-}
+floor_policy=${T2M_FLOOR_POLICY:-$default_floor_policy}
 envs=256 threads=2
 for option in "$@"; do  # the env alone must match the trainer's envs/threads
   case $option in
@@ -72,5 +73,6 @@ floor=$(T2M_FLOOR_POLICY=$floor_policy "$build/benchmarks/floor_benchmark" \
   --benchmark_filter='BM_Floor/0/real_time/threads:2' --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true 2>/dev/null |
   sed -n 's/^BM_Floor.*_median .*sim_s_per_s=\([0-9.k]*\)\/s.*/\1/p')
+[ -n "$floor" ] || { echo "training_throughput: the floor benchmark gave no figure ($floor_policy)" >&2; exit 1; }
 echo "MuJoCo floor (cylinder, 2 threads, $floor_policy's states): $floor sim-s/s;" \
   "the env alone is $(awk -v e="$env_sim" -v f="$floor" 'BEGIN {sub(/k$/, "e3", f); printf "%.2f", e / f}') of it"
