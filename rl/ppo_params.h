@@ -15,11 +15,12 @@ struct PpoParams {
   std::vector<int> actor_hidden = {256, 256, 128};   // ELU MLP
   std::vector<int> critic_hidden = {256, 256, 128};  // on the critic state
   double init_log_std = 0.0;
-  // Batch 256 × 16 = 4096 samples, 4 epochs of 2 minibatches: large
-  // minibatches keep libtorch's CPU kernels efficient (measured, README).
+  // Batch 256 × 16 = 4096 samples, 2 epochs of 2 minibatches: large
+  // minibatches keep libtorch's CPU kernels efficient; 2 epochs learn as
+  // well as 4 on two seeds at half the update (docs/results/throughput.md).
   int num_envs = 256;
   int horizon = 16;  // steps per env per iteration
-  int mini_epochs = 4;
+  int mini_epochs = 2;
   int minibatch_size = 2048;  // samples per gradient step
   double learning_rate = 5e-4;
   bool adaptive_lr = true;  // adaptive-KL schedule
@@ -46,8 +47,10 @@ struct PpoParams {
   // from before update k while the learner updates on rollout k (one
   // iteration of policy lag; the update uses the stored behaviour
   // log-probabilities). false = collect, then update (synchronous). Both
-  // resume bit for bit from a checkpoint_every boundary.
-  bool overlap = true;
+  // resume bit for bit from a checkpoint_every boundary. Off by default:
+  // with 2 mini-epochs synchronous is faster on 2 cores (10.6k vs 8.5k
+  // steps/s, docs/results/throughput.md).
+  bool overlap = false;
   // Warm start from demonstrations (train --warm-start): behaviour cloning
   // of the actor's mean and regression of the critic on the demos' returns,
   // then optionally a BC term in the PPO loss, weight bc_weight·bc_decay^i
