@@ -46,7 +46,8 @@ void RunRollout(const RolloutOptions& o) {
     controllers.push_back(factory());
     controllers.back()->Reset(context);
   }
-  std::vector<float> actions(o.envs * sim::kNumHandJoints, 0.0f);
+  const sim::ActionSpace& space = batch.action_space();
+  std::vector<float> actions(o.envs * space.dim(), 0.0f);
   std::vector<double> obs(l.obs_dim), act(sim::kNumHandJoints);
   std::vector<double> rotation(o.envs, 0), term_sums(sim::kNumRewardTerms, 0);
   double reward_sum = 0;
@@ -54,7 +55,6 @@ void RunRollout(const RolloutOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   for (int t = 0; t < o.steps; ++t) {
     for (int i = 0; i < o.envs; ++i) {
-      float* a = &actions[i * sim::kNumHandJoints];
       for (int j = 0; j < l.obs_dim; ++j)
         obs[j] = batch.buffers().obs[i * l.obs_dim + j];
       // The simulation knows the lid angle; the MPC replans from it (as in
@@ -62,8 +62,7 @@ void RunRollout(const RolloutOptions& o) {
       const sim::LidEnv& env = batch.env(i);
       controllers[i]->Observe(sim::SimulatedFeedback(env.scene(), env.data()));
       controllers[i]->Act(l, obs.data(), act.data());
-      for (int j = 0; j < sim::kNumHandJoints; ++j)
-        a[j] = static_cast<float>(act[j]);
+      space.Reduce(act.data(), &actions[i * space.dim()]);
     }
     batch.Step(actions.data());
     const auto& b = batch.buffers();

@@ -3,10 +3,12 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "rl/checkpoint.h"
+#include "sim/task/action_space.h"
 
 namespace t2m::rl {
 
@@ -14,6 +16,9 @@ struct PolicyController::Impl {
   ActorCritic model{nullptr};
   Normalizers norms;
   std::vector<float> buffer;
+  // A coupled-hand policy's 18 outputs → the env's 22 joint actions; any
+  // other size (22, or a test task's) is passed through.
+  std::optional<sim::ActionSpace> coupled;
 };
 
 PolicyController::PolicyController(const std::string& path,
@@ -27,6 +32,8 @@ PolicyController::PolicyController(const std::string& path,
                              " values, the env gives " +
                              std::to_string(expected_obs_dim) +
                              " (different tactile encoder or taxel count?)");
+  if (shape.action_dim == sim::kNumCoupledActions)
+    impl_->coupled.emplace(sim::HandActuation::kCoupled);
   impl_->model = file.model;
   impl_->norms = std::move(file.norms);
   impl_->model->eval();
@@ -70,8 +77,13 @@ void PolicyController::Act(const sim::ObservationLayout& layout,
   const torch::Tensor input = torch::from_blob(impl_->buffer.data(), {1, n});
   const torch::Tensor mean = impl_->model->Mean(input).contiguous();
   const float* m = mean.data_ptr<float>();
-  for (int i = 0; i < impl_->model->shape().action_dim; ++i)
-    action[i] = std::clamp(static_cast<double>(m[i]), -1.0, 1.0);
+  const int a = impl_->model->shape().action_dim;
+  if (impl_->coupled)
+    impl_->coupled->Expand(m, action);
+  else
+    std::copy_n(m, a, action);
+  const int out = impl_->coupled ? sim::kNumHandJoints : a;
+  for (int j = 0; j < out; ++j) action[j] = std::clamp(action[j], -1.0, 1.0);
 }
 
 }  // namespace t2m::rl

@@ -1,6 +1,9 @@
 // A trained PPO policy as a sim::Controller: the deterministic mean action
 // of the actor on the normalized observation. Loads a checkpoint written by
 // the trainer (policy.pt) and refuses one whose observation size differs.
+// Act gives the 22 joint actions for either hand: a coupled policy's 18
+// outputs are expanded (sim/task/action_space.h); ActBatch gives the
+// policy's own outputs, action_dim() of them.
 #ifndef T2M_RL_POLICY_CONTROLLER_H_
 #define T2M_RL_POLICY_CONTROLLER_H_
 

@@ -37,20 +37,21 @@ torch::Tensor CollectTactileDataset(const sim::EnvParams& env,
   std::uniform_real_distribution<float> uniform(-1, 1);
   torch::Tensor data = torch::empty({int64_t(p.envs) * p.steps, features});
   float* out = data.data_ptr<float>();
-  std::vector<float> actions(p.envs * sim::kNumHandJoints);
+  // Controllers and random actions give joint actions; the batch takes the
+  // policy's (18 on a coupled hand).
+  const sim::ActionSpace& space = batch.action_space();
+  std::vector<float> actions(p.envs * space.dim());
   std::vector<double> obs(l.obs_dim), act(sim::kNumHandJoints);
   for (int t = 0; t < p.steps; ++t) {
     for (int i = 0; i < p.envs; ++i) {
-      float* a = &actions[i * sim::kNumHandJoints];
       if (i % 2 == 0) {
         for (int j = 0; j < l.obs_dim; ++j)
           obs[j] = batch.buffers().obs[i * l.obs_dim + j];
         scripted[i]->Act(l, obs.data(), act.data());
-        for (int j = 0; j < sim::kNumHandJoints; ++j)
-          a[j] = static_cast<float>(act[j]);
       } else {
-        for (int j = 0; j < sim::kNumHandJoints; ++j) a[j] = uniform(rng);
+        for (double& v : act) v = uniform(rng);
       }
+      space.Reduce(act.data(), &actions[i * space.dim()]);
     }
     batch.Step(actions.data());
     for (int i = 0; i < p.envs; ++i) {

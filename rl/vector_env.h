@@ -43,7 +43,7 @@ class BatchedLidEnv : public VectorEnv {
   int num_envs() const override { return batch_->size(); }
   int obs_dim() const override { return batch_->layout().obs_dim; }
   int state_dim() const override { return batch_->layout().state_dim; }
-  int action_dim() const override { return sim::kNumHandJoints; }
+  int action_dim() const override { return batch_->action_dim(); }
   void Reset(uint64_t seed) override { batch_->Reset(seed); }
   void Step(const float* actions) override { batch_->Step(actions); }
   const float* obs() const override { return batch_->buffers().obs.data(); }

@@ -46,6 +46,7 @@ target_link_libraries(t2m_sim_sensing PUBLIC t2m_sim_scene)
 
 add_library(t2m_sim_task
   task/action_filter.cc
+  task/action_space.cc
   task/actor_tactile.cc
   task/batched_env.cc
   task/env_assembly.cc

@@ -44,7 +44,7 @@ class PyBatchedEnv {
   }
 
   void Step(const FloatArray& actions) {
-    RequireMatrix(actions, batch_->size(), sim::kNumHandJoints, "actions");
+    RequireMatrix(actions, batch_->size(), batch_->action_dim(), "actions");
     py::gil_scoped_release release;
     batch_->Step(actions.data());
   }
@@ -139,8 +139,8 @@ void BindBatchedEnv(py::module_& m) {
                              [](const Env& e) { return e.layout().obs_dim; })
       .def_property_readonly("state_dim",
                              [](const Env& e) { return e.layout().state_dim; })
-      .def_property_readonly("action_dim",
-                             [](const Env&) { return sim::kNumHandJoints; })
+      .def_property_readonly(
+          "action_dim", [](const Env& e) { return e.batch().action_dim(); })
       .def_property_readonly("policy_dt",
                              [](const Env& e) { return e.params().PolicyDt(); })
       .def_property_readonly(

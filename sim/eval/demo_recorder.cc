@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/task/action_space.h"
 #include "sim/task/lid_env.h"
 
 namespace t2m::sim {
@@ -36,7 +37,11 @@ DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
   demos << "episode,step";
   for (int i = 0; i < layout.obs_dim; ++i) demos << ",obs_" << i;
   for (int i = 0; i < layout.state_dim; ++i) demos << ",state_" << i;
-  for (int i = 0; i < kNumHandJoints; ++i) demos << ",act_" << i;
+  // Demos are in the policy's action space: on a coupled hand 18 values,
+  // J0 = the mean of the controller's J1 and J2 actions (action_space.h).
+  const ActionSpace space(params.scene.hand.actuation);
+  std::vector<double> policy_action(space.dim());
+  for (int i = 0; i < space.dim(); ++i) demos << ",act_" << i;
   demos << ",reward,lid_delta,done\n";
   lid << "episode,time,lid_angle,lid_rotation\n";
   const double dt = params.PolicyDt();
@@ -68,7 +73,8 @@ DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
       rows << e << "," << t;
       for (double v : obs) rows << "," << v;
       for (float v : state) rows << "," << v;
-      for (double a : action) rows << "," << a;
+      space.Reduce(action.data(), policy_action.data());
+      for (double a : policy_action) rows << "," << a;
       rows << "," << r.reward.total << "," << r.lid_delta << "," << done
            << "\n";
       lid_rows << e << "," << (t + 1) * dt << "," << scene.LidAngle(env.data())

@@ -13,7 +13,10 @@ BatchedEnv::BatchedEnv(std::shared_ptr<const Scene> scene,
                        const EnvParams& params, int num_envs, int num_threads,
                        uint64_t seed,
                        const std::shared_ptr<const TactileEncoder>& encoder)
-    : variants_(LidVariants(params)), seed_(seed), pool_(num_threads) {
+    : variants_(LidVariants(params)),
+      action_space_(params.scene.hand.actuation),
+      seed_(seed),
+      pool_(num_threads) {
   if (num_envs < 1)
     throw std::invalid_argument("num_envs = " + std::to_string(num_envs) +
                                 " must be >= 1");
@@ -102,10 +105,10 @@ void BatchedEnv::Reset() {
 void BatchedEnv::StepRange(const float* actions, int begin, int end) {
   const ObservationLayout& l = layout();
   double action[kNumHandJoints];
+  const int a = action_space_.dim();
   for (int i = begin; i < end; ++i) {
     LidEnv& env = *envs_[i];
-    for (int j = 0; j < kNumHandJoints; ++j)
-      action[j] = actions[i * kNumHandJoints + j];
+    action_space_.Expand(&actions[i * a], action);
     const StepResult r = env.Step(action);
     buffers_.reward[i] = static_cast<float>(r.reward.total);
     for (int t = 0; t < kNumRewardTerms; ++t)

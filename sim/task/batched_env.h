@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/thread_pool.h"
+#include "sim/task/action_space.h"
 #include "sim/task/lid_env.h"
 #include "sim/task/lid_variants.h"
 
@@ -42,8 +43,11 @@ class BatchedEnv {
   // Re-seeds the batch and resets every env: after Reset(s) the batch
   // behaves exactly as a new BatchedEnv built with seed s.
   void Reset(uint64_t seed);
-  // actions: [N × 22] row-major.
+  // actions: [N × action_dim()] row-major, in the policy's action space
+  // (22 independent, 18 coupled: action_space.h).
   void Step(const float* actions);
+  int action_dim() const { return action_space_.dim(); }
+  const ActionSpace& action_space() const { return action_space_; }
 
   int size() const { return static_cast<int>(envs_.size()); }
   const ObservationLayout& layout() const { return envs_[0]->layout(); }
@@ -63,6 +67,7 @@ class BatchedEnv {
   void StepRange(const float* actions, int begin, int end);
 
   std::vector<LidVariant> variants_;
+  ActionSpace action_space_;
   std::vector<std::shared_ptr<const Scene>> scenes_;         // one per variant
   std::vector<std::vector<std::unique_ptr<LidEnv>>> slots_;  // [env][variant]
   std::vector<LidEnv*> envs_;  // the active env of each slot

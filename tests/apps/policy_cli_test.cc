@@ -112,6 +112,35 @@ TEST(PolicyCli, APolicyRunsWithoutItsConfigAndRefusesAContradictingOne) {
   EXPECT_EQ(Lines(r.output), 1) << r.output;
 }
 
+// Trained on the real hand's coupled fingers: the actor has 18 outputs (one
+// J0 per FF..LF), eval runs it on the coupled hand its file names, and
+// deploy refuses the independent hand in one line.
+TEST(PolicyCli, ACoupledHandTrainsAnEighteenActionPolicy) {
+  const std::string out = Dir() + "/policy_coupled";
+  std::vector<std::string> train = TinyTrain(out);
+  train.insert(train.end(), {"--set", "hand.actuation=coupled"});
+  Result r = RunCli(train);
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const std::string policy = out + "/policy.pt";
+  r = RunCli({"policy", "info", policy});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  for (const char* expected :
+       {"actor 84 -> [16] -> 18", "actuation   coupled (deploy --hand real)"})
+    EXPECT_NE(r.output.find(expected), std::string::npos)
+        << expected << " in " << r.output;
+  r = RunCli(Eval(policy));
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("| " + policy + " |"), std::string::npos) << r.output;
+  r = RunCli({"deploy", "--policy", policy, "--hand", "sim", "--duration", "1",
+              "--domain", "232"});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.output.find("trained on a coupled hand (hand.actuation) and "
+                          "--hand sim is independent"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+}
+
 TEST(PolicyCli, AnOlderPolicyFileSaysHowToConvertIt) {
   // A policy file as written before policies carried their config.
   const std::string out = Dir() + "/policy_old";

@@ -14,6 +14,7 @@ t2m_add_test(sim_sensing_test sensing/tactile_test.cc
   sensing/tactile_encoder_registry_test.cc LIBS t2m_sim_sensing)
 t2m_add_test(sim_task_test
   task/batched_env_test.cc
+  task/coupled_action_test.cc
   task/env_config_test.cc
   task/env_fields_test.cc
   task/episode_dynamics_test.cc

@@ -1,0 +1,119 @@
+// The coupled hand's 18-d action space (hand.actuation coupled): one J0
+// action per FF..LF finger in its J2 slot, expanded to J1 and J2, reduced
+// as their mean; the env, the batch and the demos act in it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/task/action_space.h"
+#include "sim/task/env_assembly.h"
+#include "tests/sim/task/quiet_params.h"
+
+namespace t2m::sim {
+namespace {
+
+int JointIndex(const std::string& name) {
+  for (int i = 0; i < kNumHandJoints; ++i)
+    if (name == kHandJoints[i].name) return i;
+  return -1;
+}
+
+TEST(ActionSpace, IndependentIsTheIdentityOnTwentyTwoJoints) {
+  const ActionSpace space(HandActuation::kIndependent);
+  ASSERT_EQ(space.dim(), kNumHandJoints);
+  std::vector<double> in(kNumHandJoints), out(kNumHandJoints), back(22);
+  for (int i = 0; i < kNumHandJoints; ++i) in[i] = 0.04 * i - 0.4;
+  space.Expand(in.data(), out.data());
+  EXPECT_EQ(out, in);
+  space.Reduce(out.data(), back.data());
+  EXPECT_EQ(back, in);
+}
+
+TEST(ActionSpace, CoupledHasOneJ0PerFingerInItsJ2Slot) {
+  const ActionSpace space(HandActuation::kCoupled);
+  ASSERT_EQ(space.dim(), 18);
+  EXPECT_EQ(space.joint(0), JointIndex("rh_FFJ4"));
+  EXPECT_EQ(space.joint(2), JointIndex("rh_FFJ2"));  // FF's J0
+  EXPECT_EQ(space.joint(3), JointIndex("rh_MFJ4"));
+  EXPECT_EQ(space.joint(17), JointIndex("rh_THJ1"));
+  for (int i = 0; i < space.dim(); ++i) {
+    const std::string name = kHandJoints[space.joint(i)].name;
+    EXPECT_FALSE(IsCoupledJoint(name) && name.back() == '1') << name;
+  }
+  std::vector<double> policy(18), joint(kNumHandJoints, 9.0), back(18);
+  for (int i = 0; i < 18; ++i) policy[i] = 0.05 * i - 0.3;
+  space.Expand(policy.data(), joint.data());
+  for (double v : joint) EXPECT_NE(v, 9.0);  // every joint written
+  EXPECT_EQ(joint[JointIndex("rh_FFJ1")], policy[2]);
+  EXPECT_EQ(joint[JointIndex("rh_FFJ2")], policy[2]);
+  EXPECT_EQ(joint[JointIndex("rh_LFJ1")], joint[JointIndex("rh_LFJ2")]);
+  EXPECT_EQ(joint[JointIndex("rh_THJ1")], policy[17]);  // the thumb is not
+  space.Reduce(joint.data(), back.data());
+  EXPECT_EQ(back, policy);
+  // A 22-d split J1 0.8 / J2 0.2 reduces to the J0 action 0.5.
+  joint[JointIndex("rh_MFJ1")] = 0.8;
+  joint[JointIndex("rh_MFJ2")] = 0.2;
+  space.Reduce(joint.data(), back.data());
+  EXPECT_DOUBLE_EQ(back[5], 0.5);
+}
+
+TEST(ActionSpace, ForDimNamesTheTwoSizes) {
+  EXPECT_EQ(ActionSpace::ForDim(22).actuation(), HandActuation::kIndependent);
+  EXPECT_EQ(ActionSpace::ForDim(18).actuation(), HandActuation::kCoupled);
+  try {
+    ActionSpace::ForDim(20);
+    FAIL() << "20 actions accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "a policy with 20 actions: expected 22 (independent hand) or 18 "
+              "(coupled hand, J0 per finger)");
+  }
+}
+
+EnvParams CoupledParams() {
+  EnvParams p = QuietParams();
+  p.scene.hand.actuation = HandActuation::kCoupled;
+  return p;
+}
+
+// On a coupled hand only J1 + J2 reaches the tendon: the env projects a 22-d
+// action onto the 18-d space, so a J1/J2 split and its mean drive the hand
+// identically, and the J0 command is the sum of the two held targets.
+TEST(CoupledEnv, ASplitAndItsMeanMoveTheHandIdentically) {
+  const EnvAssembly assembly(CoupledParams());
+  auto split = assembly.MakeEnv(), mean = assembly.MakeEnv();
+  split->Reset(3);
+  mean->Reset(3);
+  const JointValues start = split->CurrentState().target;
+  const int j1 = JointIndex("rh_FFJ1"), j2 = JointIndex("rh_FFJ2");
+  double a[kNumHandJoints] = {}, b[kNumHandJoints] = {};
+  for (int t = 0; t < 4; ++t) {
+    a[j1] = 0.9, a[j2] = 0.1;
+    b[j1] = b[j2] = 0.5;
+    split->Step(a);
+    mean->Step(b);
+  }
+  const mjModel* m = assembly.scene().model();
+  for (int q = 0; q < m->nq; ++q)
+    EXPECT_EQ(split->data()->qpos[q], mean->data()->qpos[q]) << q;
+  EXPECT_EQ(split->data()->ctrl[assembly.scene().index().coupled[0].actuator],
+            mean->data()->ctrl[assembly.scene().index().coupled[0].actuator]);
+  // The held targets of J1 and J2 moved by the same amount.
+  const double d1 = split->CurrentState().target[j1] - start[j1];
+  const double d2 = split->CurrentState().target[j2] - start[j2];
+  EXPECT_GT(d1, 0);
+  EXPECT_NEAR(d1, d2, 1e-9);
+}
+
+TEST(CoupledEnv, TheBatchTakesEighteenActionsPerEnv) {
+  const EnvAssembly coupled(CoupledParams());
+  EXPECT_EQ(coupled.MakeBatch(2, 1, 1)->action_dim(), 18);
+  const EnvAssembly independent(QuietParams());
+  EXPECT_EQ(independent.MakeBatch(2, 1, 1)->action_dim(), kNumHandJoints);
+}
+
+}  // namespace
+}  // namespace t2m::sim
