@@ -32,6 +32,9 @@ if [[ -f "$what" ]]; then
   [[ "$lid" == one ]] && lid=cylinder  # an all-lids policy: its cylinder
   who=(--policy "$what")
   hand_env=(--policy "$what")
+  # hwsim builds its hand from the policy's config: a coupled policy's
+  # realities are coupled hands unless one says otherwise.
+  grep -q "^  actuation   coupled" <<<"$info" && trained_hand=real
 else
   rate=${T2M_RATE:-60}
   lid=${T2M_LID:-cylinder}
@@ -43,17 +46,19 @@ fi
 case "$lid" in cylinder) limit=2.5 ;; square) limit=5.0 ;; hexagon) limit=3.5 ;;
   *) echo "sim2sim: unknown lid '$lid'" >&2; exit 1 ;; esac
 seconds=${T2M_EPISODE_S:-$limit}
+trained_hand=${trained_hand:-sim}
 echo "sim2sim: $name on the $lid lid at $rate Hz, $episodes episodes of $seconds s per reality"
 
 # One episode: hwsim with the reality, deploy until `seconds`, then stop the
 # hand with SIGINT (its summary is written on the way out).
 run_episode() {
   local reality=$1 i=$2 domain=$3
-  local tag angle hand_pid deploy_hand=sim
+  local tag angle hand_pid deploy_hand=$trained_hand
   tag=$(basename "$reality" .yaml)_$i
   angle=$(awk -v i="$i" -v n="$episodes" 'BEGIN{printf "%.4f", 6.283185307*i/n}')
   # A coupled hand takes J0 commands, as the real one does.
   grep -q "hand.actuation: *coupled" "$reality" && deploy_hand=real
+  grep -q "hand.actuation: *independent" "$reality" && deploy_hand=sim
   "$bin" hwsim --domain "$domain" "${hand_env[@]}" --lid "$lid" \
     --reality "$reality" --lid-angle "$angle" \
     --summary "$out/episodes/$tag.hand.txt" > "$out/episodes/$tag.hand.log" 2>&1 &

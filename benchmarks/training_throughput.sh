@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Training throughput on the lid task (not CI), all figures from this one
 # run so that they share the machine's state:
-#   1. the batched env alone (random actions, the same config, envs and
-#      worker threads as training), median of 3;
+#   1. the batched env alone (the same config, envs and worker threads as
+#      training), median of 3: uniform random actions, and the N(0,1)
+#      clipped actions an untrained actor sends (the physics load training
+#      starts with);
 #   2. PPO training for N iterations, synchronous (ppo.overlap=false) and
 #      overlapped (ppo.overlap=true), medians per iteration after warm-up;
 #   3. the MuJoCo floor on 2 threads: mj_step alone from states a trained
@@ -33,13 +35,20 @@ done
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; $config"
-rollouts=$(for _ in 1 2 3; do
-  "$bin" env rollout --config "$config" --envs "$envs" --threads "$threads" \
-    --steps 100 --controller random | sed -n 's/^ *\([0-9]*\) policy steps\/s (\([0-9.]*\) sim-s\/s).*/\1 \2/p'
-done)
-env_sps=$(echo "$rollouts" | cut -d' ' -f1 | median)
-env_sim=$(echo "$rollouts" | cut -d' ' -f2 | median)
+env_alone() {  # controller -> "policy-steps/s sim-s/s", medians of 3
+  local rollouts
+  rollouts=$(for _ in 1 2 3; do
+    "$bin" env rollout --config "$config" --envs "$envs" --threads "$threads" \
+      --steps 100 --controller "$1" | sed -n 's/^ *\([0-9]*\) policy steps\/s (\([0-9.]*\) sim-s\/s).*/\1 \2/p'
+  done)
+  echo "$(echo "$rollouts" | cut -d' ' -f1 | median) $(echo "$rollouts" | cut -d' ' -f2 | median)"
+}
+read -r env_sps env_sim <<<"$(env_alone random)"
 echo "batched env alone: $env_sps policy steps/s, $env_sim sim-s/s ($envs envs, $threads threads, random actions)"
+# The same env under the actions an untrained actor sends (N(0,1) clipped:
+# a third of them saturated), the physics load early training sees.
+read -r gauss_sps gauss_sim <<<"$(env_alone gaussian)"
+echo "batched env alone, an untrained actor's actions (gaussian): $gauss_sps policy steps/s, $gauss_sim sim-s/s"
 
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -50,7 +59,7 @@ for overlap in false true; do
     --set ppo.total_steps=$(( iterations * samples )) \
     --set ppo.checkpoint_every=100000 > /dev/null
   # Columns by name; skip the first 10 iterations (normalizers, allocator).
-  /usr/bin/awk -F, -v mode="$overlap" -v env_sps="$env_sps" '
+  /usr/bin/awk -F, -v mode="$overlap" -v env_sps="$env_sps" -v gauss_sps="$gauss_sps" '
     NR == 1 { for (i = 1; i <= NF; ++i) c[$i] = i; next }
     NR > 11 { n++; for (k in c) v[k, n] = $c[k] }
     function med(k,   i, j, t, a) {
@@ -60,8 +69,8 @@ for overlap in false true; do
     }
     END {
       sps = med("steps_per_s")
-      printf "training, %s: %.0f policy steps/s (%.1f sim-s/s) = %.2f x the env alone; 20M steps in %.0f min\n",
-        mode == "true" ? "overlapped" : "synchronous", sps, med("sim_s_per_s"), sps / env_sps, 20e6 / sps / 60
+      printf "training, %s: %.0f policy steps/s (%.1f sim-s/s) = %.2f x the env alone (%.2f x under gaussian actions); 20M steps in %.0f min\n",
+        mode == "true" ? "overlapped" : "synchronous", sps, med("sim_s_per_s"), sps / env_sps, sps / gauss_sps, 20e6 / sps / 60
       printf "  per iteration: physics %.3f s, inference %.3f s (collection%s), update %.3f s (forward %.3f, backward %.3f, clip+Adam %.3f), learner waiting %.3f s\n",
         med("t_physics"), med("t_inference"), mode == "true" ? " in the worker thread" : "",
         med("t_update"), med("t_forward"), med("t_backward"), med("t_optimizer"), med("t_wait")

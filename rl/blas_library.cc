@@ -22,4 +22,14 @@ bool BlasIsAtlas(const std::string& library) {
          library.find("f77blas") != std::string::npos;
 }
 
+bool SetBlasThreads(int threads) {
+  // Looked up at run time: only OpenBLAS has this entry point.
+  using SetThreads = void (*)(int);
+  const auto set = reinterpret_cast<SetThreads>(
+      dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (set == nullptr) return false;
+  set(threads);
+  return true;
+}
+
 }  // namespace t2m::rl

@@ -15,6 +15,14 @@ std::string BlasLibrary();
 // True when that library is ATLAS (its f77blas, atlas or libblas build).
 bool BlasIsAtlas(const std::string& library);
 
+// Sets OpenBLAS's thread count when OpenBLAS is the loaded BLAS; false (and
+// nothing changed) for any other. Debian's OpenBLAS (libopenblas0-pthread)
+// starts one thread per core and after each call lets them spin for the
+// next: during collection they take a core from the env workers (measured
+// at 10 Hz: physics 1.35 → 1.14 s per iteration, training 2,729 → 3,115
+// steps/s; docs/results/throughput.md).
+bool SetBlasThreads(int threads);
+
 }  // namespace t2m::rl
 
 #endif  // T2M_RL_BLAS_LIBRARY_H_

@@ -47,10 +47,11 @@ struct PpoParams {
   // from before update k while the learner updates on rollout k (one
   // iteration of policy lag; the update uses the stored behaviour
   // log-probabilities). false = collect, then update (synchronous). Both
-  // resume bit for bit from a checkpoint_every boundary. Off by default:
-  // with 2 mini-epochs synchronous is faster on 2 cores (10.6k vs 8.5k
-  // steps/s, docs/results/throughput.md).
-  bool overlap = false;
+  // resume bit for bit from a checkpoint_every boundary. On 2 cores with
+  // OpenBLAS on one thread (SetBlasThreads) overlapped is the faster:
+  // 11.7k vs 10.3k steps/s at 60 Hz, 3.2k vs 3.1k at 10 Hz
+  // (docs/results/throughput.md).
+  bool overlap = true;
   // Warm start from demonstrations (train --warm-start): behaviour cloning
   // of the actor's mean and regression of the critic on the demos' returns,
   // then optionally a BC term in the PPO loss, weight bc_weight·bc_decay^i

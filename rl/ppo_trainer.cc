@@ -8,6 +8,7 @@
 #include <string>
 
 #include "common/stopwatch.h"
+#include "rl/blas_library.h"
 #include "rl/distributed/rank_merge.h"
 
 namespace t2m::rl {
@@ -36,6 +37,7 @@ PpoTrainer::PpoTrainer(VectorEnv& env, const PpoParams& params,
       pending_(params_.horizon, env.num_envs(), env.obs_dim(), env.state_dim(),
                env.action_dim()) {
   torch::set_num_threads(params.torch_threads);
+  SetBlasThreads(params.torch_threads);  // no spinning BLAS threads beside
   torch::manual_seed(params.seed);
   model_ = ActorCritic(ShapeOf(env, params_), params.init_log_std);
   optimizer_ = std::make_unique<torch::optim::Adam>(

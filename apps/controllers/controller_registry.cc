@@ -27,6 +27,10 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
        MakeZeroControllers},
       {"random", "uniform random actions in [-1, 1]", kUseEverywhere, false,
        MakeRandomControllers},
+      {"gaussian",
+       "N(0, 1) actions clipped to [-1, 1], an untrained PPO actor's "
+       "(throughput)",
+       kUseEverywhere, false, MakeGaussianControllers},
   };
   return registry;
 }

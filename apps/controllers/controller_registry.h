@@ -60,6 +60,8 @@ std::string ControllerChoices(ControllerUse use);
 // The factories (one file each family).
 sim::ControllerFactory MakeZeroControllers(const ControllerRequest& request);
 sim::ControllerFactory MakeRandomControllers(const ControllerRequest& request);
+sim::ControllerFactory MakeGaussianControllers(
+    const ControllerRequest& request);
 sim::ControllerFactory MakeScriptedControllers(
     const ControllerRequest& request);
 sim::ControllerFactory MakeGaitControllers(const ControllerRequest& request);

@@ -1,4 +1,5 @@
-// Factories of the controllers that need no solver: zero, random, scripted.
+// Factories of the controllers that need no solver: zero, random,
+// gaussian, scripted.
 #include <atomic>
 #include <memory>
 
@@ -12,12 +13,27 @@ sim::ControllerFactory MakeZeroControllers(const ControllerRequest&) {
   return [] { return std::make_unique<sim::ZeroController>(); };
 }
 
-sim::ControllerFactory MakeRandomControllers(const ControllerRequest& request) {
+namespace {
+
+sim::ControllerFactory RandomFactory(const ControllerRequest& request,
+                                     bool gaussian) {
   // Each controller made draws its own stream from the request's seed.
   auto made = std::make_shared<std::atomic<uint64_t>>(0);
-  return [made, seed = request.seed] {
-    return std::make_unique<sim::RandomController>(seed * 7919 + (*made)++);
+  return [made, seed = request.seed, gaussian] {
+    return std::make_unique<sim::RandomController>(seed * 7919 + (*made)++,
+                                                   gaussian);
   };
+}
+
+}  // namespace
+
+sim::ControllerFactory MakeRandomControllers(const ControllerRequest& request) {
+  return RandomFactory(request, false);
+}
+
+sim::ControllerFactory MakeGaussianControllers(
+    const ControllerRequest& request) {
+  return RandomFactory(request, true);
 }
 
 sim::ControllerFactory MakeScriptedControllers(

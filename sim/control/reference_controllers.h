@@ -1,5 +1,7 @@
 // The floors any controller should beat: no motion (zero actions) and
-// uniform random actions in [-1, 1].
+// random actions, uniform in [-1, 1] or N(0, 1) clipped to [-1, 1] (what an
+// untrained PPO actor with ppo.init_log_std 0 sends: the load training's
+// physics sees, for throughput comparisons).
 #ifndef T2M_SIM_CONTROL_REFERENCE_CONTROLLERS_H_
 #define T2M_SIM_CONTROL_REFERENCE_CONTROLLERS_H_
 
@@ -18,12 +20,14 @@ class ZeroController : public Controller {
 
 class RandomController : public Controller {
  public:
-  explicit RandomController(uint64_t seed) : rng_(seed) {}
+  explicit RandomController(uint64_t seed, bool gaussian = false)
+      : rng_(seed), gaussian_(gaussian) {}
   void Act(const ObservationLayout& layout, const double* obs,
            double* action) override;
 
  private:
   std::mt19937_64 rng_;
+  bool gaussian_;
 };
 
 }  // namespace t2m::sim

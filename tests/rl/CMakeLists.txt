@@ -1,4 +1,5 @@
 t2m_add_test(rl_test
+  blas_library_test.cc
   gae_test.cc
   running_stats_test.cc
   gaussian_test.cc
