@@ -63,6 +63,10 @@ DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
       env.WriteObservationAndState(obs_f.data(), state.data());
       controller.Observe(SimulatedFeedback(env.scene(), env.data()));
       controller.Act(layout, obs.data(), action.data());
+      // The env steps what the 18-d demo says (on a coupled hand the J1/J2
+      // split becomes their mean), so cloning it reproduces these states.
+      space.Reduce(action.data(), policy_action.data());
+      space.Expand(policy_action.data(), action.data());
       const StepResult r = env.Step(action.data());
       ep.rotation += r.lid_delta;
       // done: 1 failure, 2 timeout or the end of the recording.
@@ -73,7 +77,6 @@ DemoSummary RecordDemos(const EnvAssembly& assembly, Controller& controller,
       rows << e << "," << t;
       for (double v : obs) rows << "," << v;
       for (float v : state) rows << "," << v;
-      space.Reduce(action.data(), policy_action.data());
       for (double a : policy_action) rows << "," << a;
       rows << "," << r.reward.total << "," << r.lid_delta << "," << done
            << "\n";

@@ -36,7 +36,6 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       pregrasp_(pregrasp),
       filter_(params.control),
       joint_loop_(params.control.joint_ema),
-      action_space_(params.scene.hand.actuation),
       dynamics_(scene, params.randomization) {
   params_.Validate();
   // The scene is given twice (compiled, and as params.scene): they must agree.
@@ -193,15 +192,6 @@ StepResult LidEnv::Step(const double* action) {
   const RandomizationParams& dr = params_.randomization;
   StepResult result;
 
-  // A coupled hand acts in the policy's 18-d space: a 22-d action's J1/J2
-  // split becomes their mean, so a controller's action and the 18-d demo
-  // recorded from it move the hand identically (action_space.h).
-  if (action_space_.actuation() == HandActuation::kCoupled) {
-    double reduced[kNumHandJoints];
-    action_space_.Reduce(action, reduced);
-    action_space_.Expand(reduced, projected_action_.data());
-    action = projected_action_.data();
-  }
   if (dr.action_noise)
     for (double& n : action_noise_) n = dr.action_noise_std * Gaussian();
   // Action latency: this step applies the previous step's action.

@@ -18,7 +18,6 @@
 #include "sim/sensing/tactile.h"
 #include "sim/sensing/tactile_encoder.h"
 #include "sim/task/action_filter.h"
-#include "sim/task/action_space.h"
 #include "sim/task/env_params.h"
 #include "sim/task/episode_dynamics.h"
 #include "sim/task/joint_target_loop.h"
@@ -77,8 +76,8 @@ class LidEnv {
   void SetMeasuredState(const MeasuredState& state);
   // The state as a planner would measure it without noise (its inverse).
   MeasuredState CurrentState() const;
-  // Applies one policy step (22 joint actions in [-1,1]; on a coupled hand
-  // projected onto its 18-d action space first); read the new
+  // Applies one policy step (22 joint actions in [-1,1]; a coupled hand's
+  // J0 follows the sum of its J1 and J2 targets); read the new
   // observation with ObservationDouble or WriteObservationAndState.
   StepResult Step(const double* action);
 
@@ -152,8 +151,6 @@ class LidEnv {
   double lid_start_angle_ = 0;  // rad, also the spring's rest angle
   ActionFilter filter_;
   JointTargetLoop joint_loop_;  // the ticks between two policy steps
-  ActionSpace action_space_;
-  JointValues projected_action_{};  // a coupled hand's projected action
   JointValues action_noise_{}, joint_before_{};
   JointValues joint_delta_{}, torque_{}, joint_vel_{};
   JointValues measured_q_{};

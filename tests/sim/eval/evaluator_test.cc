@@ -10,9 +10,11 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "sim/control/scripted_twist.h"
 #include "sim/eval/demo_recorder.h"
+#include "sim/task/action_space.h"
 #include "sim/task/lid_env.h"
 
 namespace t2m::sim {
@@ -81,6 +83,56 @@ TEST(DemoRecorder, KeepsTheEpisodesThatTurnedTheLidFurthest) {
   EXPECT_NEAR(best.recorded_mean_rotation, all.mean_rotation, 1e-9);
   demo.keep_best = 5;
   EXPECT_THROW(RecordDemos(env, controller, demo), std::invalid_argument);
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream in(line);
+  for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+  return cells;
+}
+
+// On the coupled hand the demos are 18-d (one J0 per finger) and replaying
+// them, expanded, from the same seed gives the recorded lid motion: what a
+// policy cloning them sees is what the controller did.
+TEST(DemoRecorder, CoupledDemosAreEighteenDimensionalAndReplayExactly) {
+  EnvParams p;
+  p.scene.hand.actuation = HandActuation::kCoupled;
+  const EnvAssembly env(p);
+  ScriptedTwistController controller(env.scene(), env.pregrasp());
+  DemoParams demo;
+  demo.episodes = 1;
+  demo.steps = 30;
+  const DemoSummary summary = RecordDemos(env, controller, demo);
+  std::istringstream in(summary.demos_csv);
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = SplitCsv(line);
+  std::vector<int> act;
+  int lid_delta = -1;
+  for (int i = 0; i < static_cast<int>(header.size()); ++i) {
+    if (header[i].rfind("act_", 0) == 0) act.push_back(i);
+    if (header[i] == "lid_delta") lid_delta = i;
+  }
+  ASSERT_EQ(act.size(), 18u);
+  const ActionSpace space(HandActuation::kCoupled);
+  auto replay = env.MakeEnv();
+  replay->Reset(demo.seed);
+  double turned = 0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = SplitCsv(line);
+    double policy[18], joint[kNumHandJoints];
+    for (int i = 0; i < 18; ++i) policy[i] = std::stod(cells[act[i]]);
+    space.Expand(policy, joint);
+    const StepResult r = replay->Step(joint);
+    // The CSV keeps 7 significant digits of each action.
+    EXPECT_NEAR(r.lid_delta, std::stod(cells[lid_delta]), 1e-5) << rows;
+    turned += r.lid_delta;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 30);
+  EXPECT_GT(turned, 0.01);  // the scripted twist turns the lid
 }
 
 }  // namespace

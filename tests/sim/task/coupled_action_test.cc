@@ -79,9 +79,9 @@ EnvParams CoupledParams() {
   return p;
 }
 
-// On a coupled hand only J1 + J2 reaches the tendon: the env projects a 22-d
-// action onto the 18-d space, so a J1/J2 split and its mean drive the hand
-// identically, and the J0 command is the sum of the two held targets.
+// On a coupled hand only J1 + J2 reaches the tendon: a J1/J2 split and its
+// mean (the 18-d action they reduce to) drive the hand identically; only
+// the held targets, which no actuator sees apart, differ.
 TEST(CoupledEnv, ASplitAndItsMeanMoveTheHandIdentically) {
   const EnvAssembly assembly(CoupledParams());
   auto split = assembly.MakeEnv(), mean = assembly.MakeEnv();
@@ -90,22 +90,20 @@ TEST(CoupledEnv, ASplitAndItsMeanMoveTheHandIdentically) {
   const JointValues start = split->CurrentState().target;
   const int j1 = JointIndex("rh_FFJ1"), j2 = JointIndex("rh_FFJ2");
   double a[kNumHandJoints] = {}, b[kNumHandJoints] = {};
+  a[j1] = 0.9, a[j2] = 0.1;
+  b[j1] = b[j2] = 0.5;
   for (int t = 0; t < 4; ++t) {
-    a[j1] = 0.9, a[j2] = 0.1;
-    b[j1] = b[j2] = 0.5;
     split->Step(a);
     mean->Step(b);
   }
   const mjModel* m = assembly.scene().model();
   for (int q = 0; q < m->nq; ++q)
-    EXPECT_EQ(split->data()->qpos[q], mean->data()->qpos[q]) << q;
-  EXPECT_EQ(split->data()->ctrl[assembly.scene().index().coupled[0].actuator],
-            mean->data()->ctrl[assembly.scene().index().coupled[0].actuator]);
-  // The held targets of J1 and J2 moved by the same amount.
-  const double d1 = split->CurrentState().target[j1] - start[j1];
-  const double d2 = split->CurrentState().target[j2] - start[j2];
-  EXPECT_GT(d1, 0);
-  EXPECT_NEAR(d1, d2, 1e-9);
+    EXPECT_NEAR(split->data()->qpos[q], mean->data()->qpos[q], 1e-12) << q;
+  const int j0 = assembly.scene().index().coupled[0].actuator;
+  EXPECT_NEAR(split->data()->ctrl[j0], mean->data()->ctrl[j0], 1e-12);
+  EXPECT_GT(mean->data()->ctrl[j0], start[j1] + start[j2]);
+  const JointValues split_target = split->CurrentState().target;
+  EXPECT_GT(split_target[j1] - start[j1], split_target[j2] - start[j2]);
 }
 
 TEST(CoupledEnv, TheBatchTakesEighteenActionsPerEnv) {
