@@ -35,6 +35,15 @@ class VectorEnvTest(unittest.TestCase):
         total = sum(info["reward_terms"].values())
         np.testing.assert_allclose(total, reward, rtol=1e-4, atol=1e-5)
 
+    def test_a_coupled_hand_takes_eighteen_actions(self):
+        # hand.actuation coupled: one J0 action per FF..LF finger.
+        env = self.make(num_envs=2, overrides={"hand.actuation": "coupled"})
+        self.assertEqual(env.single_action_space.shape, (18,))
+        env.reset(seed=1)
+        env.step(np.zeros((2, 18), np.float32))
+        with self.assertRaisesRegex(ValueError, "actions"):
+            env.step(np.zeros((2, 22), np.float32))
+
     def test_matches_the_cpp_rollout_for_the_same_seed(self):
         out, _ = run_cli("env", "rollout", "--config", CONFIG, "--controller",
                          "zero", "--envs", "4", "--steps", "40", "--seed", "3")
