@@ -1,14 +1,29 @@
 """The finished runs of benchmarks/paper_table.sh: read from their folders
-(eval*.csv, metrics.csv) and from the record kept in the repository
-(benchmarks/paper_table_runs.csv, runs.csv's columns), because run folders
-stay on the machine that trained them. Standard library only.
+(eval*.csv, robustness.csv, metrics.csv) and from the record kept in the
+repository (benchmarks/paper_table_runs.csv, runs.csv's columns), because
+run folders stay on the machine that trained them. Standard library only.
 """
+import collections
 import csv
 import functools
 import glob
 import os
 import statistics
 import sys
+
+# One run evaluated on one lid. wall: (wall-clock s, s at the median rate).
+# The per-agent spread (rt_std across the agents that revolved, rt_agents of
+# agents) and the robustness suite (bands with SR >= 0.5 of robust_bands,
+# mean RS over them) are None where not measured (older records, other lids).
+Run = collections.namedtuple(
+    "Run", "method size shape seed rs rt sr steps wall rt_std rt_agents agents "
+    "robust_bands robust_ok robust_rs", defaults=(None,) * 6)
+
+# The record's columns: the first ten are the v1 record's, the rest optional.
+RECORD_COLUMNS = ["method", "size", "shape", "seed", "rs", "rt", "sr", "env_steps", "wall_s",
+                  "median_rate_s", "rt_std", "rt_agents", "agents", "robust_bands",
+                  "robust_ok", "robust_rs"]
+ROBUST_SR = 0.5  # a band is held when its SR reaches this (the issue's bar)
 
 
 @functools.lru_cache(maxsize=None)
@@ -33,9 +48,24 @@ def training_time(run):
     return steps, float(rows[-1].get("wall_s", 0) or 0), steps / rate if rate > 0 else 0.0
 
 
+def robustness(run):
+    """{shape: (bands, bands with SR >= ROBUST_SR, mean RS)} of the run's
+    robustness.csv (`eval --suite`), or {} without one."""
+    try:
+        with open(os.path.join(run, "robustness.csv")) as f:
+            rows = list(csv.DictReader(f))
+    except OSError:
+        return {}
+    result = {}
+    for shape in {r["shape"] for r in rows}:
+        mine = [r for r in rows if r["shape"] == shape]
+        result[shape] = (len(mine), sum(float(r["sr"]) >= ROBUST_SR for r in mine),
+                         statistics.mean(float(r["rs"]) for r in mine))
+    return result
+
+
 def read_runs(out, methods):
-    """[(method, size, shape, seed, rs, rt or None, sr, steps, (wall_s, busy_s))]
-    of the finished runs under OUT/<method> for each method directory."""
+    """[Run] of the finished runs under OUT/<method> for each method directory."""
     runs = []
     for method in methods:
         for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
@@ -43,6 +73,7 @@ def read_runs(out, methods):
                 continue
             seed = int(os.path.basename(run)[1:])
             steps, wall, busy = training_time(run)
+            suite = robustness(run)
             for csv_name, size in (("eval.csv", "40 mm"), ("eval_r30.csv", "30 mm"),
                                    ("eval_r45.csv", "45 mm")):
                 path = os.path.join(run, csv_name)
@@ -51,36 +82,56 @@ def read_runs(out, methods):
                 with open(path) as f:
                     for r in csv.DictReader(f):
                         rt = float(r["rt_mean"]) if r["rt_mean"] else None
-                        runs.append((method, size, r["shape"], seed, float(r["rs_mean"]),
-                                     rt, float(r["sr_mean"]), steps, (wall, busy)))
+                        robust = suite.get(r["shape"]) if size == "40 mm" else None
+                        runs.append(Run(method, size, r["shape"], seed, float(r["rs_mean"]),
+                                        rt, float(r["sr_mean"]), steps, (wall, busy),
+                                        float(r["rt_std"]) if rt is not None else None,
+                                        int(r["rt_count"]), int(r["agents"]),
+                                        *(robust or (None, None, None))))
     return runs
 
 
 def run_key(run):
     """(method, shape or 'all', seed): the all-lids run evaluates three lids."""
-    method, _, shape, seed = run[:4]
-    return method, "all" if method == "all_lids" else shape, seed
+    return run.method, "all" if run.method == "all_lids" else run.shape, run.seed
+
+
+def _optional(r, key, kind):
+    return kind(r[key]) if r.get(key) not in (None, "") else None
 
 
 def read_record(path):
-    """The recorded runs, in read_runs' form; a malformed row stops with its line."""
+    """The recorded runs as [Run]; a malformed row stops with its line."""
     if not path or not os.path.exists(path):
         return []
     runs = []
     with open(path) as f:
         for line, r in enumerate(csv.DictReader(f), start=2):
             try:
-                rt = float(r["rt"]) if r["rt"] else None
-                runs.append((r["method"], r["size"], r["shape"], int(r["seed"]),
-                             float(r["rs"]), rt, float(r["sr"]), int(r["env_steps"]),
-                             (float(r["wall_s"]), float(r["median_rate_s"]))))
+                runs.append(Run(
+                    r["method"], r["size"], r["shape"], int(r["seed"]), float(r["rs"]),
+                    _optional(r, "rt", float), float(r["sr"]), int(r["env_steps"]),
+                    (float(r["wall_s"]), float(r["median_rate_s"])),
+                    _optional(r, "rt_std", float), _optional(r, "rt_agents", int),
+                    _optional(r, "agents", int), _optional(r, "robust_bands", int),
+                    _optional(r, "robust_ok", int), _optional(r, "robust_rs", float)))
             except (KeyError, TypeError, ValueError) as e:
                 sys.exit(f"paper_table.py: {path}:{line}: malformed run row ({e!r})")
     return runs
+
+
+def record_row(run):
+    """The run as the record's fields (RECORD_COLUMNS)."""
+    def opt(v, spec):
+        return "" if v is None else format(v, spec)
+    return [run.method, run.size, run.shape, run.seed, f"{run.rs:.6g}", opt(run.rt, ".4g"),
+            f"{run.sr:.4g}", run.steps, f"{run.wall[0]:.0f}", f"{run.wall[1]:.0f}",
+            opt(run.rt_std, ".4g"), opt(run.rt_agents, "d"), opt(run.agents, "d"),
+            opt(run.robust_bands, "d"), opt(run.robust_ok, "d"), opt(run.robust_rs, ".6g")]
 
 
 def merge(local, recorded):
     """Local runs, and the recorded ones that are not here."""
     here = {run_key(r) for r in local}
     return sorted(local + [r for r in recorded if run_key(r) not in here],
-                  key=lambda r: r[:4])
+                  key=lambda r: (r.method, r.size, r.shape, r.seed))

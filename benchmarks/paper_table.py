@@ -27,7 +27,9 @@ import os
 import statistics
 import sys
 
-from paper_runs import merge, metrics_rows, read_record, read_runs, run_key
+from paper_runs import (RECORD_COLUMNS, merge, metrics_rows, read_record, read_runs,
+                        record_row, run_key)
+from paper_spread import robustness_section, sim2sim_section, spread_section
 
 SHAPES = ["cylinder", "square", "hexagon"]
 ALL_LIDS_NAME = "Tac2Motion, one policy for all lids"
@@ -47,6 +49,10 @@ METHODS = [  # directory, row name, paper's row
     ("tac2motion", "Tac2Motion", "Tac2Motion"),
     ("hybrid", "Tac2Motion + MPC warm start (hybrid)", None),
     ("all_lids", ALL_LIDS_NAME, None),
+    # Model-based rows (benchmarks/paper_table.sh evaluates them; nothing to
+    # train, so one "seed": the evaluation's).
+    ("mpc", "MPC (model-based: Ipopt plan + tracking)", None),
+    ("sampling", "Predictive-sampling MPC (model-based)", None),
 ]
 METRICS = ["rs", "rt", "sr"]
 
@@ -78,11 +84,11 @@ def stats(values):
 
 def cells(runs, method, size):
     """{(shape, metric): stats} including shape 'avg' (per-seed averages)."""
-    mine = [r for r in runs if r[0] == method and r[1] == size]
+    mine = [r for r in runs if r.method == method and r.size == size]
     result = {}
     by_seed = {}
-    for _, _, shape, seed, rs, rt, sr, _, _ in mine:
-        by_seed.setdefault(seed, {})[shape] = {"rs": rs, "rt": rt, "sr": sr}
+    for r in mine:
+        by_seed.setdefault(r.seed, {})[r.shape] = {"rs": r.rs, "rt": r.rt, "sr": r.sr}
     for metric in METRICS:
         for shape in SHAPES:
             s = stats([v[shape][metric] for v in by_seed.values() if shape in v])
@@ -143,10 +149,12 @@ def curves(out):
 
 
 def main():
-    if len(sys.argv) not in (4, 5):
-        sys.exit("usage: paper_table.py OUT BUDGET HYBRID_BUDGET [RECORD]")
+    if len(sys.argv) not in (4, 5, 6):
+        sys.exit("usage: paper_table.py OUT BUDGET HYBRID_BUDGET [RECORD [SIM2SIM_RECORD]]")
     out, budget, hybrid_budget = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-    record = sys.argv[4] if len(sys.argv) == 5 else None
+    record = sys.argv[4] if len(sys.argv) >= 5 else None
+    sim2sim_record = sys.argv[5] if len(sys.argv) == 6 else None
+    eval_steps = os.environ.get("T2M_EVAL_STEPS", "600")
     if not os.path.isdir(out):
         sys.exit(f"paper_table.py: no run folder {out} (benchmarks/paper_table.sh makes it)")
     local = read_runs(out, [m for m, _, _ in METHODS])
@@ -158,7 +166,8 @@ def main():
     csv_rows = ["method,size,shape,metric,mean,std,seeds,paper"]
     md = [f"Per-shape training: {budget:,} steps per run from scratch; hybrid "
           f"{hybrid_budget:,} steps after behaviour cloning the best 8 of 32 MPC episodes; "
-          "100 agents x 600 steps per evaluation, training randomization. "
+          f"100 agents x {eval_steps} steps per evaluation (model-based rows: the agents "
+          "of their eval.csv), training randomization. "
           "Cells: mean ± std over seeds (seeds).", ""]
     header = ("| method | " + " | ".join(f"{m.upper()} {l}" for m in METRICS for l in lids) +
               " |")
@@ -208,17 +217,22 @@ def main():
                       f"(sum of stds) {spread:.2f}: " +
                       ("above by more than the spread" if margin > spread else "not separated"))
 
+    named = [(m, n) for m, n, _ in METHODS]
+    md += spread_section(runs, named)
+    md += robustness_section(runs, named)
+    md += sim2sim_section(sim2sim_record)
+
     # Wall-clock per run and in total.
-    run_rows = ["method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s"]
+    run_rows = [",".join(RECORD_COLUMNS)]
     walls, scores = {}, {}
-    for method, size, shape, seed, rs, rt, sr, steps, wall in runs:
-        run_rows.append(csv_line(method, size, shape, seed, f"{rs:.6g}",
-                                 "" if rt is None else f"{rt:.4g}", f"{sr:.4g}", steps,
-                                 f"{wall[0]:.0f}", f"{wall[1]:.0f}"))
-        key = (method, shape if method != "all_lids" else "all", seed)
-        walls[key] = (steps, wall)
-        if size == "40 mm":  # the all-lids run: its three shapes, averaged
-            scores.setdefault(key, []).append((rs, rt, sr))
+    for r in runs:
+        run_rows.append(csv_line(*record_row(r)))
+        if r.steps == 0:  # a model-based row: nothing trained
+            continue
+        key = run_key(r)
+        walls[key] = (r.steps, r.wall)
+        if r.size == "40 mm":  # the all-lids run: its three shapes, averaged
+            scores.setdefault(key, []).append((r.rs, r.rt, r.sr))
     demo_wall = 0.0
     for path in glob.glob(os.path.join(out, "demos", "*", "wall_s")):
         with open(path) as f:

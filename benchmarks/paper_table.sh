@@ -35,7 +35,13 @@
 # Env: T2M_SEEDS (default "1 2 3"), T2M_VARIANT_SEEDS (CPR+RR and CRR+RR,
 # default "1"), T2M_ONLY (a regex on the run path: run only those),
 # T2M_BIN (the binary; copy it away from the build tree for long runs),
-# T2M_RECORD (see above).
+# T2M_RECORD (see above), T2M_MODEL_BASED (model-based rows, controller:agents,
+# default "mpc:100 sampling:16": evaluated like a run, nothing trained),
+# T2M_SIM2SIM_EPISODES (default 0, off: else sim2sim over DDS of the first
+# seed of every method and shape, EPISODES per reality, named
+# <method>_<shape>_s<seed> in T2M_SIM2SIM_RECORD, default
+# benchmarks/sim2sim_v2_runs.csv). Every finished run also gets
+# <run>/report.html with its seeds' curves beside its own.
 set -euo pipefail
 budget=${1:-4000000}
 hybrid_budget=${2:-2000000}
@@ -50,6 +56,11 @@ record=${T2M_RECORD:-benchmarks/paper_table_runs.csv}
 configs=${T2M_CONFIGS:-configs}
 eval_steps=${T2M_EVAL_STEPS:-600}  # and the demos' episode length
 suite=${T2M_SUITE:-}
+model_based=${T2M_MODEL_BASED:-mpc:100 sampling:16}
+sim2sim_episodes=${T2M_SIM2SIM_EPISODES:-0}
+sim2sim_record=${T2M_SIM2SIM_RECORD:-benchmarks/sim2sim_v2_runs.csv}
+first_seed=${seeds%% *}
+export T2M_EVAL_STEPS=$eval_steps  # paper_table.py states it
 shapes="cylinder square hexagon"
 [ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
 mkdir -p "$out"
@@ -77,7 +88,8 @@ recorded() {  # method shape seed
 }
 
 tables() {
-  /usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget" "$record"
+  /usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget" "$record" \
+    "$sim2sim_record"
 }
 
 train() {  # method shape seed
@@ -127,6 +139,47 @@ train() {  # method shape seed
   fi
   evaluate "$dir" "$shape"
   tables > /dev/null  # the record has the run as soon as it is evaluated
+  [ "$seed" = "$first_seed" ] && transfer "$dir" "$method" "$shape" "$seed"
+  report "$dir"
+}
+
+# The run's page, with the other seeds of its method and shape as curves.
+report() {  # run-dir
+  local dir=$1 others=()
+  for other in "$(dirname "$dir")"/s*/; do
+    other=${other%/}
+    [ "$other" != "$dir" ] && [ -f "$other/metrics.csv" ] && others+=(--seeds "$other")
+  done
+  "$bin" report "$dir" "${others[@]}" > /dev/null
+}
+
+# Sim2sim over DDS into every shipped reality (one seed per method and shape).
+transfer() {  # run-dir method shape seed
+  local dir=$1 name="$2_$3_s$4"
+  [ "$sim2sim_episodes" -gt 0 ] && [ ! -f "$dir/sim2sim.csv" ] || return 0
+  local lid=()
+  [ "$3" = all ] && lid=(T2M_LID=cylinder)
+  echo "$(date +%H:%M) $name: sim2sim, $sim2sim_episodes episodes per reality"
+  env "${lid[@]}" T2M_BIN="$bin" T2M_NAME="$name" bash "$(dirname "$0")/sim2sim.sh" \
+    "$dir/policy.pt" "$sim2sim_episodes" "$build" "$dir/sim2sim" > "$dir/sim2sim.log" 2>&1
+  /usr/bin/python3 "$(dirname "$0")/sim2sim_table.py" "$sim2sim_record" \
+    "$dir/sim2sim/sim2sim.csv" > /dev/null
+  cp "$dir/sim2sim/sim2sim.csv" "$dir/sim2sim.csv"
+}
+
+# A model-based controller on a shape: evaluated as a run is, one "seed".
+model_row() {  # controller agents shape
+  local dir="$out/$1/$3/s1"
+  [[ "$dir" =~ $only ]] || return 0
+  if [ ! -f "$dir/eval.csv" ]; then
+    mkdir -p "$dir"
+    echo "$(date +%H:%M) $1/$3: eval, $2 agents"
+    "$bin" eval --controller "$1" --config "$configs/tac2motion_$3.yaml" --lid "$3" \
+      --agents "$2" --steps "$eval_steps" --seed "$eval_seed" --csv "$dir/eval.csv" \
+      > "$dir/eval.log" 2>&1 || { echo "$1/$3: eval failed, see $dir/eval.log" >&2; exit 1; }
+  fi
+  touch "$dir/done"
+  tables > /dev/null
 }
 
 evaluate() {  # run-dir shape
@@ -154,6 +207,9 @@ evaluate() {  # run-dir shape
   fi
 }
 
+for controller in $model_based; do
+  for shape in $shapes; do model_row "${controller%%:*}" "${controller##*:}" "$shape"; done
+done
 for seed in $seeds; do
   for shape in $shapes; do train hybrid "$shape" "$seed"; done
   for method in tac2motion baseline; do

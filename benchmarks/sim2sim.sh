@@ -13,13 +13,14 @@
 # on; default: the policy's own, cylinder for a controller), T2M_CONFIG (a
 # controller's env config), T2M_RATE (a controller's rate, Hz; default 60),
 # T2M_REALITIES (regex on reality names), T2M_PARALLEL (episodes at once,
-# each on its own DDS domain; default 2), T2M_BIN.
+# each on its own DDS domain; default 2), T2M_BIN, T2M_NAME (the controller's
+# name in the table; default: the policy file's or controller's name).
 set -euo pipefail
 what=${1:?usage: sim2sim.sh POLICY.pt|CONTROLLER [EPISODES] [BUILD] [OUT]}
 episodes=${2:-20}
 build=${3:-build}
 bin=${T2M_BIN:-$build/apps/tac2motion}
-name=$(basename "$what" .pt)
+name=${T2M_NAME:-$(basename "$what" .pt)}
 out=${4:-runs/sim2sim/$name}
 parallel=${T2M_PARALLEL:-2}
 filter=${T2M_REALITIES:-.}

@@ -59,6 +59,15 @@ struct Curves {
     return std::any_of(y.begin(), y.end(),
                        [](double v) { return std::isfinite(v) && v != 0; });
   }
+  // The share of finished episodes that revolved, per iteration.
+  std::vector<double> Success() const {
+    std::vector<double> success;
+    const std::vector<double> done = Get("episodes_done"),
+                              revolved = Get("episodes_revolved");
+    for (size_t i = 0; i < done.size() && i < revolved.size(); ++i)
+      success.push_back(done[i] > 0 ? revolved[i] / done[i] : NAN);
+    return success;
+  }
   std::string Chart(const std::string& title, const std::string& y_label,
                     const std::vector<std::string>& columns) const {
     ChartSpec spec{title, "env steps", y_label, {}};
@@ -68,6 +77,38 @@ struct Curves {
     return spec.series.empty() ? "" : SvgLineChart(spec);
   }
 };
+
+common::CsvTable ReadTrainingLog(const std::string& run_folder) {
+  std::error_code ec;
+  if (!fs::is_directory(run_folder, ec))
+    throw std::invalid_argument("report: '" + run_folder +
+                                "' is not a run folder");
+  const std::string metrics_path =
+      (fs::path(run_folder) / "metrics.csv").string();
+  if (!fs::exists(metrics_path, ec))
+    throw std::invalid_argument("report: '" + run_folder +
+                                "' holds no metrics.csv (not a training run)");
+  return common::ReadCsvFile(metrics_path, "training log");
+}
+
+// RS and success of this run and its other seeds, one line per seed,
+// labelled with the seed folder's name (s1, s2, ...).
+std::vector<std::string> SeedCharts(const fs::path& folder, const Curves& own,
+                                    const std::vector<std::string>& seeds) {
+  std::vector<common::CsvTable> logs;
+  logs.reserve(seeds.size());
+  for (const std::string& seed : seeds) logs.push_back(ReadTrainingLog(seed));
+  ChartSpec rs{"RS across seeds (batch)", "env steps", "RS rad/step", {}};
+  ChartSpec success{"Success across seeds", "env steps", "share", {}};
+  auto add = [&](const std::string& label, const Curves& c) {
+    rs.series.push_back({label, c.x, c.Get("rs")});
+    success.series.push_back({label, c.x, c.Success()});
+  };
+  add(folder.filename().string() + " (this run)", own);
+  for (size_t i = 0; i < seeds.size(); ++i)
+    add(fs::path(seeds[i]).filename().string(), Curves(logs[i]));
+  return {SvgLineChart(rs), SvgLineChart(success)};
+}
 
 std::string TableHtml(const common::CsvTable& t) {
   std::string html = "<table><tr>";
@@ -97,26 +138,13 @@ std::string DescribeMachine() {
 }
 
 std::string BuildRunReport(const std::string& run_folder,
-                           const std::vector<std::string>& extra_tables,
-                           ReportSummary* summary) {
-  std::error_code ec;
-  if (!fs::is_directory(run_folder, ec))
-    throw std::invalid_argument("report: '" + run_folder +
-                                "' is not a run folder");
+                           const ReportExtras& extras, ReportSummary* summary) {
   const fs::path folder(run_folder);
-  const std::string metrics_path = (folder / "metrics.csv").string();
-  if (!fs::exists(metrics_path, ec))
-    throw std::invalid_argument("report: '" + run_folder +
-                                "' holds no metrics.csv (not a training run)");
-  const common::CsvTable metrics =
-      common::ReadCsvFile(metrics_path, "training log");
+  std::error_code ec;
+  const common::CsvTable metrics = ReadTrainingLog(run_folder);
   ReportSummary counts;
   const Curves curves(metrics);
-  std::vector<double> success;  // finished episodes that revolved, share
-  const std::vector<double> done = curves.Get("episodes_done"),
-                            revolved = curves.Get("episodes_revolved");
-  for (size_t i = 0; i < done.size() && i < revolved.size(); ++i)
-    success.push_back(done[i] > 0 ? revolved[i] / done[i] : NAN);
+  const std::vector<double> success = curves.Success();
 
   std::vector<std::string> figures = {
       curves.Chart("Episode return", "return (EMA)", {"episode_return"}),
@@ -136,6 +164,11 @@ std::string BuildRunReport(const std::string& run_folder,
   figures.push_back(curves.Chart("Entropy and KL", "nats", {"entropy", "kl"}));
   figures.push_back(
       curves.Chart("Throughput", "per second", {"steps_per_s", "sim_s_per_s"}));
+  if (!extras.seed_runs.empty()) {
+    std::vector<std::string> seeds =
+        SeedCharts(folder, curves, extras.seed_runs);
+    figures.insert(figures.end(), seeds.begin(), seeds.end());
+  }
 
   std::string html =
       "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>tac2motion "
@@ -178,7 +211,7 @@ std::string BuildRunReport(const std::string& run_folder,
         entry.path().filename() != "metrics.csv")
       csvs.push_back(entry.path());
   std::sort(csvs.begin(), csvs.end());
-  for (const std::string& extra : extra_tables) csvs.emplace_back(extra);
+  for (const std::string& extra : extras.tables) csvs.emplace_back(extra);
   if (!csvs.empty()) html += "<h2>Evaluations</h2>";
   for (const fs::path& p : csvs) {
     const bool own = p.parent_path() == folder;

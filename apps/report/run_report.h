@@ -17,12 +17,20 @@ struct ReportSummary {
   int tables = 0;  // CSV tables on the page
 };
 
-// Throws std::invalid_argument naming the folder when it is not a folder
-// or holds no metrics.csv, and naming the file for an unreadable CSV.
-// `extra_tables`: CSVs kept elsewhere (a sim2sim.csv of
-// benchmarks/sim2sim.sh) shown after the folder's own.
+struct ReportExtras {
+  // CSVs kept elsewhere (a sim2sim.csv of benchmarks/sim2sim.sh), shown
+  // after the folder's own.
+  std::vector<std::string> tables;
+  // The same experiment's other seeds (run folders): their RS and success
+  // curves drawn beside this run's, so one page shows the spread.
+  std::vector<std::string> seed_runs;
+};
+
+// Throws std::invalid_argument naming the folder when it (or a seed run) is
+// not a folder or holds no metrics.csv, and naming the file for an
+// unreadable CSV.
 std::string BuildRunReport(const std::string& run_folder,
-                           const std::vector<std::string>& extra_tables = {},
+                           const ReportExtras& extras = {},
                            ReportSummary* summary = nullptr);
 
 // What train records of the machine (machine.txt): CPU model, cores,

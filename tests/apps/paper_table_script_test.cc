@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,14 +26,35 @@ Result RunScript(const std::string& out, const std::string& record) {
                               "build '" +
                               out + "'";
   // Two calls within the test's 300 s.
-  return RunCommand({"/bin/bash", "-c", command}, 140,
-                    {std::string("T2M_BIN=") + T2M_BINARY,
-                     "T2M_ONLY=tac2motion/(cylinder|hexagon)/s1", "T2M_SEEDS=1",
-                     "T2M_RECORD=" + record});
+  return RunCommand(
+      {"/bin/bash", "-c", command}, 140,
+      {std::string("T2M_BIN=") + T2M_BINARY,
+       "T2M_ONLY=tac2motion/(cylinder|hexagon)/s1|mpc/cylinder", "T2M_SEEDS=1",
+       "T2M_MODEL_BASED=mpc:2", "T2M_RECORD=" + record});
 }
 
+// The comma-separated fields of the line of `text` that starts with
+// `prefix` (empty when there is none).
+std::vector<std::string> RowFields(const std::string& text,
+                                   const std::string& prefix) {
+  const size_t at = text.find("\n" + prefix);
+  if (at == std::string::npos) return {};
+  std::vector<std::string> fields;
+  std::stringstream line(text.substr(at + 1, text.find('\n', at + 1) - at - 1));
+  for (std::string field; std::getline(line, field, ',');)
+    fields.push_back(field);
+  if (!text.empty() && text[text.find('\n', at + 1) - 1] == ',')
+    fields.emplace_back();  // getline drops a trailing empty field
+  return fields;
+}
+
+// The v1 record's columns; the script writes these and the per-agent and
+// robustness ones after them, and still reads records without those.
 constexpr char kRecordHeader[] =
     "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s\n";
+constexpr char kNewRecordHeader[] =
+    "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s,rt_std,"
+    "rt_agents,agents,robust_bands,robust_ok,robust_rs\n";
 
 TEST(PaperTableScript,
      RestartsARunStoppedBeforeItsFirstCheckpointAndSkipsFinishedOnes) {
@@ -69,14 +91,27 @@ TEST(PaperTableScript,
       << table;
   // The record now holds both runs: the new one is kept with the code.
   const std::string rows = Slurp(record);
-  EXPECT_EQ(rows.rfind(kRecordHeader, 0), 0u) << rows;
+  EXPECT_EQ(rows.rfind(kNewRecordHeader, 0), 0u) << rows;
   EXPECT_NE(rows.find("\ntac2motion,40 mm,cylinder,1,"), std::string::npos)
       << rows;
   EXPECT_NE(rows.find("\ntac2motion,40 mm,hexagon,1,0.0616,1.82,1,4001792,"),
             std::string::npos)
       << rows;
+  // The model-based row: evaluated with its 2 agents, nothing trained.
+  const std::vector<std::string> mpc = RowFields(rows, "mpc,40 mm,cylinder,1,");
+  ASSERT_EQ(mpc.size(), 16u) << rows;
+  EXPECT_EQ(mpc[7], "0");   // env_steps
+  EXPECT_EQ(mpc[12], "2");  // agents
+  EXPECT_NE(
+      table.find("MPC (model-based: Ipopt plan + tracking),40 mm,cylinder,"
+                 "rs,"),
+      std::string::npos)
+      << table;
+  // The finished run's page, written by the script.
+  EXPECT_TRUE(fs::exists(run + "/report.html"));
   // The reward breakdown names the run and the steps it reached.
   const std::string markdown = Slurp(out + "/paper_table.md");
+  EXPECT_NE(markdown.find("Per-agent spread"), std::string::npos) << markdown;
   const auto terms = markdown.find("Reward per step by term");
   ASSERT_NE(terms, std::string::npos) << markdown;
   EXPECT_NE(markdown.find("| tac2motion/cylinder/s1 (0.0M) | ", terms),

@@ -59,7 +59,7 @@ TEST_F(RunReportTest, EveryCurveEvalTableConfigAndMachineIsOnThePage) {
   Write(elsewhere / "sim2sim.csv", "reality,sr\ncoupled,0.00\n");
   ReportSummary summary;
   const std::string html = BuildRunReport(
-      dir_.string(), {(elsewhere / "sim2sim.csv").string()}, &summary);
+      dir_.string(), {{(elsewhere / "sim2sim.csv").string()}, {}}, &summary);
   // return, mean reward, RS, success, r_cpr, r_rr (r_work is all zero and
   // has no chart): six figures, each with a drawn line.
   EXPECT_EQ(summary.charts, 6);
@@ -77,6 +77,37 @@ TEST_F(RunReportTest, EveryCurveEvalTableConfigAndMachineIsOnThePage) {
             std::string::npos);  // wall_s of the last row
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"))
       << "the page must not load anything from the network";
+}
+
+// Other seeds' curves: an RS and a success chart with one line per seed,
+// named by the seed folders; a seed folder that is not a run is an error.
+TEST_F(RunReportTest, OtherSeedsAreDrawnBesideThisRun) {
+  const std::string log =
+      "iteration,env_steps,rs,episodes_done,episodes_revolved\n"
+      "1,100,0.01,2,0\n2,200,0.03,2,1\n";
+  for (const char* seed : {"s1", "s2", "s3"}) {
+    fs::create_directories(dir_ / seed);
+    Write(dir_ / seed / "metrics.csv", log);
+  }
+  ReportSummary alone, with_seeds;
+  BuildRunReport((dir_ / "s1").string(), {}, &alone);
+  const std::string html = BuildRunReport(
+      (dir_ / "s1").string(),
+      {{}, {(dir_ / "s2").string(), (dir_ / "s3").string()}}, &with_seeds);
+  EXPECT_EQ(with_seeds.charts, alone.charts + 2);
+  EXPECT_NE(html.find("RS across seeds"), std::string::npos);
+  EXPECT_NE(html.find("Success across seeds"), std::string::npos);
+  EXPECT_NE(html.find("s1 (this run)"), std::string::npos);
+  // Two charts, each naming a seed in its line title and its legend.
+  EXPECT_EQ(Count(html, ">s2<"), 4);
+  EXPECT_EQ(Count(html, ">s3<"), 4);
+  try {
+    BuildRunReport((dir_ / "s1").string(), {{}, {(dir_ / "s4").string()}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "report: '" + (dir_ / "s4").string() + "' is not a run folder");
+  }
 }
 
 TEST_F(RunReportTest, NotARunIsOneLineNamingTheFolder) {

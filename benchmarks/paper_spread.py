@@ -1,0 +1,123 @@
+"""The sections of benchmarks/paper_table.py's tables beyond the paper's
+layout: how consistently a seed's agents succeed (per-agent spread), how a
+run holds up beyond its training ranges (`eval --suite robustness`), and on
+hands it never trained on, over DDS (benchmarks/sim2sim.sh's record).
+Each returns Markdown lines. Standard library only.
+"""
+import csv
+import os
+import re
+import statistics
+
+from paper_runs import ROBUST_SR
+
+SHAPES = ["cylinder", "square", "hexagon"]
+
+
+def _mean_std(values):
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0, \
+        len(values)
+
+
+def _mine(runs, method, shape):
+    return sorted((r for r in runs if r.method == method and r.size == "40 mm" and
+                   r.shape == shape), key=lambda r: r.seed)
+
+
+def spread_section(runs, methods):
+    """Per method and shape: each seed's SR (the share of its agent batch
+    that revolved in time), and RT's std across the agents that revolved at
+    all (with how many of the batch did)."""
+    md = ["", "Per-agent spread (40 mm): SR of each seed's agent batch, seeds in order; RT's "
+          "std across the agents that made a revolution within the episode, mean over seeds, "
+          "with those agents per seed (of the batch).", "",
+          "| method | " + " | ".join(f"SR per seed {s} | RT std [s] {s}" for s in SHAPES) + " |",
+          "|---|" + "---|" * (2 * len(SHAPES))]
+    for method, name in methods:
+        cells = []
+        for shape in SHAPES:
+            mine = _mine(runs, method, shape)
+            if not mine:
+                cells += ["–", "–"]
+                continue
+            cells.append(" / ".join(f"{r.sr:.2f}" for r in mine))
+            std = _mean_std([r.rt_std for r in mine if r.rt_agents])
+            counts = ", ".join("?" if r.rt_agents is None else
+                               f"{r.rt_agents}/{r.agents}" for r in mine)
+            cells.append(("–" if std is None else f"{std[0]:.2f}") + f" ({counts})")
+        if any(c != "–" for c in cells):
+            md.append(f"| {name} | " + " | ".join(cells) + " |")
+    return md
+
+
+def robustness_section(runs, methods, hybrid_share=0.8):
+    """Per method and shape: the share of the suite's bands a seed holds
+    (SR >= ROBUST_SR) and its mean RS over the bands, mean ± std over seeds."""
+    md = ["", f"Robustness (`eval --suite robustness`, the run's own lid; the all-lids policy: "
+          f"cylinder): share of bands with SR >= {ROBUST_SR} and mean RS [rad/step] over the "
+          "bands, mean ± std over seeds (seeds).", "",
+          "| method | " + " | ".join(f"bands held {s} | RS {s}" for s in SHAPES) + " |",
+          "|---|" + "---|" * (2 * len(SHAPES))]
+    targets = []
+    for method, name in methods:
+        cells, shares = [], []
+        for shape in SHAPES:
+            mine = [r for r in _mine(runs, method, shape) if r.robust_bands]
+            held = _mean_std([r.robust_ok / r.robust_bands for r in mine])
+            rs = _mean_std([r.robust_rs for r in mine])
+            cells.append("–" if held is None else
+                         f"{held[0]:.2f} ± {held[1]:.2f} ({held[2]}; of {mine[0].robust_bands})")
+            cells.append("–" if rs is None else f"{rs[0]:.4f} ± {rs[1]:.4f}")
+            if held:
+                shares.append(held[0])
+        if shares:
+            md.append(f"| {name} | " + " | ".join(cells) + " |")
+            if method == "hybrid":
+                share = statistics.mean(shares)
+                targets.append(f"- Hybrid robustness: SR >= {ROBUST_SR} on {share:.0%} of the "
+                               f"bands (average over shapes) against >= {hybrid_share:.0%}: " +
+                               ("reached" if share >= hybrid_share else "not reached"))
+    return md + ([""] + targets if targets else [])
+
+
+NAME = re.compile(r"^(?P<method>[a-z_]+?)_(?P<shape>cylinder|square|hexagon|all)_s(?P<seed>\d+)$")
+
+
+def sim2sim_section(path, deployable_share=0.7):
+    """Per controller of the sim2sim record named <method>_<shape>_s<seed>
+    (benchmarks/paper_table.sh names them so): realities with SR >= 0.5,
+    RS over the realities and on the nominal one. Over DDS, in rad/s."""
+    if not path or not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    by_controller = {}
+    for r in rows:
+        m = NAME.match(r["controller"])
+        if m:
+            by_controller.setdefault((m["method"], m["shape"], int(m["seed"])), []).append(r)
+    if not by_controller:
+        return []
+    md = ["", f"Transfer over DDS (benchmarks/sim2sim.sh, one seed per method and shape, "
+          f"every shipped reality; record {path}): realities with SR >= 0.5, RS [rad/s] "
+          "lowest–highest over the realities and on the nominal one, episodes per reality.", "",
+          "| run | realities with SR >= 0.5 | RS [rad/s] over realities | nominal SR / RS "
+          "| episodes |", "|---|---|---|---|---|"]
+    targets = []
+    for (method, shape, seed), mine in sorted(by_controller.items()):
+        held = sum(float(r["sr"]) >= 0.5 for r in mine)
+        rs = [float(r["rs_rad_s"]) for r in mine]
+        nominal = next((r for r in mine if r["reality"] == "nominal"), None)
+        md.append(f"| {method}/{shape}/s{seed} | {held}/{len(mine)} | {min(rs):.2f}–{max(rs):.2f}"
+                  f" | " + ("–" if nominal is None else
+                            f"{float(nominal['sr']):.2f} / {float(nominal['rs_rad_s']):.2f}") +
+                  f" | {mine[0]['episodes']} |")
+        if method.startswith("deployable"):
+            share = held / len(mine)
+            targets.append(f"- {method}/{shape}: SR >= 0.5 in {share:.0%} of the realities "
+                           f"against >= {deployable_share:.0%}: " +
+                           ("reached" if share >= deployable_share else "not reached"))
+    return md + ([""] + targets if targets else [])
