@@ -62,7 +62,7 @@ sim2sim_record=${T2M_SIM2SIM_RECORD:-benchmarks/sim2sim_v2_runs.csv}
 first_seed=${seeds%% *}
 export T2M_EVAL_STEPS=$eval_steps  # paper_table.py states it
 shapes="cylinder square hexagon"
-[ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
+[ -f "$bin" ] && [ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
 mkdir -p "$out"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; budget $budget, hybrid $hybrid_budget"
 

@@ -1,6 +1,5 @@
 #include "sim/task/action_space.h"
 
-#include <stdexcept>
 #include <string>
 
 namespace t2m::sim {
@@ -21,15 +20,6 @@ ActionSpace::ActionSpace(HandActuation actuation) : actuation_(actuation) {
     // In kHandJoints order a finger's J1 follows its J2.
     partner_.push_back(coupled && IsCoupledJoint(name) ? j + 1 : -1);
   }
-}
-
-ActionSpace ActionSpace::ForDim(int dim) {
-  if (dim == kNumHandJoints) return ActionSpace(HandActuation::kIndependent);
-  if (dim == kNumCoupledActions) return ActionSpace(HandActuation::kCoupled);
-  throw std::invalid_argument(
-      "a policy with " + std::to_string(dim) + " actions: expected " +
-      std::to_string(kNumHandJoints) + " (independent hand) or " +
-      std::to_string(kNumCoupledActions) + " (coupled hand, J0 per finger)");
 }
 
 }  // namespace t2m::sim

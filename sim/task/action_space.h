@@ -20,9 +20,6 @@ inline constexpr int kNumCoupledActions = 18;
 class ActionSpace {
  public:
   explicit ActionSpace(HandActuation actuation);
-  // The space a policy with `dim` outputs was trained in: 22 independent,
-  // 18 coupled; throws std::invalid_argument for any other size.
-  static ActionSpace ForDim(int dim);
 
   int dim() const { return static_cast<int>(joint_.size()); }
   HandActuation actuation() const { return actuation_; }

@@ -222,17 +222,18 @@ void AddInitTactileAndTorque(Fields& f) {
   f.Custom(
       "tactile.observation", "name",
       [](EnvParams& p, const YAML::Node& n) {
+        // One list of the values: the names are TactileObservationName's.
         const std::string v = n.as<std::string>();
-        if (v == "distance")
-          p.tactile.observation = TactileObservation::kDistance;
-        else if (v == "contact")
-          p.tactile.observation = TactileObservation::kContact;
-        else if (v == "pressure")
-          p.tactile.observation = TactileObservation::kPressure;
-        else
-          throw std::invalid_argument(
-              "tactile.observation '" + v +
-              "': expected distance, contact or pressure");
+        for (TactileObservation o :
+             {TactileObservation::kDistance, TactileObservation::kContact,
+              TactileObservation::kPressure})
+          if (v == TactileObservationName(o)) {
+            p.tactile.observation = o;
+            return;
+          }
+        throw std::invalid_argument("tactile.observation '" + v +
+                                    "': expected distance, contact or "
+                                    "pressure");
       },
       [](const EnvParams& p) {
         return std::string(TactileObservationName(p.tactile.observation));

@@ -60,19 +60,6 @@ TEST(ActionSpace, CoupledHasOneJ0PerFingerInItsJ2Slot) {
   EXPECT_DOUBLE_EQ(back[5], 0.5);
 }
 
-TEST(ActionSpace, ForDimNamesTheTwoSizes) {
-  EXPECT_EQ(ActionSpace::ForDim(22).actuation(), HandActuation::kIndependent);
-  EXPECT_EQ(ActionSpace::ForDim(18).actuation(), HandActuation::kCoupled);
-  try {
-    ActionSpace::ForDim(20);
-    FAIL() << "20 actions accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "a policy with 20 actions: expected 22 (independent hand) or 18 "
-              "(coupled hand, J0 per finger)");
-  }
-}
-
 EnvParams CoupledParams() {
   EnvParams p = QuietParams();
   p.scene.hand.actuation = HandActuation::kCoupled;
