@@ -147,5 +147,80 @@ TEST(PaperTableScript, MalformedRecordRowIsOneLineNamingIt) {
   EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
 }
 
+// The sections beyond the paper's layout, from run folders made here: each
+// seed's SR and RT spread, the robustness bands held, and the transfer
+// table of a sim2sim record, with their targets checked.
+TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
+  const std::string out = Dir() + "/paper_table_sections";
+  fs::remove_all(out);
+  for (int seed : {1, 2}) {
+    const std::string run = out + "/hybrid/cylinder/s" + std::to_string(seed);
+    fs::create_directories(run);
+    std::ofstream(run + "/done");
+    std::ofstream(run + "/eval.csv")
+        << "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,"
+           "sr_mean,rs_per_s\n"
+        << "x,cylinder,100,0.05,0.01,2.0," << (seed == 1 ? "0.4" : "0.6") << ","
+        << (seed == 1 ? 30 : 50) << "," << (seed == 1 ? "0.2" : "0.6")
+        << ",0.5\n";
+    // Seed 1 holds one band of two, seed 2 both.
+    std::ofstream(run + "/robustness.csv")
+        << "band,in_distribution,shape,sr,rs,rs_per_s,rt,rt_std,rt_count,"
+           "agents\n"
+        << "\"nominal\",1,cylinder,0.6,0.05,0.5,2,0.4,30,100\n"
+        << "\"lid friction x2\",0,cylinder," << (seed == 1 ? "0.1" : "0.7")
+        << ",0.03,0.3,3,0.5,10,100\n";
+  }
+  const std::string sim2sim = out + "/sim2sim.csv";
+  std::ofstream(sim2sim)
+      << "controller,lid,rate_hz,reality,episodes,rs_rad_s,sr,rt_s,rt_n,"
+         "rejected,watchdog_trips,dropped_by_link,deadline_misses,"
+         "physics_resets\n"
+      << "deployable_hybrid_cylinder_s1,cylinder,10,nominal,20,0.50,0.9,2,"
+         "18,0,0,0,0,0\n"
+      << "deployable_hybrid_cylinder_s1,cylinder,10,coupled,20,0.40,0.6,2,"
+         "12,0,0,0,0,0\n"
+      << "deployable_hybrid_cylinder_s1,cylinder,10,latency_60ms,20,0.10,0.0,"
+         ",0,0,0,0,0,0\n"
+      << "not_a_run_name,cylinder,10,nominal,20,0.9,1.0,1,20,0,0,0,0,0\n";
+  const std::string record = out + "/record.csv";
+  const Result r =
+      RunCommand({"/usr/bin/python3",
+                  std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py",
+                  out, "4000000", "2000000", record, sim2sim},
+                 60, {});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const std::string md = Slurp(out + "/paper_table.md");
+  // SR per seed in seed order; RT std 0.5 = mean(0.4, 0.6).
+  EXPECT_NE(md.find("| 0.20 / 0.60 | 0.50 (30/100, 50/100) |"),
+            std::string::npos)
+      << md;
+  // Bands held: 0.5 and 1.0 → 0.75 ± 0.35 over 2 seeds, of 2 bands.
+  EXPECT_NE(md.find("0.75 ± 0.35 (2; of 2)"), std::string::npos) << md;
+  EXPECT_NE(md.find("SR >= 0.5 on 75% of the bands (average over shapes) "
+                    "against >= 80%: not reached"),
+            std::string::npos)
+      << md;
+  // Transfer: 2 of 3 realities; RS range; nominal; the unnamed controller
+  // is not a run of the table.
+  EXPECT_NE(md.find("| deployable_hybrid/cylinder/s1 | 2/3 | 0.10–0.50 | "
+                    "0.90 / 0.50 | 20 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("SR >= 0.5 in 67% of the realities against >= 70%: not "
+                    "reached"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("not_a_run_name"), std::string::npos) << md;
+  // The record keeps the spread and the bands per run.
+  const std::vector<std::string> row =
+      RowFields(Slurp(record), "hybrid,40 mm,cylinder,2,");
+  ASSERT_EQ(row.size(), 16u);
+  EXPECT_EQ(row[10], "0.6");  // rt_std
+  EXPECT_EQ(row[11], "50");   // rt_agents
+  EXPECT_EQ(row[13], "2");    // robust_bands
+  EXPECT_EQ(row[14], "2");    // robust_ok
+}
+
 }  // namespace
 }  // namespace t2m
