@@ -30,7 +30,7 @@ def _mine(runs, method, shape):
 def spread_section(runs, methods):
     """Per method and shape: each seed's SR (the share of its agent batch
     that revolved in time), and RT's std across the agents that revolved at
-    all (with how many of the batch did)."""
+    all (seeds with two or more such agents; with how many of the batch did)."""
     md = ["", "Per-agent spread (40 mm): SR of each seed's agent batch, seeds in order; RT's "
           "std across the agents that made a revolution within the episode, mean over seeds, "
           "with those agents per seed (of the batch).", "",
@@ -44,7 +44,8 @@ def spread_section(runs, methods):
                 cells += ["–", "–"]
                 continue
             cells.append(" / ".join(f"{r.sr:.2f}" for r in mine))
-            std = _mean_std([r.rt_std for r in mine if r.rt_agents])
+            # A std needs two agents that revolved; one agent has none.
+            std = _mean_std([r.rt_std for r in mine if r.rt_agents and r.rt_agents >= 2])
             counts = ", ".join("?" if r.rt_agents is None else
                                f"{r.rt_agents}/{r.agents}" for r in mine)
             cells.append(("–" if std is None else f"{std[0]:.2f}") + f" ({counts})")

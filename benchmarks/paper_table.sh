@@ -39,8 +39,9 @@
 # default "mpc:100 sampling:16": evaluated like a run, nothing trained),
 # T2M_SIM2SIM_EPISODES (default 0, off: else sim2sim over DDS of the first
 # seed of every method and shape, EPISODES per reality, named
-# <method>_<shape>_s<seed> in T2M_SIM2SIM_RECORD, default
-# benchmarks/sim2sim_v2_runs.csv). Every finished run also gets
+# <method>_<shape>_s<seed> in T2M_SIM2SIM_RECORD, which it then needs; the
+# v2 task's is benchmarks/sim2sim_v2_runs.csv; the tables show the runs of
+# that record when it is set). Every finished run also gets
 # <run>/report.html with its seeds' curves beside its own.
 set -euo pipefail
 budget=${1:-4000000}
@@ -58,11 +59,15 @@ eval_steps=${T2M_EVAL_STEPS:-600}  # and the demos' episode length
 suite=${T2M_SUITE:-}
 model_based=${T2M_MODEL_BASED:-mpc:100 sampling:16}
 sim2sim_episodes=${T2M_SIM2SIM_EPISODES:-0}
-sim2sim_record=${T2M_SIM2SIM_RECORD:-benchmarks/sim2sim_v2_runs.csv}
+sim2sim_record=${T2M_SIM2SIM_RECORD:-}
 first_seed=${seeds%% *}
 export T2M_EVAL_STEPS=$eval_steps  # paper_table.py states it
 shapes="cylinder square hexagon"
 [ -f "$bin" ] && [ -x "$bin" ] || { echo "paper_table: no binary $bin (build first)" >&2; exit 2; }
+if [ "$sim2sim_episodes" -gt 0 ] && [ -z "$sim2sim_record" ]; then
+  echo "paper_table: T2M_SIM2SIM_EPISODES needs T2M_SIM2SIM_RECORD (the file that keeps the transfer rows)" >&2
+  exit 2
+fi
 mkdir -p "$out"
 echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; budget $budget, hybrid $hybrid_budget"
 
@@ -89,7 +94,7 @@ recorded() {  # method shape seed
 
 tables() {
   /usr/bin/python3 "$(dirname "$0")/paper_table.py" "$out" "$budget" "$hybrid_budget" "$record" \
-    "$sim2sim_record"
+    ${sim2sim_record:+"$sim2sim_record"}
 }
 
 train() {  # method shape seed

@@ -147,6 +147,24 @@ TEST(PaperTableScript, MalformedRecordRowIsOneLineNamingIt) {
   EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
 }
 
+// Transfer runs need a record to keep their rows: said in one line, before
+// anything is trained.
+TEST(PaperTableScript, Sim2SimWithoutARecordIsOneLine) {
+  const std::string out = Dir() + "/paper_table_no_sim2sim_record";
+  fs::remove_all(out);
+  const Result r = RunCommand(
+      {"/bin/bash", "-c",
+       std::string("cd '") + T2M_SOURCE_DIR +
+           "' && bash benchmarks/paper_table.sh 8192 8192 build '" + out + "'"},
+      60, {std::string("T2M_BIN=") + T2M_BINARY, "T2M_SIM2SIM_EPISODES=2"});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(r.output.find("paper_table: T2M_SIM2SIM_EPISODES needs "
+                          "T2M_SIM2SIM_RECORD"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // The sections beyond the paper's layout, from run folders made here: each
 // seed's SR and RT spread, the robustness bands held, and the transfer
 // table of a sim2sim record, with their targets checked.
