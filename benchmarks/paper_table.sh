@@ -42,7 +42,8 @@
 # <method>_<shape>_s<seed> in T2M_SIM2SIM_RECORD, which it then needs; the
 # v2 task's is benchmarks/sim2sim_v2_runs.csv; the tables show the runs of
 # that record when it is set). Every finished run also gets
-# <run>/report.html with its seeds' curves beside its own.
+# <run>/report.html with its seeds' curves beside its own. T2M_NOTEBOOK=0
+# skips executing the curves notebook (the tests execute it on its sample).
 set -euo pipefail
 budget=${1:-4000000}
 hybrid_budget=${2:-2000000}
@@ -230,7 +231,7 @@ for seed in $seeds; do
 done
 
 tables
-if command -v jupyter-nbconvert > /dev/null; then
+if [ "${T2M_NOTEBOOK:-1}" = 1 ] && command -v jupyter-nbconvert > /dev/null; then
   if T2M_DATA="$(realpath "$out")" jupyter-nbconvert --to notebook --execute \
     --output-dir "$out" notebooks/paper_table.ipynb > "$out/notebook.log" 2>&1; then
     echo "curves: $out/paper_table.ipynb, $out/curves_*.png"
