@@ -174,7 +174,7 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
   for (int seed : {1, 2}) {
     const std::string run = out + "/hybrid/cylinder/s" + std::to_string(seed);
     fs::create_directories(run);
-    std::ofstream(run + "/done");
+    std::ofstream(run + "/done").close();  // the finished-run marker
     std::ofstream(run + "/eval.csv")
         << "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,"
            "sr_mean,rs_per_s\n"
