@@ -130,6 +130,15 @@ def record_row(run):
             opt(run.robust_bands, "d"), opt(run.robust_ok, "d"), opt(run.robust_rs, ".6g")]
 
 
+def stats(values):
+    """(mean, std over seeds or 0 for one seed, n), or None for no value."""
+    values = [v for v in values if v is not None]
+    if not values:
+        return None
+    std = statistics.stdev(values) if len(values) > 1 else 0.0
+    return statistics.mean(values), std, len(values)
+
+
 def merge(local, recorded):
     """Local runs, and the recorded ones that are not here."""
     here = {run_key(r) for r in local}

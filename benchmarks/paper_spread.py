@@ -9,17 +9,9 @@ import os
 import re
 import statistics
 
-from paper_runs import ROBUST_SR
+from paper_runs import ROBUST_SR, stats
 
 SHAPES = ["cylinder", "square", "hexagon"]
-
-
-def _mean_std(values):
-    values = [v for v in values if v is not None]
-    if not values:
-        return None
-    return statistics.mean(values), statistics.stdev(values) if len(values) > 1 else 0.0, \
-        len(values)
 
 
 def _mine(runs, method, shape):
@@ -45,7 +37,7 @@ def spread_section(runs, methods):
                 continue
             cells.append(" / ".join(f"{r.sr:.2f}" for r in mine))
             # A std needs two agents that revolved; one agent has none.
-            std = _mean_std([r.rt_std for r in mine if r.rt_agents and r.rt_agents >= 2])
+            std = stats([r.rt_std for r in mine if r.rt_agents and r.rt_agents >= 2])
             counts = ", ".join("?" if r.rt_agents is None else
                                f"{r.rt_agents}/{r.agents}" for r in mine)
             cells.append(("–" if std is None else f"{std[0]:.2f}") + f" ({counts})")
@@ -67,8 +59,8 @@ def robustness_section(runs, methods, hybrid_share=0.8):
         cells, shares = [], []
         for shape in SHAPES:
             mine = [r for r in _mine(runs, method, shape) if r.robust_bands]
-            held = _mean_std([r.robust_ok / r.robust_bands for r in mine])
-            rs = _mean_std([r.robust_rs for r in mine])
+            held = stats([r.robust_ok / r.robust_bands for r in mine])
+            rs = stats([r.robust_rs for r in mine])
             cells.append("–" if held is None else
                          f"{held[0]:.2f} ± {held[1]:.2f} ({held[2]}; of {mine[0].robust_bands})")
             cells.append("–" if rs is None else f"{rs[0]:.4f} ± {rs[1]:.4f}")

@@ -28,7 +28,7 @@ import statistics
 import sys
 
 from paper_runs import (RECORD_COLUMNS, merge, metrics_rows, read_record, read_runs,
-                        record_row, run_key)
+                        record_row, run_key, stats)
 from paper_spread import robustness_section, sim2sim_section, spread_section
 
 SHAPES = ["cylinder", "square", "hexagon"]
@@ -71,15 +71,6 @@ def paper_values():
         for r in csv.DictReader(f):
             table[(r["method"], r["shape"])] = {m: float(r[m]) for m in METRICS}
     return table
-
-
-def stats(values):
-    """(mean, std over seeds or 0 for one seed, n), or None for no value."""
-    values = [v for v in values if v is not None]
-    if not values:
-        return None
-    std = statistics.stdev(values) if len(values) > 1 else 0.0
-    return statistics.mean(values), std, len(values)
 
 
 def cells(runs, method, size):
