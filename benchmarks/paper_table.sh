@@ -31,7 +31,8 @@
 # configs), T2M_EVAL_STEPS=100 (evaluations and demo episodes of 10 s at its 10 Hz,
 # as 600 steps are at 60 Hz),
 # T2M_SUITE=robustness (each run also gets robustness.csv), and its own
-# T2M_RECORD and out-dir.
+# T2M_RECORD and out-dir. Every config the selected runs need must be in
+# T2M_CONFIGS: the script names the missing ones before it runs anything.
 # Env: T2M_SEEDS (default "1 2 3"), T2M_VARIANT_SEEDS (CPR+RR and CRR+RR,
 # default "1"), T2M_ONLY (a regex on the run path: run only those),
 # T2M_BIN (the binary; copy it away from the build tree for long runs),
@@ -69,8 +70,6 @@ if [ "$sim2sim_episodes" -gt 0 ] && [ -z "$sim2sim_record" ]; then
   echo "paper_table: T2M_SIM2SIM_EPISODES needs T2M_SIM2SIM_RECORD (the file that keeps the transfer rows)" >&2
   exit 2
 fi
-mkdir -p "$out"
-echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; budget $budget, hybrid $hybrid_budget"
 
 # MPC demonstrations per shape, shared by the hybrid's seeds: the 8 of 32
 # episodes that turned the lid furthest (on the square the MPC turns the lid
@@ -84,6 +83,33 @@ demos() {  # shape
     --out "$dir" --episodes 32 --keep-best 8 --steps "$eval_steps" > "$dir.log" 2>&1
   echo "$((SECONDS - t0))" > "$dir/wall_s"
   echo "demos $1: $(grep -E 'tracked' "$dir.log" | tail -n 1)"
+}
+
+# The config a run trains on (the hybrid: Tac2Motion's, warm-started).
+config_of() {  # method shape
+  case $1 in
+    hybrid) echo "$configs/tac2motion_$2.yaml" ;;
+    all_lids) echo "$configs/tac2motion_all_lids.yaml" ;;
+    *) echo "$configs/$1_$2.yaml" ;;
+  esac
+}
+
+# The runs as "method shape seed" lines, in the order that fills the table
+# seed by seed (seed 1 of every cell first).
+plan() {
+  local seed shape method vseed
+  for seed in $seeds; do
+    for method in hybrid tac2motion baseline; do
+      for shape in $shapes; do echo "$method $shape $seed"; done
+    done
+    if [ -f "$configs/tac2motion_all_lids.yaml" ]; then echo "all_lids all $seed"; fi
+    for vseed in $variant_seeds; do
+      [ "$vseed" = "$seed" ] || continue
+      for method in cpr_rr crr_rr; do
+        for shape in $shapes; do echo "$method $shape $seed"; done
+      done
+    done
+  done
 }
 
 # True if the record holds the run (the all-lids run: any of its lids).
@@ -107,11 +133,9 @@ train() {  # method shape seed
     return 0
   fi
   if [ ! -f "$dir/done" ]; then
-    local config="$configs/${method}_$shape.yaml" steps=$budget extra=()
-    case $method in
-      hybrid) config="$configs/tac2motion_$shape.yaml"; steps=$hybrid_budget ;;
-      all_lids) config="$configs/tac2motion_all_lids.yaml" ;;
-    esac
+    local config steps=$budget extra=()
+    config=$(config_of "$method" "$shape")
+    [ "$method" = hybrid ] && steps=$hybrid_budget
     # Warm starts clone the demos once, then keep a decaying BC term (the
     # same --set on resume: it is part of the experiment).
     if [ "$method" = hybrid ] || [ "$method" = all_lids ]; then
@@ -213,22 +237,33 @@ evaluate() {  # run-dir shape
   fi
 }
 
+# Every config the selected runs need, checked before hours of training (a
+# missing one would stop the script at its run, after the ones before it).
+missing=$( {
+  plan | while read -r method shape seed; do
+    [[ "$out/$method/$shape/s$seed" =~ $only ]] || continue
+    [ -f "$(config_of "$method" "$shape")" ] || config_of "$method" "$shape"
+  done
+  for controller in $model_based; do  # model_row: the shape's Tac2Motion task
+    for shape in $shapes; do
+      if [[ "$out/${controller%%:*}/$shape/s1" =~ $only ]]; then
+        [ -f "$configs/tac2motion_$shape.yaml" ] || echo "$configs/tac2motion_$shape.yaml"
+      fi
+    done
+  done
+} | sort -u | tr '\n' ' ')
+if [ -n "$missing" ]; then
+  echo "paper_table: no config ${missing% } (T2M_CONFIGS=$configs)" >&2
+  exit 2
+fi
+mkdir -p "$out"
+echo "machine: $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores; budget $budget, hybrid $hybrid_budget"
+
 for controller in $model_based; do
   for shape in $shapes; do model_row "${controller%%:*}" "${controller##*:}" "$shape"; done
 done
-for seed in $seeds; do
-  for shape in $shapes; do train hybrid "$shape" "$seed"; done
-  for method in tac2motion baseline; do
-    for shape in $shapes; do train "$method" "$shape" "$seed"; done
-  done
-  if [ -f "$configs/tac2motion_all_lids.yaml" ]; then train all_lids all "$seed"; fi
-  for vseed in $variant_seeds; do
-    [ "$vseed" = "$seed" ] || continue
-    for method in cpr_rr crr_rr; do
-      for shape in $shapes; do train "$method" "$shape" "$seed"; done
-    done
-  done
-done
+# fd 3: the trainer and evaluations must not read the plan from stdin.
+while read -r -u 3 method shape seed; do train "$method" "$shape" "$seed"; done 3< <(plan)
 
 tables
 if [ "${T2M_NOTEBOOK:-1}" = 1 ] && command -v jupyter-nbconvert > /dev/null; then

@@ -165,6 +165,38 @@ TEST(PaperTableScript, Sim2SimWithoutARecordIsOneLine) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A config the selected runs need and T2M_CONFIGS lacks is named in one
+// line before anything runs (it once stopped a night's runs at the baseline
+// on the square, after the runs before it).
+TEST(PaperTableScript, AMissingConfigIsOneLineBeforeAnyRun) {
+  const std::string out = Dir() + "/paper_table_missing_config";
+  const std::string configs = Dir() + "/paper_table_configs";
+  fs::remove_all(out);
+  fs::remove_all(configs);
+  fs::create_directories(configs);
+  for (const char* shape : {"cylinder", "square", "hexagon"}) {
+    const std::string name = std::string("tac2motion_") + shape + ".yaml";
+    fs::copy_file(std::string(T2M_SOURCE_DIR) + "/configs/v2/" + name,
+                  configs + "/" + name);
+  }
+  const Result r = RunCommand(
+      {"/bin/bash", "-c",
+       std::string("cd '") + T2M_SOURCE_DIR +
+           "' && bash benchmarks/paper_table.sh 8192 8192 build '" + out + "'"},
+      60,
+      {std::string("T2M_BIN=") + T2M_BINARY, "T2M_CONFIGS=" + configs,
+       "T2M_SEEDS=1", "T2M_ONLY=hybrid/cylinder|baseline/square"});
+  EXPECT_EQ(r.rc, 2) << r.output;
+  EXPECT_NE(
+      r.output.find("paper_table: no config " + configs +
+                    "/baseline_square.yaml (T2M_CONFIGS=" + configs + ")\n"),
+      std::string::npos)
+      << r.output;
+  // Only the selected runs' configs: the baseline on the cylinder is not one.
+  EXPECT_EQ(r.output.find("baseline_cylinder"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 // The sections beyond the paper's layout, from run folders made here: each
 // seed's SR and RT spread, the robustness bands held, and the transfer
 // table of a sim2sim record, with their targets checked.
