@@ -187,10 +187,10 @@ report() {  # run-dir
 transfer() {  # run-dir method shape seed
   local dir=$1 name="$2_$3_s$4"
   [ "$sim2sim_episodes" -gt 0 ] && [ ! -f "$dir/sim2sim.csv" ] || return 0
-  local lid=()
-  [ "$3" = all ] && lid=(T2M_LID=cylinder)
+  local lid_env=()
+  [ "$3" = all ] && lid_env=(T2M_LID=cylinder)
   echo "$(date +%H:%M) $name: sim2sim, $sim2sim_episodes episodes per reality"
-  env "${lid[@]}" T2M_BIN="$bin" T2M_NAME="$name" bash "$(dirname "$0")/sim2sim.sh" \
+  env "${lid_env[@]}" T2M_BIN="$bin" T2M_NAME="$name" bash "$(dirname "$0")/sim2sim.sh" \
     "$dir/policy.pt" "$sim2sim_episodes" "$build" "$dir/sim2sim" > "$dir/sim2sim.log" 2>&1
   /usr/bin/python3 "$(dirname "$0")/sim2sim_table.py" "$sim2sim_record" \
     "$dir/sim2sim/sim2sim.csv" > /dev/null
