@@ -176,8 +176,8 @@ TEST(PaperTableScript, AMissingConfigIsOneLineBeforeAnyRun) {
   fs::create_directories(configs);
   for (const char* shape : {"cylinder", "square", "hexagon"}) {
     const std::string name = std::string("tac2motion_") + shape + ".yaml";
-    fs::copy_file(std::string(T2M_SOURCE_DIR) + "/configs/v2/" + name,
-                  configs + "/" + name);
+    fs::copy_file(fs::path(T2M_SOURCE_DIR) / "configs/v2" / name,
+                  fs::path(configs) / name);
   }
   const Result r = RunCommand(
       {"/bin/bash", "-c",
