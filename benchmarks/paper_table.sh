@@ -204,7 +204,7 @@ model_row() {  # controller agents shape
   if [ ! -f "$dir/eval.csv" ]; then
     mkdir -p "$dir"
     echo "$(date +%H:%M) $1/$3: eval, $2 agents"
-    "$bin" eval --controller "$1" --config "$configs/tac2motion_$3.yaml" --lid "$3" \
+    "$bin" eval --controller "$1" --config "$(config_of hybrid "$3")" --lid "$3" \
       --agents "$2" --steps "$eval_steps" --seed "$eval_seed" --csv "$dir/eval.csv" \
       > "$dir/eval.log" 2>&1 || { echo "$1/$3: eval failed, see $dir/eval.log" >&2; exit 1; }
   fi
@@ -242,16 +242,14 @@ evaluate() {  # run-dir shape
 missing=$( {
   plan | while read -r method shape seed; do
     [[ "$out/$method/$shape/s$seed" =~ $only ]] || continue
-    [ -f "$(config_of "$method" "$shape")" ] || config_of "$method" "$shape"
+    config_of "$method" "$shape"
   done
   for controller in $model_based; do  # model_row: the shape's Tac2Motion task
     for shape in $shapes; do
-      if [[ "$out/${controller%%:*}/$shape/s1" =~ $only ]]; then
-        [ -f "$configs/tac2motion_$shape.yaml" ] || echo "$configs/tac2motion_$shape.yaml"
-      fi
+      if [[ "$out/${controller%%:*}/$shape/s1" =~ $only ]]; then config_of hybrid "$shape"; fi
     done
   done
-} | sort -u | tr '\n' ' ')
+} | sort -u | while read -r config; do [ -f "$config" ] || echo "$config"; done | tr '\n' ' ')
 if [ -n "$missing" ]; then
   echo "paper_table: no config ${missing% } (T2M_CONFIGS=$configs)" >&2
   exit 2
