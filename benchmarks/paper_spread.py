@@ -114,3 +114,31 @@ def sim2sim_section(path, deployable_share=0.7):
                            f"against >= {deployable_share:.0%}: " +
                            ("reached" if share >= deployable_share else "not reached"))
     return md + ([""] + targets if targets else [])
+
+
+def separation_lines(t2m, base):
+    """Per shape: Tac2Motion's margin over the baseline against the seed
+    spread (sum of the two stds), in SR and in RS: RS still separates
+    methods where both have SR 0 (the v2 task's action limit). With one
+    seed on a side there is no spread to compare with. `t2m`, `base`: paper_table.cells() dicts."""
+    md = []
+    for shape in SHAPES:
+        parts = []
+        for metric, digits in (("sr", 2), ("rs", 4)):
+            a, b = t2m.get((shape, metric)), base.get((shape, metric))
+            if not (a and b):
+                continue
+            margin, spread = a[0] - b[0], a[1] + b[1]
+            if min(a[2], b[2]) < 2:
+                verdict = "one seed on a side: no spread measured"
+            elif margin > spread:
+                verdict = "above by more than the spread"
+            elif -margin > spread:
+                verdict = "below by more than the spread"
+            else:
+                verdict = "not separated"
+            parts.append(f"{metric.upper()} {margin:+.{digits}f}, seed spread (sum of stds) "
+                         f"{spread:.{digits}f} over {a[2]}/{b[2]} seeds: {verdict}")
+        if parts:
+            md.append(f"- {shape}: Tac2Motion − baseline " + "; ".join(parts))
+    return md

@@ -29,7 +29,7 @@ import sys
 
 from paper_runs import (RECORD_COLUMNS, merge, metrics_rows, read_record, read_runs,
                         record_row, run_key, stats)
-from paper_spread import robustness_section, sim2sim_section, spread_section
+from paper_spread import robustness_section, separation_lines, sim2sim_section, spread_section
 
 SHAPES = ["cylinder", "square", "hexagon"]
 ALL_LIDS_NAME = "Tac2Motion, one policy for all lids"
@@ -200,13 +200,7 @@ def main():
         md.append(f"- {label}: SR avg {fmt(s, 'sr')} against >= {target}: " +
                   ("not measured yet" if s is None else
                    "reached" if s[0] >= target else "not reached"))
-    for shape in SHAPES:
-        a, b = t2m.get((shape, "sr")), base.get((shape, "sr"))
-        if a and b:
-            margin, spread = a[0] - b[0], a[1] + b[1]
-            md.append(f"- {shape}: Tac2Motion − baseline SR {margin:+.2f}, seed spread "
-                      f"(sum of stds) {spread:.2f}: " +
-                      ("above by more than the spread" if margin > spread else "not separated"))
+    md += separation_lines(t2m, base)
 
     named = [(m, n) for m, n, _ in METHODS]
     md += spread_section(runs, named)

@@ -272,5 +272,63 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
   EXPECT_EQ(row[14], "2");    // robust_ok
 }
 
+// Tac2Motion against the baseline per shape, in SR and in RS, against the
+// seed spread: RS separates where SR is 0 for both, and one seed on a side
+// is named as having no spread rather than judged.
+TEST(PaperTableScript, TheMarginOverTheBaselineIsJudgedAgainstTheSeedSpread) {
+  const std::string out = Dir() + "/paper_table_separation";
+  fs::remove_all(out);
+  // {method, shape, seed, rs}; SR 0 everywhere.
+  struct Run {
+    const char* method;
+    const char* shape;
+    int seed;
+    double rs;
+  };
+  for (const Run& run : {Run{"tac2motion", "cylinder", 1, 0.040},
+                         Run{"tac2motion", "cylinder", 2, 0.050},
+                         Run{"baseline", "cylinder", 1, 0.010},
+                         Run{"baseline", "cylinder", 2, 0.012},
+                         Run{"tac2motion", "square", 1, 0.030},
+                         Run{"tac2motion", "square", 2, 0.002},
+                         Run{"baseline", "square", 1, 0.010},
+                         Run{"baseline", "square", 2, 0.012},
+                         Run{"tac2motion", "hexagon", 1, 0.050},
+                         Run{"baseline", "hexagon", 1, 0.005}}) {
+    const fs::path dir = fs::path(out) / run.method / run.shape /
+                         ("s" + std::to_string(run.seed));
+    fs::create_directories(dir);
+    std::ofstream((dir / "done").string()).close();
+    std::ofstream((dir / "eval.csv").string())
+        << "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,"
+           "sr_mean,rs_per_s\n"
+        << "x," << run.shape << ",100," << run.rs << ",0.01,,,0,0,"
+        << run.rs * 10 << "\n";
+  }
+  const Result r =
+      RunCommand({"/usr/bin/python3",
+                  std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py",
+                  out, "4000000", "2000000"},
+                 60, {});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  const std::string md = Slurp(out + "/paper_table.md");
+  // Cylinder: RS +0.034 against stds 0.0071 + 0.0014.
+  EXPECT_NE(md.find("- cylinder: Tac2Motion − baseline SR +0.00, seed spread "
+                    "(sum of stds) 0.00 over 2/2 seeds: not separated; RS "
+                    "+0.0340, seed spread (sum of stds) 0.0085 over 2/2 "
+                    "seeds: above by more than the spread"),
+            std::string::npos)
+      << md;
+  // Square: one good seed and one that never turned: +0.005 within 0.0212.
+  EXPECT_NE(md.find("RS +0.0050, seed spread (sum of stds) 0.0212 over 2/2 "
+                    "seeds: not separated"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("RS +0.0450, seed spread (sum of stds) 0.0000 over 1/1 "
+                    "seeds: one seed on a side: no spread measured"),
+            std::string::npos)
+      << md;
+}
+
 }  // namespace
 }  // namespace t2m
