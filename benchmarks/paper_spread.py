@@ -76,7 +76,9 @@ def robustness_section(runs, methods, hybrid_share=0.8):
     return md + ([""] + targets if targets else [])
 
 
-NAME = re.compile(r"^(?P<method>[a-z_]+?)_(?P<shape>cylinder|square|hexagon|all)_s(?P<seed>\d+)$")
+# Method names may hold digits (tac2motion).
+NAME = re.compile(r"^(?P<method>[a-z0-9_]+?)_(?P<shape>cylinder|square|hexagon|all)"
+                  r"_s(?P<seed>\d+)$")
 
 
 def sim2sim_section(path, deployable_share=0.7):
@@ -120,7 +122,8 @@ def separation_lines(t2m, base):
     """Per shape: Tac2Motion's margin over the baseline against the seed
     spread (sum of the two stds), in SR and in RS: RS still separates
     methods where both have SR 0 (the v2 task's action limit). With one
-    seed on a side there is no spread to compare with. `t2m`, `base`: paper_table.cells() dicts."""
+    seed on a side there is no spread to compare with.
+    `t2m`, `base`: paper_table.cells() dicts."""
     md = []
     for shape in SHAPES:
         parts = []

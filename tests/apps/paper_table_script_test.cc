@@ -232,6 +232,7 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
          "12,0,0,0,0,0\n"
       << "deployable_hybrid_cylinder_s1,cylinder,10,latency_60ms,20,0.10,0.0,"
          ",0,0,0,0,0,0\n"
+      << "tac2motion_square_s1,square,10,nominal,10,0.52,0.0,,0,0,0,0,0,0\n"
       << "not_a_run_name,cylinder,10,nominal,20,0.9,1.0,1,20,0,0,0,0,0\n";
   const std::string record = out + "/record.csv";
   const Result r =
@@ -262,6 +263,11 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("not_a_run_name"), std::string::npos) << md;
+  // A method name with a digit is a run of the table too.
+  EXPECT_NE(md.find("| tac2motion/square/s1 | 0/1 | 0.52–0.52 | 0.00 / 0.52 | "
+                    "10 |"),
+            std::string::npos)
+      << md;
   // The record keeps the spread and the bands per run.
   const std::vector<std::string> row =
       RowFields(Slurp(record), "hybrid,40 mm,cylinder,2,");
