@@ -56,6 +56,20 @@ constexpr char kNewRecordHeader[] =
     "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s,rt_std,"
     "rt_agents,agents,robust_bands,robust_ok,robust_rs\n";
 
+// eval.csv's columns, as `tac2motion eval --csv` writes them.
+constexpr char kEvalHeader[] =
+    "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,sr_mean,"
+    "rs_per_s\n";
+
+// benchmarks/paper_table.py alone: OUT BUDGET HYBRID_BUDGET [RECORD [SIM2SIM]].
+Result RunTables(const std::vector<std::string>& args) {
+  std::vector<std::string> command = {
+      "/usr/bin/python3",
+      std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py"};
+  command.insert(command.end(), args.begin(), args.end());
+  return RunCommand(command, 60, {});
+}
+
 TEST(PaperTableScript,
      RestartsARunStoppedBeforeItsFirstCheckpointAndSkipsFinishedOnes) {
   const std::string out = Dir() + "/paper_table";
@@ -134,11 +148,7 @@ TEST(PaperTableScript, MalformedRecordRowIsOneLineNamingIt) {
   std::ofstream(record) << kRecordHeader
                         << "baseline,40 mm,square,1,0.001,,0,4001792,996,936\n"
                         << "baseline,40 mm,square,2,not-a-number,,0,1,1,1\n";
-  const Result r =
-      RunCommand({"/usr/bin/python3",
-                  std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py",
-                  out, "4000000", "2000000", record},
-                 60, {});
+  const Result r = RunTables({out, "4000000", "2000000", record});
   EXPECT_NE(r.rc, 0);
   EXPECT_NE(
       r.output.find("paper_table.py: " + record + ":3: malformed run row"),
@@ -208,11 +218,9 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
     fs::create_directories(run);
     std::ofstream(run + "/done").close();  // the finished-run marker
     std::ofstream(run + "/eval.csv")
-        << "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,"
-           "sr_mean,rs_per_s\n"
-        << "x,cylinder,100,0.05,0.01,2.0," << (seed == 1 ? "0.4" : "0.6") << ","
-        << (seed == 1 ? 30 : 50) << "," << (seed == 1 ? "0.2" : "0.6")
-        << ",0.5\n";
+        << kEvalHeader << "x,cylinder,100,0.05,0.01,2.0,"
+        << (seed == 1 ? "0.4" : "0.6") << "," << (seed == 1 ? 30 : 50) << ","
+        << (seed == 1 ? "0.2" : "0.6") << ",0.5\n";
     // Seed 1 holds one band of two, seed 2 both.
     std::ofstream(run + "/robustness.csv")
         << "band,in_distribution,shape,sr,rs,rs_per_s,rt,rt_std,rt_count,"
@@ -235,11 +243,7 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
       << "tac2motion_square_s1,square,10,nominal,10,0.52,0.0,,0,0,0,0,0,0\n"
       << "not_a_run_name,cylinder,10,nominal,20,0.9,1.0,1,20,0,0,0,0,0\n";
   const std::string record = out + "/record.csv";
-  const Result r =
-      RunCommand({"/usr/bin/python3",
-                  std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py",
-                  out, "4000000", "2000000", record, sim2sim},
-                 60, {});
+  const Result r = RunTables({out, "4000000", "2000000", record, sim2sim});
   ASSERT_EQ(r.rc, 0) << r.output;
   const std::string md = Slurp(out + "/paper_table.md");
   // SR per seed in seed order; RT std 0.5 = mean(0.4, 0.6).
@@ -306,16 +310,10 @@ TEST(PaperTableScript, TheMarginOverTheBaselineIsJudgedAgainstTheSeedSpread) {
     fs::create_directories(dir);
     std::ofstream((dir / "done").string()).close();
     std::ofstream((dir / "eval.csv").string())
-        << "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,"
-           "sr_mean,rs_per_s\n"
-        << "x," << run.shape << ",100," << run.rs << ",0.01,,,0,0,"
-        << run.rs * 10 << "\n";
+        << kEvalHeader << "x," << run.shape << ",100," << run.rs
+        << ",0.01,,,0,0," << run.rs * 10 << "\n";
   }
-  const Result r =
-      RunCommand({"/usr/bin/python3",
-                  std::string(T2M_SOURCE_DIR) + "/benchmarks/paper_table.py",
-                  out, "4000000", "2000000"},
-                 60, {});
+  const Result r = RunTables({out, "4000000", "2000000"});
   ASSERT_EQ(r.rc, 0) << r.output;
   const std::string md = Slurp(out + "/paper_table.md");
   // Cylinder: RS +0.034 against stds 0.0071 + 0.0014.
