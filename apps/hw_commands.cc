@@ -47,6 +47,7 @@ void RunHwsim(const HwsimOptions& o) {
     overrides.insert(overrides.end(), reality.env_overrides.begin(),
                      reality.env_overrides.end());
     sim.link = reality.link;
+    sim.randomize_physics = reality.randomize;
     spdlog::info("hwsim: reality '{}': {}", reality.name, reality.description);
   }
   ControllerChoice env_of;
@@ -236,6 +237,8 @@ void RegisterHwCommands(CLI::App& app) {
   hwsim->add_flag("--echo", hs->sim.echo,
                   "latency benchmark: echo every command (no physics)");
   hwsim->add_option("--summary", hs->summary, "write the final summary here");
+  hwsim->add_option("--seed", hs->sim.physics_seed,
+                    "a randomized reality's physics draw (one per episode)");
   hwsim
       ->add_option("--reality", hs->reality,
                    "physics and link unlike training (configs/reality/)")

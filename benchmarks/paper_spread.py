@@ -84,7 +84,9 @@ NAME = re.compile(r"^(?P<method>[a-z0-9_]+?)_(?P<shape>cylinder|square|hexagon|a
 def sim2sim_section(path, deployable_share=0.7):
     """Per controller of the sim2sim record named <method>_<shape>_s<seed>
     (benchmarks/paper_table.sh names them so): realities with SR >= 0.5,
-    RS over the realities and on the nominal one. Over DDS, in rad/s."""
+    RS over the realities, on the nominal one (the unrandomized scene) and
+    on the trained one (the training physics drawn per episode: what eval
+    measures in-sim). Over DDS, in rad/s."""
     if not path or not os.path.exists(path):
         return []
     with open(path, newline="") as f:
@@ -98,18 +100,20 @@ def sim2sim_section(path, deployable_share=0.7):
         return []
     md = ["", f"Transfer over DDS (benchmarks/sim2sim.sh, one seed per method and shape, "
           f"every shipped reality; record {path}): realities with SR >= 0.5, RS [rad/s] "
-          "lowest–highest over the realities and on the nominal one, episodes per reality.", "",
+          "lowest–highest over the realities, SR / RS on the nominal one (the unrandomized "
+          "scene) and on the trained one (the training physics drawn per episode), episodes "
+          "per reality.", "",
           "| run | realities with SR >= 0.5 | RS [rad/s] over realities | nominal SR / RS "
-          "| episodes |", "|---|---|---|---|---|"]
+          "| trained SR / RS | episodes |", "|---|---|---|---|---|---|"]
     targets = []
     for (method, shape, seed), mine in sorted(by_controller.items()):
         held = sum(float(r["sr"]) >= 0.5 for r in mine)
         rs = [float(r["rs_rad_s"]) for r in mine]
-        nominal = next((r for r in mine if r["reality"] == "nominal"), None)
+        def sr_rs(reality):
+            r = next((r for r in mine if r["reality"] == reality), None)
+            return "–" if r is None else f"{float(r['sr']):.2f} / {float(r['rs_rad_s']):.2f}"
         md.append(f"| {method}/{shape}/s{seed} | {held}/{len(mine)} | {min(rs):.2f}–{max(rs):.2f}"
-                  f" | " + ("–" if nominal is None else
-                            f"{float(nominal['sr']):.2f} / {float(nominal['rs_rad_s']):.2f}") +
-                  f" | {mine[0]['episodes']} |")
+                  f" | {sr_rs('nominal')} | {sr_rs('trained')} | {mine[0]['episodes']} |")
         if method.startswith("deployable"):
             share = held / len(mine)
             targets.append(f"- {method}/{shape}: SR >= 0.5 in {share:.0%} of the realities "

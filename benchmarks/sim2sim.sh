@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Sim-to-sim transfer over DDS: deploys a policy (or a registered controller)
 # at its own rate into every reality in configs/reality/ (physics and links
-# it never trained on), EPISODES episodes each from evenly spread start
-# angles, a new hwsim per episode. Per reality: RS (rad/s, hwsim's true lid
-# angle over the time it ran), SR over DDS (first revolution within the
-# shape's limit), RT, commands rejected by the hand, watchdog trips, deploy
-# deadline misses; then the fraction of realities with SR >= 0.5. Deploy
-# gets --any-actuation: a policy trained on one J1/J2 actuation deployed
-# onto the other is one of the transfers measured.
+# it never trained on, and `trained`: its training physics drawn per
+# episode), EPISODES episodes each from evenly spread start angles, a new
+# hwsim per episode (a randomized reality's draw is hwsim --seed i+1). Per
+# reality: RS (rad/s, hwsim's true lid angle over the time it ran), SR over
+# DDS (first revolution within the shape's limit), RT, commands rejected by
+# the hand, watchdog trips, deploy deadline misses; then the fraction of
+# realities with SR >= 0.5. Deploy gets --any-actuation: a policy trained on
+# one J1/J2 actuation deployed onto the other is one of the transfers
+# measured.
 #   benchmarks/sim2sim.sh POLICY.pt|CONTROLLER [EPISODES] [BUILD] [OUT]
 # Environment: T2M_LID (a controller's lid, or the policy's lid to deploy
 # on; default: the policy's own, cylinder for a controller), T2M_CONFIG (a
@@ -61,7 +63,7 @@ run_episode() {
   grep -q "hand.actuation: *coupled" "$reality" && deploy_hand=real
   grep -q "hand.actuation: *independent" "$reality" && deploy_hand=sim
   "$bin" hwsim --domain "$domain" "${hand_env[@]}" --lid "$lid" \
-    --reality "$reality" --lid-angle "$angle" \
+    --reality "$reality" --lid-angle "$angle" --seed $((i + 1)) \
     --summary "$out/episodes/$tag.hand.txt" > "$out/episodes/$tag.hand.log" 2>&1 &
   hand_pid=$!
   if ! "$bin" deploy --domain "$domain" "${who[@]}" --lid "$lid" --rate "$rate" \

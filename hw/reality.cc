@@ -128,11 +128,20 @@ Reality ParseReality(const std::string& text, const std::string& path) {
         r.env_overrides.push_back(name + "=" +
                                   scalar(s.second, "set: " + name));
       }
+    } else if (key == "randomize") {
+      const std::string value = scalar(kv.second, key);
+      if (value != "true" && value != "false") {
+        std::string message = path;
+        message += ": randomize: expected true or false, not '" + value + "'";
+        throw std::invalid_argument(message);
+      }
+      r.randomize = value == "true";
     } else if (key == "link") {
       ReadLink(kv.second, path, r.link);
     } else {
       std::string message = path;
-      message += ": " + key + ": unknown key (description, set, link)";
+      message +=
+          ": " + key + ": unknown key (description, set, randomize, link)";
       throw std::invalid_argument(message);
     }
   }

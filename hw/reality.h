@@ -1,8 +1,9 @@
 // A reality for hwsim (`hwsim --reality configs/reality/NAME.yaml`): fixed
 // physics that differ from training (env keys at fixed values, e.g. the
-// coupled hand, softer actuators, a heavier lid) and the link between the
-// controller and the hand (latency, state rate, lost commands). sim2sim
-// deploys a policy into each one to measure whether it transfers.
+// coupled hand, softer actuators, a heavier lid), or the training
+// distribution's physics drawn per episode (`randomize: true`), and the link
+// between the controller and the hand (latency, state rate, lost commands).
+// sim2sim deploys a policy into each one to measure whether it transfers.
 #ifndef T2M_HW_REALITY_H_
 #define T2M_HW_REALITY_H_
 
@@ -32,10 +33,14 @@ struct Reality {
   std::string description;  // one line
   // Env overrides "key=value" applied over the controller's own env.
   std::vector<std::string> env_overrides;
+  // Draw the env's training randomization of the physics for this episode
+  // (sim/task/training_physics.h), seeded by hwsim --seed.
+  bool randomize = false;
   LinkParams link;
 };
 
-// Reads and checks a reality YAML (keys: description, set, link); throws
+// Reads and checks a reality YAML (keys: description, set,
+// randomize, link); throws
 // std::invalid_argument with the file and the key on anything wrong.
 Reality LoadReality(const std::string& path);
 // The same from YAML text; `path` names it in errors (and gives its name).

@@ -18,6 +18,7 @@
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_assembly.h"
 #include "sim/task/joint_target_loop.h"
+#include "sim/task/training_physics.h"
 
 namespace t2m::hw {
 namespace {
@@ -85,7 +86,7 @@ std::string SimHandSummary::Describe() const {
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode),
       lid_rotation, running_rotation, running_seconds, revolution, left,
       physics_resets, (unsigned long long)commands_dropped);
-  return text;
+  return std::string(text) + "; physics " + physics;
 }
 
 SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
@@ -107,7 +108,17 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   // hwsim serves raw readings, so any encoder will do for the assembly.
   const sim::EnvAssembly assembly(env, sim::MakeTactileEncoder("pooled", 1));
   const sim::Scene& scene = assembly.scene();
-  const mjModel* m = scene.model();
+  sim::ModelPtr trained;  // a randomized reality's copy of the model
+  std::string physics = "nominal";
+  if (options.randomize_physics) {
+    trained = sim::CopyModel(scene.model());
+    physics = sim::DrawTrainingPhysics(scene, env.randomization,
+                                       options.physics_seed, trained.get())
+                  .Describe();
+    spdlog::info("hwsim: training physics (seed {}): {}", options.physics_seed,
+                 physics);
+  }
+  const mjModel* m = trained ? trained.get() : scene.model();
   sim::DataPtr data = sim::MakeData(m);
   const sim::SceneIndex& index = scene.index();
   const sim::JointValues& pregrasp = assembly.pregrasp();
@@ -154,6 +165,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   msg::LidState lid_msg;
 
   SimHandSummary summary;
+  summary.physics = physics;
   const double lid_start = scene.LidAngle(data.get());
   int64_t running_since = -1;  // tick of the first running tick
   int64_t running_ticks = 0;

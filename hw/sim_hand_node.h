@@ -7,6 +7,7 @@
 #define T2M_HW_SIM_HAND_NODE_H_
 
 #include <atomic>
+#include <cstdint>
 #include <string>
 
 #include "hw/bridge_config.h"
@@ -28,6 +29,10 @@ struct SimHandOptions {
   double joint_ema = -1;
   // The reality's link (latency, state rate, drops); ideal by default.
   LinkParams link;
+  // A `randomize: true` reality: this run's physics is one draw of the env's
+  // training randomization from `physics_seed`; false = the nominal scene.
+  bool randomize_physics = false;
+  uint64_t physics_seed = 1;
 };
 
 struct SimHandSummary {
@@ -44,7 +49,8 @@ struct SimHandSummary {
   double first_revolution_s = -1;
   double left_running_s = -1;
   int physics_resets = 0;
-  uint64_t commands_dropped = 0;  // by the reality's link
+  uint64_t commands_dropped = 0;    // by the reality's link
+  std::string physics = "nominal";  // or the training physics drawn
   std::string Describe() const;
 };
 

@@ -54,6 +54,7 @@ add_library(t2m_sim_task
   task/env_fields.cc
   task/task_version.cc
   task/episode_dynamics.cc
+  task/training_physics.cc
   task/joint_target_loop.cc
   task/env_params.cc
   task/lid_env.cc

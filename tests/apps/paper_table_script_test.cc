@@ -241,6 +241,7 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
       << "deployable_hybrid_cylinder_s1,cylinder,10,latency_60ms,20,0.10,0.0,"
          ",0,0,0,0,0,0\n"
       << "tac2motion_square_s1,square,10,nominal,10,0.52,0.0,,0,0,0,0,0,0\n"
+      << "tac2motion_square_s1,square,10,trained,10,0.40,0.0,,0,0,0,0,0,0\n"
       << "not_a_run_name,cylinder,10,nominal,20,0.9,1.0,1,20,0,0,0,0,0\n";
   const std::string record = out + "/record.csv";
   const Result r = RunTables({out, "4000000", "2000000", record, sim2sim});
@@ -256,10 +257,10 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
                     "against >= 80%: not reached"),
             std::string::npos)
       << md;
-  // Transfer: 2 of 3 realities; RS range; nominal; the unnamed controller
-  // is not a run of the table.
+  // Transfer: 2 of 3 realities; RS range; nominal; no trained reality
+  // measured; the unnamed controller is not a run of the table.
   EXPECT_NE(md.find("| deployable_hybrid/cylinder/s1 | 2/3 | 0.10–0.50 | "
-                    "0.90 / 0.50 | 20 |"),
+                    "0.90 / 0.50 | – | 20 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("SR >= 0.5 in 67% of the realities against >= 70%: not "
@@ -267,9 +268,10 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("not_a_run_name"), std::string::npos) << md;
-  // A method name with a digit is a run of the table too.
-  EXPECT_NE(md.find("| tac2motion/square/s1 | 0/1 | 0.52–0.52 | 0.00 / 0.52 | "
-                    "10 |"),
+  // A method name with a digit is a run of the table too; its trained
+  // reality has its own column.
+  EXPECT_NE(md.find("| tac2motion/square/s1 | 0/2 | 0.40–0.52 | 0.00 / 0.52 | "
+                    "0.00 / 0.40 | 10 |"),
             std::string::npos)
       << md;
   // The record keeps the spread and the bands per run.

@@ -57,6 +57,7 @@ link:
   command_drop: 0.1
 )"));
   EXPECT_EQ(r.name, "t2m_late");
+  EXPECT_FALSE(r.randomize) << "fixed physics unless it says so";
   ASSERT_EQ(r.env_overrides.size(), 2u);
   EXPECT_EQ(r.env_overrides[0], "hand.actuation=coupled");
   EXPECT_EQ(r.env_overrides[1], "lid.mass=0.09");
@@ -80,6 +81,9 @@ TEST(Reality, BadFilesSayWhatAndWhere) {
   EXPECT_NE(ErrorOf("description: x\nlink: {command_drop: lots}\n")
                 .find("link.command_drop: expected a number"),
             std::string::npos);
+  EXPECT_NE(ErrorOf("description: x\nrandomize: yes please\n")
+                .find("randomize: expected true or false, not 'yes please'"),
+            std::string::npos);
   EXPECT_NE(
       ErrorOf("description: x\nset: [a, b]\n").find("set: expected a map"),
       std::string::npos);
@@ -91,6 +95,16 @@ TEST(Reality, BadFilesSayWhatAndWhere) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
   }
+}
+
+TEST(Reality, TheTrainedRealityDrawsTheTrainingPhysicsOverAnIdealLink) {
+  const Reality r = LoadReality(std::string(T2M_SOURCE_DIR) +
+                                "/configs/reality/trained.yaml");
+  EXPECT_TRUE(r.randomize);
+  EXPECT_TRUE(r.env_overrides.empty()) << "the policy's own env";
+  EXPECT_TRUE(r.link.IsIdeal());
+  const Reality fixed = ParseReality("description: x\nrandomize: false\n", "f");
+  EXPECT_FALSE(fixed.randomize);
 }
 
 TEST(Reality, LinkValuesOutOfRangeAreRefused) {

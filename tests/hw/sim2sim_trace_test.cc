@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -142,6 +143,47 @@ TEST(Sim2Sim, ACoupledPolicyTurnsTheLidOnTheCoupledHandThroughJ0) {
   const std::string text((std::istreambuf_iterator<char>(summary)), {});
   EXPECT_NE(text.find("0 commands rejected by the hand"), std::string::npos)
       << text;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The `trained` reality: hwsim's physics is one draw of the env's training
+// randomization per --seed (the same seed, the same draw), and an env that
+// randomizes nothing is refused in one line instead of passing for trained.
+TEST(Sim2Sim, TheTrainedRealityDrawsItsPhysicsFromTheSeed) {
+  std::filesystem::current_path(T2M_SOURCE_DIR);
+  const std::string dir = Dir();
+  auto run = [&](const std::string& seed, const std::string& tag,
+                 std::vector<std::string> extra) {
+    std::vector<std::string> args = Hwsim(Domain(9), 0.2);
+    for (const char* a :
+         {"--lid", "cylinder", "--reality", "configs/reality/trained.yaml"})
+      args.push_back(a);
+    args.insert(args.end(), {"--seed", seed, "--summary",
+                             dir + "/trained_" + tag + ".txt"});
+    args.insert(args.end(), extra.begin(), extra.end());
+    Process hand(args, dir + "/trained_" + tag + ".log");
+    return hand.Wait(60);
+  };
+  ASSERT_EQ(run("3", "a", {}), 0) << ReadText(dir + "/trained_a.log");
+  ASSERT_EQ(run("3", "b", {}), 0) << ReadText(dir + "/trained_b.log");
+  ASSERT_EQ(run("4", "c", {}), 0) << ReadText(dir + "/trained_c.log");
+  auto physics = [&](const std::string& tag) {
+    const std::string text = ReadText(dir + "/trained_" + tag + ".txt");
+    const size_t at = text.find("; physics lid friction loss x");
+    EXPECT_NE(at, std::string::npos) << text;
+    return at == std::string::npos ? text : text.substr(at);
+  };
+  EXPECT_EQ(physics("a"), physics("b"));
+  EXPECT_NE(physics("a"), physics("c"));
+
+  EXPECT_NE(run("3", "off", {"--set", "randomization.lid_friction=false"}), 0);
+  const std::string refused = ReadText(dir + "/trained_off.log");
+  EXPECT_NE(refused.find("randomizes no physics"), std::string::npos)
+      << refused;
 }
 
 }  // namespace

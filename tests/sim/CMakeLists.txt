@@ -18,6 +18,7 @@ t2m_add_test(sim_task_test
   task/env_config_test.cc
   task/env_fields_test.cc
   task/episode_dynamics_test.cc
+  task/training_physics_test.cc
   task/joint_target_loop_test.cc
   task/lid_env_test.cc
   task/pressure_tactile_test.cc
