@@ -4,7 +4,9 @@
   sim2sim_table.py RECORD.csv [RUN/sim2sim.csv ...]
 
 Each RUN/sim2sim.csv (benchmarks/sim2sim.sh's output) replaces the record's
-rows of the same controller; the record is written atomically. Then prints
+rows of the same controller and reality, so a run over some realities
+(T2M_REALITIES) adds to the controller's others; the record is written
+atomically. Then prints
 one Markdown table, a row per reality and a column per controller ("SR /
 RS rad/s"), and the fraction of realities with SR >= 0.5 per controller.
 """
@@ -27,8 +29,8 @@ def main():
         if not new:
             continue
         fields = fields or list(new[0].keys())
-        names = {r["controller"] for r in new}
-        rows = [r for r in rows if r["controller"] not in names] + new
+        keys = {(r["controller"], r["reality"]) for r in new}
+        rows = [r for r in rows if (r["controller"], r["reality"]) not in keys] + new
     if not rows:
         sys.exit("sim2sim_table: nothing recorded yet")
     with open(record + ".tmp", "w", newline="") as f:

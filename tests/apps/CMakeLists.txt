@@ -28,6 +28,12 @@ target_compile_definitions(apps_paper_table_script_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(apps_paper_table_script_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# benchmarks/sim2sim_table.py: a partial run adds to the record, loses nothing.
+t2m_add_test(apps_sim2sim_table_script_test sim2sim_table_script_test.cc)
+target_compile_definitions(apps_sim2sim_table_script_test PRIVATE
+  T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(apps_sim2sim_table_script_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 # Every registered controller builds and runs on every registered lid.
 t2m_add_test(apps_controller_registry_test controller_registry_test.cc
   LIBS t2m_apps_controllers)
