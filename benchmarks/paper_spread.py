@@ -100,22 +100,25 @@ def sim2sim_section(path, deployable_share=0.7):
         return []
     md = ["", f"Transfer over DDS (benchmarks/sim2sim.sh, one seed per method and shape, "
           f"every shipped reality; record {path}): realities with SR >= 0.5, RS [rad/s] "
-          "lowest–highest over the realities, SR / RS on the nominal one (the unrandomized "
+          "lowest–highest over the realities (all but `trained`), SR / RS on the nominal one (the unrandomized "
           "scene) and on the trained one (the training physics drawn per episode), episodes "
           "per reality.", "",
           "| run | realities with SR >= 0.5 | RS [rad/s] over realities | nominal SR / RS "
           "| trained SR / RS | episodes |", "|---|---|---|---|---|---|"]
     targets = []
     for (method, shape, seed), mine in sorted(by_controller.items()):
-        held = sum(float(r["sr"]) >= 0.5 for r in mine)
-        rs = [float(r["rs_rad_s"]) for r in mine]
+        # The trained reality is the training physics: it has its own column
+        # and is not one of the realities the share and range are over.
+        fixed = [r for r in mine if r["reality"] != "trained"] or mine
+        held = sum(float(r["sr"]) >= 0.5 for r in fixed)
+        rs = [float(r["rs_rad_s"]) for r in fixed]
         def sr_rs(reality):
             r = next((r for r in mine if r["reality"] == reality), None)
             return "–" if r is None else f"{float(r['sr']):.2f} / {float(r['rs_rad_s']):.2f}"
-        md.append(f"| {method}/{shape}/s{seed} | {held}/{len(mine)} | {min(rs):.2f}–{max(rs):.2f}"
+        md.append(f"| {method}/{shape}/s{seed} | {held}/{len(fixed)} | {min(rs):.2f}–{max(rs):.2f}"
                   f" | {sr_rs('nominal')} | {sr_rs('trained')} | {mine[0]['episodes']} |")
         if method.startswith("deployable"):
-            share = held / len(mine)
+            share = held / len(fixed)
             targets.append(f"- {method}/{shape}: SR >= 0.5 in {share:.0%} of the realities "
                            f"against >= {deployable_share:.0%}: " +
                            ("reached" if share >= deployable_share else "not reached"))

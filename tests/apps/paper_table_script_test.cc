@@ -269,8 +269,8 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
       << md;
   EXPECT_EQ(md.find("not_a_run_name"), std::string::npos) << md;
   // A method name with a digit is a run of the table too; its trained
-  // reality has its own column.
-  EXPECT_NE(md.find("| tac2motion/square/s1 | 0/2 | 0.40–0.52 | 0.00 / 0.52 | "
+  // reality has its own column and is not counted among the realities.
+  EXPECT_NE(md.find("| tac2motion/square/s1 | 0/1 | 0.52–0.52 | 0.00 / 0.52 | "
                     "0.00 / 0.40 | 10 |"),
             std::string::npos)
       << md;
