@@ -116,7 +116,7 @@ def sim2sim_section(path, deployable_share=0.7):
             r = next((r for r in mine if r["reality"] == reality), None)
             return "–" if r is None else f"{float(r['sr']):.2f} / {float(r['rs_rad_s']):.2f}"
         md.append(f"| {method}/{shape}/s{seed} | {held}/{len(fixed)} | {min(rs):.2f}–{max(rs):.2f}"
-                  f" | {sr_rs('nominal')} | {sr_rs('trained')} | {mine[0]['episodes']} |")
+                  f" | {sr_rs('nominal')} | {sr_rs('trained')} | {fixed[0]['episodes']} |")
         if method.startswith("deployable"):
             share = held / len(fixed)
             targets.append(f"- {method}/{shape}: SR >= 0.5 in {share:.0%} of the realities "
