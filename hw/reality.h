@@ -39,9 +39,9 @@ struct Reality {
   LinkParams link;
 };
 
-// Reads and checks a reality YAML (keys: description, set,
-// randomize, link); throws
-// std::invalid_argument with the file and the key on anything wrong.
+// Reads and checks a reality YAML (keys: description, set, randomize,
+// link); throws std::invalid_argument with the file and the key on
+// anything wrong.
 Reality LoadReality(const std::string& path);
 // The same from YAML text; `path` names it in errors (and gives its name).
 Reality ParseReality(const std::string& text, const std::string& path);

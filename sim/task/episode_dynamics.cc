@@ -68,4 +68,18 @@ void EpisodeDynamics::Apply(mjModel* w) const {
   }
 }
 
+double DrawLidFrictionScale(const RandomizationParams& params,
+                            std::mt19937_64& rng) {
+  if (!params.lid_friction) return 1.0;
+  return std::uniform_real_distribution<double>(params.lid_friction_min,
+                                                params.lid_friction_max)(rng);
+}
+
+void ApplyLidFrictionScale(const Scene& scene, double scale,
+                           mjModel* workspace) {
+  const int dof = scene.index().lid_dof;
+  workspace->dof_frictionloss[dof] =
+      scene.model()->dof_frictionloss[dof] * scale;
+}
+
 }  // namespace t2m::sim

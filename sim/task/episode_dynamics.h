@@ -44,6 +44,14 @@ class EpisodeDynamics {
   EpisodeScales scales_;
 };
 
+// The lid hinge's friction-loss scale (randomization.lid_friction): one
+// uniform draw when enabled, else 1 with no draw. The env and hwsim's
+// trained reality both draw and write it through these two.
+double DrawLidFrictionScale(const RandomizationParams& params,
+                            std::mt19937_64& rng);
+void ApplyLidFrictionScale(const Scene& scene, double scale,
+                           mjModel* workspace);
+
 }  // namespace t2m::sim
 
 #endif  // T2M_SIM_TASK_EPISODE_DYNAMICS_H_

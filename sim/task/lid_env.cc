@@ -72,12 +72,7 @@ void LidEnv::Reset(uint64_t seed) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const RandomizationParams& dr = params_.randomization;
   const SceneIndex& index = scene_.index();
-  friction_scale_ = 1.0;
-  if (dr.lid_friction) {
-    std::uniform_real_distribution<double> scale(dr.lid_friction_min,
-                                                 dr.lid_friction_max);
-    friction_scale_ = scale(rng_);
-  }
+  friction_scale_ = DrawLidFrictionScale(dr, rng_);
   // The spring (if any) rests at the episode's start angle: no preload.
   lid_start_angle_ = params_.init.lid_angle_range * unit(rng_);
   dynamics_.Draw(rng_);  // draws nothing unless the dynamics vary
@@ -112,8 +107,7 @@ void LidEnv::Reset(uint64_t seed) {
 
 void LidEnv::ApplyLidParams() {
   const SceneIndex& index = scene_.index();
-  model_->dof_frictionloss[index.lid_dof] =
-      scene_.model()->dof_frictionloss[index.lid_dof] * friction_scale_;
+  ApplyLidFrictionScale(scene_, friction_scale_, model_.get());
   model_->qpos_spring[index.lid_qpos] = lid_start_angle_;
   dynamics_.Apply(model_.get());
 }

@@ -35,17 +35,14 @@ TrainingPhysics DrawTrainingPhysics(const Scene& scene,
         "so a randomized reality would be the nominal one");
   std::mt19937_64 rng(seed);
   TrainingPhysics drawn;
-  // The env's order: the lid's friction first, then the dynamics.
-  if (params.lid_friction)
-    drawn.lid_friction_loss = std::uniform_real_distribution<double>(
-        params.lid_friction_min, params.lid_friction_max)(rng);
+  // The same distributions as the env's (not its stream: the env also
+  // draws the start angle between the two).
+  drawn.lid_friction_loss = DrawLidFrictionScale(params, rng);
   EpisodeDynamics dynamics(scene, params);
   dynamics.Draw(rng);
   dynamics.Apply(workspace);
   if (dynamics.active()) drawn.scales = dynamics.scales();
-  const int dof = scene.index().lid_dof;
-  workspace->dof_frictionloss[dof] =
-      scene.model()->dof_frictionloss[dof] * drawn.lid_friction_loss;
+  ApplyLidFrictionScale(scene, drawn.lid_friction_loss, workspace);
   return drawn;
 }
 
