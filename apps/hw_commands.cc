@@ -40,8 +40,9 @@ void RunHwsim(const HwsimOptions& o) {
   const hw::BridgeConfig bridge = o.bridge.Bridge();
   hw::SimHandOptions sim = o.sim;
   std::vector<std::string> overrides = o.bridge.overrides;
+  hw::Reality reality;
   if (!o.reality.empty()) {
-    const hw::Reality reality = hw::LoadReality(o.reality);
+    reality = hw::LoadReality(o.reality);
     hw::ValidateLink(reality.link, bridge.hand.rate);
     // The reality's values win over --set: they define it.
     overrides.insert(overrides.end(), reality.env_overrides.begin(),
@@ -58,6 +59,8 @@ void RunHwsim(const HwsimOptions& o) {
           ? sim::LoadEnvConfigForLid(o.bridge.config, overrides, o.bridge.lid)
           : EnvParamsFor(env_of, o.bridge.config, overrides, o.bridge.lid);
   if (!o.policy.empty()) sim.joint_ema = env.control.joint_ema;
+  if (reality.sensor_noise && env.randomization.joint_noise)
+    sim.joint_noise_std = env.randomization.joint_noise_std;
   spdlog::info("hwsim: simulated hand on DDS domain {} ({}{})",
                bridge.dds.domain_id,
                bridge.dds.loopback_only ? "loopback" : "all interfaces",

@@ -32,6 +32,22 @@ void ReadJointState(const msg::JointState& s, sim::JointValues* q,
     throw std::runtime_error("deploy: bad joint state from the hand: " + error);
 }
 
+// Where the targets start: the set points the hand reports it holds, or
+// its measured positions from a hand that sends none.
+sim::JointValues StartTargets(const msg::JointState& s,
+                              const sim::JointValues& measured) {
+  sim::JointValues set_points{};
+  std::string error;
+  if (NamedToPolicyOrder(Names(s.name()), s.target(), true, &set_points,
+                         &error))
+    return set_points;
+  spdlog::info(
+      "deploy: the hand sends no set points ({}); targets start at "
+      "its measured positions",
+      error);
+  return measured;
+}
+
 // A pressure policy reads only the pads' pressure: a hand may then send no
 // taxel distances (the real hand's PST through ros-adapter).
 void ReadTactile(const msg::TactileState& t, const sim::TactileParams& tactile,
@@ -147,7 +163,9 @@ DeploySummary RunDeploy(const BridgeConfig& config,
   sim::JointValues q{}, qd{};
   ReadJointState(state, &q, &qd);
   sim::ActionFilter filter(env.control);
-  filter.Reset(q);  // the hand holds where it is
+  // The targets start at the hand's set points, as the env's start at the
+  // pre-grasp: a noisy encoder reading must not become a step command.
+  filter.Reset(StartTargets(state, q));
   controller.Reset(sim::ControlContextFor(env, config.deploy.rate));
   sim::TactileReadings readings;
   readings.Resize(k);

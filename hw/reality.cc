@@ -128,20 +128,23 @@ Reality ParseReality(const std::string& text, const std::string& path) {
         r.env_overrides.push_back(name + "=" +
                                   scalar(s.second, "set: " + name));
       }
-    } else if (key == "randomize") {
+    } else if (key == "randomize" || key == "sensor_noise") {
       const std::string value = scalar(kv.second, key);
       if (value != "true" && value != "false") {
         std::string message = path;
-        message += ": randomize: expected true or false, not '" + value + "'";
+        message.append(": ").append(key).append(
+            ": expected true or false, not '");
+        message.append(value).append("'");
         throw std::invalid_argument(message);
       }
-      r.randomize = value == "true";
+      (key == "randomize" ? r.randomize : r.sensor_noise) = value == "true";
     } else if (key == "link") {
       ReadLink(kv.second, path, r.link);
     } else {
       std::string message = path;
       message +=
-          ": " + key + ": unknown key (description, set, randomize, link)";
+          ": " + key +
+          ": unknown key (description, set, randomize, sensor_noise, link)";
       throw std::invalid_argument(message);
     }
   }

@@ -1,8 +1,9 @@
 // A reality for hwsim (`hwsim --reality configs/reality/NAME.yaml`): fixed
 // physics that differ from training (env keys at fixed values, e.g. the
 // coupled hand, softer actuators, a heavier lid), or the training
-// distribution's physics drawn per episode (`randomize: true`), and the link
-// between the controller and the hand (latency, state rate, lost commands).
+// distribution's physics drawn per episode (`randomize: true`), the env's
+// joint-measurement noise (`sensor_noise: true`), and the link between the
+// controller and the hand (latency, state rate, lost commands).
 // sim2sim deploys a policy into each one to measure whether it transfers.
 #ifndef T2M_HW_REALITY_H_
 #define T2M_HW_REALITY_H_
@@ -36,12 +37,17 @@ struct Reality {
   // Draw the env's training randomization of the physics for this episode
   // (sim/task/training_physics.h), seeded by hwsim --seed.
   bool randomize = false;
+  // The hand measures its joints as the env's observation does: Gaussian
+  // noise of randomization.joint_noise_std (rad) on every published joint
+  // position, drawn per reading from hwsim --seed. The hand's own safety
+  // still acts on the true positions.
+  bool sensor_noise = false;
   LinkParams link;
 };
 
 // Reads and checks a reality YAML (keys: description, set, randomize,
-// link); throws std::invalid_argument with the file and the key on
-// anything wrong.
+// sensor_noise, link); throws std::invalid_argument with the file and the key
+// on anything wrong.
 Reality LoadReality(const std::string& path);
 // The same from YAML text; `path` names it in errors (and gives its name).
 Reality ParseReality(const std::string& text, const std::string& path);

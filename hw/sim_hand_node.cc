@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 
 #include "common/math_constants.h"
 #include "hw/dds_participant.h"
@@ -86,7 +87,14 @@ std::string SimHandSummary::Describe() const {
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode),
       lid_rotation, running_rotation, running_seconds, revolution, left,
       physics_resets, (unsigned long long)commands_dropped);
-  return std::string(text) + "; physics " + physics;
+  std::string noise;
+  if (joint_noise_std > 0) {
+    char n[64];
+    std::snprintf(n, sizeof(n), "; joint measurement noise %.3f rad",
+                  joint_noise_std);
+    noise = n;
+  }
+  return std::string(text) + "; physics " + physics + noise;
 }
 
 SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
@@ -118,6 +126,13 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     spdlog::info("hwsim: training physics (seed {}): {}", options.physics_seed,
                  physics);
   }
+  if (!(options.joint_noise_std >= 0 && std::isfinite(options.joint_noise_std)))
+    throw std::invalid_argument("hwsim: joint noise std " +
+                                std::to_string(options.joint_noise_std) +
+                                " rad: expected a finite value >= 0");
+  if (options.joint_noise_std > 0)
+    spdlog::info("hwsim: joint measurement noise {} rad (seed {})",
+                 options.joint_noise_std, options.physics_seed);
   const mjModel* m = trained ? trained.get() : scene.model();
   sim::DataPtr data = sim::MakeData(m);
   const sim::SceneIndex& index = scene.index();
@@ -150,6 +165,9 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   // The pressure sensors' noise (tactile.pressure_noise), reproducible.
   std::mt19937_64 sensor_rng(0x5e75);
   std::normal_distribution<double> sensor_noise(0.0, 1.0);
+  // The joints' measurement noise, its own stream so that it does not shift
+  // the pressure noise's; the hand's safety acts on the true positions.
+  std::mt19937_64 joint_rng(options.physics_seed * 0x9e3779b97f4a7c15ull + 1);
   std::array<double, sim::kNumFingers> pad_force{};
 
   // What one tick measures; the link publishes it late and/or decimated.
@@ -166,6 +184,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
 
   SimHandSummary summary;
   summary.physics = physics;
+  summary.joint_noise_std = options.joint_noise_std;
   const double lid_start = scene.LidAngle(data.get());
   int64_t running_since = -1;  // tick of the first running tick
   int64_t running_ticks = 0;
@@ -220,6 +239,9 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
 
     HandReading& reading = now.reading;
     reading.position = measured;
+    if (options.joint_noise_std > 0)
+      for (double& q : reading.position)
+        q += options.joint_noise_std * sensor_noise(joint_rng);
     reading.target = joint_loop.command();
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       reading.velocity[j] = data->qvel[index.joint_dof[j]];

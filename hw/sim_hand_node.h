@@ -33,6 +33,9 @@ struct SimHandOptions {
   // training randomization from `physics_seed`; false = the nominal scene.
   bool randomize_physics = false;
   uint64_t physics_seed = 1;
+  // rad, Gaussian noise on every published joint position (a reality's
+  // sensor_noise: the env's joint_noise_std), drawn from physics_seed.
+  double joint_noise_std = 0;
 };
 
 struct SimHandSummary {
@@ -51,6 +54,7 @@ struct SimHandSummary {
   int physics_resets = 0;
   uint64_t commands_dropped = 0;    // by the reality's link
   std::string physics = "nominal";  // or the training physics drawn
+  double joint_noise_std = 0;       // rad, on the published positions
   std::string Describe() const;
 };
 

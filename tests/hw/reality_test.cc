@@ -58,6 +58,7 @@ link:
 )"));
   EXPECT_EQ(r.name, "t2m_late");
   EXPECT_FALSE(r.randomize) << "fixed physics unless it says so";
+  EXPECT_FALSE(r.sensor_noise) << "exact joints unless it says so";
   ASSERT_EQ(r.env_overrides.size(), 2u);
   EXPECT_EQ(r.env_overrides[0], "hand.actuation=coupled");
   EXPECT_EQ(r.env_overrides[1], "lid.mass=0.09");
@@ -84,6 +85,9 @@ TEST(Reality, BadFilesSayWhatAndWhere) {
   EXPECT_NE(ErrorOf("description: x\nrandomize: yes please\n")
                 .find("randomize: expected true or false, not 'yes please'"),
             std::string::npos);
+  EXPECT_NE(ErrorOf("description: x\nsensor_noise: 0.4\n")
+                .find("sensor_noise: expected true or false, not '0.4'"),
+            std::string::npos);
   EXPECT_NE(
       ErrorOf("description: x\nset: [a, b]\n").find("set: expected a map"),
       std::string::npos);
@@ -101,10 +105,13 @@ TEST(Reality, TheTrainedRealityDrawsTheTrainingPhysicsOverAnIdealLink) {
   const Reality r = LoadReality(std::string(T2M_SOURCE_DIR) +
                                 "/configs/reality/trained.yaml");
   EXPECT_TRUE(r.randomize);
+  EXPECT_TRUE(r.sensor_noise) << "the env's joint noise, as eval's";
   EXPECT_TRUE(r.env_overrides.empty()) << "the policy's own env";
   EXPECT_TRUE(r.link.IsIdeal());
   const Reality fixed = ParseReality("description: x\nrandomize: false\n", "f");
   EXPECT_FALSE(fixed.randomize);
+  EXPECT_TRUE(
+      ParseReality("description: x\nsensor_noise: true\n", "n").sensor_noise);
 }
 
 TEST(Reality, LinkValuesOutOfRangeAreRefused) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "tests/hw/bridge_launch.h"
+#include "tests/hw/dds_client.h"
 #include "tests/hw/process.h"
 
 namespace t2m::hw {
@@ -184,6 +186,73 @@ TEST(Sim2Sim, TheTrainedRealityDrawsItsPhysicsFromTheSeed) {
   const std::string refused = ReadText(dir + "/trained_off.log");
   EXPECT_NE(refused.find("randomizes no physics"), std::string::npos)
       << refused;
+}
+
+// The trained reality measures the joints as the env's observation does (v2:
+// joint_noise_std 0.4 rad on every position, per reading), the nominal one
+// exactly; the hand's set points stay exact either way, and deploy starts
+// its targets at them, so the noise never becomes a step command.
+TEST(Sim2Sim, TheTrainedRealityMeasuresTheJointsWithTheEnvsNoise) {
+  std::filesystem::current_path(T2M_SOURCE_DIR);
+  const std::string policy = "models/v2/tac2motion_hybrid_cylinder.pt";
+  const std::string dir = Dir();
+  // RMS of the published positions about the set points (rad), idle hand;
+  // then deploy's first targets' largest distance from those set points.
+  // One domain for both: they run one after the other.
+  auto measure = [&](const std::string& reality, int offset,
+                     double* first_command) {
+    const int domain = Domain(offset);
+    std::vector<std::string> args = Hwsim(domain, 60);
+    const std::string file = "configs/reality/" + reality + ".yaml";
+    for (const std::string& a :
+         {std::string("--policy"), policy, std::string("--lid"),
+          std::string("cylinder"), std::string("--reality"), file,
+          std::string("--seed"), std::string("2")})
+      args.push_back(a);
+    Process hand(args, dir + "/noise_" + reality + ".log");
+    Client client(domain);
+    msg::JointState state;
+    EXPECT_TRUE(client.State(&state, kStartup)) << reality;
+    const sim::JointValues set_points = SetPoints(state);
+    double sum2 = 0;
+    int n = 0;
+    for (int reading = 0; reading < 20; ++reading) {
+      if (!client.State(&state)) break;
+      EXPECT_LT(MaxDifference(SetPoints(state), set_points), 1e-12);
+      const sim::JointValues q = Positions(state);
+      for (int j = 0; j < sim::kNumHandJoints; ++j, ++n)
+        sum2 += (q[j] - set_points[j]) * (q[j] - set_points[j]);
+    }
+    EXPECT_EQ(n, 20 * sim::kNumHandJoints) << "too few joint states";
+    Process run(Deploy(domain,
+                       {"--policy", policy, "--lid", "cylinder", "--log",
+                        dir + "/noise_deploy_" + reality + ".csv"},
+                       0.5),
+                dir + "/noise_deploy_" + reality + ".log");
+    EXPECT_EQ(run.Wait(90), 0) << "see " << dir << "/noise_deploy_" << reality;
+    const auto log = ReadCsv(dir + "/noise_deploy_" + reality + ".csv");
+    *first_command = 1e9;
+    if (log.size() < 2) return 1e9;
+    *first_command = 0;
+    const int first = Column(log[0], sim::kHandJoints[0].name);
+    for (int j = 0; j < sim::kNumHandJoints; ++j)
+      *first_command =
+          std::max(*first_command,
+                   std::abs(std::stod(log[1][first + j]) - set_points[j]));
+    return n > 0 ? std::sqrt(sum2 / n) : 0.0;
+  };
+  double first_trained = 0, first_nominal = 0;
+  const double trained = measure("trained", 6, &first_trained);
+  const double nominal = measure("nominal", 6, &first_nominal);
+  EXPECT_NEAR(trained, 0.4, 0.08) << "the v2 env's joint_noise_std";
+  EXPECT_LT(nominal, 0.02) << "exact joints (the pads' settling only)";
+  // One policy step moves a target by at most the action scale (0.1 rad);
+  // started from the noisy positions it would be off by up to ~1 rad.
+  EXPECT_LT(first_trained, 0.12);
+  EXPECT_LT(first_nominal, 0.12);
+  const std::string summary = ReadText(dir + "/noise_trained.log");
+  EXPECT_NE(summary.find("joint measurement noise 0.4"), std::string::npos)
+      << summary;
 }
 
 }  // namespace
