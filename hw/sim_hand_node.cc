@@ -167,7 +167,10 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   std::normal_distribution<double> sensor_noise(0.0, 1.0);
   // The joints' measurement noise, its own stream so that it does not shift
   // the pressure noise's; the hand's safety acts on the true positions.
+  // Its own distribution object too: libstdc++'s normal_distribution caches
+  // every second value, so a shared one would interleave the two streams.
   std::mt19937_64 joint_rng(options.physics_seed * 0x9e3779b97f4a7c15ull + 1);
+  std::normal_distribution<double> joint_noise(0.0, 1.0);
   std::array<double, sim::kNumFingers> pad_force{};
 
   // What one tick measures; the link publishes it late and/or decimated.
@@ -241,7 +244,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     reading.position = measured;
     if (options.joint_noise_std > 0)
       for (double& q : reading.position)
-        q += options.joint_noise_std * sensor_noise(joint_rng);
+        q += options.joint_noise_std * joint_noise(joint_rng);
     reading.target = joint_loop.command();
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       reading.velocity[j] = data->qvel[index.joint_dof[j]];
