@@ -10,13 +10,15 @@ and metrics.csv, and writes (atomically) into OUT:
   paper_table.csv   per method and lid: mean, std over seeds, seed count,
                     and the paper's value
   paper_table_curves.csv  every run's batch RS and episodes per iteration
+                    (with the curves record's runs that are not in OUT)
   paper_table.md    the paper's layout, ours beside the paper's, the
                     all-lids policy on held-out sizes, the targets checked,
                     the wall-clock and each run's reward per step by term
 RECORD (benchmarks/paper_table_runs.csv) is runs.csv kept in the repository:
 run folders live on one machine, the record goes with the code. Its runs
 count in the tables unless OUT holds the same run (then OUT's wins), and it
-is rewritten with every run finished in OUT.
+is rewritten with every run finished in OUT. Beside it, RECORD's name with
+_curves keeps the finished runs' training curves (paper_curves.py).
 Cells that have not finished are left out; the seed count says how many
 seeds a cell has. Uses only the standard library (Debian's python3).
 """
@@ -27,6 +29,7 @@ import os
 import statistics
 import sys
 
+from paper_curves import curves_record_path, merged_curves
 from paper_runs import (RECORD_COLUMNS, merge, metrics_rows, read_record, read_runs,
                         record_row, run_key, stats)
 from paper_spread import robustness_section, separation_lines, sim2sim_section, spread_section
@@ -122,23 +125,6 @@ def reward_terms(run, last=10):
     return means, int(rows[-1]["env_steps"])
 
 
-def curves(out):
-    """Every run's training curve (finished or not), for the notebook."""
-    rows = ["method,shape,seed,finished,env_steps,wall_s,rs,episodes_done,episodes_revolved"]
-    for method, _, _ in METHODS:
-        for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
-            metrics = metrics_rows(run)  # none for a run's s<seed>.log
-            if not metrics:
-                continue
-            shape, seed = os.path.basename(os.path.dirname(run)), int(os.path.basename(run)[1:])
-            finished = int(os.path.exists(os.path.join(run, "done")))
-            for r in metrics:
-                rows.append(f"{method},{shape},{seed},{finished},{r['env_steps']},"
-                            f"{r.get('wall_s', '') or ''},{r['rs']},{r['episodes_done']},"
-                            f"{r['episodes_revolved']}")
-    return "\n".join(rows) + "\n"
-
-
 def main():
     if len(sys.argv) not in (4, 5, 6):
         sys.exit("usage: paper_table.py OUT BUDGET HYBRID_BUDGET [RECORD [SIM2SIM_RECORD]]")
@@ -150,6 +136,9 @@ def main():
         sys.exit(f"paper_table.py: no run folder {out} (benchmarks/paper_table.sh makes it)")
     local = read_runs(out, [m for m, _, _ in METHODS])
     runs = merge(local, read_record(record))
+    # Read (and check) every input before anything is written.
+    draw, kept = merged_curves(out, [m for m, _, _ in METHODS],
+                               record and curves_record_path(record))
     from_record = {run_key(r) for r in runs} - {run_key(r) for r in local}
     paper = paper_values()
     lids = SHAPES + ["avg"]
@@ -260,7 +249,9 @@ def main():
     write_atomically(os.path.join(out, "runs.csv"), "\n".join(run_rows) + "\n")
     if record:
         write_atomically(record, "\n".join(run_rows) + "\n")
-    write_atomically(os.path.join(out, "paper_table_curves.csv"), curves(out))
+    write_atomically(os.path.join(out, "paper_table_curves.csv"), draw)
+    if kept is not None:
+        write_atomically(curves_record_path(record), kept)
     write_atomically(os.path.join(out, "paper_table.csv"), "\n".join(csv_rows) + "\n")
     write_atomically(os.path.join(out, "paper_table.md"), "\n".join(md) + "\n")
     print("\n".join(md))

@@ -56,6 +56,11 @@ constexpr char kNewRecordHeader[] =
     "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s,rt_std,"
     "rt_agents,agents,robust_bands,robust_ok,robust_rs\n";
 
+// The curves record's columns (benchmarks/paper_curves.py).
+constexpr char kCurvesHeader[] =
+    "method,shape,seed,finished,env_steps,wall_s,rs,episodes_done,"
+    "episodes_revolved\n";
+
 // eval.csv's columns, as `tac2motion eval --csv` writes them.
 constexpr char kEvalHeader[] =
     "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,sr_mean,"
@@ -83,6 +88,10 @@ TEST(PaperTableScript,
   std::ofstream(record) << kRecordHeader
                         << "tac2motion,40 mm,hexagon,1,0.0616,1.82,1,"
                            "4001792,2634,1944\n";
+  // Its curve, kept in the curves record beside the runs record.
+  const std::string curves_record = Dir() + "/paper_table_runs_curves.csv";
+  std::ofstream(curves_record)
+      << kCurvesHeader << "tac2motion,hexagon,1,1,4096,2.1,0.0123,0,0\n";
 
   const Result first = RunScript(out, record);
   ASSERT_EQ(first.rc, 0) << first.output;
@@ -111,6 +120,21 @@ TEST(PaperTableScript,
   EXPECT_NE(rows.find("\ntac2motion,40 mm,hexagon,1,0.0616,1.82,1,4001792,"),
             std::string::npos)
       << rows;
+  // The curves record keeps the recorded curve and gains the new run's, and
+  // the notebook's curves draw both.
+  const std::string kept = Slurp(curves_record);
+  EXPECT_EQ(kept.rfind(kCurvesHeader, 0), 0u) << kept;
+  EXPECT_NE(kept.find("\ntac2motion,hexagon,1,1,4096,2.1,0.0123,0,0\n"),
+            std::string::npos)
+      << kept;
+  EXPECT_NE(kept.find("\ntac2motion,cylinder,1,1,4096,"), std::string::npos)
+      << kept;
+  const std::string drawn = Slurp(out + "/paper_table_curves.csv");
+  EXPECT_NE(drawn.find("\ntac2motion,hexagon,1,1,4096,2.1,0.0123,"),
+            std::string::npos)
+      << drawn;
+  EXPECT_NE(drawn.find("\ntac2motion,cylinder,1,1,8192,"), std::string::npos)
+      << drawn;
   // The model-based row: evaluated with its 2 agents, nothing trained.
   const std::vector<std::string> mpc = RowFields(rows, "mpc,40 mm,cylinder,1,");
   ASSERT_EQ(mpc.size(), 16u) << rows;
@@ -155,6 +179,29 @@ TEST(PaperTableScript, MalformedRecordRowIsOneLineNamingIt) {
       std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
+}
+
+// A damaged curves record stops the tables with its file and line too, and
+// leaves the runs record as it was.
+TEST(PaperTableScript, MalformedCurveRowIsOneLineNamingIt) {
+  const std::string out = Dir() + "/paper_table_bad_curves";
+  const std::string record = out + "/record.csv";
+  const std::string curves = out + "/record_curves.csv";
+  fs::create_directories(out);
+  const std::string runs = std::string(kRecordHeader) +
+                           "baseline,40 mm,square,1,0.001,,0,4001792,996,936\n";
+  std::ofstream(record) << runs;
+  std::ofstream(curves) << kCurvesHeader
+                        << "baseline,square,1,1,4096,2.0,0.001,0,0\n"
+                        << "baseline,square,1,1,8192,4.0,0.002,0\n";
+  const Result r = RunTables({out, "4000000", "2000000", record});
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.output.find("paper_table.py: " + curves +
+                          ":3: malformed curve row (8 fields, not 9)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("Traceback"), std::string::npos) << r.output;
+  EXPECT_EQ(Slurp(record), runs);
 }
 
 // Transfer runs need a record to keep their rows: said in one line, before
