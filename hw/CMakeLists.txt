@@ -31,6 +31,7 @@ add_library(t2m_hw
   hand_endpoint.cc
   hand_safety.cc
   joint_map.cc
+  joint_state_reading.cc
   loop_timer.cc
   qos.cc
   reality.cc

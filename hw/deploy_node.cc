@@ -10,6 +10,7 @@
 
 #include "common/atomic_file.h"
 #include "hw/dds_participant.h"
+#include "hw/joint_state_reading.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
 #include "sim/scene/scene.h"
@@ -21,32 +22,6 @@
 
 namespace t2m::hw {
 namespace {
-
-// Joint positions and velocities of a state message in policy order.
-void ReadJointState(const msg::JointState& s, sim::JointValues* q,
-                    sim::JointValues* qd) {
-  std::string error;
-  const std::vector<std::string> names = Names(s.name());
-  if (!NamedToPolicyOrder(names, s.position(), true, q, &error) ||
-      !NamedToPolicyOrder(names, s.velocity(), true, qd, &error))
-    throw std::runtime_error("deploy: bad joint state from the hand: " + error);
-}
-
-// Where the targets start: the set points the hand reports it holds, or
-// its measured positions from a hand that sends none.
-sim::JointValues StartTargets(const msg::JointState& s,
-                              const sim::JointValues& measured) {
-  sim::JointValues set_points{};
-  std::string error;
-  if (NamedToPolicyOrder(Names(s.name()), s.target(), true, &set_points,
-                         &error))
-    return set_points;
-  spdlog::info(
-      "deploy: the hand sends no set points ({}); targets start at "
-      "its measured positions",
-      error);
-  return measured;
-}
 
 // A pressure policy reads only the pads' pressure: a hand may then send no
 // taxel distances (the real hand's PST through ros-adapter).

@@ -3,6 +3,7 @@ t2m_add_test(hw_unit_test
   driver_naming_test.cc
   hand_safety_test.cc
   joint_map_test.cc
+  joint_state_reading_test.cc
   master_uri_test.cc
   reality_test.cc
   LIBS tac2motion::hw)
