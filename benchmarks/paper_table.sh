@@ -26,8 +26,9 @@
 # rewritten after every run: commit it). A run in the record whose folder is
 # not here is taken from the record, not trained again (delete its rows to
 # re-run it); beside it, <record>_curves.csv keeps the finished runs'
-# training curves for the notebook (benchmarks/paper_curves.py). The rows of the first 32 runs were copied from the per-run table
-# of the README (RS to 4 decimals) after their folders were lost with a machine.
+# training curves for the notebook (benchmarks/paper_curves.py). The rows
+# of the first 32 runs were copied from the per-run table of the README (RS
+# to 4 decimals) after their folders were lost with a machine.
 # The paper's task (issue 32): T2M_CONFIGS=configs/v2 (the task.version 2
 # configs), T2M_EVAL_STEPS=100 (evaluations and demo episodes of 10 s at its 10 Hz,
 # as 600 steps are at 60 Hz),
