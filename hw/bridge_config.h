@@ -22,8 +22,12 @@ struct SecurityParams {
 
 struct DdsParams {
   int domain_id = 42;
-  bool loopback_only = true;  // UDPv4 on 127.0.0.1 only (plus shared memory)
-  bool shared_memory = true;
+  bool loopback_only = true;  // UDPv4 on 127.0.0.1 only
+  // Off: Fast DDS 2.9 blocks each write to a killed peer's shared-memory
+  // port for up to 1 s (its port health check); a hand whose deploy was
+  // killed then stalled 4 s before its watchdog could hold. Loopback UDP
+  // drops what nobody reads and costs tens of microseconds.
+  bool shared_memory = false;
   std::string topic_prefix = "t2m";
   SecurityParams security;
 };

@@ -15,10 +15,10 @@ void AddDds(Fields& f) {
       Range::Closed(0, 232), "", "DDS domain of every bridge process");
   f.Flag(
       "dds.loopback_only", [](C& c) -> bool& { return c.dds.loopback_only; },
-      "UDPv4 on 127.0.0.1 only (plus shared memory)");
+      "UDPv4 on 127.0.0.1 only");
   f.Flag(
       "dds.shared_memory", [](C& c) -> bool& { return c.dds.shared_memory; },
-      "Fast DDS shared-memory transport");
+      "Fast DDS shared memory (a killed peer blocks each write up to 1 s)");
   f.Text(
       "dds.topic_prefix",
       [](C& c) -> std::string& { return c.dds.topic_prefix; },

@@ -2,7 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -26,6 +28,8 @@ namespace {
 
 using StateWriter = Writer<msg::JointState, msg::JointStatePubSubType>;
 using CommandReader = Reader<msg::JointCommand, msg::JointCommandPubSubType>;
+
+constexpr int kStallsLogged = 5;  // the count goes on in the summary
 
 // The latency benchmark's responder: every command is answered at once.
 SimHandSummary RunEcho(DdsParticipant& participant, const BridgeConfig& config,
@@ -87,6 +91,14 @@ std::string SimHandSummary::Describe() const {
       (unsigned long long)counters.watchdog_trips, HandModeName(final_mode),
       lid_rotation, running_rotation, running_seconds, revolution, left,
       physics_resets, (unsigned long long)commands_dropped);
+  std::string stall_text;
+  if (publish_stalls > 0) {
+    char stalls[96];
+    std::snprintf(stalls, sizeof(stalls),
+                  "; publishing stalled %d ticks (longest %.3f s)",
+                  publish_stalls, longest_publish_stall_s);
+    stall_text = stalls;
+  }
   std::string noise;
   if (joint_noise_std > 0) {
     char n[64];
@@ -94,7 +106,7 @@ std::string SimHandSummary::Describe() const {
                   joint_noise_std);
     noise = n;
   }
-  return std::string(text) + "; physics " + physics + noise;
+  return std::string(text) + stall_text + "; physics " + physics + noise;
 }
 
 SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
@@ -264,6 +276,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     now.lid_angle = scene.LidAngle(data.get());
     now.lid_velocity = scene.LidVelocity(data.get());
     const Snapshot* due = state_delay.Push(now);
+    const auto publish_begin = std::chrono::steady_clock::now();
     if (due && timer.ticks() % state_every == 0) {
       hand.Publish(due->reading);
       const uint64_t seq = hand.state_seq();  // tactile and lid share it
@@ -274,6 +287,21 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       lid_msg.angle(due->lid_angle);
       lid_msg.velocity(due->lid_velocity);
       lid_writer.Write(lid_msg);
+    }
+    // A write that blocks stalls the loop and with it the watchdog: Fast
+    // DDS 2.9 waits up to 1 s per write on a killed peer's shared memory.
+    const double publish_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                      publish_begin)
+            .count();
+    if (publish_s > 1.0 / rate) {
+      if (summary.publish_stalls++ < kStallsLogged)
+        spdlog::warn(
+            "hwsim: publishing stalled the hand loop {:.3f} s at tick {} (a "
+            "DDS write blocked; dds.shared_memory with a killed peer?)",
+            publish_s, timer.ticks());
+      summary.longest_publish_stall_s =
+          std::max(summary.longest_publish_stall_s, publish_s);
     }
     timer.EndCycle();
   }

@@ -52,7 +52,11 @@ struct SimHandSummary {
   double first_revolution_s = -1;
   double left_running_s = -1;
   int physics_resets = 0;
-  uint64_t commands_dropped = 0;    // by the reality's link
+  uint64_t commands_dropped = 0;  // by the reality's link
+  // Ticks whose DDS writes took longer than a tick (the loop, and with it
+  // the watchdog, waited), and the longest such wait.
+  int publish_stalls = 0;
+  double longest_publish_stall_s = 0;
   std::string physics = "nominal";  // or the training physics drawn
   double joint_noise_std = 0;       // rad, on the published positions
   std::string Describe() const;

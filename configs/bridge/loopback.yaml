@@ -2,7 +2,7 @@
 dds:
   domain_id: 42
   loopback_only: true   # UDPv4 on 127.0.0.1 only
-  shared_memory: true
+  shared_memory: false  # see hw/bridge_config.h: a killed peer stalls the writer
   topic_prefix: t2m
 hand:
   kind: sim             # command naming: sim (22 joints) | real (J0 coupling)

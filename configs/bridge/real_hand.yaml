@@ -3,7 +3,7 @@
 dds:
   domain_id: 42
   loopback_only: false
-  shared_memory: true
+  shared_memory: false  # see hw/bridge_config.h: a killed peer stalls the writer
 hand:
   kind: real
 deploy:

@@ -5,7 +5,7 @@
 dds:
   domain_id: 42
   loopback_only: true   # adapter and deploy on the same machine
-  shared_memory: true
+  shared_memory: false  # see hw/bridge_config.h: a killed peer stalls the writer
 hand:
   kind: real            # deploy commands J0 = J1 + J2 of FF, MF, RF, LF
   rate: 60              # Hz, the adapter's loop: one trajectory per tick

@@ -144,6 +144,11 @@ TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
       static_cast<unsigned long long>(after.accepted() - before.accepted()));
   EXPECT_LT(took, 0.25 + 0.35);
   EXPECT_GT(took, 0.2) << "held before the watchdog timeout";
+  // The loop itself never waited on DDS (over shared memory it did, 1-4 s
+  // in one CI run of 5: Fast DDS blocked writes to the killed deploy).
+  std::ifstream log(Dir() + "/hwsim_kill.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), {});
+  EXPECT_EQ(text.find("publishing stalled"), std::string::npos) << text;
   // Holding: the set points stay exactly where they were; the joints only
   // yield a little to the lid's spring. Measured from 0.5 s after the hold:
   // a joint caught mid-stroke first converges onto its frozen set point

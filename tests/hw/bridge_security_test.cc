@@ -5,7 +5,9 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include "hw/bridge_config.h"
 #include "hw/messages.h"
@@ -59,8 +61,16 @@ TEST(Bridge, SecurityKeepsOutParticipantsWithoutValidCredentials) {
 
 TEST(Bridge, SharedMemoryLeftoversOfAKilledHandDoNotBreakTheNextStart) {
   const int domain = Domain(5);
+  // Shared memory is off by default (hw/bridge_config.h); who turns it on
+  // still gets a hand that starts over a killed one's segments.
+  const std::string bridge = Dir() + "/shared_memory.yaml";
+  std::ofstream(bridge) << "dds: {shared_memory: true}\n";
+  auto with_shm = [&](std::vector<std::string> args) {
+    args.insert(args.end(), {"--bridge", bridge});
+    return args;
+  };
   {
-    Process first(Hwsim(domain, 30), Dir() + "/hwsim_first.log");
+    Process first(with_shm(Hwsim(domain, 30)), Dir() + "/hwsim_first.log");
     {
       // This participant leaves before the hand is killed: Fast DDS 2.9 can
       // fault in a live participant reading a killed peer's segment (the
@@ -73,12 +83,12 @@ TEST(Bridge, SharedMemoryLeftoversOfAKilledHandDoNotBreakTheNextStart) {
     first.Kill(SIGKILL);  // no clean-up of its shared-memory segments
     first.Wait(5);
   }
-  Process second(Hwsim(domain, 30), Dir() + "/hwsim_second.log");
+  Process second(with_shm(Hwsim(domain, 30)), Dir() + "/hwsim_second.log");
   Client client(domain);
   msg::JointState state;
   ASSERT_TRUE(client.State(&state, kStartup))
       << "no state after restarting over leftovers";
-  Process deploy(Deploy(domain, {"--controller", "scripted"}, 2),
+  Process deploy(with_shm(Deploy(domain, {"--controller", "scripted"}, 2)),
                  Dir() + "/deploy_shm.log");
   EXPECT_EQ(deploy.Wait(60), 0);
 }
