@@ -27,8 +27,8 @@ def curves_record_path(record):
 
 
 def local_curves(out, methods):
-    """{(method, shape, seed): (finished, [row])} of the runs under OUT
-    (finished or not); a row is COLUMNS' fields as strings."""
+    """{(method, shape, seed): [row]} of the runs under OUT (finished or
+    not, row[3]); a row is COLUMNS' fields as strings."""
     result = {}
     for method in methods:
         for run in sorted(glob.glob(os.path.join(out, method, "*", "s*"))):
@@ -37,10 +37,10 @@ def local_curves(out, methods):
                 continue
             shape, seed = os.path.basename(os.path.dirname(run)), int(os.path.basename(run)[1:])
             finished = int(os.path.exists(os.path.join(run, "done")))
-            result[(method, shape, seed)] = (finished, [
+            result[(method, shape, seed)] = [
                 [method, shape, str(seed), str(finished), r["env_steps"],
                  r.get("wall_s", "") or "", r["rs"], r["episodes_done"], r["episodes_revolved"]]
-                for r in metrics])
+                for r in metrics]
     return result
 
 
@@ -88,10 +88,10 @@ def merged_curves(out, methods, record_path):
     one does not enter it (its curve would go stale)."""
     local = local_curves(out, methods)
     recorded = read_curves_record(record_path)
-    draw = {key: rows for key, (_, rows) in local.items()}
+    draw = dict(local)
     draw.update({key: rows for key, rows in recorded.items() if key not in local})
     if not record_path:
         return _text(draw), None
     kept = dict(recorded)
-    kept.update({key: rows for key, (finished, rows) in local.items() if finished})
+    kept.update({key: rows for key, rows in local.items() if rows[0][3] == "1"})
     return _text(draw), _text(kept)
