@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "hw/messages.h"
 #include "tests/hw/bridge_launch.h"
@@ -144,11 +145,16 @@ TEST(Bridge, KilledDeployMakesTheHandHoldWithin250ms) {
       static_cast<unsigned long long>(after.accepted() - before.accepted()));
   EXPECT_LT(took, 0.25 + 0.35);
   EXPECT_GT(took, 0.2) << "held before the watchdog timeout";
-  // The loop itself never waited on DDS (over shared memory it did, 1-4 s
-  // in one CI run of 5: Fast DDS blocked writes to the killed deploy).
+  // The loop never waited 0.1 s on DDS (the watchdog acts at 0.25 s): over
+  // shared memory it did, 1-4 s, in 1 of 5-14 runs beside another bridge
+  // test (Fast DDS blocked each write to the killed deploy's port). A
+  // loaded machine may stretch a tick's writes a little; that is no stall.
   std::ifstream log(Dir() + "/hwsim_kill.log");
   const std::string text((std::istreambuf_iterator<char>(log)), {});
-  EXPECT_EQ(text.find("publishing stalled"), std::string::npos) << text;
+  const std::string stall = "publishing stalled the hand loop ";
+  for (size_t at = text.find(stall); at != std::string::npos;
+       at = text.find(stall, at + 1))
+    EXPECT_LT(std::stod(text.substr(at + stall.size())), 0.1) << text;
   // Holding: the set points stay exactly where they were; the joints only
   // yield a little to the lid's spring. Measured from 0.5 s after the hold:
   // a joint caught mid-stroke first converges onto its frozen set point
