@@ -13,6 +13,7 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
+#include "apps/eval_length.h"
 #include "apps/method_spec.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
@@ -185,7 +186,7 @@ void RunCompare(const CompareOptions& o) {
         choice.planner_settings = o.planner_settings;
       const sim::EnvAssembly env(
           EnvParamsFor(choice, config, o.overrides, shape));
-      const double rate = 1.0 / env.params().PolicyDt();
+      const double rate = env.params().PolicyRate();
       results.back().push_back(sim::Evaluate(
           env, MakeControllerFactory(choice, env, rate, kUseEval), o.eval));
       std::printf("  %s on %s: RS %.4f, SR %.2f\n", m.name.c_str(),
@@ -196,10 +197,9 @@ void RunCompare(const CompareOptions& o) {
   fs::create_directories(o.out);
   char setup[300];
   std::snprintf(setup, sizeof(setup),
-                // Seconds depend on each method's own policy rate.
-                "%d agents per shape, %d policy steps, seed %llu, config %s "
+                "%d agents per shape, %s, seed %llu, config %s "
                 "(training randomization)",
-                o.eval.agents, o.eval.steps,
+                o.eval.agents, EvalLengthText(o.eval).c_str(),
                 static_cast<unsigned long long>(o.eval.seed), o.config.c_str());
   const std::string table = sim::FormatPaperTable(names, results);
   const std::string markdown =
@@ -233,8 +233,7 @@ void RegisterCompareCommands(CLI::App& app) {
   cmd->add_option("--set", o->overrides, "env override key=value");
   cmd->add_option("--agents", o->eval.agents, "agents per shape")
       ->check(CLI::Range(1, 100000));
-  cmd->add_option("--steps", o->eval.steps, "policy steps per agent")
-      ->check(CLI::Range(1, 1000000));
+  AddEvalLengthOptions(*cmd, o->eval);
   cmd->add_option("--seed", o->eval.seed, "evaluation seed (all methods)")
       ->check(Seed());
   cmd->add_option("--threads", o->eval.threads, "worker threads")

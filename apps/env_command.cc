@@ -39,7 +39,7 @@ void RunRollout(const RolloutOptions& o) {
   if (choice.policy.empty() && choice.controller.empty())
     choice.controller = "scripted";
   const sim::ControllerFactory factory = MakeControllerFactory(
-      choice, assembly, 1.0 / params.PolicyDt(), kUseRollout, o.seed);
+      choice, assembly, params.PolicyRate(), kUseRollout, o.seed);
   const sim::ControlContext context = sim::ControlContextFor(params);
   std::vector<std::unique_ptr<sim::Controller>> controllers;
   for (int i = 0; i < o.envs; ++i) {

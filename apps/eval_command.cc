@@ -10,6 +10,7 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
+#include "apps/eval_length.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
 #include "sim/eval/eval_tables.h"
@@ -84,8 +85,9 @@ void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
       std::printf("  %s, %s: SR %.2f, RS %.4f rad/step\n", shape.c_str(),
                   band.name.c_str(), r.sr.mean, r.rs.mean);
     }
-  std::printf("\n%s (%d agents x %d steps per band, seed %llu)\n\n%s",
-              ControllerLabel(o.choice).c_str(), o.eval.agents, o.eval.steps,
+  std::printf("\n%s (%d agents x %s per band, seed %llu)\n\n%s",
+              ControllerLabel(o.choice).c_str(), o.eval.agents,
+              EvalLengthText(o.eval).c_str(),
               static_cast<unsigned long long>(o.eval.seed),
               sim::FormatRobustnessTable(results, policy_dt).c_str());
   if (!skipped.empty()) {
@@ -115,7 +117,7 @@ void RunEval(const EvalOptions& o) {
   for (const std::string& shape : shapes) {
     const sim::EnvAssembly env(
         EnvParamsFor(o.choice, o.config, o.overrides, shape));
-    const double rate = 1.0 / env.params().PolicyDt();
+    const double rate = env.params().PolicyRate();
     const sim::ControllerFactory factory =
         MakeControllerFactory(o.choice, env, rate, kUseEval);
     results.push_back(sim::Evaluate(env, factory, o.eval));
@@ -125,9 +127,10 @@ void RunEval(const EvalOptions& o) {
         "%.1f ± %.1f mm\n",
         shape.c_str(), r.fingers_in_contact.mean, r.fingers_in_contact.std,
         1e3 * r.deepest_penetration.mean, 1e3 * r.deepest_penetration.std);
-    std::printf("evaluated %s: %d agents x %d steps (%.1f s at %.0f Hz)\n",
-                shape.c_str(), o.eval.agents, o.eval.steps, o.eval.steps / rate,
-                rate);
+    std::printf(
+        "evaluated %s on task v%d: %d agents x %d steps (%.1f s at %.0f Hz)\n",
+        shape.c_str(), r.task_version, o.eval.agents, r.steps, r.steps / rate,
+        rate);
   }
   const std::string method = ControllerLabel(o.choice);
   std::printf("\n%s", sim::FormatPaperTable({method}, {results}).c_str());
@@ -156,8 +159,7 @@ void RegisterEvalCommands(CLI::App& app) {
                        " (default: all, or the one --set lid.shape= names)");
   eval->add_option("--agents", o->eval.agents, "agents per shape")
       ->check(CLI::Range(1, 100000));
-  eval->add_option("--steps", o->eval.steps, "policy steps per agent")
-      ->check(CLI::Range(1, 1000000));
+  AddEvalLengthOptions(*eval, o->eval);
   eval->add_option("--seed", o->eval.seed, "evaluation seed")->check(Seed());
   eval->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));

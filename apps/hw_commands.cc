@@ -43,7 +43,6 @@ void RunHwsim(const HwsimOptions& o) {
   hw::Reality reality;
   if (!o.reality.empty()) {
     reality = hw::LoadReality(o.reality);
-    hw::ValidateLink(reality.link, bridge.hand.rate);
     // The reality's values win over --set: they define it.
     overrides.insert(overrides.end(), reality.env_overrides.begin(),
                      reality.env_overrides.end());
@@ -58,6 +57,8 @@ void RunHwsim(const HwsimOptions& o) {
       o.policy.empty()
           ? sim::LoadEnvConfigForLid(o.bridge.config, overrides, o.bridge.lid)
           : EnvParamsFor(env_of, o.bridge.config, overrides, o.bridge.lid);
+  if (!o.reality.empty())
+    hw::ValidateLink(reality.link, bridge.hand.RateOr(env.JointLoopRate()));
   if (!o.policy.empty()) sim.joint_ema = env.control.joint_ema;
   if (reality.sensor_noise && env.randomization.joint_noise)
     sim.joint_noise_std = env.randomization.joint_noise_std;
@@ -120,12 +121,18 @@ void RunDeployCmd(const DeployCmdOptions& o) {
                                           o.bridge.overrides, o.bridge.lid));
   CheckPolicyActuation(o.choice, env.params(), bridge.hand.kind,
                        o.any_actuation);
+  // A policy acts at the rate it trained at; a model-based controller is
+  // built for whatever rate it is given.
+  hw::DeployOptions deploy = o.deploy;
+  deploy.allow_rate_mismatch |= o.choice.policy.empty();
+  bridge =
+      hw::ResolveDeployRates(bridge, env.params(), deploy.allow_rate_mismatch);
   ControllerChoice choice = o.choice;
   choice.real_time = true;  // the MPC must not wait for Ipopt here
   const auto controller =
       MakeControllerFactory(choice, env, bridge.deploy.rate, kUseDeploy)();
   const hw::DeploySummary s =
-      hw::RunDeploy(bridge, env, *controller, o.deploy, StopOnSignal());
+      hw::RunDeploy(bridge, env, *controller, deploy, StopOnSignal());
   std::printf("deploy (%s at %.0f Hz): %s\n", ControllerLabel(o.choice).c_str(),
               bridge.deploy.rate, s.Describe().c_str());
   if (const std::string said = controller->Summary(); !said.empty())
@@ -144,7 +151,10 @@ struct PingOptions {
 // Round trips against `hwsim --echo`: command out, echoed state back.
 void RunPing(const PingOptions& o) {
   CheckWritableFile(o.csv);
-  const hw::BridgeConfig bridge = o.bridge.Bridge();
+  // The default env's clock, as `hwsim --echo` without a config has it.
+  const sim::EnvParams nominal;
+  const hw::BridgeConfig bridge = hw::WithResolvedRates(
+      o.bridge.Bridge(), nominal.JointLoopRate(), nominal.PolicyRate());
   hw::DdsParticipant participant(bridge.dds, "t2m_hwping");
   hw::Writer<t2m::msg::JointCommand, t2m::msg::JointCommandPubSubType> commands(
       participant, hw::kJointCommandTopic, hw::TopicKind::kCommand, o.rate);
@@ -262,8 +272,20 @@ void RegisterHwCommands(CLI::App& app) {
       ->check(FiniteIn(0, 1e7));
   deploy->add_option("--log", d->deploy.log_path, "per-cycle CSV log");
   deploy
-      ->add_option("--rate", d->rate, "control rate, Hz (default deploy.rate)")
+      ->add_option("--rate", d->rate,
+                   "control rate, Hz (default deploy.rate; 0 there = the "
+                   "policy's own rate)")
       ->check(CLI::Range(1.0, 1000.0));
+  deploy->add_flag("--allow-rate-mismatch", d->deploy.allow_rate_mismatch,
+                   "run at a --rate other than the policy's (a rate study)");
+  deploy->add_flag(
+      "--training-noise", d->deploy.training_noise,
+      "apply the env's action noise, latencies and drops as in training "
+      "(sim2sim into hwsim's trained reality; never on a real hand)");
+  deploy
+      ->add_option("--noise-seed", d->deploy.noise_seed,
+                   "seed of --training-noise's draws")
+      ->check(Seed());
   deploy
       ->add_option("--state-timeout", d->state_timeout,
                    "s to wait for the hand's first state (default 5)")

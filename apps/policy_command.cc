@@ -72,7 +72,7 @@ void RunInfo(const std::string& path) {
               env.task_version == 1
                   ? " (60 Hz, the light lid: every policy before 2026-12-19)"
                   : " (the paper's task: sim/task/task_version.cc)");
-  std::printf("  rate        %.4g Hz (deploy --rate)\n", 1.0 / env.PolicyDt());
+  std::printf("  rate        %.4g Hz (deploy runs at it)\n", env.PolicyRate());
   const bool coupled = env.scene.hand.actuation == sim::HandActuation::kCoupled;
   std::printf("  actuation   %s (deploy --hand %s)\n",
               sim::HandActuationName(env.scene.hand.actuation),

@@ -61,7 +61,7 @@ class RenderedRollout {
     controller_->Reset(sim::ControlContextFor(assembly_.params()));
   }
 
-  double rate() const { return 1.0 / assembly_.params().PolicyDt(); }
+  double rate() const { return assembly_.params().PolicyRate(); }
   double rotation() const { return rotation_; }
   bool ended() const { return ended_; }
   const std::string& label() const { return label_; }

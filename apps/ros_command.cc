@@ -11,6 +11,7 @@
 #include "apps/output_paths.h"
 #include "apps/stop_signal.h"
 #include "common/atomic_file.h"
+#include "sim/task/env_params.h"
 #ifdef T2M_HAVE_ROS
 #include "hw/ros/ros_adapter_node.h"
 #endif
@@ -29,7 +30,10 @@ struct RosAdapterCmdOptions {
 void RunRosAdapterCmd(const RosAdapterCmdOptions& o) {
 #ifdef T2M_HAVE_ROS
   CheckWritableFile(o.summary);
-  hw::BridgeConfig bridge = o.bridge.Bridge();
+  // The adapter's loop: hand.rate, or the nominal env's 60 Hz joint loop.
+  const sim::EnvParams nominal;
+  hw::BridgeConfig bridge = hw::WithResolvedRates(
+      o.bridge.Bridge(), nominal.JointLoopRate(), nominal.PolicyRate());
   if (!o.master_uri.empty()) bridge.ros.master_uri = o.master_uri;
   hw::RosAdapterOptions options;
   options.duration = o.duration;

@@ -34,12 +34,14 @@ if [[ -f "$what" ]]; then
   lid=${T2M_LID:-$(awk '/^  task  /{print $2}' <<<"$info")}
   [[ "$lid" == one ]] && lid=cylinder  # an all-lids policy: its cylinder
   who=(--policy "$what")
+  rate_flag=()  # deploy runs a policy at its own rate
   hand_env=(--policy "$what")
   # hwsim builds its hand from the policy's config: a coupled policy's
   # realities are coupled hands unless one says otherwise.
   grep -q "^  actuation   coupled" <<<"$info" && trained_hand=real
 else
   rate=${T2M_RATE:-60}
+  rate_flag=(--rate "$rate")
   lid=${T2M_LID:-cylinder}
   who=(--controller "$what")
   hand_env=()
@@ -66,7 +68,7 @@ run_episode() {
     --reality "$reality" --lid-angle "$angle" --seed $((i + 1)) \
     --summary "$out/episodes/$tag.hand.txt" > "$out/episodes/$tag.hand.log" 2>&1 &
   hand_pid=$!
-  if ! "$bin" deploy --domain "$domain" "${who[@]}" --lid "$lid" --rate "$rate" \
+  if ! "$bin" deploy --domain "$domain" "${who[@]}" --lid "$lid" "${rate_flag[@]}" \
       --hand "$deploy_hand" --any-actuation --duration "$seconds" --state-timeout 20 \
       > "$out/episodes/$tag.deploy.txt" 2>&1; then
     echo "sim2sim: deploy failed in $tag (see $out/episodes/$tag.deploy.txt)" >&2

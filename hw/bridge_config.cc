@@ -71,6 +71,13 @@ BridgeConfig ParseBridgeConfig(const std::string& text,
   return c;
 }
 
+BridgeConfig WithResolvedRates(BridgeConfig config, double joint_loop_rate,
+                               double policy_rate) {
+  if (config.hand.rate <= 0) config.hand.rate = joint_loop_rate;
+  if (config.deploy.rate <= 0) config.deploy.rate = policy_rate;
+  return config;
+}
+
 BridgeConfig LoadBridgeConfig(const std::string& path) {
   return ParseBridgeConfig(common::ReadInputFile(path, "bridge config"),
                            std::filesystem::path(path).parent_path().string());

@@ -34,7 +34,12 @@ struct DdsParams {
 
 struct HandNodeParams {
   HandKind kind = HandKind::kSimulated;  // command naming the deploy sends
-  double rate = 60;  // Hz, joint control loop and state/tactile publishing
+  // Hz, joint control loop and state/tactile publishing. 0 = hwsim's joint
+  // loop is the env's, 1 / (scene.timestep × control.substeps): the one
+  // clock; another value is refused by hwsim (a real hand has its own).
+  double rate = 0;
+  // What a hand's rate is: `rate`, or the env's joint-loop rate when 0.
+  double RateOr(double env_rate) const { return rate > 0 ? rate : env_rate; }
   double ema = 0.5;  // target smoothing per tick (1 = none)
   SafetyParams safety;
 };
@@ -48,7 +53,9 @@ TactileSource ParseTactileSource(const std::string& name);  // hand|kinematic
 const char* TactileSourceName(TactileSource source);
 
 struct DeployParams {
-  double rate = 10;          // Hz, the paper's real-robot control rate
+  // Hz; 0 = the policy's own rate (its env's control.policy_rate). Another
+  // rate is refused unless the deploy is told to allow it.
+  double rate = 0;
   double state_timeout = 5;  // s to wait for the first hand state
   TactileSource tactile = TactileSource::kHand;
 };
@@ -85,6 +92,18 @@ BridgeConfig LoadBridgeConfig(const std::string& path);
 BridgeConfig ParseBridgeConfig(const std::string& yaml_text,
                                const std::string& base_dir = ".");
 void ValidateBridgeConfig(const BridgeConfig& config);
+
+// The one clock on the wire: hand.rate 0 becomes `joint_loop_rate` (the
+// env's 1 / (scene.timestep × control.substeps)) and deploy.rate 0 becomes
+// `policy_rate` (the env's control.policy_rate). Every node resolves its
+// config with this before it opens a topic (QoS deadlines need rates).
+BridgeConfig WithResolvedRates(BridgeConfig config, double joint_loop_rate,
+                               double policy_rate);
+
+// Hz: a command reader's deadline assumes a controller at least this fast,
+// so that a hand accepts a controller of any rate above it (its watchdog,
+// not the QoS deadline, is what holds the hand when commands stop).
+inline constexpr double kSlowestControllerRate = 1.0;
 
 }  // namespace t2m::hw
 

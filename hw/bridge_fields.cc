@@ -64,8 +64,9 @@ void AddHandAndDeploy(Fields& f) {
       "sim | real", "the joint naming deploy commands (real: J0 coupled)");
   f.Number(
       "hand.rate", [](C& c) -> double& { return c.hand.rate; },
-      Range::Closed(1, 1000), "Hz",
-      "joint control loop and state/tactile publishing");
+      Range::Closed(0, 1000), "Hz",
+      "joint control loop and state/tactile publishing (0 = the env's "
+      "joint-loop rate, 1/(scene.timestep x control.substeps))");
   f.Number(
       "hand.ema", [](C& c) -> double& { return c.hand.ema; },
       Range::OpenClosed(0, 1), "", "target smoothing per tick (1 = none)");
@@ -87,7 +88,8 @@ void AddHandAndDeploy(Fields& f) {
       "targets this far beyond a joint limit are clamped, farther rejected");
   f.Number(
       "deploy.rate", [](C& c) -> double& { return c.deploy.rate; },
-      Range::Closed(1, 1000), "Hz", "the policy's control rate on DDS");
+      Range::Closed(0, 1000), "Hz",
+      "the controller's rate on DDS (0 = the policy's own rate)");
   f.Number(
       "deploy.state_timeout",
       [](C& c) -> double& { return c.deploy.state_timeout; }, Range::Above(0),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,7 +17,7 @@
 #include "sim/scene/scene.h"
 #include "sim/sensing/kinematic_tactile.h"
 #include "sim/sensing/tactile.h"
-#include "sim/task/action_filter.h"
+#include "sim/task/action_pipeline.h"
 #include "sim/task/actor_tactile.h"
 #include "sim/task/observation_layout.h"
 
@@ -76,12 +77,32 @@ std::string DeploySummary::Describe() const {
   return text;
 }
 
-DeploySummary RunDeploy(const BridgeConfig& config,
+BridgeConfig ResolveDeployRates(const BridgeConfig& config,
+                                const sim::EnvParams& env,
+                                bool allow_rate_mismatch) {
+  const double policy_rate = env.PolicyRate();
+  const double asked = config.deploy.rate;
+  if (asked > 0 && std::abs(asked - policy_rate) > 1e-6 &&
+      !allow_rate_mismatch) {
+    char text[320];
+    std::snprintf(text, sizeof(text),
+                  "deploy: deploy.rate %g Hz, but the policy acts at %g Hz "
+                  "(the rate it trained at); leave deploy.rate at 0 (the "
+                  "policy's) or pass --allow-rate-mismatch",
+                  asked, policy_rate);
+    throw std::invalid_argument(text);
+  }
+  return WithResolvedRates(config, env.JointLoopRate(), policy_rate);
+}
+
+DeploySummary RunDeploy(const BridgeConfig& given,
                         const sim::EnvAssembly& assembly,
                         sim::Controller& controller,
                         const DeployOptions& options,
                         const std::atomic<bool>& stop) {
   const sim::EnvParams& env = assembly.params();
+  const BridgeConfig config =
+      ResolveDeployRates(given, env, options.allow_rate_mismatch);
   const std::shared_ptr<const sim::TactileEncoder>& encoder =
       assembly.encoder();
   ValidateBridgeConfig(config);
@@ -137,10 +158,26 @@ DeploySummary RunDeploy(const BridgeConfig& config,
 
   sim::JointValues q{}, qd{};
   ReadJointState(state, &q, &qd);
-  sim::ActionFilter filter(env.control);
+  // The env's policy side; its randomization only with --training-noise.
+  sim::RandomizationParams policy_side = env.randomization;
+  if (!options.training_noise) {
+    policy_side.action_noise = false;
+    policy_side.action_latency = policy_side.action_drop = 0;
+    policy_side.frame_latency = policy_side.observation_noise_std = 0;
+  } else {
+    spdlog::info(
+        "deploy: the env's policy-side randomization (action noise {}, "
+        "action latency {}, frame latency {}, drops {}; seed {})",
+        policy_side.action_noise ? policy_side.action_noise_std : 0.0,
+        policy_side.action_latency, policy_side.frame_latency,
+        policy_side.action_drop, options.noise_seed);
+  }
+  sim::ActionPipeline actions(env.control, policy_side);
+  std::mt19937_64 noise_rng(options.noise_seed);
+  std::normal_distribution<double> noise_normal(0.0, 1.0);
   // The targets start at the hand's set points, as the env's start at the
   // pre-grasp: a noisy encoder reading must not become a step command.
-  filter.Reset(StartTargets(state, q));
+  actions.Reset(StartTargets(state, q));
   controller.Reset(sim::ControlContextFor(env, config.deploy.rate));
   sim::TactileReadings readings;
   readings.Resize(k);
@@ -151,6 +188,8 @@ DeploySummary RunDeploy(const BridgeConfig& config,
         "deploy: taxel signals from the joint positions and the lid's model "
         "(lid assumed at its start angle)");
   std::vector<double> embedding(encoder->dim()), obs(layout.obs_dim);
+  std::vector<double> shown(layout.obs_dim);  // what the actor sees
+  bool have_frame = false;
   sim::JointValues action{};
   const std::vector<std::string> names = CommandJointNames(config.hand.kind);
   msg::JointCommand command;
@@ -202,12 +241,22 @@ DeploySummary RunDeploy(const BridgeConfig& config,
     sim::ActorInputs in;
     in.joint_position = q.data();
     in.joint_velocity = qd.data();
-    in.previous_target = filter.targets().data();
+    in.previous_target = actions.targets().data();
     in.tactile = embedding.data();
     in.lid_center = lid_center;
     sim::WriteActorObservation(layout, in, obs.data());
-    controller.Act(layout, obs.data(), action.data());
-    const sim::JointValues& targets = filter.Apply(action.data());
+    // Frame latency and observation noise, as the env's Sense() has them.
+    if (policy_side.observation_noise_std > 0)
+      for (double& v : obs)
+        v += policy_side.observation_noise_std * noise_normal(noise_rng);
+    const bool late = policy_side.frame_latency > 0 &&
+                      std::uniform_real_distribution<double>(0, 1)(noise_rng) <
+                          policy_side.frame_latency;
+    if (!late || !have_frame) shown = obs;
+    have_frame = true;
+    controller.Act(layout, shown.data(), action.data());
+    const sim::JointValues& targets =
+        actions.Apply(action.data(), noise_rng, noise_normal);
 
     command.header().stamp_ns(NowNs());
     command.header().seq(static_cast<uint64_t>(timer.ticks()));

@@ -23,7 +23,25 @@ namespace t2m::hw {
 struct DeployOptions {
   double duration = 10;  // s of control, 0 = until stopped
   std::string log_path;  // per-cycle CSV (written atomically at the end)
+  // Run at a deploy.rate other than the policy's (a rate study); refused
+  // otherwise, since a policy's dynamics are those of its rate.
+  bool allow_rate_mismatch = false;
+  // Apply the env's policy-side randomization (action noise, action and
+  // frame latency, drops, observation noise) with sim::ActionPipeline, as
+  // the training env does: with hwsim's `trained` reality (its physics and
+  // joint noise) a deploy is then the training env over DDS. Off on a real
+  // hand. Draws from `noise_seed`.
+  bool training_noise = false;
+  uint64_t noise_seed = 1;
 };
+
+// `config` with its rates resolved for a controller made for `env`:
+// deploy.rate 0 is the policy's rate, hand.rate 0 the env's joint loop.
+// Throws std::invalid_argument when deploy.rate is another rate than the
+// policy's and `allow_rate_mismatch` is false.
+BridgeConfig ResolveDeployRates(const BridgeConfig& config,
+                                const sim::EnvParams& env,
+                                bool allow_rate_mismatch);
 
 struct DeploySummary {
   LoopStats loop;  // the control loop

@@ -44,7 +44,7 @@ HandEndpoint::HandEndpoint(DdsParticipant& participant,
       status_writer_(participant, kStatusTopic, TopicKind::kLatched,
                      kStatusRate),
       commands_(participant, kJointCommandTopic, TopicKind::kCommand,
-                config.deploy.rate),
+                kSlowestControllerRate),
       estops_(participant, kEStopTopic, TopicKind::kLatched, kStatusRate),
       safety_(config.hand.safety),
       status_every_(

@@ -20,7 +20,7 @@
 #include "sim/sensing/tactile.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_assembly.h"
-#include "sim/task/joint_target_loop.h"
+#include "sim/task/hand_plant.h"
 #include "sim/task/training_physics.h"
 
 namespace t2m::hw {
@@ -38,7 +38,7 @@ SimHandSummary RunEcho(DdsParticipant& participant, const BridgeConfig& config,
   StateWriter state(participant, kJointStateTopic, TopicKind::kStream,
                     config.hand.rate);
   CommandReader commands(participant, kJointCommandTopic, TopicKind::kCommand,
-                         config.deploy.rate, 1024);
+                         kSlowestControllerRate, 1024);
   SimHandSummary summary;
   msg::JointState reply;
   const auto begin = std::chrono::steady_clock::now();
@@ -109,9 +109,22 @@ std::string SimHandSummary::Describe() const {
   return std::string(text) + stall_text + "; physics " + physics + noise;
 }
 
-SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
+SimHandSummary RunSimHand(const BridgeConfig& given, const sim::EnvParams& env,
                           const SimHandOptions& options,
                           const std::atomic<bool>& stop) {
+  // One clock: the hand loop is the env's joint loop, tick for tick.
+  const double env_rate = env.JointLoopRate();
+  if (given.hand.rate > 0 && std::abs(given.hand.rate - env_rate) > 1e-6) {
+    char text[256];
+    std::snprintf(text, sizeof(text),
+                  "hwsim: hand.rate %g Hz, but the simulated hand's joint "
+                  "loop is the env's, 1/(scene.timestep x control.substeps) "
+                  "= %g Hz; set hand.rate: 0 (the env's)",
+                  given.hand.rate, env_rate);
+    throw std::invalid_argument(text);
+  }
+  const BridgeConfig config =
+      WithResolvedRates(given, env_rate, env.PolicyRate());
   ValidateBridgeConfig(config);
   DdsParticipant participant(config.dds, "t2m_hwsim");
   if (options.echo) return RunEcho(participant, config, options, stop);
@@ -146,26 +159,28 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     spdlog::info("hwsim: joint measurement noise {} rad (seed {})",
                  options.joint_noise_std, options.physics_seed);
   const mjModel* m = trained ? trained.get() : scene.model();
-  sim::DataPtr data = sim::MakeData(m);
+  // The env's plant: its joint loop (control.joint_ema under --policy),
+  // physics substeps, lid speed cap and virtual torque.
+  sim::HandPlant plant(
+      scene, env, m,
+      options.joint_ema >= 0 ? options.joint_ema : config.hand.ema);
+  mjData* data = plant.data();
   const sim::SceneIndex& index = scene.index();
   const sim::JointValues& pregrasp = assembly.pregrasp();
   auto reset_physics = [&] {
-    scene.Reset(m, data.get());
+    scene.Reset(m, data);
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       data->qpos[index.joint_qpos[j]] = pregrasp[j];
-    scene.WriteTargets(pregrasp, data.get());
+    scene.WriteTargets(pregrasp, data);
     data->qpos[index.lid_qpos] = options.lid_angle;
-    mj_forward(m, data.get());
+    mj_forward(m, data);
+    plant.Reset(pregrasp);
   };
   reset_physics();
-  const int substeps = std::max(
-      1, static_cast<int>(std::lround(1.0 / (rate * m->opt.timestep))));
+  if (plant.virtual_torque())
+    spdlog::info("hwsim: virtual torque on (the env's soft-finger patches)");
 
   sim::JointValues measured{};
-  // The joint loop the env runs between policy steps (control.joint_ema).
-  sim::JointTargetLoop joint_loop(options.joint_ema >= 0 ? options.joint_ema
-                                                         : config.hand.ema);
-  joint_loop.Reset(pregrasp);
   auto measure = [&] {
     for (int j = 0; j < sim::kNumHandJoints; ++j)
       measured[j] = data->qpos[index.joint_qpos[j]];
@@ -183,7 +198,6 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   // every second value, so a shared one would interleave the two streams.
   std::mt19937_64 joint_rng(options.physics_seed * 0x9e3779b97f4a7c15ull + 1);
   std::normal_distribution<double> joint_noise(0.0, 1.0);
-  std::array<double, sim::kNumFingers> pad_force{};
 
   // What one tick measures; the link publishes it late and/or decimated.
   struct Snapshot {
@@ -200,7 +214,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   SimHandSummary summary;
   summary.physics = physics;
   summary.joint_noise_std = options.joint_noise_std;
-  const double lid_start = scene.LidAngle(data.get());
+  const double lid_start = scene.LidAngle(data);
   int64_t running_since = -1;  // tick of the first running tick
   int64_t running_ticks = 0;
   double lid_before = lid_start;
@@ -213,8 +227,11 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     const bool running = hand.safety().mode() == HandMode::kRunning;
     const bool was_running = running_ticks > 0 && summary.left_running_s < 0;
     // Running smooths the controller's steps; idle, holding and e-stopped
-    // keep the joints' current targets exactly (no force step).
-    if (running) joint_loop.Tick(applied);
+    // keep the joints' current commands exactly (no force step).
+    if (running)
+      plant.Tick(applied, /*measure_pads=*/true);
+    else
+      plant.Hold(/*measure_pads=*/true);
     if (running && running_since < 0) running_since = timer.ticks();
     if (running) {
       ++running_ticks;
@@ -222,45 +239,35 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
     } else if (was_running) {
       summary.left_running_s = (timer.ticks() - running_since) / rate;
     }
-    scene.WriteTargets(joint_loop.command(), data.get());
-    for (int s = 0; s < substeps; ++s) {
-      mj_step(m, data.get());
-      scene.LimitLidSpeed(data.get());  // lid.max_speed, as the env's step
-    }
-    bool broken = false;
-    for (int i = 0; i < m->nq && !broken; ++i)
-      broken = !std::isfinite(data->qpos[i]);
-    if (broken) {
+    if (const char* failure = plant.PhysicsFailure()) {
       ++summary.physics_resets;
-      spdlog::error("hwsim: physics diverged (NaN); reset #{} to the pre-grasp",
-                    summary.physics_resets);
+      spdlog::error("hwsim: physics failed ({}); reset #{} to the pre-grasp",
+                    failure, summary.physics_resets);
       reset_physics();
       measure();
-      lid_before = scene.LidAngle(data.get());  // the reset is no rotation
-      joint_loop.Reset(pregrasp);
-      hand.safety().Fault(measured);  // a real hand would fault, too
+      lid_before = scene.LidAngle(data);  // the reset is no rotation
+      hand.safety().Fault(measured);      // a real hand would fault, too
     }
-    // After mj_step the contacts and their forces are the same step's.
-    sim::FingertipNormalForces(scene, m, data.get(), pad_force);
+    const std::array<double, sim::kNumFingers>& pad_force = plant.pad_force();
     measure();
-    const double lid_now = scene.LidAngle(data.get());
+    const double lid_now = scene.LidAngle(data);
     if (running) summary.running_rotation += lid_now - lid_before;
     lid_before = lid_now;
     if (running_since >= 0 && summary.first_revolution_s < 0 &&
-        scene.LidAngle(data.get()) - lid_start >= common::kTwoPi)
+        lid_now - lid_start >= common::kTwoPi)
       summary.first_revolution_s = (timer.ticks() + 1 - running_since) / rate;
-    mj_kinematics(m, data.get());
-    sim::ComputeTactile(scene, m, data.get(), env.tactile.epsilon, tactile);
+    // The plant's last step1 left the kinematics current.
+    sim::ComputeTactile(scene, m, data, env.tactile.epsilon, tactile);
 
     HandReading& reading = now.reading;
     reading.position = measured;
     if (options.joint_noise_std > 0)
       for (double& q : reading.position)
         q += options.joint_noise_std * joint_noise(joint_rng);
-    reading.target = joint_loop.command();
+    reading.target = plant.command();
     for (int j = 0; j < sim::kNumHandJoints; ++j) {
       reading.velocity[j] = data->qvel[index.joint_dof[j]];
-      reading.effort[j] = scene.JointTorque(data.get(), j);
+      reading.effort[j] = scene.JointTorque(data, j);
     }
     const int k = scene.taxels_per_finger();
     for (int f = 0; f < sim::kNumFingers; ++f) {
@@ -273,8 +280,8 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
       ft.pressure(sim::PressureReading(
           pad_force[f], sensor.noise_std * sensor_noise(sensor_rng), sensor));
     }
-    now.lid_angle = scene.LidAngle(data.get());
-    now.lid_velocity = scene.LidVelocity(data.get());
+    now.lid_angle = lid_now;
+    now.lid_velocity = scene.LidVelocity(data);
     const Snapshot* due = state_delay.Push(now);
     const auto publish_begin = std::chrono::steady_clock::now();
     if (due && timer.ticks() % state_every == 0) {
@@ -308,7 +315,7 @@ SimHandSummary RunSimHand(const BridgeConfig& config, const sim::EnvParams& env,
   summary.loop = timer.Stats();
   summary.counters = hand.safety().counters();
   summary.final_mode = hand.safety().mode();
-  summary.lid_rotation = scene.LidAngle(data.get()) - lid_start;
+  summary.lid_rotation = scene.LidAngle(data) - lid_start;
   summary.commands_dropped = hand.commands_dropped();
   summary.running_seconds = running_ticks / rate;
   return summary;

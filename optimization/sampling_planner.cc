@@ -49,8 +49,8 @@ sim::EnvParams PlanningEnvParams(const sim::EnvParams& env, double control_rate,
   r.observation_noise_std = r.action_latency = r.frame_latency = 0;
   r.action_drop = 0;
   // Rollouts are short; the episode limit must not truncate them.
-  p.control.max_episode_steps = std::numeric_limits<int>::max();
-  if (control_rate > 0 && std::abs(control_rate - 1.0 / env.PolicyDt()) > 1e-6)
+  p.control.episode_seconds = 1e6;  // the largest the key allows
+  if (control_rate > 0 && std::abs(control_rate - env.PolicyRate()) > 1e-6)
     p.control.policy_rate = control_rate;
   return p;
 }

@@ -67,7 +67,7 @@ domain=$((100 + RANDOM % 50))
 hand=$!
 trap 'kill $hand 2>/dev/null || true' EXIT
 sleep 1
-"$bin" deploy --domain "$domain" --policy "$hybrid" --config "$config" --rate "$rate" \
+"$bin" deploy --domain "$domain" --policy "$hybrid" --config "$config" \
   --duration "$deploy_s" --log "$out/deploy_cycles.csv" | tee "$out/deploy.txt"
 "$bin" hwsim --echo --domain $((domain + 1)) --duration 8 > "$out/echo.log" 2>&1 &
 echo_pid=$!

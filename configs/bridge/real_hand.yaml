@@ -7,4 +7,4 @@ dds:
 hand:
   kind: real
 deploy:
-  rate: 10
+  rate: 0               # Hz, the controller; 0 = the policy's own rate

@@ -12,7 +12,7 @@ hand:
   watchdog_timeout: 0.25
   max_step: 0.1         # rad per adapter tick
 deploy:
-  rate: 10
+  rate: 0               # Hz, the controller; 0 = the policy's own rate
   tactile: kinematic    # the real hand has no simulated taxels
 ros:
   master_uri: ""        # "" = $ROS_MASTER_URI

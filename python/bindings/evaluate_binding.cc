@@ -89,7 +89,7 @@ py::dict Evaluate(const std::string& policy, const std::string& controller,
       const sim::EnvAssembly env(
           apps::EnvParamsFor(choice, config, overrides, shape));
       const sim::ControllerFactory factory = apps::MakeControllerFactory(
-          choice, env, 1.0 / env.params().PolicyDt(), apps::kUseEval);
+          choice, env, env.params().PolicyRate(), apps::kUseEval);
       results.push_back(sim::Evaluate(env, factory, eval));
     }
   }

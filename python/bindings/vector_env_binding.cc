@@ -145,7 +145,7 @@ void BindBatchedEnv(py::module_& m) {
                              [](const Env& e) { return e.params().PolicyDt(); })
       .def_property_readonly(
           "max_episode_steps",
-          [](const Env& e) { return e.params().control.max_episode_steps; })
+          [](const Env& e) { return e.params().MaxEpisodeSteps(); })
       .def_property_readonly("layout",
                              [](const Env& e) { return e.layout().Describe(); })
       .def_property_readonly("reward_term_names", &Env::TermNames)

@@ -9,6 +9,18 @@ std::string FormatPaperTable(
     const std::vector<std::vector<EvalResult>>& results) {
   std::string out;
   if (results.empty()) return out;
+  // Which task: a figure means nothing without it.
+  std::string versions;
+  for (const auto& method : results)
+    for (const EvalResult& r : method) {
+      const std::string v = "v" + std::to_string(r.task_version);
+      if (versions.find(v) == std::string::npos)
+        versions += (versions.empty() ? "" : ", ") + v;
+    }
+  out += "Task " + versions +
+         "; RS as the paper's rot_score (rad/step, each step's lid angle "
+         "change clamped to ±0.02 rad) with the unclamped rad/s beside it; "
+         "RT mean ± std across agents (completed/agents).\n\n";
   std::string header = "| method |", rule = "|---|";
   for (const char* metric : {"RS", "RT [s/rev]", "SR"}) {
     for (const auto& shape : results[0]) {
@@ -25,11 +37,13 @@ std::string FormatPaperTable(
       MetricSummary avg;
       int shapes = 0;
       for (const auto& r : results[m]) {
-        const MetricSummary& s = metric == 0 ? r.rs : metric == 1 ? r.rt : r.sr;
+        const MetricSummary& s = metric == 0   ? r.rot_score
+                                 : metric == 1 ? r.rt
+                                               : r.sr;
         out += " " + FormatMetric(s, metric == 0 ? 4 : 2, metric == 1);
         if (metric == 0 && r.policy_dt > 0) {  // and per second
           char per_s[32];
-          std::snprintf(per_s, sizeof(per_s), " (%.2f/s)", r.RsPerSecond());
+          std::snprintf(per_s, sizeof(per_s), " (%.2f rad/s)", r.RsPerSecond());
           out += per_s;
         }
         out += " |";
@@ -62,19 +76,24 @@ std::string FormatEvalCsv(const std::vector<std::string>& methods,
                           const std::vector<std::vector<EvalResult>>& results) {
   std::string out =
       "method,shape,agents,rs_mean,rs_std,rt_mean,rt_std,rt_count,sr_mean,"
-      "rs_per_s\n";
+      "rs_per_s,rot_score_mean,rot_score_std,task_version,steps\n";
   // rt_* are over the rt_count agents that completed a revolution (empty
-  // when none did); rs_* are rad per policy step, rs_per_s rad/s.
-  char line[256];
+  // when none did); rs_* are rad per policy step unclamped, rs_per_s rad/s;
+  // rot_score_* the paper's RS (clamped per step, rad/step).
+  std::string line;
   for (size_t m = 0; m < methods.size(); ++m)
     for (const auto& r : results[m]) {
       char rt[64] = ",";
       if (r.rt.count > 0)
         std::snprintf(rt, sizeof(rt), "%.4f,%.4f", r.rt.mean, r.rt.std);
-      std::snprintf(line, sizeof(line), "%s,%s,%zu,%.6f,%.6f,%s,%d,%.4f,%.4f\n",
-                    methods[m].c_str(), r.label.c_str(), r.agents.size(),
-                    r.rs.mean, r.rs.std, rt, r.rt.count, r.sr.mean,
-                    r.RsPerSecond());
+      char numbers[256];
+      std::snprintf(numbers, sizeof(numbers),
+                    ",%zu,%.6f,%.6f,%s,%d,%.4f,%.4f,%.6f,%.6f,%d,%d\n",
+                    r.agents.size(), r.rs.mean, r.rs.std, rt, r.rt.count,
+                    r.sr.mean, r.RsPerSecond(), r.rot_score.mean,
+                    r.rot_score.std, r.task_version, r.steps);
+      // Names of any length (no fixed buffer truncates a row).
+      line = methods[m] + "," + r.label + numbers;
       out += line;
     }
   return out;

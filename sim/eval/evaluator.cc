@@ -19,6 +19,7 @@ EvalResult Evaluate(const EnvAssembly& assembly,
   result.agents.resize(eval.agents);
   const double limit = SuccessTimeLimit(params.scene.lid.shape);
   const double dt = params.PolicyDt();
+  const int steps = eval.StepsFor(params);
   ThreadPool pool(eval.threads);
   pool.ParallelFor(eval.agents, [&](int begin, int end) {
     const std::unique_ptr<LidEnv> owned = assembly.MakeEnv();
@@ -32,7 +33,7 @@ EvalResult Evaluate(const EnvAssembly& assembly,
       env.Reset(eval.seed + 7919ull * a);
       AgentResult& r = result.agents[a];
       trace.rotation.clear();
-      for (int t = 0; t < eval.steps; ++t) {
+      for (int t = 0; t < steps; ++t) {
         env.ObservationDouble(obs.data());
         controller->Observe(SimulatedFeedback(scene, env.data()));
         controller->Act(env.layout(), obs.data(), action);
@@ -52,8 +53,7 @@ EvalResult Evaluate(const EnvAssembly& assembly,
                          -static_cast<double>(d->contact[c].dist));
         if (s.terminated || s.truncated) break;
       }
-      static_cast<AgentRotation&>(r) =
-          MeasureAgent(trace, eval.steps, dt, limit);
+      static_cast<AgentRotation&>(r) = MeasureAgent(trace, steps, dt, limit);
       r.lid_rotation = trace.rotation;
       if (r.steps > 0) r.fingers_in_contact /= r.steps;
     }
@@ -66,6 +66,9 @@ EvalResult Evaluate(const EnvAssembly& assembly,
   const RotationSummary summary = SummarizeAgents(
       std::vector<AgentRotation>(result.agents.begin(), result.agents.end()));
   result.rs = summary.rs;
+  result.rot_score = summary.rot_score;
+  result.task_version = params.task_version;
+  result.steps = steps;
   result.policy_dt = dt;
   result.rt = summary.rt;
   result.sr = summary.sr;

@@ -18,9 +18,15 @@ namespace t2m::sim {
 
 struct EvalParams {
   int agents = 100;
-  int steps = 600;  // 10 s at 60 Hz
+  // The evaluation's length: `steps` policy steps when > 0, else `seconds`
+  // at the env's policy rate (10 s: the port's "600 steps # 10 s at 60 Hz").
+  int steps = 0;
+  double seconds = 10;
   uint64_t seed = 20240;
   int threads = 2;
+  int StepsFor(const EnvParams& env) const {
+    return steps > 0 ? steps : env.StepsIn(seconds);
+  }
 };
 
 struct AgentResult : AgentRotation {
@@ -33,7 +39,10 @@ struct AgentResult : AgentRotation {
 struct EvalResult {
   std::string label;  // e.g. "cylinder"
   std::vector<AgentResult> agents;
-  MetricSummary rs, rt, sr;  // RS in rad per policy step
+  MetricSummary rs, rt, sr;  // RS in rad per policy step, unclamped
+  MetricSummary rot_score;   // the paper's RS (rad/step, clamped per step)
+  int task_version = 1;      // of the env evaluated (every table says it)
+  int steps = 0;             // policy steps per agent
   MetricSummary fingers_in_contact, deepest_penetration;
   double policy_dt = 0;  // s per policy step (RS ÷ policy_dt = rad/s)
   double RsPerSecond() const { return policy_dt > 0 ? rs.mean / policy_dt : 0; }

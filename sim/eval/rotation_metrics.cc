@@ -1,5 +1,6 @@
 #include "sim/eval/rotation_metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -37,6 +38,13 @@ AgentRotation MeasureAgent(const RotationTrace& trace, int evaluation_steps,
   a.steps = n;
   a.rotation = n > 0 ? trace.rotation.back() : 0.0;
   a.rs = a.rotation / evaluation_steps;
+  double clamped = 0, previous = 0;
+  for (int t = 0; t < n; ++t) {
+    clamped += std::clamp(trace.rotation[t] - previous, -kRotScoreClamp,
+                          kRotScoreClamp);
+    previous = trace.rotation[t];
+  }
+  a.rot_score = clamped / evaluation_steps;
   for (int t = 0; t < n; ++t)
     if (trace.rotation[t] >= kTwoPi) {
       a.first_revolution_time = (t + 1) * dt;
@@ -58,13 +66,15 @@ MetricSummary Summarize(const std::vector<double>& values) {
 }
 
 RotationSummary SummarizeAgents(const std::vector<AgentRotation>& agents) {
-  std::vector<double> rs, rt, sr;
+  std::vector<double> rs, rt, sr, rot_score;
   for (const AgentRotation& a : agents) {
     rs.push_back(a.rs);
+    rot_score.push_back(a.rot_score);
     if (a.first_revolution_time >= 0) rt.push_back(a.first_revolution_time);
     sr.push_back(a.success ? 1.0 : 0.0);
   }
-  RotationSummary s{Summarize(rs), Summarize(rt), Summarize(sr)};
+  RotationSummary s{Summarize(rs), Summarize(rt), Summarize(sr),
+                    Summarize(rot_score)};
   s.rt.of = static_cast<int>(agents.size());
   return s;
 }

@@ -1,6 +1,10 @@
 // The paper's metrics (method.md, "Metrics") as pure functions over lid-angle
 // traces, so they can be tested on constructed traces:
-//   RS  per agent: its lid rotation over the whole evaluation ÷ the
+//   RS as the paper computes it (the baseline code's rot_score): each policy
+//       step's lid angle change clamped to ±kRotScoreClamp, summed, ÷ the
+//       evaluation's steps; it saturates at 0.02 rad/step (1.2 rad/s at
+//       60 Hz), which is why the paper's RS and RT disagree.
+//   RS unclamped per agent: its lid rotation over the whole evaluation ÷ the
 //       evaluation's steps (an agent that ended early adds no rotation after
 //       it ended, so a jittery agent stopped by ρ after a few steps does not
 //       get a large RS); reported as the mean over every agent.
@@ -18,6 +22,9 @@
 
 namespace t2m::sim {
 
+// rad per policy step: rot_score's clamp (twisting-lids' rewarder).
+inline constexpr double kRotScoreClamp = 0.02;
+
 // s: the paper's success limit for one full revolution of `shape`.
 double SuccessTimeLimit(LidShape shape);
 
@@ -34,6 +41,7 @@ struct RotationTrace {
 
 struct AgentRotation {
   double rs = 0;                      // rad/step over the evaluation length
+  double rot_score = 0;               // rad/step, each step's Δ clamped
   double rotation = 0;                // rad, at the end of the trace
   int steps = 0;                      // steps the agent ran
   double first_revolution_time = -1;  // s, -1 if it never reached 2π
@@ -53,7 +61,7 @@ struct MetricSummary {
 };
 
 struct RotationSummary {
-  MetricSummary rs, rt, sr;
+  MetricSummary rs, rt, sr, rot_score;
 };
 
 MetricSummary Summarize(const std::vector<double>& values);

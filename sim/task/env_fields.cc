@@ -43,9 +43,10 @@ void AddControl(Fields& f) {
       [](EnvParams& p) -> double& { return p.control.action_clip; },
       Range::OpenClosed(0, 100), "", "|action| clip");
   f.Number(
-      "control.max_episode_steps",
-      [](EnvParams& p) -> int& { return p.control.max_episode_steps; },
-      Range::AtLeast(1), "policy steps", "timeout (truncation)");
+      "control.episode_seconds",
+      [](EnvParams& p) -> double& { return p.control.episode_seconds; },
+      Range::OpenClosed(0, 1e6), "s",
+      "timeout (truncation), in seconds at any policy rate");
 }
 
 void AddReward(Fields& f) {
@@ -337,9 +338,9 @@ Fields MakeEnvFields() {
   // keys apply over.
   f.Number(
       "task.version", [](EnvParams& p) -> int& { return p.task_version; },
-      Range::Closed(kFirstTaskVersion, kLatestTaskVersion), "",
-      "the task's defaults: 1 = v1 (60 Hz, light lid), 2 = the paper's "
-      "(sim/task/task_version.cc)");
+      Range::Closed(kFirstTaskVersion, LatestTaskVersion()), "",
+      "the task's defaults: 1 = v1 (60 Hz, light lid), 2 = the 10 Hz "
+      "robot-rate task, 3 = the paper's simulation (sim/task/versions/)");
   f.Include(SceneFields(),
             [](EnvParams& p) -> SceneParams& { return p.scene; });
   AddControl(f);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace t2m::sim {
@@ -39,6 +40,13 @@ int EnvParams::TicksPerPolicyStep() const {
   const double tick = scene.timestep * control.substeps;  // s
   return std::max(
       1, static_cast<int>(std::lround(1.0 / (control.policy_rate * tick))));
+}
+
+int EnvParams::StepsIn(double seconds) const {
+  const double steps = std::round(seconds / PolicyDt());
+  if (!(steps < std::numeric_limits<int>::max()))
+    return std::numeric_limits<int>::max();
+  return std::max(1, static_cast<int>(steps));
 }
 
 bool RandomizationParams::DynamicsVary() const {

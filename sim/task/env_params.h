@@ -30,7 +30,9 @@ struct ControlParams {
   double ema = 0.75;          // η: ā_t = η·a_t + (1−η)·ā_{t−1}
   double action_scale = 0.1;  // rad per unit action
   double action_clip = 1.0;
-  int max_episode_steps = 1000;
+  // s: the episode's timeout (truncation), in seconds so that a change of
+  // policy_rate keeps the episode as long (1000 steps at 60 Hz by default).
+  double episode_seconds = 1000.0 / 60.0;
 };
 
 // λ weights (paper appendix) for the Tac2Motion variants, and the
@@ -153,6 +155,17 @@ struct EnvParams {
   double PolicyDt() const {
     return scene.timestep * control.substeps * TicksPerPolicyStep();
   }
+  // Hz: the policy's rate, 1 / PolicyDt() (the one conversion).
+  double PolicyRate() const { return 1.0 / PolicyDt(); }
+  // Hz: the joint loop's tick rate, 1 / (scene.timestep × control.substeps);
+  // hwsim's hand loop runs at it (sim/task/hand_plant.h).
+  double JointLoopRate() const {
+    return 1.0 / (scene.timestep * control.substeps);
+  }
+  // Policy steps in `seconds` at this rate (at least 1, saturating).
+  int StepsIn(double seconds) const;
+  // The episode's timeout in policy steps: StepsIn(episode_seconds).
+  int MaxEpisodeSteps() const { return StepsIn(control.episode_seconds); }
 };
 
 }  // namespace t2m::sim

@@ -32,12 +32,12 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
       params_(params),
       encoder_(std::move(encoder)),
       model_(workspace ? std::move(workspace) : CopyModel(scene.model())),
-      data_(MakeData(model_.get())),
+      plant_(scene, params, model_.get(), params.control.joint_ema),
       pregrasp_(pregrasp),
-      filter_(params.control),
-      joint_loop_(params.control.joint_ema),
+      actions_(params.control, params.randomization),
       dynamics_(scene, params.randomization) {
   params_.Validate();
+  max_episode_steps_ = params_.MaxEpisodeSteps();
   // The scene is given twice (compiled, and as params.scene): they must agree.
   if (const std::string d = FirstSceneDifference(scene.params(), params_.scene);
       !d.empty())
@@ -45,9 +45,6 @@ LidEnv::LidEnv(const Scene& scene, const EnvParams& params,
         "LidEnv: the scene was compiled from other parameters than "
         "params.scene (" +
         d + "); build both with sim::EnvAssembly");
-  if (params_.VirtualTorqueEnabled())
-    virtual_torque_ =
-        std::make_unique<VirtualTorque>(scene, params_.virtual_torque);
   needs_guide_distances_ =
       VariantUses(params_.reward.variant, kTermBaselineDistance);
   tactile_.Resize(scene.taxels_per_finger());
@@ -76,24 +73,24 @@ void LidEnv::Reset(uint64_t seed) {
   // The spring (if any) rests at the episode's start angle: no preload.
   lid_start_angle_ = params_.init.lid_angle_range * unit(rng_);
   dynamics_.Draw(rng_);  // draws nothing unless the dynamics vary
-  have_previous_action_ = have_frame_ = false;
+  have_frame_ = false;
   ApplyLidParams();
-  scene_.Reset(model_.get(), data_.get());  // also clears qfrc_applied
-  if (virtual_torque_) virtual_torque_->Reset();
+  mjData* d = plant_.data();
+  scene_.Reset(model_.get(), d);  // also clears qfrc_applied
   JointValues start;
   for (int i = 0; i < kNumHandJoints; ++i) {
     const auto& spec = kHandJoints[i];
     const double q =
         std::clamp(pregrasp_[i] + params_.init.joint_range * unit(rng_),
                    spec.lower, spec.upper);
-    data_->qpos[index.joint_qpos[i]] = q;
+    d->qpos[index.joint_qpos[i]] = q;
     start[i] = q;
   }
-  scene_.WriteTargets(start, data_.get());
-  filter_.Reset(start);
-  joint_loop_.Reset(start);
-  data_->qpos[index.lid_qpos] = lid_start_angle_;
-  mj_forward(model_.get(), data_.get());
+  scene_.WriteTargets(start, d);
+  actions_.Reset(start);
+  plant_.Reset(start);
+  d->qpos[index.lid_qpos] = lid_start_angle_;
+  mj_forward(model_.get(), d);
   joint_delta_.fill(0);
   joint_vel_.fill(0);
   torque_.fill(0);
@@ -112,32 +109,14 @@ void LidEnv::ApplyLidParams() {
   dynamics_.Apply(model_.get());
 }
 
-const char* LidEnv::PhysicsFailure() const {
-  const mjData* d = data_.get();
-  constexpr const char* kUnstable = "NaN or unstable state";
-  if (d->warning[mjWARN_BADQACC].number > 0 ||
-      d->warning[mjWARN_BADQPOS].number > 0 ||
-      d->warning[mjWARN_BADQVEL].number > 0)
-    return kUnstable;
-  // A full buffer drops contacts silently: the step is as wrong as a NaN.
-  if (d->warning[mjWARN_CONTACTFULL].number > 0)
-    return "contact buffer full (scene.max_contacts)";
-  if (d->warning[mjWARN_CNSTRFULL].number > 0)
-    return "constraint buffer full (scene.max_constraint_rows)";
-  for (int i = 0; i < model_->nv; ++i)
-    if (!std::isfinite(d->qvel[i]) || std::abs(d->qvel[i]) > 1e3)
-      return kUnstable;
-  return nullptr;
-}
-
 void LidEnv::MeasurePadForces() {
   if (params_.tactile.observation == TactileObservation::kPressure)
-    FingertipNormalForces(scene_, model_.get(), data_.get(), pad_force_);
+    FingertipNormalForces(scene_, model_.get(), plant_.data(), pad_force_);
 }
 
 void LidEnv::Sense() {
   const mjModel* m = model_.get();
-  const mjData* d = data_.get();
+  const mjData* d = plant_.data();
   ComputeTactile(scene_, m, d, params_.tactile.epsilon, tactile_);
   if (params_.tactile.observation == TactileObservation::kDistance) {
     encoder_->Encode(tactile_, tactile_embedding_.data());
@@ -179,60 +158,27 @@ void LidEnv::Sense() {
 }
 
 StepResult LidEnv::Step(const double* action) {
-  const mjModel* m = model_.get();
-  mjData* d = data_.get();
+  mjData* d = plant_.data();
   const SceneIndex& index = scene_.index();
-  const ControlParams& c = params_.control;
-  const RandomizationParams& dr = params_.randomization;
   StepResult result;
 
-  if (dr.action_noise)
-    for (double& n : action_noise_) n = dr.action_noise_std * Gaussian();
-  // Action latency: this step applies the previous step's action.
-  const bool late = dr.action_latency > 0 && Uniform() < dr.action_latency &&
-                    have_previous_action_;
-  // A dropped action leaves the targets where they were.
-  const bool dropped = dr.action_drop > 0 && Uniform() < dr.action_drop;
-  const double* noise = dr.action_noise ? action_noise_.data() : nullptr;
-  const auto& target =
-      dropped ? filter_.targets()
-              : filter_.Apply(late ? previous_action_.data() : action, noise);
-  if (dr.action_latency > 0) {
-    std::copy(action, action + kNumHandJoints, previous_action_.begin());
-    have_previous_action_ = true;
-  }
+  // The policy side (noise, latency, drops, filter), as deploy runs it.
+  const JointValues& target = actions_.Apply(action, rng_, normal_);
   for (int i = 0; i < kNumHandJoints; ++i)
     joint_before_[i] = d->qpos[index.joint_qpos[i]];
   const double lid_before = scene_.LidAngle(d);
   ApplyLidParams();
-  // mj_step split as step2 (actuation, constraints, integration of the state
-  // whose step1 quantities are current) then step1 (positions and velocities
-  // of the new state). Equivalent to mj_step for Euler, and it leaves the
-  // kinematics current for sensing without an extra mj_kinematics.
-  const double physics_dt = m->opt.timestep;
+  // The joint loop's ticks between two policy steps, the target held.
   const int ticks = params_.TicksPerPolicyStep();
-  const int physics_steps = ticks * c.substeps;
-  for (int s = 0; s < physics_steps; ++s) {
-    // A joint-loop tick: the command moves toward the held target.
-    if (s % c.substeps == 0) {
-      scene_.WriteTargets(joint_loop_.Tick(target), d);
-    }
-    mj_step2(m, d);
-    scene_.LimitLidSpeed(d);
-    if (virtual_torque_) virtual_torque_->MeasureNormalForces(m, d);
-    // The pressure sensors read the policy step's last contact forces
-    // (after step1 the contacts are the next step's).
-    if (s == physics_steps - 1) MeasurePadForces();
-    mj_step1(m, d);
-    if (virtual_torque_) {
-      // Held over the next physics step.
-      const double torque = virtual_torque_->Compute(m, d, physics_dt);
-      d->qfrc_applied[index.lid_dof] = torque;
-      result.virtual_torque += torque / physics_steps;
-    }
-  }
+  const bool pressure =
+      params_.tactile.observation == TactileObservation::kPressure;
+  plant_.ClearTorqueSum();
+  for (int t = 0; t < ticks; ++t)
+    plant_.Tick(target, pressure && t == ticks - 1);
+  result.virtual_torque = plant_.mean_virtual_torque();
+  if (pressure) pad_force_ = plant_.pad_force();
 
-  if (const char* failure = PhysicsFailure()) {
+  if (const char* failure = plant_.PhysicsFailure()) {
     // Counted, logged by the caller, and the episode restarts cleanly.
     last_physics_failure_ = failure;
     Reset(rng_());
@@ -240,7 +186,7 @@ StepResult LidEnv::Step(const double* action) {
     result.terminated = true;
     return result;
   }
-  const double dt = physics_steps * m->opt.timestep;
+  const double dt = ticks * plant_.tick_seconds();
   for (int i = 0; i < kNumHandJoints; ++i) {
     joint_delta_[i] = d->qpos[index.joint_qpos[i]] - joint_before_[i];
     joint_vel_[i] = d->qvel[index.joint_dof[i]];
@@ -260,7 +206,7 @@ StepResult LidEnv::Step(const double* action) {
   in.lid_delta = result.lid_delta;
   const double* lid_z = d->xmat + 9 * index.lid_body;  // third column = axis
   in.lid_axis = {lid_z[2], lid_z[5], lid_z[8]};
-  in.action = filter_.clipped().data();
+  in.action = actions_.filter().clipped().data();
   in.torque = torque_.data();
   in.joint_delta = joint_delta_.data();
   in.joint_velocity = joint_vel_.data();
@@ -277,8 +223,7 @@ StepResult LidEnv::Step(const double* action) {
   if (metrics_.first_revolution_time < 0 && metrics_.lid_rotation >= kTwoPi)
     metrics_.first_revolution_time = metrics_.steps * dt;
   result.terminated = tactile_.MaxDistance() >= params_.termination_distance;
-  result.truncated =
-      !result.terminated && metrics_.steps >= c.max_episode_steps;
+  result.truncated = !result.terminated && metrics_.steps >= max_episode_steps_;
   return result;
 }
 
@@ -291,7 +236,7 @@ void LidEnv::ObservationDouble(double* out) const {
 }
 
 void LidEnv::ComposeObservation(double* out) const {
-  const mjData* d = data_.get();
+  const mjData* d = plant_.data();
   const SceneIndex& index = scene_.index();
   JointValues velocity;
   for (int i = 0; i < kNumHandJoints; ++i)
@@ -299,7 +244,7 @@ void LidEnv::ComposeObservation(double* out) const {
   ActorInputs in;
   in.joint_position = measured_q_.data();
   in.joint_velocity = velocity.data();
-  in.previous_target = filter_.targets().data();
+  in.previous_target = actions_.filter().targets().data();
   in.tactile = tactile_embedding_.data();
   in.lid_center = d->xpos + 3 * index.lid_body;
   WriteActorObservation(layout_, in, out);
@@ -314,7 +259,7 @@ void LidEnv::WriteObservationAndState(float* obs, float* state) const {
 }
 
 void LidEnv::WritePrivileged(float* out) const {
-  const mjData* d = data_.get();
+  const mjData* d = plant_.data();
   const SceneIndex& index = scene_.index();
   const ObservationLayout& l = layout_;
   // The critic sees joint positions without measurement noise.

@@ -17,10 +17,10 @@
 #include "sim/scene/scene.h"
 #include "sim/sensing/tactile.h"
 #include "sim/sensing/tactile_encoder.h"
-#include "sim/task/action_filter.h"
+#include "sim/task/action_pipeline.h"
 #include "sim/task/env_params.h"
 #include "sim/task/episode_dynamics.h"
-#include "sim/task/joint_target_loop.h"
+#include "sim/task/hand_plant.h"
 #include "sim/task/observation_layout.h"
 #include "sim/task/reward.h"
 #include "sim/task/virtual_torque.h"
@@ -38,7 +38,7 @@ struct StepResult {
   RewardBreakdown reward;
   double lid_delta = 0;        // rad, this step's Δq_lid
   bool terminated = false;     // failure: fingertips farther than ρ
-  bool truncated = false;      // timeout at max_episode_steps
+  bool truncated = false;      // timeout at control.episode_seconds
   bool physics_reset = false;  // NaN or instability: env was reset
   double virtual_torque = 0;   // N·m, mean over the substeps (0 when off)
 };
@@ -103,16 +103,20 @@ class LidEnv {
   }
   // The workspace model (its lid friction is this env's only while it steps).
   const mjModel* model() const { return model_.get(); }
-  const mjData* data() const { return data_.get(); }
+  const mjData* data() const { return plant_.data(); }
   // For fault injection in tests and tools (e.g. forcing a blow-up).
-  mjData* mutable_data() { return data_.get(); }
+  mjData* mutable_data() { return plant_.data(); }
   const Scene& scene() const { return scene_; }
   const EnvParams& params() const { return params_; }
-  const JointValues& targets() const { return filter_.targets(); }
+  const JointValues& targets() const { return actions_.targets(); }
   const JointValues& pregrasp() const { return pregrasp_; }
   double friction_scale() const { return friction_scale_; }
   // The soft-finger coupling, or null when the virtual torque is off.
-  const VirtualTorque* virtual_torque() const { return virtual_torque_.get(); }
+  const VirtualTorque* virtual_torque() const {
+    return plant_.virtual_torque();
+  }
+  // The joint loop and physics this env steps (hwsim steps the same class).
+  const HandPlant& plant() const { return plant_; }
   double lid_start_angle() const { return lid_start_angle_; }
   // Why the last physics reset happened (null before any): for the log.
   const char* last_physics_failure() const { return last_physics_failure_; }
@@ -129,8 +133,6 @@ class LidEnv {
   void MeasurePadForces();
   // The actor observation from the current state (no latency, no noise).
   void ComposeObservation(double* out) const;
-  // Null while the state is sound, else what broke.
-  const char* PhysicsFailure() const;
   double Gaussian() { return normal_(rng_); }
   double Uniform() {
     return std::uniform_real_distribution<double>(0, 1)(rng_);
@@ -140,7 +142,7 @@ class LidEnv {
   EnvParams params_;
   std::shared_ptr<const TactileEncoder> encoder_;
   std::shared_ptr<mjModel> model_;
-  DataPtr data_;
+  HandPlant plant_;  // joint loop, physics, virtual torque (owns the mjData)
   const char* last_physics_failure_ = nullptr;
   ObservationLayout layout_;
   JointValues pregrasp_{};
@@ -149,9 +151,8 @@ class LidEnv {
   std::normal_distribution<double> normal_{0.0, 1.0};
   double friction_scale_ = 1;
   double lid_start_angle_ = 0;  // rad, also the spring's rest angle
-  ActionFilter filter_;
-  JointTargetLoop joint_loop_;  // the ticks between two policy steps
-  JointValues action_noise_{}, joint_before_{};
+  ActionPipeline actions_;      // noise, latency, drops, then the filter
+  JointValues joint_before_{};
   JointValues joint_delta_{}, torque_{}, joint_vel_{};
   JointValues measured_q_{};
   FingerPoints tip_position_{}, tip_previous_{}, tip_velocity_{};
@@ -161,14 +162,13 @@ class LidEnv {
   std::array<bool, kNumFingers> was_in_contact_{};
   std::vector<double> tactile_embedding_;
   EpisodeMetrics metrics_;
-  std::unique_ptr<VirtualTorque> virtual_torque_;  // null when disabled
   EpisodeDynamics dynamics_;  // per-episode gains, frictions, mass, offset
   // Latency and drops (randomization.action_latency, frame_latency, ...).
-  JointValues previous_action_{};
-  bool have_previous_action_ = false, have_frame_ = false;
+  bool have_frame_ = false;
   std::vector<double> fresh_obs_, shown_obs_;
   // The variant's reward reads the pads' guide distances (the baseline's).
   bool needs_guide_distances_ = false;
+  int max_episode_steps_ = 1;  // control.episode_seconds in policy steps
 };
 
 }  // namespace t2m::sim

@@ -8,11 +8,11 @@ namespace t2m::sim {
 
 void LidEnv::SetMeasuredState(const MeasuredState& state) {
   const mjModel* m = model_.get();
-  mjData* d = data_.get();
+  mjData* d = plant_.data();
   const SceneIndex& index = scene_.index();
   ApplyLidParams();
   scene_.Reset(m, d);  // contacts, forces and the lid's torque at rest
-  if (virtual_torque_) virtual_torque_->Reset();
+  plant_.Reset(state.command);
   for (int i = 0; i < kNumHandJoints; ++i) {
     const auto& spec = kHandJoints[i];
     d->qpos[index.joint_qpos[i]] =
@@ -21,15 +21,15 @@ void LidEnv::SetMeasuredState(const MeasuredState& state) {
   }
   d->qpos[index.lid_qpos] = state.lid_angle;
   d->qvel[index.lid_dof] = state.lid_velocity;
-  filter_.Restore(state.target, state.smoothed_action);
-  joint_loop_.Reset(state.command);
+  actions_.Reset(state.target);  // no previous action
+  actions_.filter().Restore(state.target, state.smoothed_action);
   scene_.WriteTargets(state.command, d);
   mj_forward(m, d);
   joint_delta_.fill(0);
   torque_.fill(0);
   for (int i = 0; i < kNumHandJoints; ++i)
     joint_vel_[i] = state.joint_velocity[i];
-  have_previous_action_ = have_frame_ = false;
+  have_frame_ = false;
   metrics_ = {};
   MeasurePadForces();
   Sense();
@@ -39,16 +39,16 @@ void LidEnv::SetMeasuredState(const MeasuredState& state) {
 }
 
 MeasuredState LidEnv::CurrentState() const {
-  const mjData* d = data_.get();
+  const mjData* d = plant_.data();
   const SceneIndex& index = scene_.index();
   MeasuredState state;
   for (int i = 0; i < kNumHandJoints; ++i) {
     state.joint_position[i] = d->qpos[index.joint_qpos[i]];
     state.joint_velocity[i] = d->qvel[index.joint_dof[i]];
   }
-  state.target = filter_.targets();
-  state.smoothed_action = filter_.smoothed();
-  state.command = joint_loop_.command();
+  state.target = actions_.filter().targets();
+  state.smoothed_action = actions_.filter().smoothed();
+  state.command = plant_.command();
   state.lid_angle = scene_.LidAngle(d);
   state.lid_velocity = scene_.LidVelocity(d);
   return state;

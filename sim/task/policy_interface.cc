@@ -22,7 +22,7 @@ std::vector<std::pair<std::string, std::string>> PolicyInterface(
       {"control.action_scale", Number(env.control.action_scale)},
       {"control.ema", Number(env.control.ema)},
       {"control.joint_ema", Number(env.control.joint_ema)},
-      {"control.policy_rate", Number(1.0 / env.PolicyDt())},
+      {"control.policy_rate", Number(env.PolicyRate())},
       {"control.substeps", std::to_string(env.control.substeps)},
       {"lid.num_guides", std::to_string(env.scene.lid.num_guides)},
       {"scene.taxels_per_finger", std::to_string(env.scene.taxels_per_finger)},
@@ -45,8 +45,7 @@ std::string FirstInterfaceDifference(const EnvParams& trained,
 }
 
 void AdoptPolicyInterface(const EnvParams& trained, EnvParams& env) {
-  // The episode lasts as long in seconds as the env asked for.
-  const double episode_s = env.control.max_episode_steps * env.PolicyDt();
+  // control.episode_seconds stays the env's: in seconds, it keeps its length.
   const ControlParams& c = trained.control;
   env.control.action_clip = c.action_clip;
   env.control.action_scale = c.action_scale;
@@ -60,8 +59,6 @@ void AdoptPolicyInterface(const EnvParams& trained, EnvParams& env) {
   env.tactile.encoder = trained.tactile.encoder;
   env.tactile.epsilon = trained.tactile.epsilon;
   env.tactile.observation = trained.tactile.observation;
-  env.control.max_episode_steps =
-      std::max(1, int(std::lround(episode_s / env.PolicyDt())));
 }
 
 }  // namespace t2m::sim

@@ -1,5 +1,6 @@
 t2m_add_test(hw_unit_test
   bridge_fields_test.cc
+  clock_test.cc
   driver_naming_test.cc
   hand_safety_test.cc
   joint_map_test.cc

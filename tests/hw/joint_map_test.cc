@@ -138,7 +138,8 @@ TEST(BridgeConfig, ShippedConfigsLoad) {
   const std::string dir = std::string(T2M_SOURCE_DIR) + "/configs/bridge/";
   const BridgeConfig loopback = LoadBridgeConfig(dir + "loopback.yaml");
   EXPECT_TRUE(loopback.dds.loopback_only);
-  EXPECT_DOUBLE_EQ(loopback.deploy.rate, 10);
+  EXPECT_DOUBLE_EQ(loopback.deploy.rate, 0);  // the policy's own rate
+  EXPECT_DOUBLE_EQ(loopback.hand.rate, 0);    // the env's joint loop
   EXPECT_EQ(LoadBridgeConfig(dir + "real_hand.yaml").hand.kind,
             HandKind::kReal);
   const BridgeConfig ros = LoadBridgeConfig(dir + "shadow_ros.yaml");

@@ -83,7 +83,7 @@ class VectorEnvTest(unittest.TestCase):
         self.assertFalse(np.array_equal(a, c))
 
     def test_timeouts_auto_reset_and_keep_the_final_observation(self):
-        env = self.make(overrides={"control.max_episode_steps": 3})
+        env = self.make(overrides={"control.episode_seconds": 3 / 60})
         env.reset(seed=2)
         for step in range(3):
             obs, _, terminated, truncated, info = env.step(

@@ -13,10 +13,12 @@ t2m_add_test(sim_kinematics_test kinematics/reachability_test.cc
 t2m_add_test(sim_sensing_test sensing/tactile_test.cc
   sensing/tactile_encoder_registry_test.cc LIBS t2m_sim_sensing)
 t2m_add_test(sim_task_test
+  task/action_pipeline_test.cc
   task/batched_env_test.cc
   task/coupled_action_test.cc
   task/env_config_test.cc
   task/env_fields_test.cc
+  task/hand_plant_test.cc
   task/episode_dynamics_test.cc
   task/training_physics_test.cc
   task/joint_target_loop_test.cc

@@ -153,5 +153,48 @@ TEST(RotationMetrics, CellsAndErrors) {
                std::invalid_argument);
 }
 
+// The paper's RS is rot_score: each step's change clamped to ±0.02 rad.
+TEST(RotationMetrics, RotScoreClampsEachStepAsThePaperDoes) {
+  // 0.05 rad/step (3 rad/s at 60 Hz): unclamped RS 0.05, rot_score 0.02.
+  const AgentRotation fast = MeasureAgent(Constant(0.05, 600), 600, kDt, 2.5);
+  EXPECT_NEAR(fast.rs, 0.05, 1e-12);
+  EXPECT_NEAR(fast.rot_score, kRotScoreClamp, 1e-12);
+  // Below the clamp the two agree.
+  const AgentRotation slow = MeasureAgent(Constant(0.01, 600), 600, kDt, 2.5);
+  EXPECT_NEAR(slow.rot_score, slow.rs, 1e-12);
+  // Backwards steps are clamped too (-0.1 counts -0.02), and an agent that
+  // ended early adds nothing after it ended (÷ the evaluation's steps).
+  RotationTrace t;
+  t.rotation = {0.01, 0.03, -0.07, -0.06};  // +0.01 +0.02 -0.1 +0.01
+  const AgentRotation a = MeasureAgent(t, 10, kDt, 2.5);
+  EXPECT_NEAR(a.rot_score, (0.01 + 0.02 - 0.02 + 0.01) / 10, 1e-12);
+  EXPECT_NEAR(a.rs, -0.06 / 10, 1e-12);
+  const RotationSummary s = SummarizeAgents({fast, slow});
+  EXPECT_NEAR(s.rot_score.mean, 0.015, 1e-12);
+  EXPECT_NEAR(s.rot_score.std, 0.005, 1e-12);
+}
+
+// Every table says its task version and gives RS as rot_score.
+TEST(RotationMetrics, TablesSayTheTaskAndTheRotScore) {
+  EvalResult r;
+  r.label = "cylinder";
+  r.task_version = 3;
+  r.policy_dt = kDt;
+  r.steps = 600;
+  r.rs = Summarize({0.05});
+  r.rot_score = Summarize({0.02});
+  r.rt = Summarize({2.1});
+  r.sr = Summarize({1.0});
+  r.agents.resize(1);
+  const std::string table = FormatPaperTable({"m"}, {{r}});
+  EXPECT_NE(table.find("Task v3;"), std::string::npos) << table;
+  EXPECT_NE(table.find("0.0200 ± 0.0000 (3.00 rad/s)"), std::string::npos)
+      << table;
+  const std::string csv = FormatEvalCsv({"a long method name"}, {{r}});
+  EXPECT_NE(csv.find("rot_score_mean,rot_score_std,task_version,steps\n"),
+            std::string::npos);
+  EXPECT_NE(csv.find(",0.020000,0.000000,3,600\n"), std::string::npos) << csv;
+}
+
 }  // namespace
 }  // namespace t2m::sim

@@ -57,7 +57,8 @@ TEST(BatchedEnv, EpisodesDrawTheirLidFromTheVariantsDeterministically) {
   p.randomization.lid_radius_min = 0.035;
   p.randomization.lid_radius_max = 0.042;
   p.randomization.lid_radius_count = 2;
-  p.control.max_episode_steps = 2;  // a new episode (and draw) every 2 steps
+  p.control.episode_seconds =
+      2 * p.PolicyDt();  // a new episode (and draw) every 2 steps
   auto scene = std::make_shared<const Scene>(p.scene);
   auto run = [&] {
     BatchedEnv batch(scene, p, 4, 2, 7, MakeTactileEncoder("pooled", 8));

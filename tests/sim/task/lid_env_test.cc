@@ -80,7 +80,7 @@ TEST(LidEnv, TerminatesExactlyAtRho) {
 
 TEST(LidEnv, TimeoutIsFlaggedApartFromFailure) {
   EnvParams p = QuietParams();
-  p.control.max_episode_steps = 5;
+  p.control.episode_seconds = 5 * p.PolicyDt();
   const Scene scene(p.scene);
   LidEnv env(scene, p, MakeTactileEncoder("pooled", 8));
   env.Reset(1);
