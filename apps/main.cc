@@ -36,7 +36,7 @@ int Run(int argc, char** argv) {
   // Keep freed memory in the process: glibc returns large blocks (every
   // 2048×256 activation of a PPO update) to the kernel, and touching fresh
   // pages costs a page fault per 4 KB, a quarter of the update's time here
-  // (README, training throughput).
+  // (docs/results/throughput.md).
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   // Over a file-size limit (ulimit -f) a write fails with EFBIG and the

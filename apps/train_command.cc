@@ -296,9 +296,10 @@ void RegisterTrainCommands(CLI::App& app) {
                   "replace the run already in --out (checkpoint, policy and "
                   "metrics are lost)");
   train
-      ->add_option("--nproc", o->nproc,
-                   "start this many ranks on this machine (distributed PPO "
-                   "over c10d Gloo; see README for several machines)")
+      ->add_option(
+          "--nproc", o->nproc,
+          "start this many ranks on this machine (distributed PPO "
+          "over c10d Gloo; several machines: docs/results/distributed.md)")
       ->check(CLI::Range(1, 256));
   train->callback([o] {
     int rc = 0;

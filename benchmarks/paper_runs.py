@@ -15,14 +15,17 @@ import sys
 # The per-agent spread (rt_std across the agents that revolved, rt_agents of
 # agents) and the robustness suite (bands with SR >= 0.5 of robust_bands,
 # mean RS over them) are None where not measured (older records, other lids).
+# rot_score is the paper's RS (each step's change clamped to ±0.02 rad; rs is
+# unclamped, rad/step) and rs_per_s the unclamped rad/s: None in records
+# made before they were measured.
 Run = collections.namedtuple(
     "Run", "method size shape seed rs rt sr steps wall rt_std rt_agents agents "
-    "robust_bands robust_ok robust_rs", defaults=(None,) * 6)
+    "robust_bands robust_ok robust_rs rot_score rs_per_s", defaults=(None,) * 8)
 
 # The record's columns: the first ten are the v1 record's, the rest optional.
 RECORD_COLUMNS = ["method", "size", "shape", "seed", "rs", "rt", "sr", "env_steps", "wall_s",
                   "median_rate_s", "rt_std", "rt_agents", "agents", "robust_bands",
-                  "robust_ok", "robust_rs"]
+                  "robust_ok", "robust_rs", "rot_score", "rs_per_s"]
 ROBUST_SR = 0.5  # a band is held when its SR reaches this (the bar)
 
 
@@ -87,7 +90,9 @@ def read_runs(out, methods):
                                         rt, float(r["sr_mean"]), steps, (wall, busy),
                                         float(r["rt_std"]) if rt is not None else None,
                                         int(r["rt_count"]), int(r["agents"]),
-                                        *(robust or (None, None, None))))
+                                        *(robust or (None, None, None)),
+                                        _optional(r, "rot_score_mean", float),
+                                        _optional(r, "rs_per_s", float)))
     return runs
 
 
@@ -114,7 +119,8 @@ def read_record(path):
                     (float(r["wall_s"]), float(r["median_rate_s"])),
                     _optional(r, "rt_std", float), _optional(r, "rt_agents", int),
                     _optional(r, "agents", int), _optional(r, "robust_bands", int),
-                    _optional(r, "robust_ok", int), _optional(r, "robust_rs", float)))
+                    _optional(r, "robust_ok", int), _optional(r, "robust_rs", float),
+                    _optional(r, "rot_score", float), _optional(r, "rs_per_s", float)))
             except (KeyError, TypeError, ValueError) as e:
                 sys.exit(f"paper_table.py: {path}:{line}: malformed run row ({e!r})")
     return runs
@@ -127,7 +133,8 @@ def record_row(run):
     return [run.method, run.size, run.shape, run.seed, f"{run.rs:.6g}", opt(run.rt, ".4g"),
             f"{run.sr:.4g}", run.steps, f"{run.wall[0]:.0f}", f"{run.wall[1]:.0f}",
             opt(run.rt_std, ".4g"), opt(run.rt_agents, "d"), opt(run.agents, "d"),
-            opt(run.robust_bands, "d"), opt(run.robust_ok, "d"), opt(run.robust_rs, ".6g")]
+            opt(run.robust_bands, "d"), opt(run.robust_ok, "d"), opt(run.robust_rs, ".6g"),
+            opt(run.rot_score, ".6g"), opt(run.rs_per_s, ".6g")]
 
 
 def stats(values):

@@ -57,7 +57,10 @@ METHODS = [  # directory, row name, paper's row
     ("mpc", "MPC (model-based: Ipopt plan + tracking)", None),
     ("sampling", "Predictive-sampling MPC (model-based)", None),
 ]
-METRICS = ["rs", "rt", "sr"]
+# RS is the paper's rot_score where measured (older records: unclamped),
+# "rad/s" the unclamped speed; the paper gives no rad/s.
+METRICS = ["rs", "rad/s", "rt", "sr"]
+PAPER_METRICS = ["rs", "rt", "sr"]
 
 
 def write_atomically(path, text):
@@ -72,7 +75,7 @@ def paper_values():
     table = {}
     with open(os.path.join(here, "paper_results.csv")) as f:
         for r in csv.DictReader(f):
-            table[(r["method"], r["shape"])] = {m: float(r[m]) for m in METRICS}
+            table[(r["method"], r["shape"])] = {m: float(r[m]) for m in PAPER_METRICS}
     return table
 
 
@@ -82,7 +85,9 @@ def cells(runs, method, size):
     result = {}
     by_seed = {}
     for r in mine:
-        by_seed.setdefault(r.seed, {})[r.shape] = {"rs": r.rs, "rt": r.rt, "sr": r.sr}
+        by_seed.setdefault(r.seed, {})[r.shape] = {
+            "rs": r.rot_score if r.rot_score is not None else r.rs,
+            "rad/s": r.rs_per_s, "rt": r.rt, "sr": r.sr}
     for metric in METRICS:
         for shape in SHAPES:
             s = stats([v[shape][metric] for v in by_seed.values() if shape in v])
@@ -159,7 +164,8 @@ def main():
                 fmt(c.get((l, m)), m) for m in METRICS for l in lids) + " |")
         if paper_name:
             md.append(f"| {paper_name} (paper) | " + " | ".join(
-                f"{paper[(paper_name, l)][m]:.{4 if m == 'rs' else 2}f}" for m in METRICS
+                f"{paper[(paper_name, l)][m]:.{4 if m == 'rs' else 2}f}"
+                if m in paper[(paper_name, l)] else "–" for m in METRICS
                 for l in lids) + " |")
         for (shape, metric), (mean, std, n) in sorted(c.items()):
             p = paper.get((paper_name, shape), {}).get(metric, "") if paper_name else ""

@@ -64,11 +64,15 @@ run_episode() {
   # A coupled hand takes J0 commands, as the real one does.
   grep -q "hand.actuation: *coupled" "$reality" && deploy_hand=real
   grep -q "hand.actuation: *independent" "$reality" && deploy_hand=sim
+  # `trained` is the training env over DDS: the env's policy-side noise and
+  # latencies too, drawn per episode (deploy --training-noise).
+  local noise=()
+  [[ "$(basename "$reality" .yaml)" == trained ]] && noise=(--training-noise --noise-seed $((i + 1)))
   "$bin" hwsim --domain "$domain" "${hand_env[@]}" --lid "$lid" \
     --reality "$reality" --lid-angle "$angle" --seed $((i + 1)) \
     --summary "$out/episodes/$tag.hand.txt" > "$out/episodes/$tag.hand.log" 2>&1 &
   hand_pid=$!
-  if ! "$bin" deploy --domain "$domain" "${who[@]}" --lid "$lid" "${rate_flag[@]}" \
+  if ! "$bin" deploy --domain "$domain" "${who[@]}" --lid "$lid" "${rate_flag[@]}" "${noise[@]}" \
       --hand "$deploy_hand" --any-actuation --duration "$seconds" --state-timeout 20 \
       > "$out/episodes/$tag.deploy.txt" 2>&1; then
     echo "sim2sim: deploy failed in $tag (see $out/episodes/$tag.deploy.txt)" >&2

@@ -47,7 +47,7 @@ struct GaitNlpParams {
   double max_seconds = 60;
   int print_level = 0;
   // Ipopt with the exact Hessian of the Lagrangian (Newton steps) instead
-  // of L-BFGS; see README (MPC) for what each costs here.
+  // of L-BFGS; docs/results/mpc.md says what each costs here.
   bool exact_hessian = true;
   // Lid rotation of the initial guess (rad per cycle).
   double initial_rotation = 0.3;

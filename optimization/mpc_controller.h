@@ -32,8 +32,8 @@ struct MpcParams {
   bool wait_for_plans = true;
   // Keep the rim points of holds that run on into the next plan (polygons:
   // no periodic copy). Off: with the cycle's periodic closure q_K = q_0 it
-  // makes most re-solves infeasible (README, MPC); it needs a non-periodic
-  // horizon.
+  // makes most re-solves infeasible (docs/results/mpc.md); it needs a
+  // non-periodic horizon.
   bool pin_held_contacts = false;
 };
 

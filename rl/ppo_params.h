@@ -39,7 +39,8 @@ struct PpoParams {
   int checkpoint_every = 63;  // iterations; 63 × 16 ≈ one 1000-step episode
   int threads = 2;            // env worker threads
   // libtorch intra-op threads for inference and the update. On 2 cores, 1
-  // and 2 are equal within run-to-run noise (6.6-7.9k steps/s, README); 1
+  // and 2 are equal within run-to-run noise (6.6-7.9k steps/s,
+  // docs/results/throughput.md); 1
   // keeps runs reproducible.
   int torch_threads = 1;
   unsigned long seed = 1;

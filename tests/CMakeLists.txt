@@ -49,6 +49,14 @@ else()
   message(WARNING "the Python module is not built: its tests are skipped (scripts/install-deps.sh installs pybind11-dev and python3-dev)")
 endif()
 
+# Every relative link of the docs resolves; docs/cli.md names every
+# subcommand of `tac2motion --help`.
+add_test(NAME docs_links_and_cli
+  COMMAND ${CMAKE_COMMAND} -E env T2M_BIN=$<TARGET_FILE:tac2motion>
+          T2M_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          /usr/bin/python3 -m unittest -v doc_links_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+
 # docs/config.md is generated from the field declarations: fails when stale
 # (regenerate with `tac2motion config docs --out docs/config.md`).
 add_test(NAME config_docs_current

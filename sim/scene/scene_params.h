@@ -94,9 +94,10 @@ struct SceneParams {
   double fingertip_friction = 1.0;
   // MuJoCo's per-step buffers (nconmax, njmax). Trained policies, random
   // exploration and the MPC peak at 16 contacts and 92 constraint rows
-  // (README), so these leave 2-3x headroom; MuJoCo 2.2 touches njmax²
-  // doubles of every mjData at creation, so 400 rows cost 2.3 MB per env
-  // against 0.7 MB. A step that outgrows them is broken physics (reset).
+  // (docs/results/paper_table.md), so these leave 2-3x headroom; MuJoCo 2.2
+  // touches njmax² doubles of every mjData at creation, so 400 rows cost 2.3 MB
+  // per env against 0.7 MB. A step that outgrows them is broken physics
+  // (reset).
   int max_contacts = 50;
   int max_constraint_rows = 200;
 

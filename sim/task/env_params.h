@@ -61,7 +61,7 @@ struct RandomizationParams {
   bool joint_noise = true;
   // rad on the observed joint positions. The paper's 0.4 has no unit; as
   // radians it would swamp joint ranges of ~1.5 rad, so the default is 0.02
-  // (configurable; README reports what runs used).
+  // (configurable; docs/paper_readings.md says what each task uses).
   double joint_noise_std = 0.02;
   bool lid_friction = true;
   double lid_friction_min = 0.9;  // scale on the nominal lid friction loss

@@ -1,8 +1,7 @@
 #include "sim/task/policy_interface.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace t2m::sim {
 namespace {
@@ -13,52 +12,106 @@ std::string Number(double value) {
   return buffer;
 }
 
+// One interface setting: its key, its value as text, and how a policy's
+// value is copied into another env. The list below is the only place the
+// keys are named, so the comparison and the copy cannot disagree.
+struct InterfaceKey {
+  const char* key;
+  std::function<std::string(const EnvParams&)> show;
+  std::function<void(const EnvParams& from, EnvParams& to)> copy;
+};
+
+// A key whose value is one field, compared as `format` shows it. `field`
+// is a generic lambda (auto& p) -> auto&, so it reads a const env and
+// writes a mutable one.
+template <typename Field, typename Format>
+InterfaceKey Key(const char* key, Field field, Format format) {
+  return {key, [field, format](const EnvParams& p) { return format(field(p)); },
+          [field](const EnvParams& from, EnvParams& to) {
+            field(to) = field(from);
+          }};
+}
+
+const std::vector<InterfaceKey>& InterfaceKeys() {
+  const auto number = [](double v) { return Number(v); };
+  const auto integer = [](int v) { return std::to_string(v); };
+  const auto text = [](const std::string& v) { return v; };
+  static const std::vector<InterfaceKey> kKeys = {
+      Key(
+          "control.action_clip",
+          [](auto& p) -> auto& { return p.control.action_clip; }, number),
+      Key(
+          "control.action_scale",
+          [](auto& p) -> auto& { return p.control.action_scale; }, number),
+      Key(
+          "control.ema", [](auto& p) -> auto& { return p.control.ema; },
+          number),
+      Key(
+          "control.joint_ema",
+          [](auto& p) -> auto& { return p.control.joint_ema; }, number),
+      // The rate as the policy acts (1 / PolicyDt()); the config value (0 =
+      // every tick) is what is copied.
+      {"control.policy_rate",
+       [](const EnvParams& p) { return Number(p.PolicyRate()); },
+       [](const EnvParams& from, EnvParams& to) {
+         to.control.policy_rate = from.control.policy_rate;
+       }},
+      Key(
+          "control.substeps",
+          [](auto& p) -> auto& { return p.control.substeps; }, integer),
+      Key(
+          "lid.num_guides",
+          [](auto& p) -> auto& { return p.scene.lid.num_guides; }, integer),
+      Key(
+          "scene.taxels_per_finger",
+          [](auto& p) -> auto& { return p.scene.taxels_per_finger; }, integer),
+      Key(
+          "scene.timestep", [](auto& p) -> auto& { return p.scene.timestep; },
+          number),
+      Key(
+          "tactile.encoder", [](auto& p) -> auto& { return p.tactile.encoder; },
+          text),
+      Key(
+          "tactile.epsilon", [](auto& p) -> auto& { return p.tactile.epsilon; },
+          number),
+      {"tactile.observation",
+       [](const EnvParams& p) {
+         return std::string(TactileObservationName(p.tactile.observation));
+       },
+       [](const EnvParams& from, EnvParams& to) {
+         to.tactile.observation = from.tactile.observation;
+       }},
+      Key(
+          "tactile.pressure_full_scale",
+          [](auto& p) -> auto& { return p.tactile.pressure.full_scale; },
+          number),
+  };
+  return kKeys;
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> PolicyInterface(
     const EnvParams& env) {
-  return {
-      {"control.action_clip", Number(env.control.action_clip)},
-      {"control.action_scale", Number(env.control.action_scale)},
-      {"control.ema", Number(env.control.ema)},
-      {"control.joint_ema", Number(env.control.joint_ema)},
-      {"control.policy_rate", Number(env.PolicyRate())},
-      {"control.substeps", std::to_string(env.control.substeps)},
-      {"lid.num_guides", std::to_string(env.scene.lid.num_guides)},
-      {"scene.taxels_per_finger", std::to_string(env.scene.taxels_per_finger)},
-      {"scene.timestep", Number(env.scene.timestep)},
-      {"tactile.encoder", env.tactile.encoder},
-      {"tactile.epsilon", Number(env.tactile.epsilon)},
-      {"tactile.observation", TactileObservationName(env.tactile.observation)},
-      {"tactile.pressure_full_scale", Number(env.tactile.pressure.full_scale)},
-  };
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const InterfaceKey& k : InterfaceKeys())
+    out.emplace_back(k.key, k.show(env));
+  return out;
 }
 
 std::string FirstInterfaceDifference(const EnvParams& trained,
                                      const EnvParams& now) {
-  const auto a = PolicyInterface(trained), b = PolicyInterface(now);
-  for (size_t i = 0; i < a.size(); ++i)
-    if (a[i].second != b[i].second)
-      return a[i].first + ": " + a[i].second + " in training, " + b[i].second +
-             " now";
+  for (const InterfaceKey& k : InterfaceKeys()) {
+    const std::string a = k.show(trained), b = k.show(now);
+    if (a != b)
+      return std::string(k.key) + ": " + a + " in training, " + b + " now";
+  }
   return "";
 }
 
 void AdoptPolicyInterface(const EnvParams& trained, EnvParams& env) {
   // control.episode_seconds stays the env's: in seconds, it keeps its length.
-  const ControlParams& c = trained.control;
-  env.control.action_clip = c.action_clip;
-  env.control.action_scale = c.action_scale;
-  env.control.ema = c.ema;
-  env.control.joint_ema = c.joint_ema;
-  env.control.policy_rate = c.policy_rate;
-  env.control.substeps = c.substeps;
-  env.scene.lid.num_guides = trained.scene.lid.num_guides;
-  env.scene.taxels_per_finger = trained.scene.taxels_per_finger;
-  env.scene.timestep = trained.scene.timestep;
-  env.tactile.encoder = trained.tactile.encoder;
-  env.tactile.epsilon = trained.tactile.epsilon;
-  env.tactile.observation = trained.tactile.observation;
+  for (const InterfaceKey& k : InterfaceKeys()) k.copy(trained, env);
 }
 
 }  // namespace t2m::sim

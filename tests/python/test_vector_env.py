@@ -83,7 +83,8 @@ class VectorEnvTest(unittest.TestCase):
         self.assertFalse(np.array_equal(a, c))
 
     def test_timeouts_auto_reset_and_keep_the_final_observation(self):
-        env = self.make(overrides={"control.episode_seconds": 3 / 60})
+        # 3 policy steps of the config's (v2: 10 Hz) rate.
+        env = self.make(overrides={"control.episode_seconds": 0.3})
         env.reset(seed=2)
         for step in range(3):
             obs, _, terminated, truncated, info = env.step(
