@@ -29,6 +29,8 @@
 #include "rl/ppo_trainer.h"
 #include "rl/train_config.h"
 #include "sim/task/env_assembly.h"
+#include "sim/task/env_config.h"
+#include "sim/task/policy_interface.h"
 #include "sim/task/lid_variants.h"
 
 namespace t2m::apps {
@@ -41,6 +43,7 @@ struct TrainOptions {
   bool resume = false;
   bool force = false;          // replace an existing run
   std::string warm_start;      // demos folder or demos.csv
+  std::string init_from;       // a policy whose weights start the run
   bool keep_policies = false;  // policies/policy_<steps>.pt at checkpoints
   int nproc = 1;               // ranks to start on this machine
 };
@@ -174,6 +177,24 @@ int RunTrain(const TrainOptions& o, const rl::TrainConfig& config,
   }
   std::string header, rows;
   double wall_before = 0;  // training wall-clock of earlier sessions
+  if (!o.init_from.empty() && !o.resume) {
+    if (lead) {
+      // The policy must act and observe as this run's env does.
+      const rl::PolicyFileInfo init = rl::ReadPolicyFile(o.init_from);
+      if (!init.metadata.env_config.empty()) {
+        const std::string d = sim::FirstInterfaceDifference(
+            sim::ParseEnvConfig(init.metadata.env_config, {}, o.init_from),
+            config.env);
+        if (!d.empty())
+          throw std::invalid_argument("--init-from " + o.init_from +
+                                      ": its interface differs (" + d + ")");
+      }
+      trainer.InitializeFrom(o.init_from);
+      std::printf("initialized from %s (weights and normalizers)\n",
+                  o.init_from.c_str());
+    }
+    trainer.SyncFromRankZero();
+  }
   if (!o.warm_start.empty() && !o.resume) {
     // Every rank keeps the demos for the BC term; rank 0's clone is kept.
     const rl::DemoDataset demos = rl::LoadDemos(
@@ -285,6 +306,12 @@ void RegisterTrainCommands(CLI::App& app) {
   train->add_option("--set", o->overrides,
                     "override key=value, e.g. ppo.num_envs=128");
   train->add_flag("--resume", o->resume, "continue from <out>/checkpoint.pt");
+  train
+      ->add_option("--init-from", o->init_from,
+                   "start from a trained policy's weights and normalizers "
+                   "(a curriculum: e.g. a cylinder policy on the square); "
+                   "the optimizer and the budget start fresh")
+      ->check(CLI::ExistingFile);
   train->add_option("--warm-start", o->warm_start,
                     "behaviour-clone gait demos (a `tac2motion gait` folder, "
                     "or several separated by commas) before PPO; see "

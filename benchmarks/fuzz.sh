@@ -12,10 +12,15 @@ seconds=${1:-600}
 out=${2:-runs/fuzz}
 targets=${3:-env_config,train_config,bridge_config,gait_schedule,trajectory_csv,hand_safety,demos_csv,checkpoint,policy_file,reality,robustness_suite,method_spec}
 cxx=${CXX_FUZZ:-clang++}
+# The task versions' data files compiled in (sim/CMakeLists.txt generates
+# the header from sim/task/versions/*.yaml): a configured build's copy.
+generated=${T2M_GENERATED:-build/sim/generated}
+[ -f "$generated/sim/task/task_version_files.h" ] ||
+  { echo "fuzz: no $generated/sim/task/task_version_files.h (configure a build first, or set T2M_GENERATED)"; exit 2; }
 command -v "$cxx" > /dev/null || { echo "fuzz: $cxx not found (apt-get install clang libclang-rt-dev)"; exit 2; }
 mkdir -p "$out"
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined
-       -fno-sanitize-recover=undefined -w -I. -I/usr/include/eigen3
+       -fno-sanitize-recover=undefined -w -I. -I"$generated" -I/usr/include/eigen3
        -DT2M_TOOLKIT_VERSION=\"fuzz\")
 # The env config and what its declared fields pull in (the lid-shape
 # registry with its geometry, the encoder registry, the reward weights).

@@ -172,6 +172,13 @@ void PpoTrainer::LoadCheckpoint(const std::string& path) {
   AfterLoad();
 }
 
+void PpoTrainer::InitializeFrom(const std::string& path) {
+  const TrainingState fresh = state_;
+  rl::LoadCheckpoint(path, model_, nullptr, norms_);
+  state_ = fresh;  // only the weights and normalizers are the policy's
+  AfterLoad();
+}
+
 void PpoTrainer::SyncFromRankZero() {
   if (!group_) return;
   const std::string mine =

@@ -99,6 +99,11 @@ class PpoTrainer {
   }
   void SaveCheckpoint(const std::string& path, bool with_optimizer = true);
   void LoadCheckpoint(const std::string& path);
+  // A new run from a trained policy's (or checkpoint's) weights and
+  // normalizers: a curriculum (a cylinder policy fine-tuned on the square).
+  // The optimizer, the step count and the learning rate start fresh.
+  // Throws std::runtime_error naming the file when its shape differs.
+  void InitializeFrom(const std::string& path);
   // Every rank takes rank 0's parameters, optimizer state, normalizers and
   // progress (after rank 0 loaded a checkpoint or warm-started). A no-op
   // without a group.

@@ -5,6 +5,7 @@ find_program(CLANGXX_FUZZ clang++)
 if(CLANGXX_FUZZ)
   add_test(NAME fuzz_smoke
     COMMAND ${CMAKE_COMMAND} -E env CXX_FUZZ=${CLANGXX_FUZZ}
+            T2M_GENERATED=${CMAKE_BINARY_DIR}/sim/generated
             bash ${PROJECT_SOURCE_DIR}/benchmarks/fuzz.sh 10 ${CMAKE_CURRENT_BINARY_DIR}/runs)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 900)
 else()
