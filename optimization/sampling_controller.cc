@@ -17,7 +17,8 @@ SamplingController::SamplingController(
       gait_template_(std::move(gait)),
       real_time_(real_time),
       filter_(planning.control),
-      loop_(planning.control.joint_ema) {
+      loop_(planning.control.joint_ema, planning.control.joint_speed_limit,
+            planning.control.substeps * planning.scene.timestep) {
   if (params.nominal == SamplingNominal::kGait && !gait_template_)
     throw std::invalid_argument(
         "sampling controller: nominal gait needs a gait trajectory");

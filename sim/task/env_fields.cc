@@ -30,6 +30,11 @@ void AddControl(Fields& f) {
       [](EnvParams& p) -> double& { return p.control.joint_ema; },
       Range::OpenClosed(0, 1), "",
       "per tick, on the held target (1 = none; hwsim's hand.ema: 0.5)");
+  f.Flag(
+      "control.joint_speed_limit",
+      [](EnvParams& p) -> bool& { return p.control.joint_speed_limit; },
+      "the real hand's URDF joint speeds (2 rad/s, thumb 4) in the joint "
+      "loop: a command moves at most max_velocity x tick per tick");
   f.Number(
       "control.ema", [](EnvParams& p) -> double& { return p.control.ema; },
       Range::OpenClosed(0, 1), "",

@@ -27,6 +27,11 @@ struct ControlParams {
   // held between them while the joint loop (joint_ema) tracks it.
   double policy_rate = 0;
   double joint_ema = 1.0;     // per tick, on the held target (1 = none)
+  // The real hand's joint speed limits (Shadow's URDF: 2 rad/s on finger
+  // J1-J4, LFJ5, THJ2; 4 rad/s on THJ5/4/3/1) in the joint loop: what the
+  // hand cannot do is bounded, the action keeps its authority. Off in
+  // v1-v3 (the paper's simulation ignores them).
+  bool joint_speed_limit = false;
   double ema = 0.75;          // η: ā_t = η·a_t + (1−η)·ā_{t−1}
   double action_scale = 0.1;  // rad per unit action
   double action_clip = 1.0;

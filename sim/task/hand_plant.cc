@@ -11,7 +11,8 @@ HandPlant::HandPlant(const Scene& scene, const EnvParams& params,
     : scene_(scene),
       model_(model),
       data_(MakeData(model)),
-      loop_(joint_ema),
+      loop_(joint_ema, params.control.joint_speed_limit,
+            params.control.substeps * model->opt.timestep),
       substeps_(params.control.substeps) {
   if (params.VirtualTorqueEnabled())
     virtual_torque_ =

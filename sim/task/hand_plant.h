@@ -51,6 +51,7 @@ class HandPlant {
   mjData* data() { return data_.get(); }
   const mjData* data() const { return data_.get(); }
   const JointValues& command() const { return loop_.command(); }
+  const JointTargetLoop& joint_loop() const { return loop_; }
   // N·m, the virtual torque's mean over the ticks since ClearTorqueSum().
   double mean_virtual_torque() const {
     return steps_ > 0 ? torque_sum_ / steps_ : 0.0;

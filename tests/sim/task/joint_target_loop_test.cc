@@ -31,6 +31,52 @@ TEST(JointTargetLoop, ConvergesGeometricallyAndPassesThroughAtOne) {
   EXPECT_THROW(JointTargetLoop(1.5), std::invalid_argument);
 }
 
+// The real hand's URDF speeds: 2 rad/s on a finger joint, 4 on THJ5; a far
+// target is reached at that speed, then held, and the ticks are counted.
+TEST(JointTargetLoop, TheSpeedLimitsBoundEachTickAndStillReachTheTarget) {
+  const double tick = 1.0 / 60;
+  JointTargetLoop loop(1.0, true, tick);
+  JointValues start{}, target{};
+  loop.Reset(start);
+  int ffj3 = -1, thj5 = -1;
+  for (int j = 0; j < kNumHandJoints; ++j) {
+    if (std::string(kHandJoints[j].name) == "rh_FFJ3") ffj3 = j;
+    if (std::string(kHandJoints[j].name) == "rh_THJ5") thj5 = j;
+  }
+  ASSERT_GE(ffj3, 0);
+  ASSERT_GE(thj5, 0);
+  target[ffj3] = 1.0;   // 30 ticks at 2 rad/s
+  target[thj5] = -1.0;  // 15 ticks at 4 rad/s
+  loop.Tick(target);
+  EXPECT_NEAR(loop.command()[ffj3], 2.0 * tick, 1e-12);
+  EXPECT_NEAR(loop.command()[thj5], -4.0 * tick, 1e-12);
+  for (int t = 1; t < 40; ++t) loop.Tick(target);
+  EXPECT_NEAR(loop.command()[ffj3], 1.0, 1e-12);
+  EXPECT_NEAR(loop.command()[thj5], -1.0, 1e-12);
+  EXPECT_EQ(loop.limited_ticks(), 30);  // until the slower joint arrived
+  // A target within one tick's reach passes unchanged.
+  target[ffj3] = 1.0 + 0.5 * 2.0 * tick;
+  loop.Tick(target);
+  EXPECT_DOUBLE_EQ(loop.command()[ffj3], target[ffj3]);
+  EXPECT_THROW(JointTargetLoop(1.0, true, 0.0), std::invalid_argument);
+}
+
+TEST(JointTargetLoop, TheEnvsPlantAppliesTheSpeedLimitWhenAsked) {
+  const EnvParams limited =
+      ParseEnvConfig("task: {version: 3}", {"control.joint_speed_limit=true"});
+  EXPECT_TRUE(limited.control.joint_speed_limit);
+  EXPECT_FALSE(ParseEnvConfig("task: {version: 3}").control.joint_speed_limit);
+  const EnvAssembly assembly(limited);
+  const std::unique_ptr<LidEnv> env = assembly.MakeEnv();
+  env->Reset(1);
+  EXPECT_TRUE(env->plant().joint_loop().speed_limited());
+  double full[kNumHandJoints];
+  for (double& a : full) a = 1;
+  // Action 1 at 60 Hz asks 6 rad/s of every joint: the limit holds it.
+  for (int t = 0; t < 5; ++t) env->Step(full);
+  EXPECT_GT(env->plant().joint_loop().limited_ticks(), 0);
+}
+
 TEST(PolicyRate, TenHertzIsSixTicksOfTheHeldTargetThroughTheLoop) {
   EnvParams p = QuietParams();
   p.control.policy_rate = 10;
