@@ -26,6 +26,19 @@ inline CLI::Validator FiniteIn(double lo, double hi) {
       range.str());
 }
 
+// A value that says something: an empty one (--lid "", --suite "") would
+// otherwise fall back to the default silently.
+inline CLI::Validator NonEmpty() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        return text.empty() ? std::string(
+                                  "an empty value (omit the option "
+                                  "for its default)")
+                            : std::string();
+      },
+      "");
+}
+
 // A seed: digits only (a "-1" would wrap around to 2^64 − 1).
 inline CLI::Validator Seed() {
   return CLI::Validator(

@@ -57,7 +57,7 @@ struct CompareOptions {
 // The default line-up; trained policies that are not there are skipped.
 std::vector<std::string> DefaultMethods() {
   return {"Gait (model-based)=gait",
-          "MPC (model-based, closed loop)=mpc",
+          "MPC (model-based closed loop)=mpc",
           "Sampling MPC (model-based on MuJoCo)=sampling",
           "Baseline=models/baseline_cylinder.pt@configs/baseline_cylinder.yaml",
           "CPR+RR=models/cpr_rr_cylinder.pt",
@@ -221,7 +221,8 @@ void RegisterCompareCommands(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "model-based vs learned controllers on the paper's metrics");
   cmd->add_option("--lid", o->lids,
-                  "comma-separated shapes from " + sim::LidShapeChoices());
+                  "comma-separated shapes from " + sim::LidShapeChoices())
+      ->check(NonEmpty());
   cmd->add_option(
       "--method", o->methods,
       "name=policy.pt[@config.yaml] or name=<" + ControllerChoices(kUseEval) +

@@ -156,19 +156,23 @@ void RegisterEvalCommands(CLI::App& app) {
   eval->add_option("--set", o->overrides, "env override key=value");
   eval->add_option("--lid", o->lids,
                    "comma-separated shapes from " + sim::LidShapeChoices() +
-                       " (default: all, or the one --set lid.shape= names)");
+                       " (default: all, or the one --set lid.shape= names)")
+      ->check(NonEmpty());
   eval->add_option("--agents", o->eval.agents, "agents per shape")
       ->check(CLI::Range(1, 100000));
   AddEvalLengthOptions(*eval, o->eval);
   eval->add_option("--seed", o->eval.seed, "evaluation seed")->check(Seed());
   eval->add_option("--threads", o->eval.threads, "worker threads")
       ->check(CLI::Range(1, 256));
-  eval->add_option("--csv", o->csv, "write the results as CSV");
+  eval->add_option("--csv", o->csv, "write the results as CSV")
+      ->check(NonEmpty());
   eval->add_option("--trace", o->trace,
-                   "write every agent's lid rotation per step as CSV");
+                   "write every agent's lid rotation per step as CSV")
+      ->check(NonEmpty());
   eval->add_option("--suite", o->suite,
                    "evaluate on every band of a robustness suite: a bands "
-                   "YAML, or 'robustness' (configs/robustness/bands.yaml)");
+                   "YAML, or 'robustness' (the task version's shipped bands)")
+      ->check(NonEmpty());
   eval->callback([o] { RunEval(*o); });
 }
 

@@ -51,6 +51,7 @@ METHODS = [  # directory, row name, paper's row
     ("crr_rr", "CRR+RR", "CRR+RR"),
     ("tac2motion", "Tac2Motion", "Tac2Motion"),
     ("hybrid", "Tac2Motion + MPC warm start (hybrid)", None),
+    ("curriculum", "Tac2Motion from the cylinder policy (curriculum)", None),
     ("all_lids", ALL_LIDS_NAME, None),
     # Model-based rows (benchmarks/paper_table.sh evaluates them; nothing to
     # train, so one "seed": the evaluation's).

@@ -10,6 +10,9 @@
 #                                    steps) | hybrid (Tac2Motion warm-started
 #                                    from the shape's best MPC demos,
 #                                    `hybrid-budget` steps)
+#   <out>/curriculum/<shape>/s<seed> Tac2Motion on the square and the hexagon
+#                                    started from the seed's cylinder policy
+#                                    (train --init-from), `hybrid-budget` steps
 #   <out>/all_lids/all/s<seed>       Tac2Motion on every shape at once
 #                                    (configs/tac2motion_all_lids.yaml),
 #                                    warm-started from all three demo sets
@@ -90,7 +93,7 @@ demos() {  # shape
 # The config a run trains on (the hybrid: Tac2Motion's, warm-started).
 config_of() {  # method shape
   case $1 in
-    hybrid) echo "$configs/tac2motion_$2.yaml" ;;
+    hybrid|curriculum) echo "$configs/tac2motion_$2.yaml" ;;
     all_lids) echo "$configs/tac2motion_all_lids.yaml" ;;
     *) echo "$configs/$1_$2.yaml" ;;
   esac
@@ -103,6 +106,10 @@ plan() {
   for seed in $seeds; do
     for method in hybrid tac2motion baseline; do
       for shape in $shapes; do echo "$method $shape $seed"; done
+    done
+    # The polygons from the seed's cylinder policy (train --init-from).
+    for shape in $shapes; do
+      [ "$shape" = cylinder ] || echo "curriculum $shape $seed"
     done
     if [ -f "$configs/tac2motion_all_lids.yaml" ]; then echo "all_lids all $seed"; fi
     for vseed in $variant_seeds; do
@@ -138,6 +145,7 @@ train() {  # method shape seed
     local config steps=$budget extra=()
     config=$(config_of "$method" "$shape")
     [ "$method" = hybrid ] && steps=$hybrid_budget
+    [ "$method" = curriculum ] && steps=$hybrid_budget
     # Warm starts clone the demos once, then keep a decaying BC term (the
     # same --set on resume: it is part of the experiment).
     if [ "$method" = hybrid ] || [ "$method" = all_lids ]; then
@@ -152,6 +160,10 @@ train() {  # method shape seed
     fi
     # On --resume the demos feed the BC term only (no second cloning).
     case $method in
+      curriculum)
+        local from="$out/tac2motion/cylinder/s$seed/policy.pt"
+        [ -f "$from" ] || { echo "curriculum/$shape/s$seed: needs $from (train tac2motion/cylinder/s$seed first)" >&2; exit 2; }
+        [ -f "$dir/checkpoint.pt" ] || extra+=(--init-from "$from") ;;
       hybrid)
         demos "$shape"
         extra+=(--warm-start "$out/demos/$shape") ;;

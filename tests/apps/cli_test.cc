@@ -236,5 +236,33 @@ TEST(Cli, RolloutGivesTheMpcTheSimulatedLidAngle) {
   EXPECT_NE(r.output.find("lid measured"), std::string::npos) << r.output;
 }
 
+// An empty value is refused in one line, not read as "the default".
+TEST(Cli, AnEmptyLidSuiteOrOutputIsRefused) {
+  for (const char* option : {"--lid", "--suite", "--trace", "--csv"}) {
+    const Result r = RunCli({"eval", "--controller", "scripted", option, ""});
+    EXPECT_NE(r.rc, 0) << option;
+    EXPECT_NE(r.output.find("an empty value"), std::string::npos)
+        << option << ": " << r.output;
+    EXPECT_EQ(Lines(r.output), 1) << r.output;
+  }
+  const Result compare = RunCli({"compare", "--lid", ""});
+  EXPECT_NE(compare.rc, 0);
+  EXPECT_NE(compare.output.find("an empty value"), std::string::npos);
+}
+
+// The default line-up passes the method-name check (no separators).
+TEST(Cli, CompareWithItsDefaultsRuns) {
+  const std::string out = Dir() + "/compare_defaults";
+  // From the source tree, where the line-up's models/ and configs/ are.
+  const Result r = RunCommand(
+      {"/bin/sh", "-c",
+       "cd '" + std::string(T2M_SOURCE_DIR) + "' && exec '" + T2M_BINARY +
+           "' compare --lid cylinder --agents 1 --steps 2 --threads 1 --out '" +
+           out + "'"},
+      600);
+  EXPECT_EQ(r.rc, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/compare.md")) << r.output;
+}
+
 }  // namespace
 }  // namespace t2m
