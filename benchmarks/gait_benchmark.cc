@@ -3,8 +3,8 @@
 // grasp IK. Run: build/benchmarks/gait_benchmark (medians of 3 repetitions).
 #include <benchmark/benchmark.h>
 
-#include "optimization/gait_nlp.h"
-#include "optimization/grasp_ik.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/grasp/grasp_ik.h"
 #include "sim/kinematics/grasp_pose.h"
 
 namespace t2m::optimization {

@@ -12,9 +12,9 @@
 #include <random>
 #include <vector>
 
-#include "optimization/gait_nlp.h"
-#include "optimization/gait_trajectory.h"
-#include "optimization/mpc_controller.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/gait/gait_trajectory.h"
+#include "optimization/mpc/mpc_controller.h"
 
 namespace {
 

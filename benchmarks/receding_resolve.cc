@@ -14,9 +14,9 @@
 #include <random>
 #include <vector>
 
-#include "optimization/gait_nlp.h"
-#include "optimization/hold_locator.h"
-#include "optimization/receding_solver.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/gait/hold_locator.h"
+#include "optimization/receding/receding_solver.h"
 
 namespace {
 

@@ -24,35 +24,35 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_library(t2m_optimization
-  gait_check.cc
-  gait_controller.cc
-  gait_ipopt.cc
-  gait_nlp.cc
-  horizon_shift.cc
-  ipopt_status.cc
-  solve_status.cc
-  gait_params.cc
-  gait_problem.cc
-  gait_problem_hessian.cc
-  gait_schedule.cc
-  gait_layout.cc
-  contact_constraints.cc
-  rate_constraints.cc
-  gait_tuner.cc
-  grasp_ik.cc
-  hold_locator.cc
-  knot_kinematics.cc
-  lid_angle_estimator.cc
-  mpc_controller.cc
-  plan_worker.cc
-  receding_mpc_controller.cc
-  receding_params.cc
-  receding_solver.cc
-  rim_geometry.cc
-  sampling_controller.cc
-  sampling_params.cc
-  sampling_planner.cc
-  trajectory_io.cc
+  gait/gait_check.cc
+  tracking/gait_controller.cc
+  gait/gait_ipopt.cc
+  gait/gait_nlp.cc
+  receding/horizon_shift.cc
+  gait/ipopt_status.cc
+  gait/solve_status.cc
+  gait/gait_params.cc
+  gait/gait_problem.cc
+  gait/gait_problem_hessian.cc
+  gait/gait_schedule.cc
+  gait/gait_layout.cc
+  gait/contact_constraints.cc
+  gait/rate_constraints.cc
+  tuning/gait_tuner.cc
+  grasp/grasp_ik.cc
+  gait/hold_locator.cc
+  gait/knot_kinematics.cc
+  mpc/lid_angle_estimator.cc
+  mpc/mpc_controller.cc
+  mpc/plan_worker.cc
+  receding/receding_mpc_controller.cc
+  receding/receding_params.cc
+  receding/receding_solver.cc
+  gait/rim_geometry.cc
+  sampling/sampling_controller.cc
+  sampling/sampling_params.cc
+  sampling/sampling_planner.cc
+  gait/trajectory_io.cc
 )
 add_library(tac2motion::optimization ALIAS t2m_optimization)
 target_include_directories(t2m_optimization PUBLIC ${PROJECT_SOURCE_DIR})

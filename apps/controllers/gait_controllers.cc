@@ -11,14 +11,14 @@
 #include <string>
 
 #include "apps/controllers/controller_registry.h"
-#include "optimization/gait_controller.h"
-#include "optimization/gait_nlp.h"
-#include "optimization/gait_trajectory.h"
-#include "optimization/mpc_controller.h"
-#include "optimization/receding_mpc_controller.h"
-#include "optimization/receding_params.h"
-#include "optimization/sampling_controller.h"
-#include "optimization/trajectory_io.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/gait/gait_trajectory.h"
+#include "optimization/gait/trajectory_io.h"
+#include "optimization/mpc/mpc_controller.h"
+#include "optimization/receding/receding_mpc_controller.h"
+#include "optimization/receding/receding_params.h"
+#include "optimization/sampling/sampling_controller.h"
+#include "optimization/tracking/gait_controller.h"
 
 namespace t2m::apps {
 

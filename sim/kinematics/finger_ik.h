@@ -3,7 +3,7 @@
 // (site, target) points solved together in the least-squares sense. Builds
 // the env's pre-grasp and the scripted keyframes, and serves the
 // reachability tests; the gait's keyframes use the Ceres solver
-// (optimization/grasp_ik.h) on the same residual.
+// (optimization/grasp/grasp_ik.h) on the same residual.
 #ifndef T2M_SIM_KINEMATICS_FINGER_IK_H_
 #define T2M_SIM_KINEMATICS_FINGER_IK_H_
 

@@ -1,8 +1,8 @@
 // The one grasp-IK residual, shared by both solvers: the damped least
 // squares of finger_ik.h (the env's pre-grasp and the scripted keyframes,
 // no dependency beyond MuJoCo) and the bounded Levenberg–Marquardt of
-// optimization/grasp_ik.h (the gait's keyframes, Ceres). Both aim the same
-// sites of the fingertip (common/fingertip.h) at the same kind of target
+// optimization/grasp/grasp_ik.h (the gait's keyframes, Ceres). Both aim the
+// same sites of the fingertip (common/fingertip.h) at the same kind of target
 // and start from the same approach points.
 #ifndef T2M_SIM_KINEMATICS_GRASP_RESIDUAL_H_
 #define T2M_SIM_KINEMATICS_GRASP_RESIDUAL_H_

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "optimization/gait_schedule.h"
+#include "optimization/gait/gait_schedule.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "optimization/trajectory_io.h"
+#include "optimization/gait/trajectory_io.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

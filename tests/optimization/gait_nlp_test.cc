@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "optimization/gait_check.h"
-#include "optimization/gait_controller.h"
-#include "optimization/gait_nlp.h"
-#include "optimization/gait_trajectory.h"
-#include "optimization/trajectory_io.h"
+#include "optimization/gait/gait_check.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/gait/gait_trajectory.h"
+#include "optimization/gait/trajectory_io.h"
+#include "optimization/tracking/gait_controller.h"
 #include "sim/eval/demo_recorder.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"

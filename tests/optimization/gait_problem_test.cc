@@ -2,8 +2,8 @@
 // finite differences of its own constraint and objective functions, on every
 // lid (the square's corners make the rim geometry piecewise), from a start
 // as the MPC sets it (lid turned, knot 0 pulled toward a measured hand).
-#include "optimization/gait_problem.h"
-#include "optimization/gait_trajectory.h"
+#include "optimization/gait/gait_problem.h"
+#include "optimization/gait/gait_trajectory.h"
 #include "sim/kinematics/grasp_pose.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "optimization/gait_schedule.h"
+#include "optimization/gait/gait_schedule.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "optimization/grasp_ik.h"
+#include "optimization/grasp/grasp_ik.h"
 
 #include <gtest/gtest.h>
 

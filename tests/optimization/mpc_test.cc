@@ -6,12 +6,12 @@
 #include <cmath>
 #include <memory>
 
-#include "optimization/gait_check.h"
-#include "optimization/gait_controller.h"
-#include "optimization/gait_trajectory.h"
-#include "optimization/lid_angle_estimator.h"
-#include "optimization/mpc_controller.h"
-#include "optimization/plan_worker.h"
+#include "optimization/gait/gait_check.h"
+#include "optimization/gait/gait_trajectory.h"
+#include "optimization/mpc/lid_angle_estimator.h"
+#include "optimization/mpc/mpc_controller.h"
+#include "optimization/mpc/plan_worker.h"
+#include "optimization/tracking/gait_controller.h"
 #include "sim/eval/evaluator.h"
 #include "sim/sensing/tactile_encoder.h"
 #include "sim/sensing/tactile_encoder_registry.h"

@@ -9,12 +9,12 @@
 #include <stdexcept>
 #include <vector>
 
-#include "optimization/gait_nlp.h"
-#include "optimization/gait_problem.h"
-#include "optimization/hold_locator.h"
-#include "optimization/receding_mpc_controller.h"
-#include "optimization/receding_params.h"
-#include "optimization/receding_solver.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/gait/gait_problem.h"
+#include "optimization/gait/hold_locator.h"
+#include "optimization/receding/receding_mpc_controller.h"
+#include "optimization/receding/receding_params.h"
+#include "optimization/receding/receding_solver.h"
 #include "sim/eval/evaluator.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"

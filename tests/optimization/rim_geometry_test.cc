@@ -1,4 +1,4 @@
-#include "optimization/rim_geometry.h"
+#include "optimization/gait/rim_geometry.h"
 
 #include <gtest/gtest.h>
 

@@ -8,10 +8,10 @@
 #include <memory>
 #include <vector>
 
-#include "optimization/gait_controller.h"
-#include "optimization/gait_nlp.h"
-#include "optimization/sampling_controller.h"
-#include "optimization/sampling_planner.h"
+#include "optimization/gait/gait_nlp.h"
+#include "optimization/sampling/sampling_controller.h"
+#include "optimization/sampling/sampling_planner.h"
+#include "optimization/tracking/gait_controller.h"
 #include "sim/eval/evaluator.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/env_config.h"
