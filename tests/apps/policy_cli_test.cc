@@ -36,9 +36,33 @@ TEST(PolicyCli, TheCommittedSquarePolicyTurnsTheSquare) {
   ASSERT_EQ(r.rc, 0) << r.output;
   const size_t row = r.output.find("| " + std::string(T2M_SOURCE_DIR));
   ASSERT_NE(row, std::string::npos) << r.output;
+  // The RS cell: "rot_score ± std (unclamped rad/s)".
   const size_t cell = r.output.find('|', row + 1) + 1;
-  const double rs = std::stod(r.output.substr(cell));
-  EXPECT_GT(rs, 0.02) << r.output;  // rad/step; the open-loop gait: 0.0001
+  const size_t speed = r.output.find('(', cell) + 1;
+  EXPECT_GT(std::stod(r.output.substr(speed)), 1.2)
+      << r.output;  // rad/s (0.02 rad/step); the open-loop gait: 0.006
+}
+
+// The committed v3 policy (the paper's simulation, models/v3/) turns the
+// cylinder as its eval says: the first revolution within the paper's 2.5 s.
+TEST(PolicyCli, TheCommittedV3CylinderPolicyRevolvesWithinTheLimit) {
+  const Result r = RunCli(
+      {"eval", "--policy",
+       std::string(T2M_SOURCE_DIR) + "/models/v3/tac2motion_cylinder.pt",
+       "--lid", "cylinder", "--agents", "4", "--seconds", "3", "--seed", "7"});
+  ASSERT_EQ(r.rc, 0) << r.output;
+  EXPECT_NE(r.output.find("evaluated cylinder on task v3: 4 agents x 180 "
+                          "steps (3.0 s at 60 Hz)"),
+            std::string::npos)
+      << r.output;
+  const size_t row = r.output.find("| " + std::string(T2M_SOURCE_DIR));
+  ASSERT_NE(row, std::string::npos) << r.output;
+  // Cells: RS, RS avg, RT, RT avg, SR, SR avg.
+  size_t cell = row;
+  for (int i = 0; i < 5; ++i) cell = r.output.find('|', cell + 1);
+  EXPECT_GE(std::stod(r.output.substr(cell + 1)), 0.75) << r.output;  // SR
+  const size_t speed = r.output.find('(', row) + 1;
+  EXPECT_GT(std::stod(r.output.substr(speed)), 2.0) << r.output;  // rad/s
 }
 
 // `policy info` names the lids a multi-lid policy drew from; a per-shape
