@@ -30,8 +30,8 @@
 #include "rl/train_config.h"
 #include "sim/task/env_assembly.h"
 #include "sim/task/env_config.h"
-#include "sim/task/policy_interface.h"
 #include "sim/task/lid_variants.h"
+#include "sim/task/policy_interface.h"
 
 namespace t2m::apps {
 namespace {

@@ -26,7 +26,7 @@ struct ControlParams {
   // baseline code's sim act at 10 Hz: 6 ticks per policy step, the target
   // held between them while the joint loop (joint_ema) tracks it.
   double policy_rate = 0;
-  double joint_ema = 1.0;     // per tick, on the held target (1 = none)
+  double joint_ema = 1.0;  // per tick, on the held target (1 = none)
   // The real hand's joint speed limits (Shadow's URDF: 2 rad/s on finger
   // J1-J4, LFJ5, THJ2; 4 rad/s on THJ5/4/3/1) in the joint loop: what the
   // hand cannot do is bounded, the action keeps its authority. Off in

@@ -17,9 +17,9 @@ JointTargetLoop::JointTargetLoop(double ema, bool speed_limited,
     : JointTargetLoop(ema) {
   speed_limited_ = speed_limited;
   if (speed_limited && !(tick_seconds > 0))
-    throw std::invalid_argument("joint loop tick = " +
-                                std::to_string(tick_seconds) +
-                                " s: expected > 0 with the speed limits");
+    throw std::invalid_argument(
+        "joint loop tick = " + std::to_string(tick_seconds) +
+        " s: expected > 0 with the speed limits");
   for (int j = 0; j < kNumHandJoints; ++j)
     max_step_[j] = kHandJoints[j].max_velocity * tick_seconds;
 }
