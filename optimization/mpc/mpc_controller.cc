@@ -65,24 +65,10 @@ sim::JointValues MpcController::TargetAt(double elapsed) const {
 
 void MpcController::OnCycleStart(const sim::JointValues& q) {
   if (pending_ >= 0) {
-    std::optional<PlanResult> result =
-        worker_->Take(pending_, params_.wait_for_plans);
-    if (!result) {
-      // Too late for this cycle: its holds were placed for now. Drop it.
-      if (stats_.late++ < kLoggedProblems)
-        spdlog::warn(
-            "mpc: plan not ready at the cycle boundary; repeating "
-            "the current plan");
-    } else {
-      stats_.solve_seconds.push_back(result->solve.seconds);
-      if (result->solve.ok()) {
-        plan_ = std::move(result->solve.trajectory);
-        ++stats_.used;
-      } else if (stats_.failed++ < kLoggedProblems) {
-        spdlog::warn("mpc: re-solve failed ({}); repeating the current plan",
-                     result->solve.solver_message);
-      }
-    }
+    // A plan too late for this cycle is dropped: its holds were for now.
+    if (std::optional<GaitTrajectory> plan =
+            TakePlan(*worker_, pending_, params_.wait_for_plans, "mpc", stats_))
+      plan_ = std::move(*plan);
     pending_ = -1;
   }
   // The next cycle starts where the lid will be after this one: it turned
@@ -108,6 +94,29 @@ void MpcController::OnCycleStart(const sim::JointValues& q) {
   }
   pending_ = worker_->Request(start);
   ++stats_.requested;
+}
+
+std::optional<GaitTrajectory> TakePlan(PlanWorker& worker, int64_t ticket,
+                                       bool wait, const char* who,
+                                       MpcStats& stats) {
+  std::optional<PlanResult> result = worker.Take(ticket, wait);
+  if (!result) {
+    if (stats.late++ < kLoggedProblems)
+      spdlog::warn("{}: plan not ready in time; the current plan continues",
+                   who);
+    return std::nullopt;
+  }
+  stats.solve_seconds.push_back(result->solve.seconds);
+  if (!result->solve.ok()) {
+    if (stats.failed++ < kLoggedProblems)
+      spdlog::warn(
+          "{}: re-solve failed ({} after {} iterations); the current plan "
+          "continues",
+          who, result->solve.solver_message, result->solve.iterations);
+    return std::nullopt;
+  }
+  ++stats.used;
+  return std::move(result->solve.trajectory);
 }
 
 std::string FormatMpcStats(const char* who, const MpcStats& stats,

@@ -8,6 +8,7 @@
 #define T2M_OPTIMIZATION_MPC_MPC_CONTROLLER_H_
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "optimization/gait/gait_nlp.h"
@@ -41,6 +42,15 @@ struct MpcStats {
   int64_t requested = 0, used = 0, failed = 0, late = 0;
   std::vector<double> solve_seconds;  // every finished re-solve
 };
+
+// At a plan boundary, the re-solve of `ticket` from `worker` (waiting for it
+// when `wait`), counted in `stats`: late when not ready, failed, or used
+// (its solve time kept either way). Returns the plan to switch to, or
+// nothing: the current plan continues. `who` names the controller in the
+// first few warnings of each kind (then they are only counted).
+std::optional<GaitTrajectory> TakePlan(PlanWorker& worker, int64_t ticket,
+                                       bool wait, const char* who,
+                                       MpcStats& stats);
 
 // "<who>: N re-solves used, F failed, L late; re-solve p50 … ms, p95 … ms;
 // lid measured|estimated X rad"

@@ -9,9 +9,6 @@
 #include "optimization/tracking/gait_controller.h"
 
 namespace t2m::optimization {
-namespace {
-constexpr int kLoggedProblems = 5;  // per controller, then only counted
-}  // namespace
 
 RecedingMpcController::RecedingMpcController(
     std::shared_ptr<const sim::Scene> scene, GaitTrajectory cycle,
@@ -139,26 +136,11 @@ void RecedingMpcController::TakeFirstPlan(bool approach_over) {
 void RecedingMpcController::OnBoundary(const sim::JointValues& q) {
   const int64_t knot = next_boundary_;
   if (pending_ >= 0) {
-    std::optional<PlanResult> result =
-        worker_->Take(pending_, params_.wait_for_plans);
-    if (!result) {
-      if (stats_.late++ < kLoggedProblems)
-        spdlog::warn(
-            "receding mpc: plan not ready in time; the current plan "
-            "continues");
-    } else {
-      stats_.solve_seconds.push_back(result->solve.seconds);
-      if (result->solve.ok()) {
-        plan_ = std::move(result->solve.trajectory);
-        plan_knot_ = knot;
-        ++stats_.used;
-      } else if (stats_.failed++ < kLoggedProblems) {
-        spdlog::warn(
-            "receding mpc: re-solve from cycle knot {} failed ({} after {} "
-            "iterations); the current plan continues",
-            knot % cycle_.knots(), result->solve.solver_message,
-            result->solve.iterations);
-      }
+    if (std::optional<GaitTrajectory> plan =
+            TakePlan(*worker_, pending_, params_.wait_for_plans, "receding mpc",
+                     stats_)) {
+      plan_ = std::move(*plan);
+      plan_knot_ = knot;
     }
     pending_ = -1;
   }
