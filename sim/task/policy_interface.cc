@@ -103,8 +103,11 @@ std::string FirstInterfaceDifference(const EnvParams& trained,
                                      const EnvParams& now) {
   for (const InterfaceKey& k : InterfaceKeys()) {
     const std::string a = k.show(trained), b = k.show(now);
-    if (a != b)
-      return std::string(k.key) + ": " + a + " in training, " + b + " now";
+    if (a == b) continue;
+    std::string difference = k.key;
+    difference += ": " + a;
+    difference += " in training, " + b;
+    return difference + " now";
   }
   return "";
 }
