@@ -54,7 +54,7 @@ constexpr char kRecordHeader[] =
     "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s\n";
 constexpr char kNewRecordHeader[] =
     "method,size,shape,seed,rs,rt,sr,env_steps,wall_s,median_rate_s,rt_std,"
-    "rt_agents,agents,robust_bands,robust_ok,robust_rs\n";
+    "rt_agents,agents,robust_bands,robust_ok,robust_rs,rot_score,rs_per_s\n";
 
 // The curves record's columns (benchmarks/paper_curves.py).
 constexpr char kCurvesHeader[] =
@@ -137,9 +137,13 @@ TEST(PaperTableScript,
       << drawn;
   // The model-based row: evaluated with its 2 agents, nothing trained.
   const std::vector<std::string> mpc = RowFields(rows, "mpc,40 mm,cylinder,1,");
-  ASSERT_EQ(mpc.size(), 16u) << rows;
+  ASSERT_EQ(mpc.size(), 18u) << rows;
   EXPECT_EQ(mpc[7], "0");   // env_steps
   EXPECT_EQ(mpc[12], "2");  // agents
+  // The paper's RS (clamped) is at most the unclamped one and the clamp.
+  EXPECT_LE(std::stod(mpc[16]), std::stod(mpc[4]) + 1e-9);  // rot_score
+  EXPECT_LE(std::stod(mpc[16]), 0.02);
+  EXPECT_GT(std::stod(mpc[17]), 0);  // rs_per_s
   EXPECT_NE(
       table.find("MPC (model-based: Ipopt plan + tracking),40 mm,cylinder,"
                  "rs,"),
@@ -324,11 +328,11 @@ TEST(PaperTableScript, SpreadRobustnessAndTransferAreAggregatedOverSeeds) {
   // The record keeps the spread and the bands per run.
   const std::vector<std::string> row =
       RowFields(Slurp(record), "hybrid,40 mm,cylinder,2,");
-  ASSERT_EQ(row.size(), 16u);
-  EXPECT_EQ(row[10], "0.6");  // rt_std
-  EXPECT_EQ(row[11], "50");   // rt_agents
-  EXPECT_EQ(row[13], "2");    // robust_bands
-  EXPECT_EQ(row[14], "2");    // robust_ok
+  ASSERT_EQ(row.size(), 18u);  // rot_score and rs_per_s empty: not in the CSV
+  EXPECT_EQ(row[10], "0.6");   // rt_std
+  EXPECT_EQ(row[11], "50");    // rt_agents
+  EXPECT_EQ(row[13], "2");     // robust_bands
+  EXPECT_EQ(row[14], "2");     // robust_ok
 }
 
 // Tac2Motion against the baseline per shape, in SR and in RS, against the
