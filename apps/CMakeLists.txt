@@ -20,6 +20,15 @@ add_library(t2m_apps_report
 target_include_directories(t2m_apps_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(t2m_apps_report PUBLIC tac2motion::common)
 
+# The run folder and the output rule every writing command obeys: a
+# library for their test.
+add_library(t2m_apps_files
+  output_paths.cc
+  run_folder.cc
+)
+target_include_directories(t2m_apps_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(t2m_apps_files PUBLIC tac2motion::common)
+
 # The `tac2motion` command-line program: one file per command family, each
 # parsing its options and calling the libraries.
 add_executable(tac2motion
@@ -33,10 +42,8 @@ add_executable(tac2motion
   gait_command.cc
   hw_commands.cc
   main.cc
-  output_paths.cc
   render_command.cc
   report_command.cc
-  run_folder.cc
   scene_command.cc
   stop_signal.cc
   tactile_command.cc
@@ -48,6 +55,7 @@ add_executable(tac2motion
   video_encoder.cc
 )
 target_link_libraries(tac2motion PRIVATE t2m_apps_controllers t2m_apps_report
+  t2m_apps_files
   tac2motion::sim tac2motion::rl
   tac2motion::optimization tac2motion::hw CLI11::CLI11)
 # Where `compare` finds benchmarks/paper_results.csv when run from elsewhere.

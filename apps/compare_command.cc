@@ -169,6 +169,15 @@ void RunCompare(const CompareOptions& o) {
   const std::vector<sim::PaperResult> paper =
       sim::ReadPaperResults(ResolvePaperResults(o.paper));
   CheckWritableFolder(o.out);
+  std::vector<NamedPath> inputs = {{"--config", o.config},
+                                   {"--paper", ResolvePaperResults(o.paper)}};
+  for (const Method& m : methods)
+    for (const std::string& shape : shapes)
+      inputs.push_back({"--method " + m.name, ForLid(m.choice.policy, shape)});
+  CheckOutputs({{"--out's compare.md", o.out + "/compare.md"},
+                {"--out's compare.csv", o.out + "/compare.csv"},
+                {"--out's curves.csv", o.out + "/curves.csv"}},
+               inputs);
   std::vector<std::string> names;
   std::vector<std::vector<sim::EvalResult>> results;
   for (const Method& m : methods) {

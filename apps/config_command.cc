@@ -56,7 +56,7 @@ void RegisterConfigCommands(CLI::App& app) {
       "docs", "every config key with its default and range (markdown)");
   docs->add_option("--out", *out, "write to this file (default: stdout)");
   docs->callback([out] {
-    CheckWritableFile(*out);
+    CheckOutputs({{"--out", *out}});
     const std::string text = ConfigReference();
     if (out->empty()) {
       std::fputs(text.c_str(), stdout);

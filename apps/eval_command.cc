@@ -103,8 +103,11 @@ void RunSuite(const EvalOptions& o, const std::vector<std::string>& shapes) {
 }
 
 void RunEval(const EvalOptions& o) {
-  CheckWritableFile(o.csv);
-  CheckWritableFile(o.trace);
+  CheckOutputs({{"--csv", o.csv}, {"--trace", o.trace}},
+               {{"--policy", o.choice.policy},
+                {"--config", o.config},
+                {"--suite", o.suite},
+                {"--trajectory", o.choice.trajectory}});
   // Every shape is checked before the first is evaluated.
   std::vector<std::string> shapes;
   for (sim::LidShape shape :

@@ -44,6 +44,10 @@ struct GaitOptions {
 
 void RunGait(const GaitOptions& o) {
   CheckWritableFolder(o.out);
+  CheckOutputs({{"--out's trajectory.csv", o.out + "/trajectory.csv"},
+                {"--out's demos.csv", o.out + "/demos.csv"},
+                {"--out's lid_angle.csv", o.out + "/lid_angle.csv"}},
+               {{"--config", o.config}, {"--gait", o.gait_file}});
   const sim::EnvParams env =
       sim::LoadEnvConfigForLid(o.config, o.overrides, o.lid);
   const optimization::GaitSchedule gait =

@@ -36,7 +36,10 @@ struct HwsimOptions {
 };
 
 void RunHwsim(const HwsimOptions& o) {
-  CheckWritableFile(o.summary);
+  CheckOutputs({{"--summary", o.summary}}, {{"--bridge", o.bridge.bridge},
+                                            {"--config", o.bridge.config},
+                                            {"--reality", o.reality},
+                                            {"--policy", o.policy}});
   const hw::BridgeConfig bridge = o.bridge.Bridge();
   hw::SimHandOptions sim = o.sim;
   std::vector<std::string> overrides = o.bridge.overrides;
@@ -108,7 +111,11 @@ struct DeployCmdOptions {
 };
 
 void RunDeployCmd(const DeployCmdOptions& o) {
-  CheckWritableFile(o.deploy.log_path);
+  CheckOutputs({{"--log", o.deploy.log_path}},
+               {{"--bridge", o.bridge.bridge},
+                {"--config", o.bridge.config},
+                {"--policy", o.choice.policy},
+                {"--trajectory", o.choice.trajectory}});
   hw::BridgeConfig bridge = o.bridge.Bridge();
   if (o.rate > 0) bridge.deploy.rate = o.rate;
   if (o.state_timeout > 0) bridge.deploy.state_timeout = o.state_timeout;
@@ -150,7 +157,7 @@ struct PingOptions {
 
 // Round trips against `hwsim --echo`: command out, echoed state back.
 void RunPing(const PingOptions& o) {
-  CheckWritableFile(o.csv);
+  CheckOutputs({{"--csv", o.csv}}, {{"--bridge", o.bridge.bridge}});
   // The default env's clock, as `hwsim --echo` without a config has it.
   const sim::EnvParams nominal;
   const hw::BridgeConfig bridge = hw::WithResolvedRates(

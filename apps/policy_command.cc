@@ -123,6 +123,12 @@ void RunConvert(const std::string& in, const std::string& config,
   const std::string text = common::ReadInputFile(config, "config");
   const sim::EnvParams now = sim::ParseEnvConfig(text, overrides, config);
   if (out.empty()) out = in;
+  // In place is the default; any other file of the policy's run is not.
+  std::vector<NamedPath> inputs = {{"--config", config}};
+  for (const NamedPath& file :
+       RunOwnFiles(std::filesystem::path(in).parent_path().string()))
+    if (!SameFile(file.path, in)) inputs.push_back(file);
+  CheckOutputs({{"--out", out}}, inputs);
   // A checkpoint converted in place would lose the optimizer state that
   // the next --resume needs (policy files are written without it).
   const rl::PolicyFileInfo info = rl::ReadPolicyFile(in);
@@ -187,6 +193,11 @@ void RegisterPolicyCommands(CLI::App& app) {
   exporter->add_option("--out", e->second, "the TorchScript file to write")
       ->required();
   exporter->callback([e] {
+    std::vector<NamedPath> inputs = {{"the policy", e->first}};
+    for (const NamedPath& file :
+         RunOwnFiles(std::filesystem::path(e->first).parent_path().string()))
+      inputs.push_back(file);
+    CheckOutputs({{"--out", e->second}}, inputs);
     const rl::ExportSummary s = rl::ExportTorchScript(e->first, e->second);
     std::printf(
         "wrote %s: TorchScript, forward(obs[..., %d]) -> actions[..., %d] "

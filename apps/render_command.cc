@@ -108,7 +108,13 @@ class RenderedRollout {
 };
 
 void RunRender(const RenderOptions& o) {
-  CheckWritableFile(o.out);  // before the scene and the controller load
+  // Before the scene and the controller load.
+  std::vector<NamedPath> inputs = {{"--policy", o.choice.policy},
+                                   {"--config", o.config},
+                                   {"--trajectory", o.choice.trajectory}};
+  for (const std::string& spec : o.compare)
+    inputs.push_back({"--compare", spec});
+  CheckOutputs({{"--out", o.out}}, inputs);
   std::vector<std::unique_ptr<RenderedRollout>> rollouts;
   if (!o.compare.empty()) {
     if (!o.choice.policy.empty() || !o.choice.controller.empty())

@@ -7,6 +7,7 @@
 
 #include "apps/commands.h"
 #include "apps/report/run_report.h"
+#include "apps/run_folder.h"
 #include "common/atomic_file.h"
 
 namespace t2m::apps {
@@ -25,9 +26,16 @@ void RegisterReportCommands(CLI::App& app) {
                      "the same experiment's other seeds (run folders): "
                      "their curves beside this run's (repeatable)");
   report->callback([folder, out, extras] {
+    const std::string path = out->empty() ? *folder + "/report.html" : *out;
+    std::vector<NamedPath> inputs = RunOwnFiles(*folder);
+    for (const std::string& table : extras->tables)
+      inputs.push_back({"--table", table});
+    for (const std::string& run : extras->seed_runs)
+      for (const NamedPath& file : RunOwnFiles(run))
+        inputs.push_back({"--seeds " + run + ": " + file.flag, file.path});
+    CheckOutputs({{"--out", path}}, inputs);
     ReportSummary summary;
     const std::string html = BuildRunReport(*folder, *extras, &summary);
-    const std::string path = out->empty() ? *folder + "/report.html" : *out;
     common::WriteFileAtomically(path, html);
     std::printf("wrote %s: %d figures, %d tables (open it in a browser)\n",
                 path.c_str(), summary.charts, summary.tables);

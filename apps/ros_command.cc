@@ -29,7 +29,7 @@ struct RosAdapterCmdOptions {
 
 void RunRosAdapterCmd(const RosAdapterCmdOptions& o) {
 #ifdef T2M_HAVE_ROS
-  CheckWritableFile(o.summary);
+  CheckOutputs({{"--summary", o.summary}}, {{"--bridge", o.bridge.bridge}});
   // The adapter's loop: hand.rate, or the nominal env's 60 Hz joint loop.
   const sim::EnvParams nominal;
   hw::BridgeConfig bridge = hw::WithResolvedRates(

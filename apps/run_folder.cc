@@ -142,4 +142,24 @@ std::string ConfigWithOverrides(const std::string& text,
   return std::string(e.c_str()) + "\n";
 }
 
+std::vector<NamedPath> RunOwnFiles(const std::string& folder) {
+  static const char* const kRunFiles[] = {"config.yaml", "metrics.csv",
+                                          "policy.pt", "checkpoint.pt",
+                                          "machine.txt"};
+  std::vector<NamedPath> files;
+  std::error_code ec;
+  if (folder.empty() || !fs::is_directory(folder, ec)) return files;
+  for (const char* name : kRunFiles) {
+    const fs::path path = fs::path(folder) / name;
+    if (fs::is_regular_file(path, ec))
+      files.push_back({std::string("the run's ") + name, path.string()});
+  }
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(fs::path(folder) / "policies", ec))
+    if (e.is_regular_file(ec))
+      files.push_back({"the run's snapshot " + e.path().filename().string(),
+                       e.path().string()});
+  return files;
+}
+
 }  // namespace t2m::apps

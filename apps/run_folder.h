@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "apps/output_paths.h"
+
 namespace t2m::apps {
 
 class RunFolder {
@@ -30,6 +32,12 @@ class RunFolder {
   std::string path_;
   int lock_fd_ = -1;
 };
+
+// The files `train` writes in a run folder that exist in `folder`
+// (config.yaml, metrics.csv, policy.pt, checkpoint.pt, machine.txt, the
+// policies/ snapshots), named for CheckOutputs: no other command's output
+// may replace them. Empty if `folder` is not a folder.
+std::vector<NamedPath> RunOwnFiles(const std::string& folder);
 
 // The first key (dotted, e.g. "reward.variant" or "ppo.num_envs") where two
 // train configs (YAML texts) differ in a way that changes the experiment, or

@@ -10,6 +10,7 @@
 
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
+#include "apps/output_paths.h"
 #include "common/atomic_file.h"
 #include "sim/scene/scene.h"
 
@@ -78,6 +79,7 @@ void RegisterSceneCommands(CLI::App& app) {
   AddSceneOptions(exp, *options);
   exp->add_option("--out", options->out, "output MJCF path");
   exp->callback([options] {
+    CheckOutputs({{"--out", options->out}});
     const sim::Scene scene(ToParams(*options));  // compiles: proves it loads
     common::WriteFileAtomically(options->out, scene.xml());
     std::printf("wrote %s (%zu bytes)\n", options->out.c_str(),

@@ -25,7 +25,7 @@ struct PretrainOptions {
 };
 
 void RunPretrain(const PretrainOptions& o) {
-  CheckWritableFile(o.out);
+  CheckOutputs({{"--out", o.out}}, {{"--config", o.config}});
   // Policies trained on an encoder see its embedding; replacing it silently
   // would feed them different observations of the same size.
   if (!o.force && std::filesystem::exists(o.out))

@@ -1,5 +1,6 @@
 #include "common/atomic_file.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -27,6 +28,12 @@ void WriteFileAtomically(const std::string& path, const std::string& contents) {
     throw std::runtime_error("cannot write '" + path + "': " + reason +
                              " (nothing replaced)");
   };
+  // The rename would replace a device node, FIFO or socket with a file:
+  // only a regular file or a new name is an output (apps/output_paths.h).
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw std::runtime_error("cannot write '" + path +
+                             "': not a regular file (nothing replaced)");
   errno = 0;
   FILE* f = std::fopen(tmp.c_str(), "wb");
   if (f == nullptr) fail(nullptr);

@@ -7,7 +7,8 @@
 
 namespace t2m::common {
 
-// Throws std::runtime_error naming the path if writing or renaming fails.
+// Throws std::runtime_error naming the path if writing or renaming fails,
+// or if `path` exists and is not a regular file (a device, FIFO, folder).
 void WriteFileAtomically(const std::string& path, const std::string& contents);
 
 }  // namespace t2m::common

@@ -1,5 +1,6 @@
 #include "sim/eval/robustness_suite.h"
 
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -31,6 +32,12 @@ std::vector<RobustnessBand> ParseRobustnessSuite(const std::string& yaml,
       if (band.name.empty()) throw std::invalid_argument("has an empty name");
       if (band.name.find('"') != std::string::npos)
         throw std::invalid_argument("has a '\"' in its name");
+      // One table row and one CSV line per band.
+      for (char c : band.name)
+        if (std::iscntrl(static_cast<unsigned char>(c)) || c == '|')
+          throw std::invalid_argument(
+              "has a control character or '|' in its name (a newline or a "
+              "tab would break the table and the CSV)");
       if (node["description"])
         band.description = node["description"].as<std::string>();
       if (node["in_distribution"])
@@ -86,12 +93,12 @@ std::string FormatRobustnessTable(const std::vector<BandResult>& results,
     const EvalResult& e = r.result;
     const std::string rt =
         e.rt.count > 0 ? FormatMetric(e.rt, 2, true) : std::string("–");
-    std::snprintf(row, sizeof row,
-                  "| %s | %s | %s | %.2f | %.4f | %.3f | %s | %.2f |\n",
-                  r.band.name.c_str(), e.label.c_str(),
-                  r.band.in_distribution ? "yes" : "no", e.sr.mean, e.rs.mean,
-                  e.rs.mean / policy_dt, rt.c_str(), e.rt.std);
-    out += row;
+    // The name outside the buffer: a name of any length stays whole.
+    std::snprintf(
+        row, sizeof row, " | %s | %s | %.2f | %.4f | %.3f | %s | %.2f |\n",
+        e.label.c_str(), r.band.in_distribution ? "yes" : "no", e.sr.mean,
+        e.rs.mean, e.rs.mean / policy_dt, rt.c_str(), e.rt.std);
+    out += "| " + r.band.name + row;
   }
   std::snprintf(
       row, sizeof row, "\nBands with SR >= 0.5: %.2f (%d bands x lids)\n",
@@ -106,13 +113,12 @@ std::string FormatRobustnessCsv(const std::vector<BandResult>& results,
   char row[400];
   for (const BandResult& r : results) {
     const EvalResult& e = r.result;
-    std::snprintf(row, sizeof row,
-                  "\"%s\",%d,%s,%.4f,%.6f,%.5f,%.4f,%.4f,%d,%d\n",
-                  r.band.name.c_str(), r.band.in_distribution ? 1 : 0,
-                  e.label.c_str(), e.sr.mean, e.rs.mean, e.rs.mean / policy_dt,
+    std::snprintf(row, sizeof row, "\",%d,%s,%.4f,%.6f,%.5f,%.4f,%.4f,%d,%d\n",
+                  r.band.in_distribution ? 1 : 0, e.label.c_str(), e.sr.mean,
+                  e.rs.mean, e.rs.mean / policy_dt,
                   e.rt.count > 0 ? e.rt.mean : -1.0, e.rt.std, e.rt.count,
                   static_cast<int>(e.agents.size()));
-    out += row;
+    out += "\"" + r.band.name + row;  // any length: no buffer truncates it
   }
   return out;
 }

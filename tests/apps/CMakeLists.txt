@@ -47,6 +47,14 @@ target_compile_definitions(apps_hardening_test PRIVATE
   T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(apps_hardening_test PRIVATE ${PROJECT_SOURCE_DIR})
 
+# The output rule (issue 60): every writing command, one line, nothing lost.
+t2m_add_test(apps_output_rule_test output_rule_test.cc
+  LIBS t2m_apps_files)
+add_dependencies(apps_output_rule_test tac2motion)
+target_compile_definitions(apps_output_rule_test PRIVATE
+  T2M_BINARY="$<TARGET_FILE:tac2motion>" T2M_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(apps_output_rule_test PRIVATE ${PROJECT_SOURCE_DIR})
+
 # The run report: its page (GoogleTest) and the page rendered by headless
 # Chromium from a real run folder.
 t2m_add_test(apps_report_test report_test.cc LIBS t2m_apps_report)

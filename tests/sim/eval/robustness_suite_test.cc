@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -59,6 +60,31 @@ TEST(RobustnessSuite, BadBandsAreNamed) {
   EXPECT_NE(ErrorOf("bands:\n  - name: heavy\n    set: [lid.mass=-1]\n")
                 .find("lid.mass"),
             std::string::npos);
+}
+
+// Was: a band name past the row buffer cut its CSV row and glued the next
+// band onto it; a newline in a name broke the table.
+TEST(RobustnessSuite, ANameOfAnyLengthKeepsItsRowWhole) {
+  std::vector<BandResult> results(2);
+  results[0].band.name = std::string(600, 'x');
+  results[1].band.name = "next";
+  for (BandResult& r : results) {
+    r.result.label = "cylinder";
+    r.band.in_distribution = true;
+  }
+  const std::string csv = FormatRobustnessCsv(results, 1.0 / 60);
+  const std::string table = FormatRobustnessTable(results, 1.0 / 60);
+  EXPECT_NE(csv.find("\n\"" + std::string(600, 'x') + "\",1,cylinder,"),
+            std::string::npos)
+      << csv;
+  EXPECT_NE(csv.find("\n\"next\",1,cylinder,"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(table.find("| " + std::string(600, 'x') + " | cylinder | yes |"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("bands:\n  - name: \"a\\nb\"\n"),
+            "bands.yaml: band 1 has a control character or '|' in its name (a "
+            "newline or a tab would break the table and the CSV)");
+  EXPECT_NE(ErrorOf("bands:\n  - name: \"a|b\"\n"), "");
 }
 
 TEST(RobustnessSuite, TheTableCountsBandsAtOrAboveOneHalf) {
