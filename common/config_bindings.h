@@ -73,28 +73,13 @@ class ConfigBindings {
     }
   }
 
-  // Every leaf of `map` (nested maps give dotted keys after `prefix`).
+  // Every leaf of `map` (nested maps give dotted keys after `prefix`). A
+  // key given twice in any spelling (repeated, or nested and dotted:
+  // `task: {version: 2}` beside `task.version: 1`) is an error naming both.
   void ApplyMap(Params& p, const YAML::Node& map, const std::string& prefix,
                 const std::string& source) const {
-    if (!map.IsMap())
-      throw std::invalid_argument(
-          source + (prefix.empty()
-                        ? ": expected a mapping at the top level"
-                        : ": '" + prefix.substr(0, prefix.size() - 1) +
-                              "' must be a mapping"));
-    std::set<std::string> seen;  // yaml-cpp keeps duplicate keys silently
-    for (const auto& item : map) {
-      if (!item.first.IsScalar())  // e.g. "? [a, b]: 1" or a null key
-        throw std::invalid_argument(source + ": a key under '" + prefix +
-                                    "' is not a name");
-      const std::string key = prefix + item.first.as<std::string>();
-      if (!seen.insert(key).second)
-        throw std::invalid_argument(source + ": duplicate key '" + key + "'");
-      if (item.second.IsMap())
-        ApplyMap(p, item.second, key + ".", source);
-      else
-        Apply(p, key, item.second, source);
-    }
+    std::map<std::string, std::string> written;  // leaf key -> its spelling
+    ApplyMapOnce(p, map, prefix, "", source, written);
   }
 
   // A command-line "key=value" (--set).
@@ -108,6 +93,42 @@ class ConfigBindings {
   }
 
  private:
+  void ApplyMapOnce(Params& p, const YAML::Node& map, const std::string& prefix,
+                    const std::string& spelled_prefix,
+                    const std::string& source,
+                    std::map<std::string, std::string>& written) const {
+    if (!map.IsMap())
+      throw std::invalid_argument(
+          source + (prefix.empty()
+                        ? ": expected a mapping at the top level"
+                        : ": '" + prefix.substr(0, prefix.size() - 1) +
+                              "' must be a mapping"));
+    std::set<std::string> seen;  // yaml-cpp keeps duplicate keys silently
+    for (const auto& item : map) {
+      if (!item.first.IsScalar())  // e.g. "? [a, b]: 1" or a null key
+        throw std::invalid_argument(source + ": a key under '" + prefix +
+                                    "' is not a name");
+      const std::string name = item.first.as<std::string>();
+      const std::string key = prefix + name;
+      if (!seen.insert(name).second)
+        throw std::invalid_argument(source + ": duplicate key '" + key + "'");
+      // How the file spells it: "task: version" (nested), "task.version".
+      const std::string spelled = spelled_prefix + name;
+      if (item.second.IsMap()) {
+        ApplyMapOnce(p, item.second, key + ".", spelled + ": ", source,
+                     written);
+        continue;
+      }
+      // The same leaf spelled two ways.
+      const auto [it, fresh] = written.emplace(key, spelled);
+      if (!fresh)
+        throw std::invalid_argument(source + ": key '" + key +
+                                    "' is given twice (as '" + it->second +
+                                    "' and as '" + spelled + "'); keep one");
+      Apply(p, key, item.second, source);
+    }
+  }
+
   std::map<std::string, Setter> setters_;
 };
 

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <stdexcept>
 
+#include "common/config_bindings.h"
 #include "common/input_file.h"
+#include "sim/task/env_fields.h"
 
 namespace t2m::hw {
 namespace {
@@ -116,17 +119,31 @@ Reality ParseReality(const std::string& text, const std::string& path) {
       throw std::invalid_argument(path + ": " + key + ": expected a value");
     return node.Scalar();
   };
+  std::set<std::string> keys;  // yaml-cpp keeps a repeated key silently
   for (const auto& kv : root) {
     const std::string key = scalar(kv.first, "a key");
+    if (!keys.insert(key).second)
+      throw std::invalid_argument(path + ": " + key +
+                                  ": given twice; keep one");
     if (key == "description") {
       r.description = scalar(kv.second, key);
     } else if (key == "set") {
       if (!kv.second.IsMap())
         throw std::invalid_argument(path + ": set: expected a map key: value");
+      std::set<std::string> names;
       for (const auto& s : kv.second) {
         const std::string name = scalar(s.first, "set: a key");
-        r.env_overrides.push_back(name + "=" +
-                                  scalar(s.second, "set: " + name));
+        const std::string value = scalar(s.second, "set: " + name);
+        if (!names.insert(name).second)
+          throw std::invalid_argument(path + ": set: " + name +
+                                      ": given twice; keep one");
+        // The key and its value's type, named with this file (a wrong one
+        // would otherwise surface later as a bare "--set" error).
+        sim::EnvParams scratch;
+        sim::EnvFields().bindings().Apply(
+            scratch, name, common::LoadYaml(value, path + ": set: " + name),
+            path + ": set");
+        r.env_overrides.push_back(name + "=" + value);
       }
     } else if (key == "randomize" || key == "sensor_noise") {
       const std::string value = scalar(kv.second, key);

@@ -59,7 +59,13 @@ std::vector<RobustnessBand> ParseRobustnessSuite(const std::string& yaml,
     const std::string named = where + " (" + band.name + ")";
     if (!names.insert(band.name).second)
       throw std::invalid_argument(named + ": the name is used twice");
-    try {  // every override is a key=value the env config takes
+    try {  // every override is a key=value the env config takes, once
+      std::set<std::string> keys;
+      for (const std::string& assignment : band.overrides)
+        if (!keys.insert(assignment.substr(0, assignment.find('='))).second)
+          throw std::invalid_argument(
+              "set: " + assignment.substr(0, assignment.find('=')) +
+              " is given twice; keep one");
       ParseEnvConfig("", band.overrides, "set");
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(named + ": " + e.what());

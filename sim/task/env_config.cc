@@ -51,7 +51,9 @@ EnvParams ParseEnvConfigNode(const YAML::Node& root,
     for (const TaskDefault& d : TaskVersionDefaults(params.task_version))
       bindings.ApplyOverride(params, d.key + "=" + d.value);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(source + ": " + e.what());
+    const std::string what = e.what();  // ApplyMap's errors name the source
+    throw std::invalid_argument(
+        what.rfind(source + ":", 0) == 0 ? what : source + ": " + what);
   }
   try {
     if (root.IsMap()) {

@@ -95,6 +95,10 @@ void EnvParams::Validate() const {
                  : std::string("tactile.encoder pressure needs "
                                "tactile.observation: pressure, not ") +
                        TactileObservationName(tactile.observation));
+  // Below 1 Hz a tick count overflows long before anything useful runs.
+  Require(control.policy_rate == 0 || control.policy_rate >= 1,
+          "control.policy_rate", control.policy_rate,
+          "0 (every joint-loop tick) or at least 1 Hz");
   if (control.policy_rate > 0) {
     // The policy acts on a tick: its period is a whole number of ticks.
     const double tick = scene.timestep * control.substeps;

@@ -72,8 +72,19 @@ link:
 }
 
 TEST(Reality, BadFilesSayWhatAndWhere) {
-  EXPECT_NE(ErrorOf("set: {a: 1}\n").find("description: required"),
+  EXPECT_NE(ErrorOf("set: {lid.mass: 0.1}\n").find("description: required"),
             std::string::npos);
+  // Was: a repeated key silently took one, and a wrong set: key surfaced
+  // later as a bare "--set" error without the file.
+  const std::string path = "/tmp/t2m_reality_test.yaml";
+  EXPECT_EQ(ErrorOf("description: x\nset: {lid.mass: 0.1, lid.mass: 0.2}\n"),
+            path + ": set: lid.mass: given twice; keep one");
+  EXPECT_EQ(ErrorOf("description: x\ndescription: y\n"),
+            path + ": description: given twice; keep one");
+  EXPECT_EQ(ErrorOf("description: x\nset: {lid.mas: 0.1}\n"),
+            path + ": set: unknown key 'lid.mas'");
+  EXPECT_EQ(ErrorOf("description: x\nset: {lid.mass: heavy}\n"),
+            path + ": set: bad value for 'lid.mass'");
   EXPECT_NE(ErrorOf("description: x\nphysics: 1\n").find("unknown key"),
             std::string::npos);
   EXPECT_NE(ErrorOf("description: x\nlink: {latency: 3}\n")

@@ -57,6 +57,10 @@ TEST(RobustnessSuite, BadBandsAreNamed) {
   EXPECT_NE(ErrorOf("bands:\n  - name: heavy\n    set: [lid.mas=0.1]\n")
                 .find("band 1 (heavy): --set: unknown key 'lid.mas'"),
             std::string::npos);
+  EXPECT_EQ(ErrorOf("bands:\n  - name: heavy\n    set: [lid.mass=0.1, "
+                    "lid.mass=0.2]\n"),
+            "bands.yaml: band 1 (heavy): set: lid.mass is given twice; keep "
+            "one");
   EXPECT_NE(ErrorOf("bands:\n  - name: heavy\n    set: [lid.mass=-1]\n")
                 .find("lid.mass"),
             std::string::npos);

@@ -34,6 +34,23 @@ TEST(EnvConfig, UnknownKeysAndBadValuesNameTheKey) {
             std::string::npos);
   EXPECT_NE(error("", {"control.substeps=0"}).find("control.substeps"),
             std::string::npos);
+  // Was: nested and dotted spellings of one key silently took one.
+  EXPECT_EQ(error("task: {version: 2}\ntask.version: 1\n"),
+            "test.yaml: key 'task.version' is given twice (as 'task: version' "
+            "and as 'task.version'); keep one");
+  EXPECT_EQ(error("lid.mass: 0.1\nlid:\n  mass: 0.2\n"),
+            "test.yaml: key 'lid.mass' is given twice (as 'lid.mass' and as "
+            "'lid: mass'); keep one");
+  EXPECT_EQ(error("lid:\n  mass: 0.1\nlid:\n  radius: 0.04\n"),
+            "test.yaml: duplicate key 'lid'");
+  // Was: 1e-8 Hz passed and overflowed the tick count.
+  EXPECT_NE(error("", {"control.policy_rate=1e-8"})
+                .find("control.policy_rate = 1e-08 is out of range: expected "
+                      "0 (every joint-loop tick) or at least 1 Hz"),
+            std::string::npos);
+  EXPECT_NE(error("", {"control.episode_seconds=1e300"})
+                .find("control.episode_seconds = 1e+300 is out of range"),
+            std::string::npos);
   const EnvParams ok =
       ParseEnvConfig("lid:\n  shape: hexagon\nreward:\n  variant: baseline\n",
                      {"lid.radius=0.035"});
