@@ -185,6 +185,26 @@ void RegisterPolicyCommands(CLI::App& app) {
                     "for another task (variant, lid, hand, interface)");
   convert->callback(
       [c] { RunConvert(c->in, c->config, c->overrides, c->out, c->relabel); });
+  auto r = std::make_shared<std::pair<std::string, std::string>>();
+  CLI::App* reseal = policy->add_subcommand(
+      "reseal",
+      "seal an older policy file: a digest over its embedded config, so "
+      "that an edit to it reads as corrupt");
+  reseal->add_option("file", r->first, "policy.pt")->required();
+  reseal->add_option("--out", r->second, "output (default: in place)");
+  reseal->callback([r] {
+    const std::string out = r->second.empty() ? r->first : r->second;
+    std::vector<NamedPath> inputs;
+    for (const NamedPath& file :
+         RunOwnFiles(std::filesystem::path(r->first).parent_path().string()))
+      if (!SameFile(file.path, r->first)) inputs.push_back(file);
+    CheckOutputs({{"--out", out}}, inputs);
+    rl::ResealPolicyFile(r->first, out);
+    std::printf(
+        "wrote %s: sealed (its config, interface and progress under "
+        "a digest)\n",
+        out.c_str());
+  });
   auto e = std::make_shared<std::pair<std::string, std::string>>();
   CLI::App* exporter = policy->add_subcommand(
       "export", "write a TorchScript module for torch.jit.load in Python");

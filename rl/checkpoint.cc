@@ -71,11 +71,22 @@ int64_t MetadataDigest(const torch::Tensor& shape,
   return static_cast<int64_t>(h);
 }
 
-// Throws when the file carries a metadata digest that does not match.
+// Throws when the file carries a metadata digest that does not match, or
+// carries a config with no digest over it (a file from before the digest:
+// its config could be edited unnoticed) unless `seal` allows it.
 void CheckMetadataDigest(torch::serialize::InputArchive& archive,
-                         const std::string& path, const PolicyMetadata& m) {
+                         const std::string& path, const PolicyMetadata& m,
+                         Seal seal) {
   torch::Tensor digest, shape, progress;
-  if (!archive.try_read("meta_digest", digest)) return;  // an older file
+  if (!archive.try_read("meta_digest", digest)) {
+    if (m.empty() || seal == Seal::kMayBeMissing) return;
+    throw std::runtime_error(
+        "'" + path +
+        "' carries a config with no digest over it (written before "
+        "policy files were sealed): check it, then `tac2motion policy "
+        "reseal " +
+        path + "`");
+  }
   if (!archive.try_read("shape", shape) ||
       !archive.try_read("progress", progress) ||
       digest.item<int64_t>() != MetadataDigest(shape, progress, m))
@@ -97,12 +108,13 @@ bool NormalizersFinite(const Normalizers& norms) {
 
 TrainingState LoadFromArchive(torch::serialize::InputArchive& archive,
                               const std::string& path, ActorCritic& model,
-                              torch::optim::Adam* optimizer,
-                              Normalizers& norms);
+                              torch::optim::Adam* optimizer, Normalizers& norms,
+                              Seal seal = Seal::kRequired);
 
 // The embedded config, version and encoder, checked against the digest.
 PolicyMetadata MetadataFrom(torch::serialize::InputArchive& archive,
-                            const std::string& path) {
+                            const std::string& path,
+                            Seal seal = Seal::kRequired) {
   PolicyMetadata m;
   c10::IValue value;
   if (archive.try_read("t2m_env_config", value) && value.isString())
@@ -116,7 +128,7 @@ PolicyMetadata MetadataFrom(torch::serialize::InputArchive& archive,
         reinterpret_cast<const char*>(bytes.data_ptr<uint8_t>()),
         static_cast<size_t>(bytes.numel()));
   }
-  CheckMetadataDigest(archive, path, m);
+  CheckMetadataDigest(archive, path, m, seal);
   return m;
 }
 
@@ -252,7 +264,7 @@ TrainingState LoadCheckpoint(const std::string& path, ActorCritic& model,
   return LoadFromArchive(archive, path, model, optimizer, norms);
 }
 
-CheckpointFile ReadCheckpointFile(const std::string& path) {
+CheckpointFile ReadCheckpointFile(const std::string& path, Seal seal) {
   auto archive = OpenArchive(path);
   torch::Tensor shape_tensor;
   if (!archive.try_read("shape", shape_tensor))
@@ -262,8 +274,9 @@ CheckpointFile ReadCheckpointFile(const std::string& path) {
   file.model = ActorCritic(shape, 0.0);
   file.norms = {RunningMeanStd(shape.obs_dim), RunningMeanStd(shape.state_dim),
                 RunningMeanStd(1)};
-  file.state = LoadFromArchive(archive, path, file.model, nullptr, file.norms);
-  file.metadata = MetadataFrom(archive, path);
+  file.state =
+      LoadFromArchive(archive, path, file.model, nullptr, file.norms, seal);
+  file.metadata = MetadataFrom(archive, path, seal);
   torch::serialize::InputArchive optimizer;
   file.has_optimizer = archive.try_read("optimizer", optimizer);
   return file;
@@ -281,13 +294,13 @@ namespace {
 
 TrainingState LoadFromArchive(torch::serialize::InputArchive& archive,
                               const std::string& path, ActorCritic& model,
-                              torch::optim::Adam* optimizer,
-                              Normalizers& norms) {
+                              torch::optim::Adam* optimizer, Normalizers& norms,
+                              Seal seal) {
   torch::Tensor shape_tensor;
   if (!archive.try_read("shape", shape_tensor))
     throw std::runtime_error("'" + path + "' is not a tac2motion checkpoint");
   const ActorCriticShape stored = ParseShapeHeader(shape_tensor, path);
-  MetadataFrom(archive, path);  // throws on a digest mismatch
+  MetadataFrom(archive, path, seal);  // throws on a digest mismatch
   const ActorCriticShape& want = model->shape();
   if (stored.obs_dim != want.obs_dim || stored.state_dim != want.state_dim ||
       stored.action_dim != want.action_dim ||

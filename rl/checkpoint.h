@@ -76,8 +76,12 @@ struct CheckpointFile {
   PolicyMetadata metadata;
   bool has_optimizer = false;  // a training checkpoint, not a policy file
 };
+// Whether a file with an embedded config must carry the digest over it:
+// only `policy reseal` reads one that does not.
+enum class Seal { kRequired, kMayBeMissing };
 // Throws std::runtime_error as LoadCheckpoint does.
-CheckpointFile ReadCheckpointFile(const std::string& path);
+CheckpointFile ReadCheckpointFile(const std::string& path,
+                                  Seal seal = Seal::kRequired);
 
 // Reads only the shape stored in a checkpoint (to build the model first).
 ActorCriticShape ReadCheckpointShape(const std::string& path);

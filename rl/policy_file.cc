@@ -74,4 +74,27 @@ void EmbedPolicyConfig(const std::string& in, const std::string& config_yaml,
   SaveCheckpoint(out, p.model, nullptr, p.norms, p.state, &metadata);
 }
 
+void ResealPolicyFile(const std::string& in, const std::string& out) {
+  // Sealed already: the normal read succeeds and there is nothing to do.
+  bool sealed = true;
+  try {
+    ReadCheckpointFile(in);
+  } catch (const std::runtime_error& e) {
+    if (std::string(e.what()).find("no digest over it") == std::string::npos)
+      throw;
+    sealed = false;
+  }
+  if (sealed)
+    throw std::runtime_error("'" + in +
+                             "' is sealed already (or has no embedded "
+                             "config: `policy convert` embeds one)");
+  CheckpointFile p = ReadCheckpointFile(in, Seal::kMayBeMissing);
+  if (p.has_optimizer)
+    throw std::runtime_error(
+        "'" + in +
+        "' is a training checkpoint: resealing would drop its optimizer "
+        "state; reseal the run's policy.pt");
+  SaveCheckpoint(out, p.model, nullptr, p.norms, p.state, &p.metadata);
+}
+
 }  // namespace t2m::rl

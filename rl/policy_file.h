@@ -41,6 +41,13 @@ PolicyFileInfo ReadPolicyFile(const std::string& path);
 void EmbedPolicyConfig(const std::string& in, const std::string& config_yaml,
                        const std::string& out);
 
+// Writes `out` (atomically; may be `in`): the policy `in` with a digest over
+// its embedded config, interface and progress, for a file written before
+// policy files were sealed (they are refused until resealed). The weights'
+// own digest is still checked. Throws for a checkpoint (the optimizer state
+// would be lost), a file with no embedded config, or one already sealed.
+void ResealPolicyFile(const std::string& in, const std::string& out);
+
 }  // namespace t2m::rl
 
 #endif  // T2M_RL_POLICY_FILE_H_

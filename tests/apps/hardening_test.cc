@@ -195,6 +195,74 @@ TEST(Hardening, TheDigestCoversTheEmbeddedConfig) {
   EXPECT_EQ(Lines(r.output), 1) << r.output;
 }
 
+// Was (issue 60): a file from before the seal (a config, no digest over it)
+// was taken as it was, so an edit to its config with the CRCs recomputed
+// ran on the edited task. Such a file is made here by renaming the digest's
+// key in the archive.
+TEST(Hardening, AnUnsealedPolicyIsRefusedUntilResealed) {
+  const std::string& run = TinyRun();
+  const std::string old = Dir() + "/unsealed.pt";
+  // Python's zipfile rewrites every entry (the module's code is deflated).
+  const Result rename =
+      RunCommand({"/usr/bin/python3", "-c",
+                  "import sys, zipfile\n"
+                  "src = zipfile.ZipFile(sys.argv[1])\n"
+                  "with zipfile.ZipFile(sys.argv[2], 'w') as out:\n"
+                  "    for e in src.infolist():\n"
+                  "        out.writestr(e, src.read(e.filename).replace(\n"
+                  "            b'meta_digest', b'meta_digesx'))\n",
+                  run + "/policy.pt", old},
+                 60);
+  ASSERT_EQ(rename.rc, 0) << rename.output;
+  Result r =
+      RunCli({"eval", "--policy", old, "--agents", "1", "--steps", "2"}, 60);
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("carries a config with no digest over it"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("tac2motion policy reseal " + old), std::string::npos)
+      << r.output;
+  EXPECT_EQ(Lines(r.output), 1) << r.output;
+  r = RunCli({"policy", "reseal", old}, 60);
+  ASSERT_EQ(r.rc, 0) << r.output;
+  r = RunCli({"eval", "--policy", old, "--agents", "1", "--steps", "2"}, 60);
+  EXPECT_EQ(r.rc, 0) << r.output;
+  // Sealed now: a second reseal is refused, and an edit reads as corrupt.
+  r = RunCli({"policy", "reseal", old}, 60);
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("is sealed already"), std::string::npos) << r.output;
+  std::string sealed = Slurp(old);
+  const size_t at = sealed.find("radius: 0.040");
+  ASSERT_NE(at, std::string::npos);
+  sealed[at + 11] = '3';
+  FixZipCrcs(sealed);
+  std::ofstream(old, std::ios::binary | std::ios::trunc) << sealed;
+  r = RunCli({"eval", "--policy", old, "--agents", "1", "--steps", "2"}, 60);
+  EXPECT_EQ(r.rc, 1) << r.output;
+  EXPECT_NE(r.output.find("is corrupt: its embedded config"), std::string::npos)
+      << r.output;
+  // A checkpoint is not resealed (its optimizer state would be lost).
+  r = RunCli(
+      {"policy", "reseal", run + "/checkpoint.pt", "--out", Dir() + "/ck.pt"},
+      60);
+  EXPECT_EQ(r.rc, 1) << r.output;
+}
+
+// Every committed policy is sealed: an edit to its config is "corrupt".
+TEST(Hardening, EveryShippedPolicyIsSealed) {
+  int policies = 0;
+  for (const auto& e : fs::recursive_directory_iterator(Source("models"))) {
+    const std::string path = e.path().string();
+    if (e.path().extension() != ".pt" ||
+        path.find("tactile_encoder") != std::string::npos)
+      continue;
+    ++policies;
+    const Result r = RunCli({"policy", "info", path}, 60);
+    EXPECT_EQ(r.rc, 0) << path << ": " << r.output;
+  }
+  EXPECT_GE(policies, 20);
+}
+
 // Was: a failing --resume rewrote config.yaml first; --resume with
 // config.yaml deleted continued with a changed variant; --warm-start with
 // --resume ignored a missing folder.
