@@ -19,6 +19,7 @@
 #include "common/atomic_file.h"
 #include "common/csv_table.h"
 #include "common/input_file.h"
+#include "common/request_limits.h"
 #include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
 #include "sim/eval/paper_results.h"
@@ -242,12 +243,12 @@ void RegisterCompareCommands(CLI::App& app) {
   cmd->add_option("--config", o->config, "env config for every method");
   cmd->add_option("--set", o->overrides, "env override key=value");
   cmd->add_option("--agents", o->eval.agents, "agents per shape")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, common::kMaxAgents));
   AddEvalLengthOptions(*cmd, o->eval);
   cmd->add_option("--seed", o->eval.seed, "evaluation seed (all methods)")
       ->check(Seed());
   cmd->add_option("--threads", o->eval.threads, "worker threads")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, common::kMaxThreads));
   cmd->add_option("--out", o->out, "output folder");
   cmd->add_option("--planner-set", o->planner_settings,
                   "key=value for the sampling MPC's methods (docs/config.md)");

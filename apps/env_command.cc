@@ -9,6 +9,7 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/controller_choice.h"
+#include "common/request_limits.h"
 #include "sim/control/controller.h"
 #include "sim/task/env_assembly.h"
 #include "sim/task/env_config.h"
@@ -121,9 +122,9 @@ void RegisterEnvCommands(CLI::App& app) {
                       "override: key=value (repeatable)");
   AddControllerOptions(*rollout, o->choice, kUseRollout);
   rollout->add_option("--envs", o->envs, "number of environments")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, common::kMaxEnvs));
   rollout->add_option("--threads", o->threads, "worker threads")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, common::kMaxThreads));
   rollout->add_option("--steps", o->steps, "policy steps")
       ->check(CLI::Range(1, 100000000));
   rollout->add_option("--seed", o->seed, "random seed")->check(Seed());

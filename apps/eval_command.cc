@@ -13,6 +13,7 @@
 #include "apps/eval_length.h"
 #include "apps/output_paths.h"
 #include "common/atomic_file.h"
+#include "common/request_limits.h"
 #include "sim/eval/eval_tables.h"
 #include "sim/eval/evaluator.h"
 #include "sim/eval/robustness_suite.h"
@@ -162,11 +163,11 @@ void RegisterEvalCommands(CLI::App& app) {
                        " (default: all, or the one --set lid.shape= names)")
       ->check(NonEmpty());
   eval->add_option("--agents", o->eval.agents, "agents per shape")
-      ->check(CLI::Range(1, 100000));
+      ->check(CLI::Range(1, common::kMaxAgents));
   AddEvalLengthOptions(*eval, o->eval);
   eval->add_option("--seed", o->eval.seed, "evaluation seed")->check(Seed());
   eval->add_option("--threads", o->eval.threads, "worker threads")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, common::kMaxThreads));
   eval->add_option("--csv", o->csv, "write the results as CSV")
       ->check(NonEmpty());
   eval->add_option("--trace", o->trace,

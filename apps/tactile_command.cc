@@ -8,6 +8,7 @@
 #include "apps/cli_checks.h"
 #include "apps/commands.h"
 #include "apps/output_paths.h"
+#include "common/request_limits.h"
 #include "rl/tactile_autoencoder.h"
 #include "rl/tactile_dataset.h"
 #include "rl/tactile_pretraining.h"
@@ -65,7 +66,7 @@ void RegisterTactileCommands(CLI::App& app) {
   pre->add_option("--steps", o->params.steps, "rollout steps per env")
       ->check(CLI::Range(1, 100000));
   pre->add_option("--latent", o->params.latent, "embedding size")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, common::kMaxThreads));
   pre->add_option("--epochs", o->params.epochs, "training epochs")
       ->check(CLI::Range(1, 10000));
   pre->add_option("--seed", o->params.seed, "seed")->check(Seed());

@@ -22,6 +22,7 @@
 #include "common/atomic_file.h"
 #include "common/input_file.h"
 #include "common/memory_check.h"
+#include "common/request_limits.h"
 #include "rl/blas_library.h"
 #include "rl/distributed/launch_settings.h"
 #include "rl/distributed/process_group.h"
@@ -327,7 +328,7 @@ void RegisterTrainCommands(CLI::App& app) {
           "--nproc", o->nproc,
           "start this many ranks on this machine (distributed PPO "
           "over c10d Gloo; several machines: docs/results/distributed.md)")
-      ->check(CLI::Range(1, 256));
+      ->check(CLI::Range(1, common::kMaxThreads));
   train->callback([o] {
     int rc = 0;
     if (o->nproc > 1) {

@@ -24,6 +24,9 @@ class PyPolicy {
 
   // obs: [obs_dim] or [N × obs_dim] → float32 actions of the same rank.
   py::array_t<float> Act(FloatArray obs) {
+    if (obs.ndim() != 1 && obs.ndim() != 2)
+      throw py::value_error("obs: expected [obs_dim] or [N, obs_dim], got " +
+                            std::to_string(obs.ndim()) + "-d");
     const bool single = obs.ndim() == 1;
     const int n = single ? 1 : static_cast<int>(obs.shape(0));
     const FloatArray rows =

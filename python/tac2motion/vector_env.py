@@ -26,8 +26,20 @@ class VectorEnv:
         """config: a YAML file (configs/*.yaml; "" = the defaults);
         overrides: {"lid.shape": "square"} or ["lid.shape=square"];
         policy: run in a policy file's own training config instead."""
-        self._env = _core.BatchedEnv(config, overrides, policy, num_envs,
-                                     num_threads, seed)
+        # Named errors instead of pybind's generic "incompatible arguments".
+        for name, value in (("config", config), ("policy", policy)):
+            if not isinstance(value, str):
+                raise TypeError(f"VectorEnv: {name} must be a path (str), "
+                                f"got {type(value).__name__}")
+        for name, value in (("num_envs", num_envs), ("num_threads", num_threads),
+                            ("seed", seed)):
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+                raise TypeError(f"VectorEnv: {name} must be an int, got "
+                                f"{type(value).__name__}")
+        if seed < 0:
+            raise ValueError(f"VectorEnv: seed must be >= 0, got {seed}")
+        self._env = _core.BatchedEnv(config, overrides, policy, int(num_envs),
+                                     int(num_threads), int(seed))
         self._copy = copy
         self._seed = seed
         self.num_envs = self._env.num_envs
@@ -41,6 +53,12 @@ class VectorEnv:
         self.reward_term_names = self._env.reward_term_names
         self.layout = self._env.layout
 
+    @property
+    def _live(self):
+        if self._env is None:
+            raise RuntimeError("VectorEnv is closed: make a new one")
+        return self._env
+
     def _out(self, array):
         return array.copy() if self._copy else array
 
@@ -50,38 +68,42 @@ class VectorEnv:
         if options:
             raise ValueError("reset: options are not supported (use overrides "
                              "when making the env)")
+        env = self._live
         if seed is not None:
             self._seed = int(seed)
-        self._env.reset(self._seed)
-        return self._out(self._env.obs()), {"state": self._out(self._env.state())}
+        env.reset(self._seed)
+        return self._out(env.obs()), {"state": self._out(env.state())}
 
     def step(self, actions):
         """actions: [num_envs, 22] in [-1, 1] (float32 or convertible)."""
-        self._env.step(actions)
-        terminated, truncated = self._env.terminated(), self._env.truncated()
+        env = self._live
+        env.step(actions)
+        terminated, truncated = env.terminated(), env.truncated()
         done = terminated | truncated
         info = {
-            "state": self._out(self._env.state()),
-            "reward_terms": self._env.reward_terms(),
-            "lid_delta": self._out(self._env.lid_delta()),
-            "final_observation": self._out(self._env.final_obs()),
-            "final_state": self._out(self._env.final_state()),
+            "state": self._out(env.state()),
+            "reward_terms": env.reward_terms(),
+            "lid_delta": self._out(env.lid_delta()),
+            "final_observation": self._out(env.final_obs()),
+            "final_state": self._out(env.final_state()),
             "_final_observation": done.copy(),
         }
         if done.any():
-            info["episode"] = {int(i): self._env.finished_episode(int(i))
+            info["episode"] = {int(i): env.finished_episode(int(i))
                                for i in np.flatnonzero(done)}
-        return (self._out(self._env.obs()), self._out(self._env.reward()),
+        return (self._out(env.obs()), self._out(env.reward()),
                 self._out(terminated), self._out(truncated), info)
 
     @property
     def physics_resets(self):
         """NaN/instability resets so far (counted, each logged by the env)."""
-        return self._env.physics_resets
+        return self._live.physics_resets
 
     def close(self):
         self._env = None
 
     def __repr__(self):
+        if self._env is None:
+            return "tac2motion.VectorEnv(closed)"
         return (f"tac2motion.VectorEnv({self.num_envs} envs, obs "
                 f"{self.single_observation_space.shape}, {self.policy_dt:.4f} s/step)")

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/memory_check.h"
+#include "common/request_limits.h"
 #include "common/thread_pool.h"
 #include "sim/task/lid_env.h"
 
@@ -16,10 +18,19 @@ EvalResult Evaluate(const EnvAssembly& assembly,
   const Scene& scene = assembly.scene();
   EvalResult result;
   result.label = LidShapeName(params.scene.lid.shape);
-  result.agents.resize(eval.agents);
   const double limit = SuccessTimeLimit(params.scene.lid.shape);
   const double dt = params.PolicyDt();
   const int steps = eval.StepsFor(params);
+  // The CLI's ranges and memory check, for every caller (Python included).
+  common::RequireCount(eval.agents, 1, common::kMaxAgents, "agents");
+  common::RequireCount(eval.threads, 1, common::kMaxThreads, "threads");
+  common::RequireCount(steps, 1, common::kMaxEvalSteps, "steps");
+  common::RequireMemory(
+      eval.agents * common::EvalAgentBytes(steps) +
+          std::min(eval.agents, eval.threads) * common::kBytesPerEnv,
+      std::to_string(eval.agents) + " agents x " + std::to_string(steps) +
+          " steps");
+  result.agents.resize(eval.agents);
   ThreadPool pool(eval.threads);
   pool.ParallelFor(eval.agents, [&](int begin, int end) {
     const std::unique_ptr<LidEnv> owned = assembly.MakeEnv();

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "common/memory_check.h"
+#include "common/request_limits.h"
 #include "sim/sensing/tactile_encoder_registry.h"
 #include "sim/task/lid_variants.h"
 
@@ -35,6 +36,8 @@ std::unique_ptr<BatchedEnv> EnvAssembly::MakeBatch(int num_envs,
                                                    uint64_t seed) const {
   // Every batch, whoever asks for it (train, env rollout, the Python API),
   // passes the same free-memory check before allocating.
+  common::RequireCount(num_envs, 1, common::kMaxEnvs, "num_envs");
+  common::RequireCount(num_threads, 1, common::kMaxThreads, "num_threads");
   const size_t variants = LidVariants(params_).size();
   common::RequireMemory(
       double(num_envs) * double(variants) * common::kBytesPerEnv,

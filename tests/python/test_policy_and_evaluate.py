@@ -42,6 +42,11 @@ class EvaluateTest(unittest.TestCase):
             tac2motion.evaluate(agents=1)
         with self.assertRaisesRegex(ValueError, "^unknown lid shape 'triangle'"):
             tac2motion.evaluate(controller="zero", lids="triangle", agents=1)
+        # Issue 60: the command line's ranges for every front end.
+        with self.assertRaisesRegex(ValueError, r"^agents must be in \[1, 100000\]"):
+            tac2motion.evaluate(controller="zero", agents=10**6, steps=1)
+        with self.assertRaisesRegex(ValueError, r"^threads must be in \[1, 256\]"):
+            tac2motion.evaluate(controller="zero", agents=1, steps=1, threads=10**5)
 
 
 class PolicyTest(unittest.TestCase):
@@ -58,6 +63,8 @@ class PolicyTest(unittest.TestCase):
         self.assertIn("lid", policy.config_yaml)
         with self.assertRaisesRegex(ValueError, "obs: expected shape"):
             policy.act(np.zeros((2, 7), np.float32))
+        with self.assertRaisesRegex(ValueError, r"^obs: expected \[obs_dim\] or \[N, obs_dim\], got 0-d$"):
+            policy.act(np.array(1.0, np.float32))
 
     def test_an_unreadable_file_is_the_command_lines_one_line(self):
         with tempfile.NamedTemporaryFile(suffix=".pt") as bad:

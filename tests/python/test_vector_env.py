@@ -159,6 +159,24 @@ class VectorEnvTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "not a string"):
             self.make(overrides="lid.radius=0.03")
 
+    # Issue 60: the CLI's limits in Python too, and named errors.
+    def test_the_command_lines_limits_and_named_errors(self):
+        with self.assertRaisesRegex(ValueError, r"^num_threads must be in \[1, 256\], got 100000$"):
+            self.make(num_threads=100000)
+        with self.assertRaisesRegex(ValueError, r"^num_envs must be in \[1, 100000\], got 1000000$"):
+            self.make(num_envs=10**6)
+        with self.assertRaisesRegex(TypeError, "^VectorEnv: num_envs must be an int, got str$"):
+            self.make(num_envs="4")
+        with self.assertRaisesRegex(ValueError, "seed must be >= 0"):
+            self.make(seed=-1)
+        env = self.make()
+        env.close()
+        self.assertEqual(repr(env), "tac2motion.VectorEnv(closed)")
+        for call in (lambda: env.reset(seed=0), lambda: env.step(np.zeros((4, 22))),
+                     lambda: env.physics_resets):
+            with self.assertRaisesRegex(RuntimeError, "^VectorEnv is closed"):
+                call()
+
 
 if __name__ == "__main__":
     unittest.main()
