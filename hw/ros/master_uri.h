@@ -24,6 +24,16 @@ MasterAddress ResolveMasterUri(const std::string& configured);
 // (a non-blocking connect polled against the deadline).
 bool MasterReachable(const MasterAddress& master, double timeout_s);
 
+// What a master probe found: nothing listening, a listener that never
+// answers an XML-RPC call (roscpp's own call would block on it forever), or
+// a master.
+enum class MasterProbe { kUnreachable, kSilent, kAnswers };
+
+// Connects within `timeout_s`, sends the master API's getPid and waits for
+// an HTTP reply against the same deadline (a non-blocking socket polled;
+// nothing here can block past it).
+MasterProbe ProbeMaster(const MasterAddress& master, double timeout_s);
+
 }  // namespace t2m::hw
 
 #endif  // T2M_HW_ROS_MASTER_URI_H_

@@ -204,15 +204,26 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
       "no ROS master at " + master.uri + " within " + timeout +
       " (is roscore or the driver's launch running? set ros.master_uri or "
       "ROS_MASTER_URI)";
-  // Our own connect first, against the deadline: roscpp's would block for
-  // minutes on an unroutable host.
+  // Our own XML-RPC call first, against the deadline: roscpp's connect
+  // blocks for minutes on an unroutable host, and its call forever on a
+  // listener that never answers.
+  const std::string silent =
+      "the ROS master at " + master.uri +
+      " accepts connections but answers no XML-RPC call within " + timeout +
+      " (is it a ROS master?)";
   const auto begin = Clock::now();
-  WaitFor(
-      [&] {
-        const double left = options.driver_timeout - SecondsSince(begin);
-        return left > 0 && MasterReachable(master, std::min(left, 0.5));
-      },
-      options.driver_timeout, stop, no_master);
+  for (MasterProbe probe = MasterProbe::kUnreachable;
+       probe != MasterProbe::kAnswers;) {
+    if (stop) throw std::runtime_error("ros-adapter: interrupted");
+    const double left = options.driver_timeout - SecondsSince(begin);
+    if (left <= 0)
+      throw std::runtime_error("ros-adapter: " + (probe == MasterProbe::kSilent
+                                                      ? silent
+                                                      : no_master));
+    probe = ProbeMaster(master, std::min(left, 1.0));
+    if (probe != MasterProbe::kAnswers)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   RosNode node(rp, master);
   WaitFor([] { return ros::master::check(); }, options.driver_timeout, stop,
           no_master);

@@ -11,6 +11,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
 
 namespace t2m::hw {
 namespace {
@@ -65,6 +68,66 @@ TEST(MasterUri, RefusesWhatRoscppWouldAbortOn) {
   ::setenv("ROS_MASTER_URI", "http//oops", 1);
   EXPECT_NE(ErrorOf("").find("ROS_MASTER_URI 'http//oops'"), std::string::npos);
   ::unsetenv("ROS_MASTER_URI");
+}
+
+// A loopback listener: accepts (the kernel's backlog does it) and, when
+// `reply` is not empty, answers every connection with it.
+class Listener {
+ public:
+  explicit Listener(std::string reply) : reply_(std::move(reply)) {
+    fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t size = sizeof(a);
+    ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a));
+    ::listen(fd_, 4);
+    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &size);
+    port_ = ntohs(a.sin_port);
+    if (!reply_.empty())
+      thread_ = std::thread([this] {
+        const int c = ::accept(fd_, nullptr, nullptr);
+        if (c < 0) return;
+        char buffer[512];
+        (void)::recv(c, buffer, sizeof buffer, 0);
+        (void)::send(c, reply_.data(), reply_.size(), MSG_NOSIGNAL);
+        ::close(c);
+      });
+  }
+  ~Listener() {
+    ::shutdown(fd_, SHUT_RDWR);
+    ::close(fd_);
+    if (thread_.joinable()) thread_.join();
+  }
+  std::string uri() const {
+    return "http://127.0.0.1:" + std::to_string(port_);
+  }
+
+ private:
+  std::string reply_;
+  int fd_ = -1, port_ = 0;
+  std::thread thread_;
+};
+
+// Was (issue 60): a host that accepts and never answers hung roscpp's
+// master call; the probe now makes the call itself, against the deadline.
+TEST(MasterUri, TheXmlRpcProbeTellsASilentListenerFromAMaster) {
+  const MasterAddress closed =
+      ResolveMasterUri("http://127.0.0.1:" + std::to_string(ClosedPort()));
+  EXPECT_EQ(ProbeMaster(closed, 0.5), MasterProbe::kUnreachable);
+  const Listener silent("");
+  const auto begin = std::chrono::steady_clock::now();
+  EXPECT_EQ(ProbeMaster(ResolveMasterUri(silent.uri()), 0.3),
+            MasterProbe::kSilent);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+          .count();
+  EXPECT_GE(seconds, 0.25);
+  EXPECT_LT(seconds, 1.0);
+  const Listener master(
+      "HTTP/1.1 200 OK\r\nContent-Type: text/xml\r\n\r\n<methodResponse/>");
+  EXPECT_EQ(ProbeMaster(ResolveMasterUri(master.uri()), 2.0),
+            MasterProbe::kAnswers);
 }
 
 TEST(MasterUri, TheProbeKeepsItsDeadline) {

@@ -305,6 +305,38 @@ TEST(RosAdapter, ABadOrUnroutableMasterIsOneLineWithinTheTimeout) {
       << ReadFile(log);
 }
 
+// Was (issue 60): a host that accepts and never answers hung roscpp's
+// master call with no deadline.
+TEST(RosAdapter, AListenerThatNeverAnswersIsOneLineWithinTheTimeout) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t size = sizeof(a);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof(a)), 0);
+  ASSERT_EQ(::listen(fd, 8), 0);  // the backlog accepts; nobody answers
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size);
+  const std::string uri =
+      "http://127.0.0.1:" + std::to_string(ntohs(a.sin_port));
+  const std::string log =
+      ::testing::TempDir() + "/t2m_ros_silent_" + std::to_string(getpid());
+  const auto begin = std::chrono::steady_clock::now();
+  Process adapter(
+      {T2M_BINARY, "ros-adapter", "--master", uri, "--driver-timeout", "1"},
+      log, {"ROS_HOME=" + ::testing::TempDir()});
+  EXPECT_EQ(adapter.Wait(30), 1);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+          .count();
+  ::close(fd);
+  EXPECT_LT(seconds, 5.0);
+  EXPECT_NE(ReadFile(log).find("the ROS master at " + uri +
+                               " accepts connections but answers no XML-RPC "
+                               "call within 1 s"),
+            std::string::npos)
+      << ReadFile(log);
+}
+
 #endif  // T2M_HAVE_ROS
 
 }  // namespace
