@@ -51,6 +51,7 @@ void RunHwsim(const HwsimOptions& o) {
                      reality.env_overrides.end());
     sim.link = reality.link;
     sim.randomize_physics = reality.randomize;
+    sim.reality = reality.name;
     spdlog::info("hwsim: reality '{}': {}", reality.name, reality.description);
   }
   ControllerChoice env_of;
@@ -132,6 +133,7 @@ void RunDeployCmd(const DeployCmdOptions& o) {
   // built for whatever rate it is given.
   hw::DeployOptions deploy = o.deploy;
   deploy.allow_rate_mismatch |= o.choice.policy.empty();
+  deploy.check_actuation = !o.choice.policy.empty() && !o.any_actuation;
   bridge =
       hw::ResolveDeployRates(bridge, env.params(), deploy.allow_rate_mismatch);
   ControllerChoice choice = o.choice;

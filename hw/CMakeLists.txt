@@ -28,6 +28,7 @@ add_library(t2m_hw
   bridge_fields.cc
   dds_participant.cc
   deploy_node.cc
+  hand_contract.cc
   hand_endpoint.cc
   hand_safety.cc
   joint_map.cc

@@ -1,5 +1,7 @@
 #include "hw/dds_participant.h"
 
+#include <sstream>
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -88,6 +90,12 @@ dds::Topic* DdsParticipant::MakeTopic(const std::string& name,
       participant_->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
   if (!topic) throw std::runtime_error("DDS: cannot create topic " + name);
   return topic;
+}
+
+std::string WriterIdText(const WriterId& id) {
+  std::ostringstream text;
+  text << id;
+  return text.str();
 }
 
 }  // namespace t2m::hw

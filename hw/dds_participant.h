@@ -30,6 +30,11 @@ namespace t2m::hw {
 
 namespace dds = eprosima::fastdds::dds;
 
+// A DDS writer's GUID: which process and writer a sample came from.
+using WriterId = eprosima::fastrtps::rtps::GUID_t;
+// "01.0f.…|0.0.1.3": for log lines and the hand's status.
+std::string WriterIdText(const WriterId& id);
+
 class DdsParticipant {
  public:
   // Throws std::runtime_error (e.g. bad security files) with the reason.
@@ -77,6 +82,8 @@ class Writer {
   }
   ~Writer() { participant_.publisher()->delete_datawriter(writer_); }
   bool Write(T& sample) { return writer_->write(&sample); }
+  // This writer's GUID, as readers see it in a sample's identity.
+  WriterId id() const { return writer_->guid(); }
   // Deadline misses this writer offered (it published too slowly).
   int DeadlineMisses() const {
     dds::OfferedDeadlineMissedStatus status;
@@ -119,9 +126,11 @@ class Reader : public dds::DataReaderListener {
         std::lock_guard<std::mutex> lock(mutex_);
         if (queue_.size() >= capacity_) {
           queue_.pop_front();
+          sources_.pop_front();
           ++dropped_;
         }
         queue_.push_back(sample);
+        sources_.push_back(info.sample_identity.writer_guid());
         ++received_;
         arrived_.notify_all();
       }
@@ -145,6 +154,16 @@ class Reader : public dds::DataReaderListener {
     std::lock_guard<std::mutex> lock(mutex_);
     std::deque<T> out;
     out.swap(queue_);
+    sources_.clear();
+    return out;
+  }
+  // The same with each sample's writer (a hand tells its controllers apart).
+  std::deque<T> Drain(std::deque<WriterId>* sources) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::deque<T> out;
+    out.swap(queue_);
+    sources->clear();
+    sources->swap(sources_);
     return out;
   }
   // The newest sample (and drops the rest); false if none arrived.
@@ -153,6 +172,7 @@ class Reader : public dds::DataReaderListener {
     if (queue_.empty()) return false;
     *out = queue_.back();
     queue_.clear();
+    sources_.clear();
     return true;
   }
   uint64_t received() const { return received_; }
@@ -167,6 +187,7 @@ class Reader : public dds::DataReaderListener {
   std::mutex mutex_;
   std::condition_variable arrived_;
   std::deque<T> queue_;
+  std::deque<WriterId> sources_;  // the writer of each queued sample
   std::atomic<uint64_t> received_{0}, dropped_{0}, deadline_misses_{0},
       callback_errors_{0};
 };

@@ -11,6 +11,7 @@
 
 #include "common/atomic_file.h"
 #include "hw/dds_participant.h"
+#include "hw/hand_contract.h"
 #include "hw/joint_state_reading.h"
 #include "hw/loop_timer.h"
 #include "hw/messages.h"
@@ -74,7 +75,7 @@ std::string DeploySummary::Describe() const {
                   std::to_string(lid_rotation) + " rad")
                      .c_str()
                : "");
-  return text;
+  return hand.empty() ? std::string(text) : std::string(text) + "; " + hand;
 }
 
 BridgeConfig ResolveDeployRates(const BridgeConfig& config,
@@ -155,6 +156,15 @@ DeploySummary RunDeploy(const BridgeConfig& given,
         "through ros-adapter) needs --tactile kinematic");
   states.TakeLatest(&state);
   if (hand_tactile) tactiles.TakeLatest(&tactile_msg);
+  // The hand's status is latched: it says what the hand is before we drive.
+  msg::HandStatus announced;
+  if (statuses.WaitForData(std::min(1.0, config.deploy.state_timeout)) &&
+      statuses.TakeLatest(&announced)) {
+    CheckHandContract(announced, env,
+                      {options.check_actuation, options.allow_rate_mismatch});
+    if (const std::string hand = DescribeHand(announced); !hand.empty())
+      spdlog::info("deploy: the hand is a {}", hand);
+  }
 
   sim::JointValues q{}, qd{};
   ReadJointState(state, &q, &qd);
@@ -207,6 +217,7 @@ DeploySummary RunDeploy(const BridgeConfig& given,
   uint64_t last_state_seq = 0;
   msg::LidState lid;
   msg::HandStatus status;
+  const std::string own_id = WriterIdText(commands.id());
   LoopTimer timer(rate);
   const int64_t max_cycles =
       options.duration > 0 ? static_cast<int64_t>(options.duration * rate) : -1;
@@ -229,11 +240,24 @@ DeploySummary RunDeploy(const BridgeConfig& given,
       lid_last = lid.angle();
     }
     if (statuses.TakeLatest(&status)) {
+      summary.hand = DescribeHand(status);
+      // Our commands reach the hand from the first cycle: once the hand
+      // has had the watchdog's time to hand itself over, a status naming
+      // someone else means it refuses us.
+      if (const std::string other = OtherController(status, own_id);
+          !other.empty() &&
+          timer.ticks() >
+              static_cast<int64_t>(
+                  rate * (2 * config.hand.safety.watchdog_timeout + 0.2)))
+        throw std::runtime_error(
+            "deploy: the hand refuses our commands: controller " + other +
+            " drives it (one controller per hand); stop it first");
       summary.last_hand_mode = FromMessage(status.mode());
       summary.hand_rejected =
           status.rejected_malformed() + status.rejected_non_finite() +
           status.rejected_stale() + status.rejected_out_of_order() +
-          status.rejected_estopped() + status.rejected_out_of_range();
+          status.rejected_estopped() + status.rejected_out_of_range() +
+          status.rejected_other_controller();
     }
 
     sim::ApplyActorTactileView(env.tactile, readings);  // as the env's actor

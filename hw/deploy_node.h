@@ -33,6 +33,10 @@ struct DeployOptions {
   // hand. Draws from `noise_seed`.
   bool training_noise = false;
   uint64_t noise_seed = 1;
+  // Refuse a hand that announces another actuation than the policy's
+  // (hw/hand_contract.h); false for --any-actuation and model-based
+  // controllers, which command any hand.
+  bool check_actuation = true;
 };
 
 // `config` with its rates resolved for a controller made for `env`:
@@ -52,6 +56,7 @@ struct DeploySummary {
   double lid_rotation = 0;         // rad, over the run (simulation only)
   HandMode last_hand_mode = HandMode::kIdle;
   uint64_t hand_rejected = 0;  // commands the hand reports rejecting
+  std::string hand;  // what the hand announced (DescribeHand), "" = nothing
   std::string Describe() const;
 };
 

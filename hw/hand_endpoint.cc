@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <deque>
 #include <utility>
 
 namespace t2m::hw {
@@ -11,7 +12,10 @@ namespace {
 constexpr double kStatusRate = 10;     // Hz
 constexpr int kRejectionsLogged = 20;  // then only counted
 
-msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq) {
+msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq,
+                              const HandIdentity& identity,
+                              uint64_t rejected_other_controller,
+                              const std::string& controller) {
   msg::HandStatus s;
   FillHeader(s.header(), seq);
   s.mode(ToMessage(safety.mode()));
@@ -26,6 +30,11 @@ msg::HandStatus StatusMessage(const HandSafety& safety, uint64_t seq) {
   s.rejected_out_of_range(c.rejected_out_of_range);
   s.rate_limited(c.rate_limited);
   s.watchdog_trips(c.watchdog_trips);
+  s.rejected_other_controller(rejected_other_controller);
+  s.actuation(identity.actuation);
+  s.joint_loop_rate(identity.joint_loop_rate);
+  s.reality(identity.reality.substr(0, 64));
+  s.controller(controller.substr(0, 64));
   return s;
 }
 
@@ -48,7 +57,10 @@ HandEndpoint::HandEndpoint(DdsParticipant& participant,
       estops_(participant, kEStopTopic, TopicKind::kLatched, kStatusRate),
       safety_(config.hand.safety),
       status_every_(
-          std::max(1, static_cast<int>(config.hand.rate / kStatusRate))) {
+          std::max(1, static_cast<int>(config.hand.rate / kStatusRate))),
+      owner_timeout_ns_(
+          static_cast<uint64_t>(config.hand.safety.watchdog_timeout * 1e9)) {
+  identity_.joint_loop_rate = config.hand.rate;
   const std::vector<std::string>& names = StateJointNames();
   for (const std::string& n : names) state_.name().emplace_back(n);
   state_.position().assign(names.size(), 0.0);
@@ -80,7 +92,11 @@ const sim::JointValues& HandEndpoint::Update(const sim::JointValues& measured) {
   }
   std::vector<msg::JointCommand> arrived;
   std::bernoulli_distribution lost(command_drop_);
-  for (msg::JointCommand& c : commands_.Drain()) {
+  std::deque<WriterId> writers;
+  std::deque<msg::JointCommand> drained = commands_.Drain(&writers);
+  for (size_t i = 0; i < drained.size(); ++i) {
+    msg::JointCommand& c = drained[i];
+    if (i < writers.size() && !FromOwner(writers[i], now)) continue;
     if (command_drop_ > 0 && lost(drop_rng_))
       ++commands_dropped_;
     else
@@ -121,8 +137,32 @@ void HandEndpoint::Publish(const HandReading& r) {
   }
 }
 
+bool HandEndpoint::FromOwner(const WriterId& writer, uint64_t now_ns) {
+  const bool free = owner_ == WriterId::unknown() ||
+                    now_ns > owner_last_ns_ + owner_timeout_ns_;
+  if (writer == owner_ || free) {
+    if (writer != owner_)
+      spdlog::info("{}: controller {} drives the hand", node_,
+                   WriterIdText(writer));
+    owner_ = writer;
+    owner_last_ns_ = now_ns;
+    return true;
+  }
+  ++rejected_other_controller_;
+  if (writer != last_refused_) {
+    spdlog::warn(
+        "{}: refused commands from a second controller {} while {} drives "
+        "the hand (one controller per hand)",
+        node_, WriterIdText(writer), WriterIdText(owner_));
+    last_refused_ = writer;
+  }
+  return false;
+}
+
 void HandEndpoint::PublishStatus() {
-  msg::HandStatus status = StatusMessage(safety_, ++status_seq_);
+  msg::HandStatus status = StatusMessage(
+      safety_, ++status_seq_, identity_, rejected_other_controller_,
+      owner_ == WriterId::unknown() ? std::string() : WriterIdText(owner_));
   status_writer_.Write(status);
 }
 

@@ -27,6 +27,14 @@ struct HandReading {
   std::array<double, 2> wrist_position{};
 };
 
+// What a hand announces in its status, so that a controller can check it
+// before driving it (deploy refuses a policy trained for another hand).
+struct HandIdentity {
+  std::string actuation = "independent";  // or "coupled" (J0 = J1 + J2)
+  double joint_loop_rate = 0;             // Hz
+  std::string reality = "nominal";        // hwsim's reality; "real"
+};
+
 class HandEndpoint {
  public:
   // `node` names the node in log lines ("hwsim: rejected command ...").
@@ -37,6 +45,8 @@ class HandEndpoint {
   // link.command_drop and handled link.command_latency_ms late.
   void SetLink(const LinkParams& link, double hand_rate);
   uint64_t commands_dropped() const { return commands_dropped_; }
+
+  void SetIdentity(const HandIdentity& identity) { identity_ = identity; }
 
   // Idle, holding `measured`; publishes the first status.
   void Reset(const sim::JointValues& measured);
@@ -50,9 +60,17 @@ class HandEndpoint {
   HandSafety& safety() { return safety_; }
   const HandSafety& safety() const { return safety_; }
   uint64_t state_seq() const { return state_seq_; }
+  // Commands refused because another controller drives the hand.
+  uint64_t rejected_other_controller() const {
+    return rejected_other_controller_;
+  }
 
  private:
   void PublishStatus();
+  // One controller per hand: true if `writer` may command now. The first
+  // writer owns the hand until it has been silent for the watchdog's
+  // timeout (the hand holds then; a restarted deploy takes over).
+  bool FromOwner(const WriterId& writer, uint64_t now_ns);
 
   std::string node_;
   Writer<msg::JointState, msg::JointStatePubSubType> state_writer_;
@@ -71,6 +89,12 @@ class HandEndpoint {
   double command_drop_ = 0;
   std::mt19937_64 drop_rng_;
   uint64_t commands_dropped_ = 0;
+  HandIdentity identity_;
+  WriterId owner_ = WriterId::unknown();
+  uint64_t owner_last_ns_ = 0;
+  uint64_t owner_timeout_ns_ = 0;
+  uint64_t rejected_other_controller_ = 0;
+  WriterId last_refused_ = WriterId::unknown();  // logged once per writer
 };
 
 // The header every message carries: now (system clock) and a sequence number.

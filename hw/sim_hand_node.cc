@@ -132,6 +132,8 @@ SimHandSummary RunSimHand(const BridgeConfig& given, const sim::EnvParams& env,
   const double rate = config.hand.rate;
   HandEndpoint hand(participant, config, "hwsim");
   hand.SetLink(options.link, rate);
+  hand.SetIdentity({sim::HandActuationName(env.scene.hand.actuation), rate,
+                    options.reality});
   Writer<msg::TactileState, msg::TactileStatePubSubType> tactile_writer(
       participant, kTactileTopic, TopicKind::kStream, rate);
   Writer<msg::LidState, msg::LidStatePubSubType> lid_writer(

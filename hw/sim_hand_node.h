@@ -36,6 +36,8 @@ struct SimHandOptions {
   // rad, Gaussian noise on every published joint position (a reality's
   // sensor_noise: the env's joint_noise_std), drawn from physics_seed.
   double joint_noise_std = 0;
+  // The reality's name, announced in the hand's status.
+  std::string reality = "nominal";
 };
 
 struct SimHandSummary {

@@ -255,6 +255,8 @@ RosAdapterSummary RunRosAdapter(const BridgeConfig& config,
 
   DdsParticipant participant(config.dds, "t2m_ros_adapter");
   HandEndpoint hand(participant, config, "ros-adapter");
+  // Shadow's hand: J0 tendons couple J1 and J2 of the four fingers.
+  hand.SetIdentity({"coupled", config.hand.rate, "real"});
   hand.Reset(listener.latest().position);
   Writer<msg::TactileState, msg::TactileStatePubSubType> tactile_writer(
       participant, kTactileTopic, TopicKind::kStream, config.hand.rate);

@@ -2,6 +2,7 @@ t2m_add_test(hw_unit_test
   bridge_fields_test.cc
   clock_test.cc
   driver_naming_test.cc
+  hand_contract_test.cc
   hand_safety_test.cc
   joint_map_test.cc
   joint_state_reading_test.cc
@@ -11,6 +12,7 @@ t2m_add_test(hw_unit_test
 target_include_directories(hw_unit_test PRIVATE ${PROJECT_SOURCE_DIR})
 t2m_add_test(hw_bridge_test
   bridge_process_test.cc
+  deploy_contract_test.cc
   bridge_security_test.cc
   sim2sim_trace_test.cc
   LIBS tac2motion::hw)
