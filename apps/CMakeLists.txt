@@ -42,6 +42,7 @@ add_executable(tac2motion
   gait_command.cc
   hw_commands.cc
   main.cc
+  onnx_export.cc
   render_command.cc
   report_command.cc
   scene_command.cc

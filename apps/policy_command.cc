@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "apps/commands.h"
+#include "apps/onnx_export.h"
 #include "apps/run_folder.h"
 #include "common/atomic_file.h"
 #include "common/input_file.h"
@@ -207,7 +208,9 @@ void RegisterPolicyCommands(CLI::App& app) {
   });
   auto e = std::make_shared<std::pair<std::string, std::string>>();
   CLI::App* exporter = policy->add_subcommand(
-      "export", "write a TorchScript module for torch.jit.load in Python");
+      "export",
+      "write a TorchScript module (torch.jit.load) or, for --out X.onnx, an "
+      "ONNX graph (ONNX Runtime, OpenCV DNN)");
   exporter->add_option("file", e->first, "policy.pt or checkpoint.pt")
       ->required();
   exporter->add_option("--out", e->second, "the TorchScript file to write")
@@ -218,6 +221,7 @@ void RegisterPolicyCommands(CLI::App& app) {
          RunOwnFiles(std::filesystem::path(e->first).parent_path().string()))
       inputs.push_back(file);
     CheckOutputs({{"--out", e->second}}, inputs);
+    if (IsOnnxPath(e->second)) return ExportOnnx(e->first, e->second);
     const rl::ExportSummary s = rl::ExportTorchScript(e->first, e->second);
     std::printf(
         "wrote %s: TorchScript, forward(obs[..., %d]) -> actions[..., %d] "

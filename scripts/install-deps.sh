@@ -23,6 +23,7 @@ packages=(
     python3-matplotlib python3-pandas           # notebooks/: plots and tables
   python3-dev pybind11-dev python3-numpy      # python/: `import tac2motion`
     python3-torch                             # tests/python, examples/: torch.jit.load, PPO
+    python3-opencv                            # policy export --out X.onnx: its check (DNN)
     chromium                                  # tests/apps: the report rendered headless
   libegl-dev libegl-mesa0 libgl1-mesa-dri ffmpeg  # render: headless EGL + video
   libyaml-cpp-dev                             # configs

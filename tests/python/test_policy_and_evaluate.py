@@ -102,6 +102,27 @@ class ExportTest(unittest.TestCase):
         with self.assertRaisesRegex(Exception, "expected observations of"):
             module(torch.zeros(1, 5))
 
+    # Issue 59: ONNX for a robot computer without libtorch, run here by
+    # OpenCV's DNN module (python3-opencv) against the C++ inference.
+    def test_onnx_graph_acts_as_the_cpp_inference_under_opencv(self):
+        import cv2
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "policy.onnx")
+            out, _ = run_cli("policy", "export", HYBRID, "--out", path)
+            self.assertIn("agrees with TorchScript under OpenCV", out)
+            self.assertEqual(sorted(os.listdir(tmp)), ["policy.onnx"])  # no temporaries
+            net = cv2.dnn.readNetFromONNX(path)
+        policy = tac2motion.Policy(HYBRID)
+        env = tac2motion.VectorEnv(policy=HYBRID, num_envs=4)
+        obs, _ = env.reset(seed=9)
+        rng = np.random.default_rng(1)
+        for _ in range(10):
+            expected = policy.act(obs)
+            net.setInput(obs.copy(), "obs")
+            np.testing.assert_allclose(net.forward(), expected, atol=2e-5)
+            obs, *_ = env.step(np.clip(expected + 0.3 * rng.standard_normal(
+                expected.shape), -1, 1).astype(np.float32))
+
 
 if __name__ == "__main__":
     unittest.main()
