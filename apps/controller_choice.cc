@@ -111,6 +111,14 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
   if (choice.policy.empty() == choice.controller.empty())
     throw std::invalid_argument("give exactly one of --policy or --controller");
   if (!choice.policy.empty()) {
+    // Was: ignored silently (issue 60).
+    if (!choice.planner_settings.empty())
+      throw std::invalid_argument(
+          "--planner-set is for --controller sampling or receding, not a "
+          "--policy");
+    if (!choice.trajectory.empty())
+      throw std::invalid_argument(
+          "--trajectory is for a model-based --controller, not a --policy");
     const int obs_dim = env.layout().obs_dim;
     rl::PolicyController check(choice.policy, obs_dim);  // fail early
     return [path = choice.policy, obs_dim] {

@@ -57,10 +57,25 @@ void RunHwsim(const HwsimOptions& o) {
   ControllerChoice env_of;
   env_of.policy = o.policy;
   env_of.any_task = true;  // the hand is what it is; deploy checks the task
-  const sim::EnvParams env =
+  // The hand's actuation is the reality's, whatever the policy trained on:
+  // it is set after the policy's env (where it is an interface key).
+  std::vector<std::string> hand_overrides;
+  if (!o.policy.empty()) {
+    for (auto it = overrides.begin(); it != overrides.end();) {
+      if (it->rfind("hand.actuation=", 0) == 0) {
+        hand_overrides.push_back(*it);
+        it = overrides.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  sim::EnvParams env =
       o.policy.empty()
           ? sim::LoadEnvConfigForLid(o.bridge.config, overrides, o.bridge.lid)
           : EnvParamsFor(env_of, o.bridge.config, overrides, o.bridge.lid);
+  for (const std::string& h : hand_overrides)
+    env.scene.hand.actuation = sim::ParseHandActuation(h.substr(15));
   if (!o.reality.empty())
     hw::ValidateLink(reality.link, bridge.hand.RateOr(env.JointLoopRate()));
   if (!o.policy.empty()) sim.joint_ema = env.control.joint_ema;

@@ -37,6 +37,12 @@ void RegisterReportCommands(CLI::App& app) {
     ReportSummary summary;
     const std::string html = BuildRunReport(*folder, *extras, &summary);
     common::WriteFileAtomically(path, html);
+    if (summary.damaged_rows > 0)
+      std::fprintf(stderr,
+                   "report: %s/metrics.csv has %d damaged row(s), first at "
+                   "line %d: drawn as gaps (the page says so)\n",
+                   folder->c_str(), summary.damaged_rows,
+                   summary.first_damaged_line);
     std::printf("wrote %s: %d figures, %d tables (open it in a browser)\n",
                 path.c_str(), summary.charts, summary.tables);
   });

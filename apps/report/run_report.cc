@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -143,6 +144,15 @@ std::string BuildRunReport(const std::string& run_folder,
   std::error_code ec;
   const common::CsvTable metrics = ReadTrainingLog(run_folder);
   ReportSummary counts;
+  for (size_t r = 0; r < metrics.rows.size(); ++r)
+    for (const std::string& cell : metrics.rows[r]) {
+      char* end = nullptr;
+      std::strtod(cell.c_str(), &end);
+      if (cell.empty() || *end == '\0') continue;
+      if (counts.damaged_rows++ == 0)
+        counts.first_damaged_line = static_cast<int>(r) + 2;  // + header
+      break;
+    }
   const Curves curves(metrics);
   const std::vector<double> success = curves.Success();
 
@@ -196,7 +206,14 @@ std::string BuildRunReport(const std::string& run_folder,
                      : "not recorded (a run from before machine.txt)");
   html += "</table>";
 
-  html += "<h2>Training curves</h2><div class=\"charts\">";
+  html += "<h2>Training curves</h2>";
+  if (counts.damaged_rows > 0)
+    html += "<p class=\"warning\">metrics.csv has " +
+            std::to_string(counts.damaged_rows) +
+            " damaged row(s) (first at line " +
+            std::to_string(counts.first_damaged_line) +
+            "): a cell that is not a number, drawn as a gap.</p>";
+  html += "<div class=\"charts\">";
   for (const std::string& f : figures)
     if (!f.empty()) {
       html += f;

@@ -15,6 +15,10 @@ namespace t2m::apps {
 struct ReportSummary {
   int charts = 0;  // SVG figures on the page
   int tables = 0;  // CSV tables on the page
+  // metrics.csv rows with a cell that is not a number (a damaged file):
+  // drawn as gaps, counted here and named on the page.
+  int damaged_rows = 0;
+  int first_damaged_line = 0;  // 1-based line in metrics.csv, 0 = none
 };
 
 struct ReportExtras {

@@ -59,6 +59,14 @@ const std::vector<InterfaceKey>& InterfaceKeys() {
       Key(
           "control.substeps",
           [](auto& p) -> auto& { return p.control.substeps; }, integer),
+      // The action's size and meaning (22 joints, or 18 with J0 coupled).
+      {"hand.actuation",
+       [](const EnvParams& p) {
+         return std::string(HandActuationName(p.scene.hand.actuation));
+       },
+       [](const EnvParams& from, EnvParams& to) {
+         to.scene.hand.actuation = from.scene.hand.actuation;
+       }},
       Key(
           "lid.num_guides",
           [](auto& p) -> auto& { return p.scene.lid.num_guides; }, integer),

@@ -149,6 +149,14 @@ TEST(OutputRule, EveryWritingCommandRefusesWithOneLine) {
        "is the command's input (--config)"},
       {{"gait", "--config", dir + "/gait/demos.csv", "--out", dir + "/gait"},
        "is the command's input (--config)"},
+      // Not outputs, but silently ignored before (issue 60).
+      {{"eval", "--policy", policy, "--planner-set", "joint_gain=0.1",
+        "--agents", "1", "--steps", "1"},
+       "--planner-set is for --controller sampling or receding, not a "
+       "--policy"},
+      {{"eval", "--policy", policy, "--set", "hand.actuation=coupled",
+        "--agents", "1", "--steps", "1"},
+       "hand.actuation: independent in training, coupled now"},
   };
   fs::create_directories(dir + "/gait");
   std::ofstream(dir + "/gait/demos.csv") << "lid:\n  shape: cylinder\n";

@@ -110,6 +110,25 @@ TEST_F(RunReportTest, OtherSeedsAreDrawnBesideThisRun) {
   }
 }
 
+// Was (issue 60): a damaged metrics.csv was charted without a word.
+TEST_F(RunReportTest, DamagedRowsAreCountedAndNamedOnThePage) {
+  Write(dir_ / "metrics.csv",
+        "iteration,env_steps,episode_return\n"
+        "1,100,1.0\n"
+        "2,2x0,2.0\n"
+        "3,300,3.5\n"
+        "4,400,n/a\n");
+  ReportSummary summary;
+  const std::string html = BuildRunReport(dir_.string(), {}, &summary);
+  EXPECT_EQ(summary.damaged_rows, 2);
+  EXPECT_EQ(summary.first_damaged_line, 3);
+  EXPECT_NE(html.find("metrics.csv has 2 damaged row(s) (first at line 3)"),
+            std::string::npos);
+  Write(dir_ / "metrics.csv", "iteration,env_steps\n1,100\n2,\n");
+  BuildRunReport(dir_.string(), {}, &summary);
+  EXPECT_EQ(summary.damaged_rows, 0);  // an empty cell is a gap, not damage
+}
+
 TEST_F(RunReportTest, NotARunIsOneLineNamingTheFolder) {
   try {
     BuildRunReport(dir_.string());
