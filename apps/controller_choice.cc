@@ -126,9 +126,7 @@ sim::ControllerFactory MakeControllerFactory(const ControllerChoice& choice,
     };
   }
   const ControllerEntry& entry = FindController(choice.controller, use);
-  if (!choice.planner_settings.empty() &&
-      entry.make != MakeSamplingControllers &&
-      entry.make != MakeRecedingMpcControllers)
+  if (!choice.planner_settings.empty() && !entry.takes_planner_settings)
     throw std::invalid_argument(
         "--planner-set is for --controller sampling or receding, not " +
         choice.controller);

@@ -207,6 +207,7 @@ DeploySummary RunDeploy(const BridgeConfig& given,
   for (const std::string& n : names) command.name().emplace_back(n);
 
   std::ostringstream log;
+  const bool logging = !options.log_path.empty();
   log.precision(6);
   log << "time,cycle,state_seq,state_age_ms,hand_mode,lid_angle";
   for (const auto& joint : sim::kHandJoints) log << "," << joint.name;
@@ -288,17 +289,20 @@ DeploySummary RunDeploy(const BridgeConfig& given,
     commands.Write(command);
     ++summary.commands_sent;
 
-    log << timer.ticks() / rate << "," << timer.ticks() << ","
-        << state.header().seq() << "," << 1e3 * age << ","
-        << HandModeName(summary.last_hand_mode) << "," << lid_last;
-    for (double t : targets) log << "," << t;
-    log << "\n";
+    // Kept only when asked for: 60 Hz for 30 min is ~30 MB (the soak's
+    // resident-memory growth, benchmarks/soak.py, until it was).
+    if (logging) {
+      log << timer.ticks() / rate << "," << timer.ticks() << ","
+          << state.header().seq() << "," << 1e3 * age << ","
+          << HandModeName(summary.last_hand_mode) << "," << lid_last;
+      for (double t : targets) log << "," << t;
+      log << "\n";
+    }
     timer.EndCycle();
   }
   summary.loop = timer.Stats();
   summary.lid_rotation = lid_last - lid_first;
-  if (!options.log_path.empty())
-    common::WriteFileAtomically(options.log_path, log.str());
+  if (logging) common::WriteFileAtomically(options.log_path, log.str());
   return summary;
 }
 

@@ -18,11 +18,11 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
       {"receding",
        "the gait NLP over a receding non-periodic horizon from the measured "
        "state (--planner-set)",
-       kUseEverywhere | kUseDemos, true, MakeRecedingMpcControllers},
+       kUseEverywhere | kUseDemos, true, MakeRecedingMpcControllers, true},
       {"sampling",
        "predictive sampling on the env's MuJoCo model around the gait "
        "(--planner-set)",
-       kUseEverywhere | kUseDemos, true, MakeSamplingControllers},
+       kUseEverywhere | kUseDemos, true, MakeSamplingControllers, true},
       {"zero", "no motion: holds the pre-grasp", kUseEverywhere, false,
        MakeZeroControllers},
       {"random", "uniform random actions in [-1, 1]", kUseEverywhere, false,

@@ -47,6 +47,8 @@ struct ControllerEntry {
   // Called once per command and lid: may solve (the gait NLP) before it
   // returns the factory that makes one controller per agent.
   sim::ControllerFactory (*make)(const ControllerRequest& request) = nullptr;
+  // Takes --planner-set key=value (the request's planner_settings).
+  bool takes_planner_settings = false;
 };
 
 const std::vector<ControllerEntry>& ControllerRegistry();

@@ -360,7 +360,7 @@ TEST(Hardening, ConflictsAndMalformedNamesAreRefused) {
        "scene.timestep"},
       {{"policy", "frobnicate"},
        "unknown command 'policy frobnicate' (commands of 'policy': info, "
-       "convert, export)"},
+       "convert, reseal, export)"},
   };
   for (const Case& c : cases) {
     const Result r = RunCli(c.args, 60);
