@@ -119,12 +119,16 @@ Reality ParseReality(const std::string& text, const std::string& path) {
       throw std::invalid_argument(path + ": " + key + ": expected a value");
     return node.Scalar();
   };
-  std::set<std::string> keys;  // yaml-cpp keeps a repeated key silently
+  // "<path>: <what>: given twice; keep one" (yaml-cpp keeps a repeat).
+  auto given_twice = [&path](const std::string& what) {
+    std::string message = path;
+    message.append(": ").append(what).append(": given twice; keep one");
+    return std::invalid_argument(message);
+  };
+  std::set<std::string> keys;
   for (const auto& kv : root) {
     const std::string key = scalar(kv.first, "a key");
-    if (!keys.insert(key).second)
-      throw std::invalid_argument(path + ": " + key +
-                                  ": given twice; keep one");
+    if (!keys.insert(key).second) throw given_twice(key);
     if (key == "description") {
       r.description = scalar(kv.second, key);
     } else if (key == "set") {
@@ -134,16 +138,19 @@ Reality ParseReality(const std::string& text, const std::string& path) {
       for (const auto& s : kv.second) {
         const std::string name = scalar(s.first, "set: a key");
         const std::string value = scalar(s.second, "set: " + name);
-        if (!names.insert(name).second)
-          throw std::invalid_argument(path + ": set: " + name +
-                                      ": given twice; keep one");
+        if (!names.insert(name).second) throw given_twice("set: " + name);
         // The key and its value's type, named with this file (a wrong one
         // would otherwise surface later as a bare "--set" error).
+        std::string source = path;
+        source += ": set";
+        std::string value_source = source;
+        value_source.append(": ").append(name);
         sim::EnvParams scratch;
         sim::EnvFields().bindings().Apply(
-            scratch, name, common::LoadYaml(value, path + ": set: " + name),
-            path + ": set");
-        r.env_overrides.push_back(name + "=" + value);
+            scratch, name, common::LoadYaml(value, value_source), source);
+        std::string assignment = name;
+        assignment.append("=").append(value);
+        r.env_overrides.push_back(assignment);
       }
     } else if (key == "randomize" || key == "sensor_noise") {
       const std::string value = scalar(kv.second, key);

@@ -80,9 +80,11 @@ class Listener {
     a.sin_family = AF_INET;
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     socklen_t size = sizeof(a);
-    ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a));
-    ::listen(fd_, 4);
-    ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &size);
+    const bool ok =
+        ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof(a)) == 0 &&
+        ::listen(fd_, 4) == 0 &&
+        ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &size) == 0;
+    EXPECT_TRUE(ok) << "no loopback listener";
     port_ = ntohs(a.sin_port);
     if (!reply_.empty())
       thread_ = std::thread([this] {
